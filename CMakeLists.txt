@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.25)
+project(diffloc VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(DIFFLOC_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(DIFFLOC_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
+option(DIFFLOC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+# Every dependency comes from Debian's packages (scripts/setup.sh installs them).
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(embree 3 REQUIRED)
+find_package(assimp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+
+# Warnings for our own code only; third-party headers are included as SYSTEM by their targets.
+add_library(diffloc_warnings INTERFACE)
+target_compile_options(diffloc_warnings INTERFACE -Wall -Wextra -Wpedantic)
+add_library(diffloc::warnings ALIAS diffloc_warnings)
+
+if(DIFFLOC_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(core)
+add_subdirectory(scenarios)
+add_subdirectory(bench)
+
+if(DIFFLOC_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

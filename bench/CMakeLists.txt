@@ -1,0 +1,22 @@
+add_library(diffloc_bench STATIC
+  cli.cpp
+  command_mesh_info.cpp
+  command_wedges.cpp
+  mesh_source.cpp
+)
+add_library(diffloc::bench ALIAS diffloc_bench)
+target_link_libraries(diffloc_bench
+  PUBLIC diffloc::core diffloc::scenarios
+  PRIVATE CLI11::CLI11 diffloc::warnings)
+
+add_executable(diffloc main.cpp)
+target_link_libraries(diffloc PRIVATE diffloc::bench diffloc::warnings)
+
+if(DIFFLOC_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(diffloc_microbench micro/geometry_benchmark.cpp)
+  target_link_libraries(diffloc_microbench PRIVATE diffloc::core diffloc::scenarios
+                        benchmark::benchmark diffloc::warnings)
+  target_compile_definitions(diffloc_microbench PRIVATE
+    DIFFLOC_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
+endif()

@@ -1,0 +1,24 @@
+// diffloc: how subcommands plug into the command line (internal to bench/).
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <ostream>
+
+namespace diffloc {
+
+struct CommandIo {
+  std::ostream& out;
+  std::ostream& err;
+};
+
+// The action of the subcommand that was selected; returns the exit code. It may throw
+// InputError (exit 2) or any other exception (exit 1).
+using CommandAction = std::function<int()>;
+
+// Each adds its subcommand to `app`; when the subcommand is parsed, it stores its action in
+// *action.
+void RegisterWedgesCommand(CLI::App& app, CommandIo io, CommandAction* action);
+void RegisterMeshInfoCommand(CLI::App& app, CommandIo io, CommandAction* action);
+
+}  // namespace diffloc

@@ -1,0 +1,52 @@
+// `diffloc mesh-info`: what a mesh holds — triangles, bounds, open edges, components, wedges.
+#include <cstdio>
+#include <memory>
+
+#include "bench/command.h"
+#include "bench/mesh_source.h"
+#include "core/wedge.h"
+
+namespace diffloc {
+namespace {
+
+int RunMeshInfo(const MeshSourceArgs& args, CommandIo io) {
+  MeshLoadSummary summary;
+  std::string source;
+  const Mesh mesh = ResolveMesh(args, &summary, &source);
+  const Box3 box = mesh.Bounds();
+  const Vec3 size = box.sizes();
+  char buf[256];
+  io.out << "mesh:               " << source << "\n";
+  io.out << "triangles:          " << mesh.NumTriangles() << " (" << summary.triangles_in_file
+         << " read, " << summary.clean.degenerate_triangles_dropped << " degenerate dropped)\n";
+  io.out << "vertices:           " << mesh.vertices.size() << "\n";
+  std::snprintf(buf, sizeof buf, "bounds:             (%.3f, %.3f, %.3f) .. (%.3f, %.3f, %.3f) m\n",
+                box.min().x(), box.min().y(), box.min().z(), box.max().x(), box.max().y(),
+                box.max().z());
+  io.out << buf;
+  std::snprintf(buf, sizeof buf, "size:               %.3f x %.3f x %.3f m\n", size.x(), size.y(),
+                size.z());
+  io.out << buf;
+  io.out << "boundary edges:     " << summary.boundary_edges << "\n";
+  io.out << "non-manifold edges: " << summary.non_manifold_edges << "\n";
+  io.out << "components:         " << summary.components << "\n";
+  io.out << "closed:             " << (summary.closed ? "yes" : "no") << "\n";
+  io.out << "materials:          ";
+  for (std::size_t i = 0; i < mesh.material_names.size(); ++i)
+    io.out << (i ? ", " : "") << mesh.material_names[i];
+  io.out << "\n";
+  io.out << "wedges:             " << ExtractWedges(mesh).size() << " (theta_W = "
+         << WedgeOptions{}.theta_W_deg << " deg)\n";
+  return 0;
+}
+
+}  // namespace
+
+void RegisterMeshInfoCommand(CLI::App& app, CommandIo io, CommandAction* action) {
+  auto args = std::make_shared<MeshSourceArgs>();
+  CLI::App* sub = app.add_subcommand("mesh-info", "Describe a mesh: triangles, bounds, open edges, wedges");
+  AddMeshSourceOptions(sub, args.get(), /*positional=*/true);
+  sub->callback([=] { *action = [=] { return RunMeshInfo(*args, io); }; });
+}
+
+}  // namespace diffloc

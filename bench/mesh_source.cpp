@@ -1,0 +1,83 @@
+#include "bench/mesh_source.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "core/error.h"
+#include "core/mesh_topology.h"
+#include "scenarios/room_builder.h"
+
+namespace diffloc {
+
+void AddMeshSourceOptions(CLI::App* sub, MeshSourceArgs* args, bool positional) {
+  CLI::Option* mesh = positional ? sub->add_option("--mesh,file", args->mesh_path, "Mesh file (any format assimp reads)")
+                                 : sub->add_option("--mesh", args->mesh_path, "Mesh file (any format assimp reads)");
+  std::string rooms;
+  for (const std::string& n : BuiltinRoomNames()) rooms += (rooms.empty() ? "" : ", ") + n;
+  CLI::Option* room = sub->add_option("--room", args->room, "Built-in room: " + rooms);
+  mesh->excludes(room);
+  sub->add_flag("--reconstructed", args->reconstructed,
+                "With --room: the reconstructed (re-tessellated, jittered) variant");
+  sub->add_option("--seed", args->seed, "Seed of the reconstruction")->capture_default_str();
+  sub->add_option("--scale", args->scale, "Scale applied to the mesh file's coordinates")
+      ->capture_default_str();
+  sub->add_option("--up", args->up, "The mesh file's up axis")->check(CLI::IsMember({"z", "y"}))
+      ->capture_default_str();
+  sub->add_option("--interior", args->interior,
+                  "A point in the air, x,y,z (orients normals of open scans)");
+}
+
+Vec3 ParseVec3(const std::string& text, const std::string& what) {
+  std::stringstream in(text);
+  Vec3 v;
+  std::string part;
+  int k = 0;
+  while (std::getline(in, part, ',')) {
+    if (k == 3) throw InputError(what + ": expected x,y,z, got '" + text + "'");
+    try {
+      std::size_t used = 0;
+      v[k] = std::stod(part, &used);
+      if (used != part.size()) throw std::invalid_argument(part);
+    } catch (const std::exception&) {
+      throw InputError(what + ": '" + part + "' is not a number");
+    }
+    if (!std::isfinite(v[k])) throw InputError(what + ": '" + part + "' is not finite");
+    ++k;
+  }
+  if (k != 3) throw InputError(what + ": expected x,y,z, got '" + text + "'");
+  return v;
+}
+
+Mesh ResolveMesh(const MeshSourceArgs& args, MeshLoadSummary* summary, std::string* description) {
+  if (args.mesh_path.empty() == args.room.empty())
+    throw InputError("give exactly one of --mesh FILE and --room NAME");
+  std::optional<Vec3> interior;
+  if (args.interior) interior = ParseVec3(*args.interior, "--interior");
+  if (!args.room.empty()) {
+    std::optional<BoxRoom> room = BuiltinRoom(args.room);
+    if (!room) throw InputError("--room: unknown room '" + args.room + "'");
+    ReconstructionOptions recon;
+    recon.seed = args.seed;
+    Mesh mesh = args.reconstructed ? BuildReconstructedRoomMesh(*room, recon) : BuildRoomMesh(*room);
+    if (summary) {
+      const MeshTopology topo = BuildTopology(mesh);
+      summary->triangles_in_file = mesh.NumTriangles();
+      summary->boundary_edges = topo.num_boundary_edges;
+      summary->non_manifold_edges = topo.num_non_manifold_edges;
+      summary->components = topo.num_components;
+      summary->closed = topo.IsClosed();
+    }
+    if (description)
+      *description = "built-in room '" + args.room + "'" +
+                     (args.reconstructed ? " (reconstructed, seed " + std::to_string(args.seed) + ")" : "");
+    return mesh;
+  }
+  MeshLoadOptions options;
+  options.scale = args.scale;
+  options.up_axis = args.up == "y" ? UpAxis::kY : UpAxis::kZ;
+  options.orientation.interior_point = interior;
+  if (description) *description = args.mesh_path;
+  return LoadMesh(args.mesh_path, options, summary);
+}
+
+}  // namespace diffloc

@@ -1,0 +1,31 @@
+// diffloc: the "which mesh" options shared by commands (--mesh FILE | --room NAME …).
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <optional>
+#include <string>
+
+#include "core/mesh_loader.h"
+
+namespace diffloc {
+
+struct MeshSourceArgs {
+  std::string mesh_path;       // --mesh FILE
+  std::string room;            // --room NAME (built-in)
+  bool reconstructed = false;  // --reconstructed: the room's reconstruction (DESIGN §5.4)
+  std::uint64_t seed = 1;      // --seed for the reconstruction
+  double scale = 1.0;          // --scale
+  std::string up = "z";        // --up z|y
+  std::optional<std::string> interior;  // --interior x,y,z
+};
+
+// Adds the options to `sub`. With `positional`, a bare FILE argument stands for --mesh.
+void AddMeshSourceOptions(CLI::App* sub, MeshSourceArgs* args, bool positional);
+
+// The mesh the options name, and a description of where it came from. Throws InputError.
+Mesh ResolveMesh(const MeshSourceArgs& args, MeshLoadSummary* summary, std::string* description);
+
+// Parses "x,y,z" (finite numbers). Throws InputError naming `what`.
+Vec3 ParseVec3(const std::string& text, const std::string& what);
+
+}  // namespace diffloc

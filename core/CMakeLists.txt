@@ -1,0 +1,16 @@
+add_library(diffloc_core STATIC
+  atomic_file.cpp
+  mesh.cpp
+  mesh_export.cpp
+  mesh_loader.cpp
+  mesh_topology.cpp
+  normal_orientation.cpp
+  ray_caster.cpp
+  wedge.cpp
+  wedge_json.cpp
+)
+add_library(diffloc::core ALIAS diffloc_core)
+target_include_directories(diffloc_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(diffloc_core
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE embree assimp::assimp diffloc::warnings)

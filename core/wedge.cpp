@@ -1,0 +1,274 @@
+#include "core/wedge.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <unordered_map>
+
+#include "core/error.h"
+#include "core/mesh_topology.h"
+
+namespace diffloc {
+
+double Wedge::Azimuth(const Vec3& p) const {
+  const Vec3 r = p - a;
+  double phi = std::atan2(r.dot(n1), r.dot(t1));
+  if (phi < 0) phi += 2.0 * std::numbers::pi;
+  return phi;
+}
+
+Vec3 Wedge::ClosestPoint(const Vec3& p) const {
+  const Vec3 ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double s = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return a + s * ab;
+}
+
+bool WedgeOptions::IsValid(std::string* error) const {
+  auto fail = [&](const std::string& why) {
+    if (error) *error = why;
+    return false;
+  };
+  if (!std::isfinite(theta_W_deg) || theta_W_deg < 0 || theta_W_deg >= 180)
+    return fail("theta_W must be in [0, 180) degrees");
+  if (!std::isfinite(merge_direction_deg) || merge_direction_deg < 0 || merge_direction_deg >= 90)
+    return fail("merge direction tolerance must be in [0, 90) degrees");
+  if (!std::isfinite(merge_normal_deg) || merge_normal_deg < 0 || merge_normal_deg >= 90)
+    return fail("merge normal tolerance must be in [0, 90) degrees");
+  if (!std::isfinite(straightness_m) || straightness_m < 0 || !std::isfinite(straightness_fraction) ||
+      straightness_fraction < 0)
+    return fail("straightness tolerances must be non-negative");
+  return true;
+}
+
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+// One convex mesh edge, oriented so that e = t1 × n1.
+struct Piece {
+  int v0, v1;  // v0 → v1 along e
+  int face1, face2;
+  Vec3 e, n1, n2;
+  double length;
+};
+
+int ThirdVertex(const std::array<int, 3>& tri, int a, int b) {
+  for (int v : tri)
+    if (v != a && v != b) return v;
+  return tri[0];
+}
+
+bool Forward(const std::array<int, 3>& tri, int a, int b) {
+  for (int k = 0; k < 3; ++k)
+    if (tri[k] == a && tri[(k + 1) % 3] == b) return true;
+  return false;
+}
+
+// The frame of DESIGN §4 from the edge direction and the two (unorthogonalised) face normals.
+void SetFrame(Wedge* w, const Vec3& e_z, const Vec3& n1_raw, const Vec3& n2_raw) {
+  w->e_z = e_z;
+  w->n1 = (n1_raw - n1_raw.dot(e_z) * e_z).normalized();
+  w->n2 = (n2_raw - n2_raw.dot(e_z) * e_z).normalized();
+  w->t1 = w->n1.cross(e_z);
+  w->t2 = e_z.cross(w->n2);
+  const double alpha = std::acos(std::clamp(w->n1.dot(w->n2), -1.0, 1.0));  // between normals
+  w->theta_w = std::numbers::pi - alpha;
+  w->n = 2.0 - w->theta_w / std::numbers::pi;
+}
+
+// Relabel a piece so that its faces are swapped (which reverses e).
+Piece Swapped(const Piece& p) {
+  return {p.v1, p.v0, p.face2, p.face1, -p.e, p.n2, p.n1, p.length};
+}
+
+}  // namespace
+
+std::vector<Wedge> ExtractWedges(const Mesh& mesh, const WedgeOptions& options) {
+  std::string why;
+  if (!options.IsValid(&why)) throw InputError("wedge options: " + why);
+  const MeshTopology topo = BuildTopology(mesh);
+  const double cos_theta_W = std::cos(options.theta_W_deg * kDeg);
+
+  // 1. Convex pieces.
+  std::vector<Piece> pieces;
+  for (const MeshEdge& edge : topo.edges) {
+    if (!edge.IsManifold()) continue;
+    const int A = edge.triangles[0], B = edge.triangles[1];
+    const auto& ta = mesh.triangles[A];
+    const auto& tb = mesh.triangles[B];
+    if (Forward(ta, edge.v0, edge.v1) == Forward(tb, edge.v0, edge.v1)) continue;  // inconsistent
+    const Vec3& nA = mesh.normals[A];
+    const Vec3& nB = mesh.normals[B];
+    if (!(nA.dot(nB) < cos_theta_W)) continue;  // angle between normals not above θ_W
+    const Vec3& p0 = mesh.vertices[edge.v0];
+    const Vec3& p1 = mesh.vertices[edge.v1];
+    const Vec3 pA = mesh.vertices[ThirdVertex(ta, edge.v0, edge.v1)];
+    const Vec3 pB = mesh.vertices[ThirdVertex(tb, edge.v0, edge.v1)];
+    // Convex from the air: each face's far vertex lies behind the other face's plane.
+    const double behind = nA.dot((pB - p0).normalized()) + nB.dot((pA - p0).normalized());
+    if (!(behind < 0)) continue;
+    Vec3 e = (p1 - p0).normalized();
+    // t1 = n1 × e must point into face A; otherwise reverse e.
+    int v0 = edge.v0, v1 = edge.v1;
+    if (nA.cross(e).dot(pA - p0) < 0) {
+      e = -e;
+      std::swap(v0, v1);
+    }
+    pieces.push_back({v0, v1, A, B, e, nA, nB, (p1 - p0).norm()});
+  }
+
+  // 2. Chains: union of adjacent pieces (sharing a vertex, continuing in the same direction)
+  // whose directions and face normals agree within the merge tolerances.
+  std::unordered_map<int, std::vector<int>> at_vertex;
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    at_vertex[pieces[i].v0].push_back(static_cast<int>(i));
+    at_vertex[pieces[i].v1].push_back(static_cast<int>(i));
+  }
+  const double cos_dir = std::cos(options.merge_direction_deg * kDeg);
+  const double cos_normal = std::cos(options.merge_normal_deg * kDeg);
+  std::vector<int> parent(pieces.size());
+  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = static_cast<int>(i);
+  auto find = [&](int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  for (const auto& [vertex, incident] : at_vertex) {
+    for (std::size_t i = 0; i < incident.size(); ++i)
+      for (std::size_t j = i + 1; j < incident.size(); ++j) {
+        const Piece& p = pieces[incident[i]];
+        Piece q = pieces[incident[j]];
+        if (q.e.dot(p.e) < 0) q = Swapped(q);  // same face labelling as p
+        const bool continues = p.v1 == q.v0 || q.v1 == p.v0;
+        if (continues && p.e.dot(q.e) >= cos_dir && p.n1.dot(q.n1) >= cos_normal &&
+            p.n2.dot(q.n2) >= cos_normal) {
+          const int ra = find(incident[i]), rb = find(incident[j]);
+          if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb);
+        }
+      }
+  }
+  std::vector<std::vector<Piece>> chains;
+  std::unordered_map<int, std::size_t> chain_of_root;
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    const int r = find(static_cast<int>(i));
+    auto [it, inserted] = chain_of_root.try_emplace(r, chains.size());
+    if (inserted) chains.emplace_back();
+    Piece p = pieces[i];
+    // Relabel every piece like the chain's first (lowest-index) piece.
+    if (!chains[it->second].empty() && p.e.dot(chains[it->second].front().e) < 0) p = Swapped(p);
+    chains[it->second].push_back(p);
+  }
+
+  // A chain that is not straight (a gradually turning rim) falls back to its single pieces.
+  std::vector<std::vector<Piece>> straight;
+  for (std::vector<Piece>& chain : chains) {
+    if (chain.size() > 1) {
+      Vec3 mean = Vec3::Zero();
+      for (const Piece& p : chain) mean += mesh.vertices[p.v0] + mesh.vertices[p.v1];
+      mean /= 2.0 * chain.size();
+      Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+      for (const Piece& p : chain)
+        for (int v : {p.v0, p.v1}) cov += (mesh.vertices[v] - mean) * (mesh.vertices[v] - mean).transpose();
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(cov);
+      const Vec3 axis = solver.eigenvectors().col(2);
+      double max_off = 0, s_min = 0, s_max = 0;
+      for (const Piece& p : chain)
+        for (int v : {p.v0, p.v1}) {
+          const Vec3 r = mesh.vertices[v] - mean;
+          max_off = std::max(max_off, (r - r.dot(axis) * axis).norm());
+          s_min = std::min(s_min, r.dot(axis));
+          s_max = std::max(s_max, r.dot(axis));
+        }
+      if (max_off > options.straightness_m + options.straightness_fraction * (s_max - s_min)) {
+        for (const Piece& p : chain) straight.push_back({p});
+        continue;
+      }
+    }
+    straight.push_back(std::move(chain));
+  }
+
+  std::vector<Wedge> wedges;
+  std::vector<std::array<int, 2>> end_vertices;  // mesh vertex at each wedge's a and b
+  std::vector<std::array<Vec3, 2>> face_normals;  // area-weighted n1, n2 before orthogonalising
+  for (const std::vector<Piece>& chain : straight) {
+    const Piece& first = chain.front();
+    // 3. One wedge per chain: least-squares line through the chain's vertices, area-weighted
+    // face normals.
+    std::vector<Vec3> points;
+    std::vector<int> point_ids;
+    for (const Piece& p : chain) {
+      for (int v : {p.v0, p.v1}) {
+        points.push_back(mesh.vertices[v]);
+        point_ids.push_back(v);
+      }
+    }
+    Vec3 mean = Vec3::Zero();
+    for (const Vec3& p : points) mean += p;
+    mean /= static_cast<double>(points.size());
+    Vec3 e_z = first.e;
+    if (chain.size() > 1) {
+      Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+      for (const Vec3& p : points) cov += (p - mean) * (p - mean).transpose();
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(cov);
+      e_z = solver.eigenvectors().col(2);
+      if (e_z.dot(first.e) < 0) e_z = -e_z;
+    }
+    Vec3 n1 = Vec3::Zero(), n2 = Vec3::Zero();
+    for (const Piece& p : chain) {
+      n1 += mesh.Area(p.face1) * p.n1;
+      n2 += mesh.Area(p.face2) * p.n2;
+    }
+    Wedge w;
+    double s_min = 0, s_max = 0;
+    int end_a = point_ids[0], end_b = point_ids[0];
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const double s = (points[i] - mean).dot(e_z);
+      if (s <= s_min) s_min = s, end_a = point_ids[i];
+      if (s >= s_max) s_max = s, end_b = point_ids[i];
+    }
+    end_vertices.push_back({end_a, end_b});
+    w.a = mean + s_min * e_z;
+    w.b = mean + s_max * e_z;
+    SetFrame(&w, e_z, n1, n2);
+    face_normals.push_back({n1, n2});
+    w.num_pieces = static_cast<int>(chain.size());
+    wedges.push_back(w);
+  }
+
+  // 4. Corners: where wedges of different directions end at the same mesh vertex (a box's top
+  // corner), that vertex's own noise is the endpoint's error along each line, while every line
+  // is accurate across itself. The point nearest to all the lines (least squares,
+  // Σ(I − d dᵀ)(x − p) = 0) places the corner from all of them; the ends move there and the
+  // wedges' directions are re-derived from their ends (a short edge gains the most).
+  std::vector<char> snapped(wedges.size(), 0);
+  std::unordered_map<int, std::vector<std::pair<int, int>>> ends_at;  // vertex -> (wedge, end)
+  for (std::size_t i = 0; i < wedges.size(); ++i)
+    for (int end : {0, 1}) ends_at[end_vertices[i][end]].push_back({static_cast<int>(i), end});
+  for (const auto& [vertex, ends] : ends_at) {
+    if (ends.size() < 2) continue;
+    Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+    Vec3 rhs = Vec3::Zero();
+    for (const auto& [i, end] : ends) {
+      const Wedge& w = wedges[i];
+      const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - w.e_z * w.e_z.transpose();
+      A += P;
+      rhs += P * w.a;
+    }
+    // Nearly parallel lines do not pin the corner down: keep the ends as they are.
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(A);
+    if (!(solver.eigenvalues()(0) > 0.25)) continue;
+    const Vec3 corner = A.ldlt().solve(rhs);
+    for (const auto& [i, end] : ends) {
+      (end == 0 ? wedges[i].a : wedges[i].b) = corner;
+      snapped[i] = 1;
+    }
+  }
+  for (std::size_t i = 0; i < wedges.size(); ++i)
+    if (snapped[i] && wedges[i].Length() > 0)
+      SetFrame(&wedges[i], (wedges[i].b - wedges[i].a).normalized(), face_normals[i][0],
+               face_normals[i][1]);
+  return wedges;
+}
+
+}  // namespace diffloc

@@ -1,0 +1,65 @@
+// diffloc: wedges — the convex mesh edges where sound diffracts (DESIGN §4, paper Sec. 3.1).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/mesh.h"
+
+namespace diffloc {
+
+// A straight convex edge between two planar faces, in the frame of the UTD (DESIGN §5.1, §6.2).
+//
+// Frame: e_z is the unit edge direction (a → b). For face i, n_i is its normal (into the air)
+// and t_i the unit in-face direction perpendicular to e_z pointing away from the edge into the
+// face. The frame is right-handed with e_z = t1 × n1, so the azimuth φ around the edge, measured
+// from t1 (φ = 0) towards n1, crosses the air and reaches t2 at φ = nπ.
+struct Wedge {
+  Vec3 a = Vec3::Zero();
+  Vec3 b = Vec3::Zero();
+  Vec3 e_z = Vec3::UnitZ();
+  Vec3 n1 = Vec3::UnitX();
+  Vec3 n2 = Vec3::UnitY();
+  Vec3 t1 = -Vec3::UnitY();
+  Vec3 t2 = -Vec3::UnitX();
+  // Interior (solid) angle θ_w ∈ (0, π); the air side spans nπ with n = 2 − θ_w/π ∈ (1, 2].
+  double theta_w = 0.5 * 3.14159265358979323846;
+  double n = 1.5;
+  // How many mesh edges were merged into this wedge.
+  int num_pieces = 1;
+
+  double Length() const { return (b - a).norm(); }
+  // Azimuth φ ∈ [0, 2π) of point p about the edge line, from t1 through the air (φ ≤ nπ in air).
+  double Azimuth(const Vec3& p) const;
+  // Closest point of the edge segment to p.
+  Vec3 ClosestPoint(const Vec3& p) const;
+};
+
+struct WedgeOptions {
+  // θ_W: an edge is a wedge candidate when the angle between its two face normals exceeds it
+  // (DESIGN §4: 30°; the paper's wording is contradictory, see there).
+  double theta_W_deg = 30.0;
+  // Adjacent pieces (sharing a vertex and continuing in the same direction) merge into one wedge
+  // when their directions agree within merge_direction_deg and their face normals within
+  // merge_normal_deg. The defaults absorb the 1 cm vertex jitter of a reconstruction on a
+  // 0.25 m grid (a 0.2 m piece then wanders by about 4° rms, two neighbours differ by up to
+  // ~25°); a box corner (90°) never merges.
+  double merge_direction_deg = 30.0;
+  double merge_normal_deg = 30.0;
+  // A merged chain must be straight: every vertex within straightness_m +
+  // straightness_fraction × length of its fitted line; otherwise its pieces stay separate.
+  double straightness_m = 0.05;
+  double straightness_fraction = 0.02;
+
+  bool IsValid(std::string* error) const;
+};
+
+// Extracts the wedges of a mesh whose normals point into the air: convex manifold edges with an
+// angle between normals above θ_W, collinear adjacent pieces merged. Concave edges (room corners)
+// are not wedges. Boundary and non-manifold edges and edges whose two triangles are wound
+// inconsistently are skipped. Each wedge is the least-squares line through its pieces' vertices,
+// clipped to their extent, with area-weighted face normals. Deterministic order.
+// Throws InputError for invalid options.
+std::vector<Wedge> ExtractWedges(const Mesh& mesh, const WedgeOptions& options = {});
+
+}  // namespace diffloc

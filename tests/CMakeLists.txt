@@ -1,0 +1,16 @@
+include(GoogleTest)
+
+add_executable(diffloc_tests
+  cli_test.cpp
+  mesh_test.cpp
+  normal_orientation_test.cpp
+  ray_caster_test.cpp
+  room_builder_test.cpp
+  shared_data_test.cpp
+  wedge_test.cpp
+)
+target_link_libraries(diffloc_tests PRIVATE diffloc::bench diffloc::core diffloc::scenarios
+                      GTest::gtest_main diffloc::warnings)
+target_compile_definitions(diffloc_tests PRIVATE
+  DIFFLOC_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
+gtest_discover_tests(diffloc_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,76 @@
+// Real meshes that nobody on this project made (../shared/data; skipped when absent).
+#include <gtest/gtest.h>
+
+#include "core/mesh_loader.h"
+#include "core/ray_caster.h"
+#include "core/wedge.h"
+#include "test_util.h"
+
+namespace diffloc {
+namespace {
+
+#define REQUIRE_SHARED_DATA()                                                  \
+  const std::filesystem::path data = testing::SharedData();                    \
+  if (data.empty()) GTEST_SKIP() << "no ../shared/data folder: " DIFFLOC_SHARED_DATA
+
+TEST(SharedData, InriaMusisIsAClosedTenByTwelveMetreRoom) {
+  REQUIRE_SHARED_DATA();
+  MeshLoadOptions options;
+  options.scale = 1.0 / 500.0;
+  MeshLoadSummary summary;
+  const Mesh mesh = LoadMesh(data / "INRIA_MUSIS.stl", options, &summary);
+  const Vec3 size = mesh.Bounds().sizes();
+  EXPECT_NEAR(size.x(), 10.4, 0.05);
+  EXPECT_NEAR(size.y(), 12.1, 0.05);
+  EXPECT_NEAR(size.z(), 5.0, 0.05);
+  EXPECT_TRUE(summary.closed);
+  EXPECT_EQ(summary.boundary_edges, 0u);
+  EXPECT_EQ(mesh.NumTriangles(), 24u);
+  // Normals into the air: from the room's centre every hit surface faces the ray.
+  const RayCaster caster(mesh);
+  const Vec3 centre = mesh.Bounds().center();
+  int facing = 0, hits = 0;
+  for (const Vec3& d : {Vec3(1, 0, 0), Vec3(-1, 0, 0), Vec3(0, 1, 0), Vec3(0, -1, 0),
+                        Vec3(0, 0, 1), Vec3(0, 0, -1), Vec3(1, 1, 1)}) {
+    if (auto hit = caster.ClosestHit({centre, d})) {
+      ++hits;
+      facing += hit->normal.dot(d) < 0;
+    }
+  }
+  EXPECT_EQ(hits, 7);
+  EXPECT_EQ(facing, hits);
+}
+
+TEST(SharedData, CopyroomScanLoadsWithOpenEdgesAndWedges) {
+  REQUIRE_SHARED_DATA();
+  MeshLoadSummary summary;
+  const Mesh mesh = LoadMesh(data / "copyroom_c2000_opt.ply", {}, &summary);
+  EXPECT_GT(mesh.NumTriangles(), 25000u);
+  EXPECT_GT(summary.boundary_edges, 1000u);  // README: about 2,700
+  EXPECT_GT(summary.non_manifold_edges, 100u);  // README: about 460
+  EXPECT_FALSE(summary.closed);
+  const Vec3 size = mesh.Bounds().sizes();
+  EXPECT_GT(size.maxCoeff(), 3.0);
+  EXPECT_LT(size.maxCoeff(), 6.0);
+  const auto wedges = ExtractWedges(mesh);
+  EXPECT_GT(wedges.size(), 0u);
+  for (const Wedge& w : wedges) {
+    EXPECT_GT(w.n, 1.0);
+    EXPECT_LE(w.n, 2.0);
+    EXPECT_TRUE(w.a.allFinite() && w.b.allFinite());
+  }
+}
+
+TEST(SharedData, SimpleRoomGlbLoads) {
+  REQUIRE_SHARED_DATA();
+  MeshLoadOptions options;
+  options.up_axis = UpAxis::kY;  // glTF is y-up
+  MeshLoadSummary summary;
+  const Mesh mesh = LoadMesh(data / "simple_room.glb", options, &summary);
+  EXPECT_GT(mesh.NumTriangles(), 12u * 7 - 1);
+  EXPECT_GE(summary.components, 7);
+  EXPECT_GT(mesh.Bounds().sizes().minCoeff(), 0.5);
+}
+
+}  // namespace
+}  // namespace diffloc
