@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# The project's two entry points (see README):
+#   scripts/diffloc.sh main   install what is missing, build, run the main job
+#   scripts/diffloc.sh test   install what is missing, build, run the tests (also under ASan/UBSan)
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+cd "$root"
+jobs=${DIFFLOC_JOBS:-2}
+
+"$root/scripts/install-deps.sh"
+
+build() {  # build DIR [cmake options…]
+  local dir=$1
+  shift
+  cmake -S "$root" -B "$dir" -G Ninja "$@" >/dev/null
+  cmake --build "$dir" -j "$jobs"
+}
+
+case "${1:-}" in
+  main)
+    build build/release -DCMAKE_BUILD_TYPE=Release -DDIFFLOC_BUILD_TESTS=OFF
+    # Until the benchmark suite exists, the main job prints the wedges of the paper's room.
+    build/release/bench/diffloc wedges --room paper --out results/wedges_paper.json
+    ;;
+  test)
+    build build/release -DCMAKE_BUILD_TYPE=Release -DDIFFLOC_BUILD_TESTS=ON
+    (cd build/release && ctest --output-on-failure -j "$jobs")
+    # The same tests under AddressSanitizer + UndefinedBehaviorSanitizer (DESIGN §11).
+    build build/sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDIFFLOC_BUILD_TESTS=ON \
+      -DDIFFLOC_BUILD_BENCHMARKS=OFF -DDIFFLOC_SANITIZE=ON
+    (cd build/sanitize && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+      ctest --output-on-failure -j "$jobs")
+    ;;
+  *)
+    echo "usage: scripts/diffloc.sh main|test" >&2
+    exit 2
+    ;;
+esac
