@@ -14,21 +14,49 @@ Box3 BoxObstacle::Bounds() const {
   return Box3(lo, lo + size);
 }
 
+std::vector<FloorRect> BoxRoom::Plan() const {
+  if (!footprint.empty()) return footprint;
+  return {FloorRect{0, 0, size.x(), size.y()}};
+}
+
+bool BoxRoom::InPlan(double x, double y) const {
+  for (const FloorRect& r : Plan())
+    if (r.Contains(x, y)) return true;
+  return false;
+}
+
+bool BoxRoom::InAir(const Vec3& p) const {
+  if (!(p.z() > 0 && p.z() < size.z()) || !InPlan(p.x(), p.y())) return false;
+  for (const BoxObstacle& o : obstacles)
+    if (o.Bounds().contains(p)) return false;
+  return true;
+}
+
 bool BoxRoom::IsValid(std::string* error) const {
   auto fail = [&](const std::string& why) {
     if (error) *error = why;
     return false;
   };
-  if (!size.allFinite() || !(size.minCoeff() > 0)) return fail("room size must be positive");
-  const Box3 room(Vec3::Zero(), size);
+  if (!std::isfinite(size.z()) || !(size.z() > 0)) return fail("room height must be positive");
+  if (footprint.empty() && (!size.allFinite() || !(size.minCoeff() > 0)))
+    return fail("room size must be positive");
+  for (std::size_t i = 0; i < footprint.size(); ++i) {
+    const FloorRect& r = footprint[i];
+    if (!std::isfinite(r.x0) || !std::isfinite(r.x1) || !std::isfinite(r.y0) ||
+        !std::isfinite(r.y1) || !(r.x1 > r.x0) || !(r.y1 > r.y0))
+      return fail("footprint rectangle " + std::to_string(i) + " must have x1 > x0 and y1 > y0");
+  }
+  const std::vector<FloorRect> plan = Plan();
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
     const BoxObstacle& o = obstacles[i];
     const std::string name = "obstacle " + std::to_string(i);
     if (!o.size.allFinite() || !o.center_xy.allFinite() || !(o.size.minCoeff() > 0))
       return fail(name + ": size and centre must be finite and positive");
     const Box3 b = o.Bounds();
-    if (!(b.min().x() > 0 && b.min().y() > 0 && b.max().x() < size.x() && b.max().y() < size.y()))
-      return fail(name + ": must stand inside the room without touching a wall");
+    bool inside = false;
+    for (const FloorRect& r : plan)
+      inside |= b.min().x() > r.x0 && b.min().y() > r.y0 && b.max().x() < r.x1 && b.max().y() < r.y1;
+    if (!inside) return fail(name + ": must stand inside the room without touching a wall");
     if (!(b.max().z() < size.z())) return fail(name + ": must be lower than the ceiling");
     for (std::size_t j = 0; j < i; ++j) {
       const Box3 c = obstacles[j].Bounds();
@@ -50,10 +78,39 @@ BoxRoom PaperRoom() {
 
 std::optional<BoxRoom> BuiltinRoom(const std::string& name) {
   if (name == "paper") return PaperRoom();
+  if (name == "paper-screen") {  // the paper room with a thin screen in place of the box
+    BoxRoom room = PaperRoom();
+    room.obstacles[0].size = Vec3(1.6, 0.05, 2.0);
+    room.obstacles[0].material = "wood";
+    return room;
+  }
+  if (name == "l-corridor") {  // 2 m wide corridors, 8 m legs, turning at (6..8, 0..2)
+    BoxRoom room;
+    room.size = Vec3(8, 8, 3);
+    room.footprint = {{0, 0, 8, 2}, {6, 0, 8, 8}};
+    return room;
+  }
+  if (name == "two-rooms") {  // two 4 x 5 m rooms, a 0.2 m wall, a 1 m full-height doorway
+    BoxRoom room;
+    room.size = Vec3(8.2, 5, 3);
+    room.footprint = {{0, 0, 4, 5}, {4.2, 0, 8.2, 5}, {4, 2, 4.2, 3}};
+    return room;
+  }
+  if (name == "cluttered") {  // an 8 x 6 m lab with a cabinet, two desks and a shelf
+    BoxRoom room;
+    room.size = Vec3(8, 6, 3);
+    room.obstacles = {{Eigen::Vector2d(2.0, 4.5), Vec3(1.2, 0.6, 1.9), "wood"},
+                      {Eigen::Vector2d(4.0, 2.5), Vec3(1.6, 0.8, 0.75), "wood"},
+                      {Eigen::Vector2d(6.0, 4.0), Vec3(1.6, 0.8, 0.75), "wood"},
+                      {Eigen::Vector2d(6.5, 1.2), Vec3(0.4, 1.6, 2.2), "furniture"}};
+    return room;
+  }
   return std::nullopt;
 }
 
-std::vector<std::string> BuiltinRoomNames() { return {"paper"}; }
+std::vector<std::string> BuiltinRoomNames() {
+  return {"paper", "paper-screen", "l-corridor", "two-rooms", "cluttered"};
+}
 
 bool ReconstructionOptions::IsValid(std::string* error) const {
   auto fail = [&](const std::string& why) {
@@ -140,7 +197,12 @@ Mesh BuildTessellated(const BoxRoom& room, double max_cell) {
   std::string why;
   if (!room.IsValid(&why)) throw InputError("room: " + why);
   const Vec3& S = room.size;
-  std::vector<double> xs{0.0, S.x()}, ys{0.0, S.y()};
+  const std::vector<FloorRect> plan = room.Plan();
+  std::vector<double> xs, ys;
+  for (const FloorRect& r : plan) {
+    xs.insert(xs.end(), {r.x0, r.x1});
+    ys.insert(ys.end(), {r.y0, r.y1});
+  }
   for (const BoxObstacle& o : room.obstacles) {
     const Box3 b = o.Bounds();
     xs.insert(xs.end(), {b.min().x(), b.max().x()});
@@ -156,7 +218,9 @@ Mesh BuildTessellated(const BoxRoom& room, double max_cell) {
   const int wall = MaterialId(&mesh, room.wall_material);
   const int ceiling = MaterialId(&mesh, room.ceiling_material);
   auto none = [](const Vec3&) { return false; };
+  auto outside = [&](const Vec3& p) { return !room.InPlan(p.x(), p.y()); };
   auto under_obstacle = [&](const Vec3& p) {
+    if (outside(p)) return true;
     for (const BoxObstacle& o : room.obstacles) {
       const Box3 b = o.Bounds();
       if (p.x() > b.min().x() && p.x() < b.max().x() && p.y() > b.min().y() && p.y() < b.max().y())
@@ -167,11 +231,23 @@ Mesh BuildTessellated(const BoxRoom& room, double max_cell) {
   const std::vector<double> zs{0.0, S.z()};
   // Axis 2 (z) faces span (x, y); axis 0 (x) faces span (y, z); axis 1 (y) faces span (z, x).
   AddFace(&mesh, 2, 0.0, +1, xs, ys, max_cell, floor, under_obstacle);
-  AddFace(&mesh, 2, S.z(), -1, xs, ys, max_cell, ceiling, none);
-  AddFace(&mesh, 0, 0.0, +1, ys, zs, max_cell, wall, none);
-  AddFace(&mesh, 0, S.x(), -1, ys, zs, max_cell, wall, none);
-  AddFace(&mesh, 1, 0.0, +1, zs, xs, max_cell, wall, none);
-  AddFace(&mesh, 1, S.y(), -1, zs, xs, max_cell, wall, none);
+  AddFace(&mesh, 2, S.z(), -1, xs, ys, max_cell, ceiling, outside);
+  // Walls: on every cell edge between the plan and the outside, facing into the plan. Each
+  // wall piece spans one cell edge, so it shares its vertices with the floor and ceiling cells.
+  for (std::size_t i = 0; i + 1 < xs.size(); ++i)
+    for (std::size_t j = 0; j + 1 < ys.size(); ++j) {
+      const double cx = 0.5 * (xs[i] + xs[i + 1]), cy = 0.5 * (ys[j] + ys[j + 1]);
+      if (!room.InPlan(cx, cy)) continue;
+      const double dx = 0.5 * (xs[i + 1] - xs[i]) + 1e-6, dy = 0.5 * (ys[j + 1] - ys[j]) + 1e-6;
+      if (!room.InPlan(cx - dx, cy))
+        AddFace(&mesh, 0, xs[i], +1, {ys[j], ys[j + 1]}, zs, max_cell, wall, none);
+      if (!room.InPlan(cx + dx, cy))
+        AddFace(&mesh, 0, xs[i + 1], -1, {ys[j], ys[j + 1]}, zs, max_cell, wall, none);
+      if (!room.InPlan(cx, cy - dy))
+        AddFace(&mesh, 1, ys[j], +1, zs, {xs[i], xs[i + 1]}, max_cell, wall, none);
+      if (!room.InPlan(cx, cy + dy))
+        AddFace(&mesh, 1, ys[j + 1], -1, zs, {xs[i], xs[i + 1]}, max_cell, wall, none);
+    }
   for (const BoxObstacle& o : room.obstacles) {
     const Box3 b = o.Bounds();
     const int m = MaterialId(&mesh, o.material);

@@ -19,16 +19,33 @@ struct BoxObstacle {
   Box3 Bounds() const;
 };
 
-// A shoebox room [0, size.x] × [0, size.y] × [0, size.z] with box obstacles on its floor.
+// An axis-aligned floor-plan rectangle [x0, x1] × [y0, y1].
+struct FloorRect {
+  double x0 = 0, y0 = 0, x1 = 1, y1 = 1;
+  bool Contains(double x, double y) const { return x > x0 && x < x1 && y > y0 && y < y1; }
+};
+
+// A room of height size.z with box obstacles on its floor. Its floor plan is the rectangle
+// [0, size.x] × [0, size.y] (a shoebox), or, when `footprint` is given, the union of its
+// rectangles (an L-shaped corridor, two rooms joined by a doorway); `size.x, size.y` are then
+// ignored. Walls stand on every edge between the plan and the outside, floor to ceiling.
 struct BoxRoom {
   Vec3 size = Vec3(7.0, 7.0, 3.0);
+  std::vector<FloorRect> footprint;
   std::vector<BoxObstacle> obstacles;
   std::string floor_material = "concrete";
   std::string wall_material = "plaster";
   std::string ceiling_material = "plaster";
 
-  // False (with a reason) for a non-positive size, an obstacle that leaves the room, reaches the
-  // ceiling, touches a wall or overlaps or touches another obstacle.
+  // The plan's rectangles (the shoebox's one when `footprint` is empty).
+  std::vector<FloorRect> Plan() const;
+  // True when (x, y) is inside the floor plan (strictly, not on a wall).
+  bool InPlan(double x, double y) const;
+  // True when p is in the air: inside the plan, between floor and ceiling, outside obstacles.
+  bool InAir(const Vec3& p) const;
+
+  // False (with a reason) for a non-positive size or empty rectangle, an obstacle that is not
+  // strictly inside one plan rectangle, reaches the ceiling, or overlaps or touches another.
   bool IsValid(std::string* error) const;
 };
 

@@ -23,8 +23,8 @@ case "${1:-}" in
     build/release/bench/diffloc wedges --room paper --out results/wedges_paper.json
     ;;
   test)
-    build build/release -DCMAKE_BUILD_TYPE=Release -DDIFFLOC_BUILD_TESTS=ON
-    (cd build/release && ctest --output-on-failure -j "$jobs")
+    build build/test -DCMAKE_BUILD_TYPE=Release -DDIFFLOC_BUILD_TESTS=ON
+    (cd build/test && ctest --output-on-failure -j "$jobs")
     # The same tests under AddressSanitizer + UndefinedBehaviorSanitizer (DESIGN §11).
     build build/sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDIFFLOC_BUILD_TESTS=ON \
       -DDIFFLOC_BUILD_BENCHMARKS=OFF -DDIFFLOC_SANITIZE=ON

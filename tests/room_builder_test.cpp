@@ -110,5 +110,26 @@ TEST(RoomBuilder, SeveralObstaclesStayWatertightWithEightWedgesEach) {
   EXPECT_EQ(ExtractWedges(BuildRoomMesh(room)).size(), 24u);
 }
 
+TEST(RoomBuilder, FloorPlansMakeCornerAndDoorwayWedges) {
+  // The L corridor's inner corner is its one convex edge; a doorway through a wall has four.
+  const std::vector<std::pair<std::string, std::size_t>> expected = {
+      {"l-corridor", 1}, {"two-rooms", 4}, {"paper-screen", 8}, {"cluttered", 32}};
+  for (const auto& [name, wedges] : expected) {
+    SCOPED_TRACE(name);
+    const BoxRoom room = *BuiltinRoom(name);
+    const Mesh mesh = BuildRoomMesh(room);
+    EXPECT_TRUE(BuildTopology(mesh).IsClosed());
+    EXPECT_EQ(ExtractWedges(mesh).size(), wedges);
+    EXPECT_TRUE(BuildTopology(BuildReconstructedRoomMesh(room)).IsClosed());
+  }
+  const BoxRoom l = *BuiltinRoom("l-corridor");
+  const auto corner = ExtractWedges(BuildRoomMesh(l))[0];
+  EXPECT_NEAR(corner.a.x(), 6.0, 1e-12);
+  EXPECT_NEAR(corner.a.y(), 2.0, 1e-12);
+  EXPECT_NEAR(corner.Length(), 3.0, 1e-12);
+  EXPECT_TRUE(l.InAir(Vec3(1, 1, 1)));
+  EXPECT_FALSE(l.InAir(Vec3(1, 5, 1)));
+}
+
 }  // namespace
 }  // namespace diffloc
