@@ -31,6 +31,7 @@ if(DIFFLOC_SANITIZE)
 endif()
 
 add_subdirectory(core)
+add_subdirectory(sim)
 add_subdirectory(scenarios)
 add_subdirectory(bench)
 

@@ -7,9 +7,10 @@ add_executable(diffloc_tests
   ray_caster_test.cpp
   room_builder_test.cpp
   shared_data_test.cpp
+  utd_test.cpp
   wedge_test.cpp
 )
-target_link_libraries(diffloc_tests PRIVATE diffloc::bench diffloc::core diffloc::scenarios
+target_link_libraries(diffloc_tests PRIVATE diffloc::bench diffloc::core diffloc::scenarios diffloc::sim
                       GTest::gtest_main diffloc::warnings)
 target_compile_definitions(diffloc_tests PRIVATE
   DIFFLOC_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")

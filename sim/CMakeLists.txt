@@ -1,0 +1,6 @@
+add_library(diffloc_sim STATIC
+  materials.cpp
+  utd.cpp
+)
+add_library(diffloc::sim ALIAS diffloc_sim)
+target_link_libraries(diffloc_sim PUBLIC diffloc::core PRIVATE diffloc::warnings)

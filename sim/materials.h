@@ -1,0 +1,25 @@
+// diffloc: surface materials with 8-band absorption coefficients (DESIGN §6.2).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "sim/bands.h"
+
+namespace diffloc {
+
+struct Material {
+  std::string name;
+  BandArray absorption{};  // α_b per octave band (63 Hz … 8 kHz), random incidence
+
+  // Pressure reflection factor √(1 − α_b) per band.
+  BandArray ReflectionFactor() const;
+};
+
+// The built-in table: concrete, plaster, wood, carpet, glass, furniture, and "rigid" (α = 0).
+const std::vector<Material>& MaterialTable();
+
+// The material of that name, or nullptr. Lookup ignores case.
+const Material* FindMaterial(const std::string& name);
+
+}  // namespace diffloc

@@ -1,0 +1,93 @@
+#include "sim/utd.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace diffloc {
+namespace {
+
+using cd = std::complex<double>;
+constexpr double kPi = std::numbers::pi;
+const cd kJ(0.0, 1.0);
+
+// ∫_0^u e^{−jτ²} dτ = Σ_m (−j)^m u^{2m+1} / (m! (2m+1)), summed in long double: the terms grow
+// to about e^{u²} before they shrink, so u² < 25 keeps the cancellation below 1e-8.
+std::complex<long double> FresnelSeries(long double u) {
+  std::complex<long double> sum = 0, power = u;  // (−j)^m u^{2m+1} / m!
+  const std::complex<long double> minus_j_u2(0.0L, -u * u);
+  for (int m = 0; m < 200; ++m) {
+    const std::complex<long double> term = power / static_cast<long double>(2 * m + 1);
+    sum += term;
+    if (std::abs(term) < 1e-22L * std::max(1.0L, std::abs(sum)) && m > 2) break;
+    power *= minus_j_u2 / static_cast<long double>(m + 1);
+  }
+  return sum;
+}
+
+}  // namespace
+
+cd TransitionFunction(double X) {
+  if (!(X > 0)) return 0.0;
+  if (X >= 25.0) {
+    // Asymptotic series F(X) ~ Σ_m (−1)^m (2m−1)!! / (2jX)^m, stopped at its smallest term.
+    cd sum = 1.0, term = 1.0;
+    for (int m = 1; m < 60; ++m) {
+      const cd next = term * (-(2.0 * m - 1.0)) / (2.0 * kJ * X);
+      if (std::abs(next) > std::abs(term)) break;
+      term = next;
+      sum += term;
+      if (std::abs(term) < 1e-17) break;
+    }
+    return sum;
+  }
+  const long double u = std::sqrt(static_cast<long double>(X));
+  // ∫_0^∞ e^{−jτ²} dτ = (√π / 2) e^{−jπ/4}.
+  const std::complex<long double> total =
+      std::polar(std::sqrt(static_cast<long double>(kPi)) / 2.0L, -static_cast<long double>(kPi) / 4.0L);
+  const std::complex<long double> tail = total - FresnelSeries(u);
+  const std::complex<long double> F =
+      std::complex<long double>(0.0L, 2.0L) * u * std::polar(1.0L, static_cast<long double>(X)) * tail;
+  return {static_cast<double>(F.real()), static_cast<double>(F.imag())};
+}
+
+namespace {
+
+// One of the four terms: cot((π + sβ)/(2n)) F(kL a^s(β)), s = ±1, with
+// a^s(β) = 2cos²((2nπN^s − β)/2) and N^s the integer nearest (β + sπ)/(2nπ).
+// ε = π + s(β − 2nπN^s) is the distance to the term's pole; near it (a shadow or reflection
+// boundary) cot ≈ 2n/ε and F ≈ √(πX) e^{jπ/4} − 2jX with X = kLε²/2, so the product tends to
+// n [sgn(ε) √(2πkL) e^{jπ/4} − 2j kL ε].
+cd Term(double n, double beta, int s, double kL) {
+  const double N = std::round((beta + s * kPi) / (2.0 * n * kPi));
+  const double eps = kPi + s * (beta - 2.0 * n * kPi * N);
+  if (std::abs(eps) < 1e-7) {
+    const double sign = eps > 0 ? 1.0 : (eps < 0 ? -1.0 : 0.0);
+    return n * (sign * std::sqrt(2.0 * kPi * kL) * std::polar(1.0, kPi / 4.0) - 2.0 * kJ * kL * eps);
+  }
+  const double c = std::cos((2.0 * n * kPi * N - beta) / 2.0);
+  const double a = 2.0 * c * c;
+  return TransitionFunction(kL * a) / std::tan((kPi + s * beta) / (2.0 * n));
+}
+
+}  // namespace
+
+cd UtdCoefficient(const UtdGeometry& g, double k) {
+  const double sin_beta0 = std::max(std::sin(g.beta0), 1e-9);
+  const double L = g.s_source * g.s_receiver * sin_beta0 * sin_beta0 / (g.s_source + g.s_receiver);
+  const double kL = k * L;
+  const double beta_minus = g.phi_receiver - g.phi_source;
+  const double beta_plus = g.phi_receiver + g.phi_source;
+  const cd sum = Term(g.n, beta_minus, +1, kL) + Term(g.n, beta_minus, -1, kL) +
+                 Term(g.n, beta_plus, +1, kL) + Term(g.n, beta_plus, -1, kL);
+  const cd prefactor =
+      -std::polar(1.0, -kPi / 4.0) / (2.0 * g.n * std::sqrt(2.0 * kPi * k) * sin_beta0);
+  return prefactor * sum;
+}
+
+cd UtdDiffractedPressure(const UtdGeometry& g, double k) {
+  const double sp = g.s_source, s = g.s_receiver;
+  return std::polar(1.0 / sp, -k * sp) * UtdCoefficient(g, k) * std::sqrt(sp / (s * (s + sp))) *
+         std::polar(1.0, -k * s);
+}
+
+}  // namespace diffloc

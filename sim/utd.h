@@ -1,0 +1,38 @@
+// diffloc: Uniform Theory of Diffraction for an acoustically rigid wedge (DESIGN §6.2).
+//
+// Kouyoumjian & Pathak, "A uniform geometrical theory of diffraction for an edge in a perfectly
+// conducting surface", Proc. IEEE 62(11), 1974, with the hard (Neumann) boundary condition, as
+// used for sound by Tsingos, Funkhouser, Ngan & Carlbom, "Modeling acoustics in virtual
+// environments using the uniform theory of diffraction", SIGGRAPH 2001. Time convention e^{jωt}:
+// a free-field wave is e^{−jkr}/r.
+#pragma once
+
+#include <complex>
+
+namespace diffloc {
+
+// The transition function F(X) = 2j√X e^{jX} ∫_{√X}^∞ e^{−jτ²} dτ for X ≥ 0. F(0) = 0 and
+// F → 1 as X → ∞. Accurate to about 1e-8 (power series below X = 25, asymptotic above).
+std::complex<double> TransitionFunction(double X);
+
+// Geometry of one diffraction in the wedge's frame (core/wedge.h): azimuths from face 1.
+struct UtdGeometry {
+  double n = 1.5;          // exterior angle / π, in (1, 2]
+  double phi_source = 0;   // φ′ ∈ [0, nπ], azimuth of the incident direction's origin
+  double phi_receiver = 0; // φ ∈ [0, nπ]
+  double beta0 = 1.5707963267948966;  // angle between the incident ray and the edge, (0, π)
+  double s_source = 1;     // s′: (unfolded) distance from the source to the edge
+  double s_receiver = 1;   // s: distance from the edge to the receiver
+};
+
+// The diffraction coefficient D of DESIGN §6.2 at wavenumber k: all four cotangent terms added
+// (rigid wedge). Where a cotangent's pole meets F → 0 (at a shadow or reflection boundary) the
+// product is replaced by its limit, so D is finite everywhere and jumps at a boundary by
+// exactly what makes the total field continuous.
+std::complex<double> UtdCoefficient(const UtdGeometry& g, double k);
+
+// The diffracted pressure of a unit point source (free field e^{−jkr}/r):
+// (e^{−jks′}/s′) · D · √(s′/(s(s + s′))) · e^{−jks}.
+std::complex<double> UtdDiffractedPressure(const UtdGeometry& g, double k);
+
+}  // namespace diffloc
