@@ -108,6 +108,12 @@ TEST(Utd, ExactlyOnTheBoundaryIsFiniteAndBetweenTheTwoSides) {
   const cd lit = UtdCoefficient(Geometry(n, S, {3.0, S.phi + kPi - 1e-9, 1.1}), k);
   const cd dark = UtdCoefficient(Geometry(n, S, {3.0, S.phi + kPi + 1e-9, 1.1}), k);
   EXPECT_NEAR(std::abs(d - 0.5 * (lit + dark)), 0.0, 1e-6 * std::abs(lit));
+  // The limit used within 1e-7 rad of the pole agrees with the direct product just outside it.
+  for (double side : {-1.0, 1.0}) {
+    const cd limit = UtdCoefficient(Geometry(n, S, {3.0, S.phi + kPi + side * 1e-9, 1.1}), k);
+    const cd direct = UtdCoefficient(Geometry(n, S, {3.0, S.phi + kPi + side * 1e-6, 1.1}), k);
+    EXPECT_NEAR(std::abs(limit - direct), 0.0, 1e-4 * std::abs(direct));
+  }
 }
 
 TEST(Utd, Reciprocity) {
