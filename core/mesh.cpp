@@ -114,7 +114,9 @@ MeshCleanSummary CleanMesh(Mesh* mesh, const MeshCleanOptions& options) {
   const std::vector<int> weld = WeldMap(mesh->vertices, options.weld_tolerance_m);
   std::vector<std::array<int, 3>> triangles;
   std::vector<int> material;
-  std::set<std::array<int, 3>> seen;  // a triangle listed twice (either winding) is kept once
+  // A triangle listed twice with the same winding is kept once. The same three vertices with the
+  // opposite winding are kept: together they are a zero-thickness, two-sided surface (a screen).
+  std::set<std::array<int, 3>> seen;
   for (std::size_t t = 0; t < mesh->triangles.size(); ++t) {
     std::array<int, 3> tri;
     for (int k = 0; k < 3; ++k) tri[k] = weld[mesh->triangles[t][k]];
@@ -122,7 +124,7 @@ MeshCleanSummary CleanMesh(Mesh* mesh, const MeshCleanOptions& options) {
     const double area =
         0.5 * (mesh->vertices[tri[1]] - a).cross(mesh->vertices[tri[2]] - a).norm();
     std::array<int, 3> sorted = tri;
-    std::sort(sorted.begin(), sorted.end());
+    std::rotate(sorted.begin(), std::min_element(sorted.begin(), sorted.end()), sorted.end());
     if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2] ||
         !(area > options.min_triangle_area_m2) || !seen.insert(sorted).second) {
       ++summary.degenerate_triangles_dropped;

@@ -59,7 +59,8 @@ struct MeshCleanSummary {
   std::size_t degenerate_triangles_dropped = 0;
 };
 
-// Welds vertices within the tolerance, drops degenerate and duplicate triangles, removes unused
+// Welds vertices within the tolerance, drops degenerate and duplicate triangles (the same vertices
+// in the same winding; the opposite winding is a two-sided surface and stays), removes unused
 // vertices and recomputes the normals. Deterministic: the result depends only on the input.
 MeshCleanSummary CleanMesh(Mesh* mesh, const MeshCleanOptions& options = {});
 

@@ -2,7 +2,9 @@
 
 #include <embree3/rtcore.h>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <limits>
 #include <mutex>
 #include <stdexcept>
@@ -16,6 +18,9 @@ struct RayCaster::Impl {
   std::vector<Vec3> vertices;  // for exact hit points
   std::vector<std::array<int, 3>> triangles;
   std::vector<Vec3> normals;
+  // For a two-sided surface (coincident triangles of opposite winding) the twin of each
+  // triangle, else -1: a hit reports the side that faces the ray.
+  std::vector<int> twin;
   std::mutex error_mutex;
   std::string error;  // first error Embree reported
 
@@ -91,6 +96,19 @@ RayCaster::RayCaster(const Mesh& mesh) : impl_(std::make_unique<Impl>()) {
   impl_->vertices = mesh.vertices;
   impl_->triangles = mesh.triangles;
   impl_->normals = mesh.normals;
+  impl_->twin.assign(mesh.triangles.size(), -1);
+  {
+    std::map<std::array<int, 3>, int> by_vertices;
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+      std::array<int, 3> key = mesh.triangles[t];
+      std::sort(key.begin(), key.end());
+      auto [it, inserted] = by_vertices.try_emplace(key, static_cast<int>(t));
+      if (!inserted) {
+        impl_->twin[t] = it->second;
+        impl_->twin[it->second] = static_cast<int>(t);
+      }
+    }
+  }
   impl_->device = rtcNewDevice(nullptr);
   if (!impl_->device) throw std::runtime_error("Embree: cannot create a device");
   rtcSetDeviceErrorFunction(impl_->device, &Impl::OnError, impl_.get());
@@ -129,12 +147,14 @@ std::size_t RayCaster::NumTriangles() const { return impl_->triangles.size(); }
 namespace {
 
 std::optional<Hit> FromEmbree(const RTCRayHit& rh, const Ray& ray, double dir_norm,
-                              const std::vector<Vec3>& normals) {
+                              const std::vector<Vec3>& normals, const std::vector<int>& twin) {
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
   Hit hit;
   hit.distance = rh.ray.tfar;
   hit.triangle = static_cast<int>(rh.hit.primID);
-  hit.point = ray.origin + ray.direction / dir_norm * hit.distance;
+  const Vec3 d = ray.direction / dir_norm;
+  if (twin[hit.triangle] >= 0 && normals[hit.triangle].dot(d) > 0) hit.triangle = twin[hit.triangle];
+  hit.point = ray.origin + d * hit.distance;
   hit.normal = normals[hit.triangle];
   return hit;
 }
@@ -149,7 +169,7 @@ std::optional<Hit> RayCaster::ClosestHit(const Ray& ray) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   rtcIntersect1(impl_->scene, &context, &rh);
-  return FromEmbree(rh, ray, dir_norm, impl_->normals);
+  return FromEmbree(rh, ray, dir_norm, impl_->normals, impl_->twin);
 }
 
 bool RayCaster::Occluded(const Vec3& from, const Vec3& to, double epsilon) const {
@@ -186,7 +206,7 @@ std::vector<std::optional<Hit>> RayCaster::ClosestHits(std::span<const Ray> rays
                    sizeof(RTCRayHit));
   std::vector<std::optional<Hit>> out(rays.size());
   for (std::size_t i = 0; i < rays.size(); ++i)
-    if (valid[i]) out[i] = FromEmbree(batch[i], rays[i], norms[i], impl_->normals);
+    if (valid[i]) out[i] = FromEmbree(batch[i], rays[i], norms[i], impl_->normals, impl_->twin);
   return out;
 }
 

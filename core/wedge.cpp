@@ -25,6 +25,11 @@ Vec3 Wedge::ClosestPoint(const Vec3& p) const {
   return a + s * ab;
 }
 
+Vec3 Wedge::Bisector() const {
+  const double half = 0.5 * n * std::numbers::pi;
+  return (std::cos(half) * t1 + std::sin(half) * n1).normalized();
+}
+
 bool WedgeOptions::IsValid(std::string* error) const {
   auto fail = [&](const std::string& why) {
     if (error) *error = why;
@@ -106,9 +111,14 @@ std::vector<Wedge> ExtractWedges(const Mesh& mesh, const WedgeOptions& options) 
     const Vec3& p1 = mesh.vertices[edge.v1];
     const Vec3 pA = mesh.vertices[ThirdVertex(ta, edge.v0, edge.v1)];
     const Vec3 pB = mesh.vertices[ThirdVertex(tb, edge.v0, edge.v1)];
-    // Convex from the air: each face's far vertex lies behind the other face's plane.
+    // Convex from the air: each face's far vertex lies behind the other face's plane. A knife
+    // edge (opposite normals, both faces on the same side of the edge) is convex too.
     const double behind = nA.dot((pB - p0).normalized()) + nB.dot((pA - p0).normalized());
-    if (!(behind < 0)) continue;
+    const Vec3 e_edge = (p1 - p0).normalized();
+    const Vec3 inA = (pA - p0) - (pA - p0).dot(e_edge) * e_edge;
+    const Vec3 inB = (pB - p0) - (pB - p0).dot(e_edge) * e_edge;
+    const bool knife = nA.dot(nB) < -1.0 + 1e-9 && inA.dot(inB) > 0;
+    if (!(behind < 0) && !knife) continue;
     Vec3 e = (p1 - p0).normalized();
     // t1 = n1 × e must point into face A; otherwise reverse e.
     int v0 = edge.v0, v1 = edge.v1;

@@ -50,8 +50,10 @@ bool BoxRoom::IsValid(std::string* error) const {
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
     const BoxObstacle& o = obstacles[i];
     const std::string name = "obstacle " + std::to_string(i);
-    if (!o.size.allFinite() || !o.center_xy.allFinite() || !(o.size.minCoeff() > 0))
-      return fail(name + ": size and centre must be finite and positive");
+    if (!o.size.allFinite() || !o.center_xy.allFinite() || !(o.size.minCoeff() >= 0) ||
+        !(o.size.z() > 0) || !(o.size.x() > 0 || o.size.y() > 0))
+      return fail(name + ": size and centre must be finite, the size positive (one horizontal "
+                  "extent may be 0 for a thin screen)");
     const Box3 b = o.Bounds();
     bool inside = false;
     for (const FloorRect& r : plan)
@@ -80,7 +82,7 @@ std::optional<BoxRoom> BuiltinRoom(const std::string& name) {
   if (name == "paper") return PaperRoom();
   if (name == "paper-screen") {  // the paper room with a thin screen in place of the box
     BoxRoom room = PaperRoom();
-    room.obstacles[0].size = Vec3(1.6, 0.05, 2.0);
+    room.obstacles[0].size = Vec3(1.6, 0.0, 2.0);
     room.obstacles[0].material = "wood";
     return room;
   }
@@ -254,6 +256,16 @@ Mesh BuildTessellated(const BoxRoom& room, double max_cell) {
     const auto bx = CutsWithin(xs, b.min().x(), b.max().x());
     const auto by = CutsWithin(ys, b.min().y(), b.max().y());
     const std::vector<double> bz{0.0, b.max().z()};
+    if (o.IsScreen()) {  // both sides of one rectangle
+      if (o.size.x() == 0) {
+        AddFace(&mesh, 0, b.min().x(), -1, by, bz, max_cell, m, none);
+        AddFace(&mesh, 0, b.min().x(), +1, by, bz, max_cell, m, none);
+      } else {
+        AddFace(&mesh, 1, b.min().y(), -1, bz, bx, max_cell, m, none);
+        AddFace(&mesh, 1, b.min().y(), +1, bz, bx, max_cell, m, none);
+      }
+      continue;
+    }
     AddFace(&mesh, 2, b.max().z(), +1, bx, by, max_cell, m, none);
     AddFace(&mesh, 0, b.min().x(), -1, by, bz, max_cell, m, none);
     AddFace(&mesh, 0, b.max().x(), +1, by, bz, max_cell, m, none);

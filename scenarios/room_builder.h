@@ -11,12 +11,15 @@
 namespace diffloc {
 
 // A box standing on the floor; its bottom is not modelled (the floor is cut around it).
+// With a zero x or y extent it is a thin screen: one two-sided rectangle (both faces share its
+// vertices), whose free edges are knife edges (n = 2).
 struct BoxObstacle {
   Eigen::Vector2d center_xy = Eigen::Vector2d::Zero();
   Vec3 size = Vec3::Ones();  // x, y, z extents in metres
   std::string material = "furniture";
 
   Box3 Bounds() const;
+  bool IsScreen() const { return size.x() == 0 || size.y() == 0; }
 };
 
 // An axis-aligned floor-plan rectangle [x0, x1] × [y0, y1].

@@ -1,5 +1,7 @@
 add_library(diffloc_sim STATIC
   materials.cpp
+  planar_polygons.cpp
+  propagation_paths.cpp
   utd.cpp
 )
 add_library(diffloc::sim ALIAS diffloc_sim)

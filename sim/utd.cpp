@@ -11,7 +11,7 @@ constexpr double kPi = std::numbers::pi;
 const cd kJ(0.0, 1.0);
 
 // ∫_0^u e^{−jτ²} dτ = Σ_m (−j)^m u^{2m+1} / (m! (2m+1)), summed in long double: the terms grow
-// to about e^{u²} before they shrink, so u² < 25 keeps the cancellation below 1e-8.
+// to about e^{u²} before they shrink; used for u² < 4, where that costs nothing.
 std::complex<long double> FresnelSeries(long double u) {
   std::complex<long double> sum = 0, power = u;  // (−j)^m u^{2m+1} / m!
   const std::complex<long double> minus_j_u2(0.0L, -u * u);
@@ -28,19 +28,19 @@ std::complex<long double> FresnelSeries(long double u) {
 
 cd TransitionFunction(double X) {
   if (!(X > 0)) return 0.0;
-  if (X >= 25.0) {
-    // Asymptotic series F(X) ~ Σ_m (−1)^m (2m−1)!! / (2jX)^m, stopped at its smallest term.
-    cd sum = 1.0, term = 1.0;
-    for (int m = 1; m < 60; ++m) {
-      const cd next = term * (-(2.0 * m - 1.0)) / (2.0 * kJ * X);
-      if (std::abs(next) > std::abs(term)) break;
-      term = next;
-      sum += term;
-      if (std::abs(term) < 1e-17) break;
-    }
-    return sum;
-  }
   const long double u = std::sqrt(static_cast<long double>(X));
+  if (X >= 4.0) {
+    // ∫_u^∞ e^{−jτ²} dτ = (√π/2) e^{−jπ/4} erfc(z), z = e^{jπ/4} u, and for Re z > 0
+    // erfc(z) = e^{−z²}/√π · 1/(z + (1/2)/(z + 1/(z + (3/2)/(z + …)))) (Laplace's continued
+    // fraction, evaluated backwards). With e^{−z²} = e^{−jX} this gives F(X) = u e^{jπ/4} K(z).
+    const std::complex<long double> z =
+        std::polar(u, static_cast<long double>(kPi) / 4.0L);
+    std::complex<long double> t = 0.0L;
+    for (int m = 400; m >= 1; --m) t = (0.5L * m) / (z + t);
+    const std::complex<long double> F =
+        u * std::polar(1.0L, static_cast<long double>(kPi) / 4.0L) / (z + t);
+    return {static_cast<double>(F.real()), static_cast<double>(F.imag())};
+  }
   // ∫_0^∞ e^{−jτ²} dτ = (√π / 2) e^{−jπ/4}.
   const std::complex<long double> total =
       std::polar(std::sqrt(static_cast<long double>(kPi)) / 2.0L, -static_cast<long double>(kPi) / 4.0L);

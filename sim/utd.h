@@ -12,7 +12,8 @@
 namespace diffloc {
 
 // The transition function F(X) = 2j√X e^{jX} ∫_{√X}^∞ e^{−jτ²} dτ for X ≥ 0. F(0) = 0 and
-// F → 1 as X → ∞. Accurate to about 1e-8 (power series below X = 25, asymptotic above).
+// F → 1 as X → ∞. Power series below X = 4, Laplace's continued fraction for erfc above; both
+// accurate to about 1e-14.
 std::complex<double> TransitionFunction(double X);
 
 // Geometry of one diffraction in the wedge's frame (core/wedge.h): azimuths from face 1.

@@ -8,6 +8,7 @@ add_executable(diffloc_tests
   room_builder_test.cpp
   shared_data_test.cpp
   utd_test.cpp
+  propagation_paths_test.cpp
   wedge_test.cpp
 )
 target_link_libraries(diffloc_tests PRIVATE diffloc::bench diffloc::core diffloc::scenarios diffloc::sim

@@ -113,7 +113,7 @@ TEST(RoomBuilder, SeveralObstaclesStayWatertightWithEightWedgesEach) {
 TEST(RoomBuilder, FloorPlansMakeCornerAndDoorwayWedges) {
   // The L corridor's inner corner is its one convex edge; a doorway through a wall has four.
   const std::vector<std::pair<std::string, std::size_t>> expected = {
-      {"l-corridor", 1}, {"two-rooms", 4}, {"paper-screen", 8}, {"cluttered", 32}};
+      {"l-corridor", 1}, {"two-rooms", 4}, {"cluttered", 32}};
   for (const auto& [name, wedges] : expected) {
     SCOPED_TRACE(name);
     const BoxRoom room = *BuiltinRoom(name);
@@ -122,6 +122,18 @@ TEST(RoomBuilder, FloorPlansMakeCornerAndDoorwayWedges) {
     EXPECT_EQ(ExtractWedges(mesh).size(), wedges);
     EXPECT_TRUE(BuildTopology(BuildReconstructedRoomMesh(room)).IsClosed());
   }
+  // A zero-thickness screen: one two-sided rectangle whose sides and top are knife edges (n = 2);
+  // its bottom edge meets the floor (non-manifold, not a wedge).
+  const Mesh screen = BuildRoomMesh(*BuiltinRoom("paper-screen"));
+  const auto knives = ExtractWedges(screen);
+  ASSERT_EQ(knives.size(), 3u);
+  for (const Wedge& w : knives) {
+    EXPECT_NEAR(w.n, 2.0, 1e-12);
+    EXPECT_NEAR(w.theta_w, 0.0, 1e-12);
+    EXPECT_NEAR(w.Bisector().dot(w.n1), 0.0, 1e-12);  // points past the edge, off the screen
+  }
+  EXPECT_EQ(BuildTopology(screen).num_boundary_edges, 0u);
+  EXPECT_GT(BuildTopology(screen).num_non_manifold_edges, 0u);
   const BoxRoom l = *BuiltinRoom("l-corridor");
   const auto corner = ExtractWedges(BuildRoomMesh(l))[0];
   EXPECT_NEAR(corner.a.x(), 6.0, 1e-12);

@@ -23,8 +23,15 @@ TEST(TransitionFunction, LimitsAndContinuityAcrossTheSeriesSwitch) {
               0.0, 1e-8);
   // Large X: F → 1 + j/(2X).
   EXPECT_NEAR(std::abs(TransitionFunction(1e4) - cd(1.0, 0.5e-4)), 0.0, 1e-8);
-  // The two evaluations meet at X = 25.
-  EXPECT_NEAR(std::abs(TransitionFunction(25.0 - 1e-9) - TransitionFunction(25.0)), 0.0, 1e-8);
+  // The two evaluations meet at X = 4, and the continued fraction agrees with the asymptotic
+  // series Σ (−1)^m (2m−1)!!/(2jX)^m where that is accurate (X = 60: ~1e-26).
+  EXPECT_NEAR(std::abs(TransitionFunction(4.0 - 1e-12) - TransitionFunction(4.0)), 0.0, 1e-11);
+  cd asymptotic = 1.0, term = 1.0;
+  for (int m = 1; m < 40; ++m) {
+    term *= -(2.0 * m - 1.0) / (2.0 * cd(0, 1) * 60.0);
+    asymptotic += term;
+  }
+  EXPECT_NEAR(std::abs(TransitionFunction(60.0) - asymptotic), 0.0, 1e-13);
   // |F| rises monotonically towards 1 (no overshoot above ~1.0 beyond X ≈ 1).
   double previous = 0;
   for (double X = 0.001; X < 0.5; X *= 1.5) {
