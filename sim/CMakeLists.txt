@@ -2,6 +2,10 @@ add_library(diffloc_sim STATIC
   materials.cpp
   planar_polygons.cpp
   propagation_paths.cpp
+  geometric_front_end.cpp
+  odas_writer.cpp
+  source_signal.cpp
+  track.cpp
   utd.cpp
 )
 add_library(diffloc::sim ALIAS diffloc_sim)

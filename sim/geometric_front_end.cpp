@@ -1,0 +1,128 @@
+#include "sim/geometric_front_end.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace diffloc {
+
+bool GeometricFrontEndOptions::IsValid(std::string* error) const {
+  auto fail = [&](const std::string& why) {
+    if (error) *error = why;
+    return false;
+  };
+  if (!std::isfinite(hop_s) || !(hop_s > 0)) return fail("hop_s must be positive");
+  if (max_directions < 1 || max_directions > 32) return fail("max_directions must be in [1, 32]");
+  if (!std::isfinite(noise_level_db)) return fail("noise_level_db must be a number");
+  if (!std::isfinite(snr_threshold_db)) return fail("snr_threshold_db must be a number");
+  if (!std::isfinite(array_aperture_m) || !(array_aperture_m > 0))
+    return fail("array_aperture_m must be positive");
+  if (!std::isfinite(spread_fraction) || spread_fraction < 0)
+    return fail("spread_fraction must be non-negative");
+  if (!std::isfinite(max_spread_deg) || max_spread_deg < 0 || max_spread_deg > 90)
+    return fail("max_spread_deg must be in [0, 90]");
+  if (!std::isfinite(spurious_rate) || spurious_rate < 0 || spurious_rate > 1)
+    return fail("spurious_rate must be in [0, 1]");
+  if (!std::isfinite(spurious_max_energy) || spurious_max_energy < 0 || spurious_max_energy > 1)
+    return fail("spurious_max_energy must be in [0, 1]");
+  return true;
+}
+
+GeometricFrontEnd::GeometricFrontEnd(const GeometricFrontEndOptions& options, const SignalClass& signal)
+    : options_(options), signal_(signal), weights_(signal.Weights()) {}
+
+double GeometricFrontEnd::PathLevelDb(const PropagationPath& path) const {
+  double energy = 0;  // relative to the free field at 1 m
+  for (int b = 0; b < kNumBands; ++b) energy += weights_[b] * std::norm(path.gain[b]);
+  return signal_.level_db + 10.0 * std::log10(std::max(energy, 1e-300));
+}
+
+double GeometricFrontEnd::PathSpreadRad(const PropagationPath& path) const {
+  double energy = 0, weighted_lambda = 0;
+  for (int b = 0; b < kNumBands; ++b) {
+    const double e = weights_[b] * std::norm(path.gain[b]);
+    energy += e;
+    weighted_lambda += e * kDefaultSpeedOfSound / kBandCentresHz[b];
+  }
+  const double lambda = energy > 0 ? weighted_lambda / energy : 0.0;
+  return std::min(options_.spread_fraction * lambda / options_.array_aperture_m,
+                  options_.max_spread_deg * std::numbers::pi / 180.0);
+}
+
+namespace {
+
+// d rotated by a 2D Gaussian angle of standard deviation sigma (per axis) about itself.
+Vec3 Perturb(const Vec3& d, double sigma, std::mt19937_64& rng) {
+  std::normal_distribution<double> g(0.0, sigma);
+  const Vec3 u = d.unitOrthogonal();
+  const Vec3 v = d.cross(u);
+  const double a = g(rng), b = g(rng);
+  const double angle = std::hypot(a, b);
+  if (angle <= 0) return d;
+  const Vec3 axis_in_plane = (a * u + b * v) / angle;  // the way the direction tips
+  return (std::cos(angle) * d + std::sin(angle) * axis_in_plane).normalized();
+}
+
+Vec3 RandomUnit(std::mt19937_64& rng) {
+  std::normal_distribution<double> g;
+  Vec3 v;
+  do {
+    v = Vec3(g(rng), g(rng), g(rng));
+  } while (v.norm() < 1e-9);
+  return v.normalized();
+}
+
+}  // namespace
+
+std::vector<ObservedDirection> GeometricFrontEnd::Hop(const std::vector<PropagationPath>& paths,
+                                                      bool active,
+                                                      const Eigen::Quaterniond& world_to_array,
+                                                      std::mt19937_64& rng) const {
+  std::vector<ObservedDirection> out;
+  if (active) {
+    std::vector<double> snr;
+    std::vector<int> audible;
+    for (std::size_t i = 0; i < paths.size(); ++i) {
+      const double s = PathLevelDb(paths[i]) - options_.noise_level_db;
+      if (s > options_.snr_threshold_db) {
+        audible.push_back(static_cast<int>(i));
+        snr.push_back(s);
+      }
+    }
+    if (!audible.empty()) {
+      const double snr_max = *std::max_element(snr.begin(), snr.end());
+      std::vector<double> weight(snr.size());
+      for (std::size_t i = 0; i < snr.size(); ++i) weight[i] = std::pow(10.0, (snr[i] - snr_max) / 10.0);
+      const int count = std::min<int>(options_.max_directions, static_cast<int>(audible.size()));
+      std::uniform_real_distribution<double> uniform(0.0, 1.0);
+      for (int k = 0; k < count; ++k) {
+        double total = 0;
+        for (double w : weight) total += w;
+        double pick = uniform(rng) * total;
+        std::size_t chosen = weight.size();
+        for (std::size_t i = 0; i < weight.size(); ++i) {
+          if (weight[i] <= 0) continue;  // already taken
+          chosen = i;  // the last untaken one, should rounding run past the end
+          if (pick < weight[i]) break;
+          pick -= weight[i];
+        }
+        weight[chosen] = 0;
+        const PropagationPath& path = paths[audible[chosen]];
+        const Vec3 world = Perturb(path.arrival_dir, PathSpreadRad(path), rng);
+        out.push_back({world_to_array * world, std::clamp(snr[chosen] / snr_max, 0.0, 1.0)});
+      }
+    }
+  }
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  if (uniform(rng) < options_.spurious_rate) {
+    ObservedDirection spurious{RandomUnit(rng), uniform(rng) * options_.spurious_max_energy};
+    if (static_cast<int>(out.size()) < options_.max_directions) {
+      out.push_back(spurious);
+    } else {
+      out.back() = spurious;
+    }
+  }
+  return out;
+}
+
+}  // namespace diffloc

@@ -1,0 +1,35 @@
+#include "sim/odas_writer.h"
+
+#include <nlohmann/json.hpp>
+
+namespace diffloc {
+
+std::string WriteOdasSsl(const std::vector<OdasFrame>& frames, int slots) {
+  std::string out;
+  for (const OdasFrame& frame : frames) {
+    nlohmann::ordered_json src = nlohmann::ordered_json::array();
+    for (int i = 0; i < slots; ++i) {
+      nlohmann::ordered_json s;
+      if (i < static_cast<int>(frame.sources.size())) {
+        const ObservedDirection& d = frame.sources[i];
+        s["x"] = d.direction.x();
+        s["y"] = d.direction.y();
+        s["z"] = d.direction.z();
+        s["E"] = d.energy;
+      } else {
+        s["x"] = 0.0;
+        s["y"] = 0.0;
+        s["z"] = 0.0;
+        s["E"] = 0.0;
+      }
+      src.push_back(s);
+    }
+    nlohmann::ordered_json object;
+    object["timeStamp"] = frame.time_stamp;
+    object["src"] = src;
+    out += object.dump() + "\n";
+  }
+  return out;
+}
+
+}  // namespace diffloc

@@ -1,0 +1,22 @@
+// diffloc: writing directions of arrival in ODAS's SSL JSON format (DESIGN §5.3), so that real
+// ODAS output and ours are interchangeable.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "sim/geometric_front_end.h"
+
+namespace diffloc {
+
+struct OdasFrame {
+  long long time_stamp = 0;  // hop index
+  std::vector<ObservedDirection> sources;
+};
+
+// One JSON object per hop, newline-separated, as ODAS's SSL sink writes them:
+// {"timeStamp": 12, "src": [{"x": …, "y": …, "z": …, "E": …}, …]}. Each frame lists exactly
+// `slots` entries; unused ones are zero vectors with E = 0, as ODAS writes them.
+std::string WriteOdasSsl(const std::vector<OdasFrame>& frames, int slots);
+
+}  // namespace diffloc

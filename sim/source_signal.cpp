@@ -1,0 +1,73 @@
+#include "sim/source_signal.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+namespace diffloc {
+
+BandArray SignalClass::Weights() const {
+  BandArray w;
+  double sum = 0;
+  for (int b = 0; b < kNumBands; ++b) sum += (w[b] = std::pow(10.0, profile_db[b] / 10.0));
+  for (double& x : w) x /= sum;
+  return w;
+}
+
+bool FindSignalClass(const std::string& name, SignalClass* out) {
+  //                                      63    125   250   500   1k    2k    4k    8k
+  if (name == "clap") {
+    *out = {"clap", {-30, -24, -17, -10, -4, 0, -3, -10}, 95.0};
+    return true;
+  }
+  if (name == "speech_male") {
+    *out = {"speech_male", {-12, -4, 0, -3, -9, -15, -21, -28}, 62.0};
+    return true;
+  }
+  return false;
+}
+
+std::vector<std::string> SignalClassNames() { return {"clap", "speech_male"}; }
+
+bool ActivityOptions::IsValid(std::string* error) const {
+  auto fail = [&](const std::string& why) {
+    if (error) *error = why;
+    return false;
+  };
+  for (double v : {clap_period_s, clap_burst_s, talk_min_s, talk_max_s, pause_min_s, pause_max_s})
+    if (!std::isfinite(v) || !(v > 0)) return fail("activity durations must be positive");
+  if (!std::isfinite(start_s) || start_s < 0) return fail("activity start must be non-negative");
+  if (clap_burst_s > clap_period_s) return fail("a clap burst cannot outlast its period");
+  if (talk_min_s > talk_max_s || pause_min_s > pause_max_s)
+    return fail("activity ranges need min <= max");
+  return true;
+}
+
+Activity::Activity(const std::string& signal, double duration_s, const ActivityOptions& options,
+                   std::uint64_t seed) {
+  if (signal == "clap") {
+    for (double t = options.start_s; t < duration_s; t += options.clap_period_s)
+      intervals_.push_back({t, std::min(duration_s, t + options.clap_burst_s)});
+  } else if (signal == "speech_male") {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> talk(options.talk_min_s, options.talk_max_s);
+    std::uniform_real_distribution<double> pause(options.pause_min_s, options.pause_max_s);
+    for (double t = options.start_s; t < duration_s;) {
+      const double end = std::min(duration_s, t + talk(rng));
+      intervals_.push_back({t, end});
+      t = end + pause(rng);
+    }
+  } else {
+    intervals_.push_back({0.0, duration_s});
+  }
+}
+
+bool Activity::Active(double t) const {
+  auto it = std::upper_bound(intervals_.begin(), intervals_.end(), t,
+                             [](double x, const std::pair<double, double>& iv) { return x < iv.first; });
+  if (it == intervals_.begin()) return false;
+  --it;
+  return t >= it->first && t < it->second;
+}
+
+}  // namespace diffloc
