@@ -1,12 +1,14 @@
 add_library(diffloc_bench STATIC
   cli.cpp
   command_mesh_info.cpp
+  command_paths.cpp
+  command_simulate.cpp
   command_wedges.cpp
   mesh_source.cpp
 )
 add_library(diffloc::bench ALIAS diffloc_bench)
 target_link_libraries(diffloc_bench
-  PUBLIC diffloc::core diffloc::scenarios
+  PUBLIC diffloc::core diffloc::sim diffloc::scenarios
   PRIVATE CLI11::CLI11 diffloc::warnings)
 
 add_executable(diffloc main.cpp)

@@ -13,6 +13,8 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
   CommandAction action;
   RegisterWedgesCommand(app, io, &action);
   RegisterMeshInfoCommand(app, io, &action);
+  RegisterSimulateCommand(app, io, &action);
+  RegisterPathsCommand(app, io, &action);
 
   // CLI11 reports a mistyped command only as "a subcommand is required"; name it instead.
   bool known = argc < 2 || argv[1][0] == '-';

@@ -20,5 +20,7 @@ using CommandAction = std::function<int()>;
 // *action.
 void RegisterWedgesCommand(CLI::App& app, CommandIo io, CommandAction* action);
 void RegisterMeshInfoCommand(CLI::App& app, CommandIo io, CommandAction* action);
+void RegisterSimulateCommand(CLI::App& app, CommandIo io, CommandAction* action);
+void RegisterPathsCommand(CLI::App& app, CommandIo io, CommandAction* action);
 
 }  // namespace diffloc

@@ -4,6 +4,7 @@ add_library(diffloc_sim STATIC
   propagation_paths.cpp
   geometric_front_end.cpp
   odas_writer.cpp
+  paths_json.cpp
   source_signal.cpp
   track.cpp
   utd.cpp

@@ -9,6 +9,8 @@ add_executable(diffloc_tests
   shared_data_test.cpp
   utd_test.cpp
   propagation_paths_test.cpp
+  scenario_test.cpp
+  front_end_test.cpp
   wedge_test.cpp
 )
 target_link_libraries(diffloc_tests PRIVATE diffloc::bench diffloc::core diffloc::scenarios diffloc::sim

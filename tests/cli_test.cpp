@@ -78,6 +78,63 @@ TEST(Cli, BadInputExitsTwoNamingTheProblem) {
   }
 }
 
+TEST(Cli, SimulateWritesTheRobotsInputs) {
+  testing::TempDir dir;
+  testing::WriteText(dir / "short.yaml",
+                     "name: short\nduration_s: 2\nroom:\n  builtin: paper\nsource:\n"
+                     "  position: [3.5, 5.4, 1.2]\nrobot:\n  position: [3.5, 1.4, 0.6]\n");
+  const std::string out = (dir / "out").string();
+  const CliResult r = RunDiffloc({"simulate", (dir / "short.yaml").string(), "--out", out});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("250 hops"), std::string::npos) << r.out;
+  for (const char* f : {"observations.json", "poses.txt", "truth.csv", "localizer_mesh.ply", "scenario.yaml"})
+    EXPECT_TRUE(std::filesystem::exists(dir / "out" / f)) << f;
+}
+
+TEST(Cli, PathsJsonForAPairInThePaperRoom) {
+  testing::TempDir dir;
+  const std::string path = (dir / "paths.json").string();
+  const CliResult r = RunDiffloc({"paths", "--room", "paper", "--source", "3.5,5.4,1.2",
+                                  "--receiver", "3.5,1.4,0.6", "--out", path});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto json = nlohmann::json::parse(testing::ReadText(path));
+  EXPECT_EQ(json["bands_hz"].size(), 8u);
+  ASSERT_GT(json["paths"].size(), 50u);
+  const auto& first = json["paths"][0];  // sorted by delay: a two-edge path around a side
+  EXPECT_EQ(first["kind"], "diffraction");
+  EXPECT_EQ(first["gain_db"].size(), 8u);
+  EXPECT_EQ(first["points"].size(), 4u);
+  // With --max-order 1 only the ceiling and the two side walls remain: the direct path and the
+  // floor, front-wall and back-wall reflections all cross the box.
+  const CliResult r1 = RunDiffloc({"paths", "--room", "paper", "--source", "3.5,5.4,1.2",
+                                   "--receiver", "3.5,1.4,0.6", "--max-order", "1"});
+  EXPECT_EQ(r1.code, 0);
+  EXPECT_NE(r1.out.find("3 paths"), std::string::npos) << r1.out;
+  const CliResult s = RunDiffloc({"paths", "--scenario", "moving-clap", "--time", "40"});
+  EXPECT_EQ(s.code, 0) << s.err;
+}
+
+TEST(Cli, BadScenariosExitTwo) {
+  testing::TempDir dir;
+  testing::WriteText(dir / "bad.yaml", "room:\n  builtin: paper\n  colour: red\n");
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"simulate", (dir / "bad.yaml").string(), "--out", (dir / "o").string()},
+       "bad.yaml:3: room.colour: unknown key"},
+      {{"simulate", "no-such-scenario", "--out", (dir / "o").string()}, "no-such-scenario"},
+      {{"simulate", "static-clap-nlos"}, "--out"},
+      {{"paths", "--scenario", "static-clap-nlos", "--time", "99"}, "--time"},
+      {{"paths", "--room", "paper", "--source", "1,1"}, "--receiver"},
+      {{"paths", "--room", "paper", "--source", "1,1,1", "--receiver", "2,2,nan"}, "--receiver"},
+      {{"paths", "--room", "paper", "--source", "1,1,1", "--receiver", "2,2,1", "--max-order", "-1"},
+       "max_order"},
+  };
+  for (const auto& [args, expected] : cases) {
+    const CliResult r = RunDiffloc(args);
+    EXPECT_EQ(r.code, 2) << expected << "\n" << r.err;
+    EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
+  }
+}
+
 TEST(Cli, HelpExitsZero) {
   const CliResult r = RunDiffloc({"--help"});
   EXPECT_EQ(r.code, 0);

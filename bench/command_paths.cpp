@@ -1,0 +1,88 @@
+// `diffloc paths`: every propagation path between one source and one receiver (DESIGN §6.1, §8).
+#include <cstdio>
+#include <memory>
+#include <optional>
+
+#include "bench/command.h"
+#include "bench/mesh_source.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "scenarios/simulation.h"
+#include "sim/paths_json.h"
+
+namespace diffloc {
+namespace {
+
+struct PathsArgs {
+  std::string scenario;
+  double time_s = 0;
+  MeshSourceArgs mesh;
+  std::string source, receiver;
+  std::optional<int> max_order, max_diffractions;
+  std::string out;
+};
+
+int RunPaths(const PathsArgs& args, CommandIo io) {
+  Mesh mesh;
+  PathOptions options;
+  Vec3 source, receiver;
+  if (!args.scenario.empty()) {
+    if (!args.mesh.mesh_path.empty() || !args.mesh.room.empty() || !args.source.empty() ||
+        !args.receiver.empty())
+      throw InputError("give either --scenario or --mesh/--room with --source and --receiver");
+    const Scenario scenario = LoadScenario(args.scenario);
+    if (!(args.time_s >= 0 && args.time_s <= scenario.duration_s))
+      throw InputError("--time: must be within the scenario's 0 .. " +
+                       std::to_string(scenario.duration_s) + " s");
+    mesh = TrueMesh(scenario);
+    ValidateScenarioGeometry(scenario, mesh);
+    options = scenario.MakePathOptions();
+    source = scenario.source.track.At(args.time_s);
+    receiver = RobotPoseAt(scenario, args.time_s).position;
+  } else {
+    if (args.source.empty() || args.receiver.empty())
+      throw InputError("--source x,y,z and --receiver x,y,z are required without --scenario");
+    mesh = ResolveMesh(args.mesh, nullptr, nullptr);
+    source = ParseVec3(args.source, "--source");
+    receiver = ParseVec3(args.receiver, "--receiver");
+  }
+  if (args.max_order) options.max_order = *args.max_order;
+  if (args.max_diffractions) options.max_diffractions = *args.max_diffractions;
+  std::string why;
+  if (!options.IsValid(&why)) throw InputError("--max-order/--max-diffractions: " + why);
+  const PathFinder finder(mesh, options);
+  const std::vector<PropagationPath> paths = finder.Find(source, receiver);
+  io.out << paths.size() << " paths (max order " << options.max_order << ", up to "
+         << options.max_diffractions << " diffractions)\n";
+  io.out << "  delay(ms)  length(m)  order  kind                                   250Hz(dB) 2kHz(dB)\n";
+  for (const PropagationPath& p : paths) {
+    char line[200];
+    const BandArray db = p.GainDb();
+    std::snprintf(line, sizeof line, "  %9.3f  %9.3f  %5d  %-38s %9.1f %8.1f\n", p.delay_s * 1e3,
+                  p.length_m, p.order, p.kind.c_str(), db[2], db[5]);
+    io.out << line;
+  }
+  if (!args.out.empty()) {
+    WriteFileAtomically(args.out, PathsToJson(paths, source, receiver).dump(2) + "\n");
+    io.out << "wrote " << args.out << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+void RegisterPathsCommand(CLI::App& app, CommandIo io, CommandAction* action) {
+  auto args = std::make_shared<PathsArgs>();
+  CLI::App* sub = app.add_subcommand("paths", "Propagation paths between a source and a receiver");
+  sub->add_option("--scenario", args->scenario, "Built-in scenario name or YAML file");
+  sub->add_option("--time", args->time_s, "Time in the scenario, s")->capture_default_str();
+  AddMeshSourceOptions(sub, &args->mesh, /*positional=*/false);
+  sub->add_option("--source", args->source, "Source position x,y,z (with --mesh or --room)");
+  sub->add_option("--receiver", args->receiver, "Receiver position x,y,z (with --mesh or --room)");
+  sub->add_option("--max-order", args->max_order, "Reflections + diffractions per path");
+  sub->add_option("--max-diffractions", args->max_diffractions, "Diffractions per path (0..2)");
+  sub->add_option("--out", args->out, "Write paths.json here");
+  sub->callback([=] { *action = [=] { return RunPaths(*args, io); }; });
+}
+
+}  // namespace diffloc

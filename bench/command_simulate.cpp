@@ -1,0 +1,50 @@
+// `diffloc simulate SCENARIO --out DIR`: what the robot's array would hear (DESIGN §6, §9).
+#include <chrono>
+#include <memory>
+
+#include "bench/command.h"
+#include "scenarios/simulation.h"
+
+namespace diffloc {
+namespace {
+
+struct SimulateArgs {
+  std::string scenario;
+  std::string out;
+};
+
+int RunSimulate(const SimulateArgs& args, CommandIo io) {
+  const auto start = std::chrono::steady_clock::now();
+  const Scenario scenario = LoadScenario(args.scenario);
+  const Mesh true_mesh = TrueMesh(scenario);
+  const Mesh localizer_mesh = LocalizerMesh(scenario);
+  const SimulationResult result = Simulate(scenario, true_mesh);
+  WriteSimulation(result, scenario, localizer_mesh, args.out);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::size_t active = 0, los = 0, directions = 0;
+  for (const TruthSample& s : result.truth) {
+    active += s.active;
+    los += s.active && s.los;
+  }
+  for (const OdasFrame& f : result.frames) directions += f.sources.size();
+  io.out << "scenario " << scenario.name << ": " << result.frames.size() << " hops ("
+         << active << " active, " << los << " of them in line of sight), " << directions
+         << " directions, " << result.path_computations << " path computations ("
+         << result.paths_last << " paths at the last), " << seconds << " s\n";
+  io.out << "wrote observations.json, poses.txt, truth.csv, localizer_mesh.ply, scenario.yaml in "
+         << args.out << "\n";
+  return 0;
+}
+
+}  // namespace
+
+void RegisterSimulateCommand(CLI::App& app, CommandIo io, CommandAction* action) {
+  auto args = std::make_shared<SimulateArgs>();
+  CLI::App* sub = app.add_subcommand("simulate", "Simulate a scenario: observations, poses, truth");
+  sub->add_option("scenario", args->scenario, "Built-in scenario name or YAML file")->required();
+  sub->add_option("--out", args->out, "Output folder")->required();
+  sub->callback([=] { *action = [=] { return RunSimulate(*args, io); }; });
+}
+
+}  // namespace diffloc

@@ -1,0 +1,93 @@
+// diffloc: a scenario — the room, the source, the robot and the simulator's settings
+// (DESIGN §7). Parsed from YAML in exactly one place (scenario_loader.cpp) into these structs.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/mesh.h"
+#include "core/mesh_loader.h"
+#include "scenarios/room_builder.h"
+#include "sim/geometric_front_end.h"
+#include "sim/propagation_paths.h"
+#include "sim/source_signal.h"
+#include "sim/track.h"
+
+namespace diffloc {
+
+struct SourceSpec {
+  std::string signal = "clap";  // a signal class (sim/source_signal.h)
+  std::optional<double> level_db;  // overrides the class's level at 1 m
+  ActivityOptions activity;
+  Track track;
+};
+
+struct RobotSpec {
+  // The array's centre; its orientation follows the direction of travel (yaw only), identity
+  // for a static robot.
+  Track track;
+};
+
+// What the localizer gets as its map: the true mesh or a reconstruction of it (DESIGN §5.4).
+struct LocalizerMeshSpec {
+  bool reconstructed = true;
+  ReconstructionOptions reconstruction;
+};
+
+struct SimulationSpec {
+  int max_order = 3;
+  int max_diffractions = 2;
+  double temperature_c = 20.0;   // sets the speed of sound
+  double path_update_s = 0.05;   // paths are recomputed this often while anything moves
+};
+
+struct Scenario {
+  std::string name;
+  std::string description;
+  std::filesystem::path file;  // where it came from ("builtin:NAME" for built-in ones)
+  double duration_s = 30.0;
+  std::uint64_t seed = 1;
+  // The room: a built-in or described box room, or a mesh file.
+  std::optional<BoxRoom> room;
+  std::filesystem::path mesh_file;
+  MeshLoadOptions mesh_options;
+  LocalizerMeshSpec localizer_mesh;
+  SourceSpec source;
+  RobotSpec robot;
+  SimulationSpec simulation;
+  std::string frontend = "geometric";
+  GeometricFrontEndOptions geometric;
+
+  double SpeedOfSound() const;
+  PathOptions MakePathOptions() const;
+};
+
+// A built-in scenario's YAML text by name, or nullopt.
+std::optional<std::string> BuiltinScenarioText(const std::string& name);
+std::vector<std::string> BuiltinScenarioNames();
+
+// Parses YAML text; `origin` names it in error messages and relative mesh paths resolve against
+// `base_dir`. Every key has a default; an unknown key, a wrong type or a bad value throws
+// InputError "ORIGIN:LINE: KEY: what is wrong".
+Scenario ParseScenario(const std::string& text, const std::string& origin,
+                       const std::filesystem::path& base_dir);
+
+// A built-in scenario's name or a YAML file's path. Throws InputError.
+Scenario LoadScenario(const std::string& name_or_path);
+
+// The simulator's (true) mesh and the localizer's mesh. Throw InputError.
+Mesh TrueMesh(const Scenario& scenario);
+Mesh LocalizerMesh(const Scenario& scenario);
+
+// Checks what needs the geometry: the source's and the robot's tracks stay in the air (inside
+// the room, outside every obstacle, and the source at least 0.1 m from any surface) for the
+// whole duration. Throws InputError naming the scenario and the key.
+void ValidateScenarioGeometry(const Scenario& scenario, const Mesh& true_mesh);
+
+// The scenario written back as YAML with every default filled in (the "resolved" copy).
+std::string ScenarioToYaml(const Scenario& scenario);
+
+}  // namespace diffloc
