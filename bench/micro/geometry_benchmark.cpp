@@ -82,4 +82,3 @@ BENCHMARK(BM_OcclusionBatch10k)->Unit(benchmark::kMicrosecond);
 }  // namespace
 }  // namespace diffloc
 
-BENCHMARK_MAIN();
