@@ -4,6 +4,11 @@ add_library(diffloc_bench STATIC
   command_paths.cpp
   command_simulate.cpp
   command_wedges.cpp
+  command_localize.cpp
+  command_score.cpp
+  command_bench.cpp
+  experiment.cpp
+  scoring.cpp
   mesh_source.cpp
 )
 add_library(diffloc::bench ALIAS diffloc_bench)

@@ -22,5 +22,8 @@ void RegisterWedgesCommand(CLI::App& app, CommandIo io, CommandAction* action);
 void RegisterMeshInfoCommand(CLI::App& app, CommandIo io, CommandAction* action);
 void RegisterSimulateCommand(CLI::App& app, CommandIo io, CommandAction* action);
 void RegisterPathsCommand(CLI::App& app, CommandIo io, CommandAction* action);
+void RegisterLocalizeCommand(CLI::App& app, CommandIo io, CommandAction* action);
+void RegisterScoreCommand(CLI::App& app, CommandIo io, CommandAction* action);
+void RegisterBenchCommand(CLI::App& app, CommandIo io, CommandAction* action);
 
 }  // namespace diffloc

@@ -5,6 +5,13 @@ add_library(diffloc_core STATIC
   mesh_loader.cpp
   mesh_topology.cpp
   normal_orientation.cpp
+  localizer.cpp
+  free_space.cpp
+  particle_filter.cpp
+  backward_tracer.cpp
+  wedge_index.cpp
+  odas_reader.cpp
+  trajectory.cpp
   ray_caster.cpp
   wedge.cpp
   wedge_json.cpp

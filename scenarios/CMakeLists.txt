@@ -8,6 +8,7 @@ add_custom_command(
   COMMENT "Embedding built-in scenarios")
 
 add_library(diffloc_scenarios STATIC
+  localizer_params.cpp
   room_builder.cpp
   scenario_loader.cpp
   simulation.cpp

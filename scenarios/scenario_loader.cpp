@@ -200,6 +200,9 @@ Scenario ParseScenario(const std::string& text, const std::string& origin,
     g.array_aperture_m = fe.Number("array_aperture_m", g.array_aperture_m);
     g.spread_fraction = fe.Number("spread_fraction", g.spread_fraction);
     g.max_spread_deg = fe.Number("max_spread_deg", g.max_spread_deg);
+    g.max_frequency_hz = fe.Number("max_frequency_hz", g.max_frequency_hz);
+    g.level_fluctuation_db = fe.Number("level_fluctuation_db", g.level_fluctuation_db);
+    g.max_suppression_deg = fe.Number("max_suppression_deg", g.max_suppression_deg);
     g.spurious_rate = fe.Number("spurious_rate", g.spurious_rate);
     g.spurious_max_energy = fe.Number("spurious_max_energy", g.spurious_max_energy);
     std::string why;
@@ -366,7 +369,10 @@ std::string ScenarioToYaml(const Scenario& s) {
       << YAML::Value << g.noise_level_db << YAML::Key << "snr_threshold_db" << YAML::Value
       << g.snr_threshold_db << YAML::Key << "array_aperture_m" << YAML::Value << g.array_aperture_m
       << YAML::Key << "spread_fraction" << YAML::Value << g.spread_fraction << YAML::Key
-      << "max_spread_deg" << YAML::Value << g.max_spread_deg << YAML::Key << "spurious_rate"
+      << "max_spread_deg" << YAML::Value << g.max_spread_deg << YAML::Key << "max_frequency_hz"
+      << YAML::Value << g.max_frequency_hz << YAML::Key << "level_fluctuation_db" << YAML::Value
+      << g.level_fluctuation_db << YAML::Key << "max_suppression_deg" << YAML::Value
+      << g.max_suppression_deg << YAML::Key << "spurious_rate"
       << YAML::Value << g.spurious_rate << YAML::Key << "spurious_max_energy" << YAML::Value
       << g.spurious_max_energy << YAML::EndMap;
   out << YAML::EndMap;

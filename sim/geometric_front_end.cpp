@@ -21,6 +21,12 @@ bool GeometricFrontEndOptions::IsValid(std::string* error) const {
     return fail("spread_fraction must be non-negative");
   if (!std::isfinite(max_spread_deg) || max_spread_deg < 0 || max_spread_deg > 90)
     return fail("max_spread_deg must be in [0, 90]");
+  if (!std::isfinite(max_frequency_hz) || !(max_frequency_hz > 0))
+    return fail("max_frequency_hz must be positive");
+  if (!std::isfinite(level_fluctuation_db) || level_fluctuation_db < 0)
+    return fail("level_fluctuation_db must be non-negative");
+  if (!std::isfinite(max_suppression_deg) || max_suppression_deg < 0 || max_suppression_deg > 180)
+    return fail("max_suppression_deg must be in [0, 180]");
   if (!std::isfinite(spurious_rate) || spurious_rate < 0 || spurious_rate > 1)
     return fail("spurious_rate must be in [0, 1]");
   if (!std::isfinite(spurious_max_energy) || spurious_max_energy < 0 || spurious_max_energy > 1)
@@ -37,15 +43,22 @@ double GeometricFrontEnd::PathLevelDb(const PropagationPath& path) const {
   return signal_.level_db + 10.0 * std::log10(std::max(energy, 1e-300));
 }
 
-double GeometricFrontEnd::PathSpreadRad(const PropagationPath& path) const {
-  double energy = 0, weighted_lambda = 0;
+double GeometricFrontEnd::PathWavelengthM(const PropagationPath& path) const {
+  const double noise_per_band_db = options_.noise_level_db - 10.0 * std::log10(kNumBands);
+  double inverse_square = 0;
   for (int b = 0; b < kNumBands; ++b) {
-    const double e = weights_[b] * std::norm(path.gain[b]);
-    energy += e;
-    weighted_lambda += e * kDefaultSpeedOfSound / kBandCentresHz[b];
+    if (kBandCentresHz[b] > options_.max_frequency_hz || weights_[b] <= 0) continue;
+    const double level = signal_.level_db + 10.0 * std::log10(weights_[b]) +
+                         10.0 * std::log10(std::max(std::norm(path.gain[b]), 1e-300));
+    if (level <= noise_per_band_db) continue;
+    const double lambda = kDefaultSpeedOfSound / kBandCentresHz[b];
+    inverse_square += 1.0 / (lambda * lambda);
   }
-  const double lambda = energy > 0 ? weighted_lambda / energy : 0.0;
-  return std::min(options_.spread_fraction * lambda / options_.array_aperture_m,
+  return inverse_square > 0 ? 1.0 / std::sqrt(inverse_square) : 0.0;
+}
+
+double GeometricFrontEnd::PathSpreadRad(const PropagationPath& path) const {
+  return std::min(options_.spread_fraction * PathWavelengthM(path) / options_.array_aperture_m,
                   options_.max_spread_deg * std::numbers::pi / 180.0);
 }
 
@@ -91,25 +104,26 @@ std::vector<ObservedDirection> GeometricFrontEnd::Hop(const std::vector<Propagat
     }
     if (!audible.empty()) {
       const double snr_max = *std::max_element(snr.begin(), snr.end());
-      std::vector<double> weight(snr.size());
-      for (std::size_t i = 0; i < snr.size(); ++i) weight[i] = std::pow(10.0, (snr[i] - snr_max) / 10.0);
-      const int count = std::min<int>(options_.max_directions, static_cast<int>(audible.size()));
-      std::uniform_real_distribution<double> uniform(0.0, 1.0);
-      for (int k = 0; k < count; ++k) {
-        double total = 0;
-        for (double w : weight) total += w;
-        double pick = uniform(rng) * total;
-        std::size_t chosen = weight.size();
-        for (std::size_t i = 0; i < weight.size(); ++i) {
-          if (weight[i] <= 0) continue;  // already taken
-          chosen = i;  // the last untaken one, should rounding run past the end
-          if (pick < weight[i]) break;
-          pick -= weight[i];
-        }
-        weight[chosen] = 0;
-        const PropagationPath& path = paths[audible[chosen]];
+      // Rank by level + fluctuation; pick strongest first, suppressing neighbourhoods.
+      std::normal_distribution<double> fluctuation(0.0, options_.level_fluctuation_db);
+      std::vector<std::pair<double, int>> ranked;
+      for (std::size_t i = 0; i < audible.size(); ++i)
+        ranked.push_back({snr[i] + fluctuation(rng), static_cast<int>(i)});
+      std::sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+      std::vector<Vec3> picked;
+      for (const auto& [score, i] : ranked) {
+        if (static_cast<int>(out.size()) >= options_.max_directions) break;
+        const PropagationPath& path = paths[audible[i]];
+        const double suppression =
+            std::min(0.5 * PathWavelengthM(path) / options_.array_aperture_m,
+                     options_.max_suppression_deg * std::numbers::pi / 180.0);
+        bool masked = false;
+        for (const Vec3& p : picked)
+          masked |= std::acos(std::clamp(p.dot(path.arrival_dir), -1.0, 1.0)) < suppression;
+        if (masked) continue;
+        picked.push_back(path.arrival_dir);
         const Vec3 world = Perturb(path.arrival_dir, PathSpreadRad(path), rng);
-        out.push_back({world_to_array * world, std::clamp(snr[chosen] / snr_max, 0.0, 1.0)});
+        out.push_back({world_to_array * world, std::clamp(snr[i] / snr_max, 0.0, 1.0)});
       }
     }
   }

@@ -23,16 +23,31 @@ struct GeometricFrontEndOptions {
   // A path is audible when its level exceeds the noise by this much (an SRP-PHAT peak stands
   // out of the noise at a few dB of SNR).
   double snr_threshold_db = 3.0;
-  // The direction error grows with wavelength over aperture: σ = spread_fraction · λ/D, with λ
-  // the path's band-energy-weighted wavelength and D the aperture (the 0.3 m cube of the paper).
-  // λ/D is the main lobe's width; a peak is located to a fraction of it. 0.15 gives 5° at 2 kHz
-  // (the σ_θ the localizer assumes), 20° at 500 Hz; at most max_spread_deg.
+  // The direction error grows with wavelength over aperture: σ = spread_fraction · λ/D, with D
+  // the aperture (the 0.3 m cube of the paper) and λ the path's effective wavelength. PHAT
+  // weighting whitens the spectrum, so every band in which the path stands above the noise counts
+  // equally, whatever its energy, and the bands combine like independent estimates
+  // (σ⁻² = Σ_b σ_b⁻²): λ = (Σ_b λ_b⁻²)^−½ over those bands.
+  // The background noise is spread evenly over the 8 bands; bands above max_frequency_hz (the
+  // 8 kHz octave lies mostly above the 8 kHz Nyquist limit of 16 kHz sampling) do not count.
+  // λ/D is the main lobe's width; a peak is located to a fraction of it. 0.15 gives about 2° for
+  // a path heard in every band up to 4 kHz and 4° up to 2 kHz; at most max_spread_deg.
   double array_aperture_m = 0.3;
   double spread_fraction = 0.15;
   double max_spread_deg = 30.0;
-  // Spurious peaks from diffuse noise: probability per hop, energy uniform in [0, max].
+  double max_frequency_hz = 6000.0;
+  // Frame-to-frame fluctuation of a path's SRP peak (dB, Gaussian): interference with the
+  // diffuse tail and sensor noise. Each hop ranks the audible paths by level + fluctuation.
+  double level_fluctuation_db = 3.0;
+  // Peak picking suppresses the neighbourhood of each reported peak, as SRP-PHAT/ODAS do: a path
+  // within half the main lobe (0.5 λ/D, at most max_suppression_deg) of a stronger reported one
+  // is not reported separately.
+  double max_suppression_deg = 45.0;
+  // Spurious peaks from diffuse noise: probability per hop, energy uniform in [0, max]. Noise
+  // peaks in ODAS's SSL output sit around E = 0.1–0.27 (an inactive frame in introlab/odas#285),
+  // below the 0.3 that readers use to drop them.
   double spurious_rate = 0.1;
-  double spurious_max_energy = 0.5;
+  double spurious_max_energy = 0.3;
 
   bool IsValid(std::string* error) const;
 };
@@ -43,10 +58,11 @@ struct ObservedDirection {
   double energy = 0;
 };
 
-// Per hop while the source is active: up to max_directions distinct audible paths, drawn
-// without replacement with probability proportional to their energy; each direction rotated
-// by a Gaussian angular error of spread σ; E = the path's SNR (dB) over the strongest audible
-// path's SNR, in [0, 1]. Spurious directions at spurious_rate, active or not.
+// Per hop while the source is active: the audible paths ranked by level plus a Gaussian
+// fluctuation (the stronger paths win more often), peaks picked strongest first with
+// neighbourhood suppression, up to max_directions; each direction rotated by a Gaussian angular
+// error of spread σ; E = the path's SNR (dB) over the strongest audible path's SNR, in [0, 1].
+// Spurious directions at spurious_rate, active or not.
 class GeometricFrontEnd {
  public:
   GeometricFrontEnd(const GeometricFrontEndOptions& options, const SignalClass& signal);
@@ -59,6 +75,9 @@ class GeometricFrontEnd {
 
   // The level (dB SPL) a path delivers at the array, band-weighted by the signal.
   double PathLevelDb(const PropagationPath& path) const;
+  // The path's effective wavelength λ = (Σ_b λ_b⁻²)^−½ (m) under PHAT weighting, over the bands in
+  // which it stands above the noise (0 when it is inaudible in every band).
+  double PathWavelengthM(const PropagationPath& path) const;
   // The angular spread σ (radians) of a path's reported direction.
   double PathSpreadRad(const PropagationPath& path) const;
 

@@ -55,16 +55,19 @@ TEST(GeometricFrontEnd, ReportsTheAudiblePathsInTheArrayFrame) {
 }
 
 TEST(GeometricFrontEnd, SpreadFollowsWavelengthOverAperture) {
-  SignalClass clap, speech;
+  SignalClass clap;
   ASSERT_TRUE(FindSignalClass("clap", &clap));
-  ASSERT_TRUE(FindSignalClass("speech_male", &speech));
   const GeometricFrontEndOptions options;
   const PropagationPath p = FreeFieldPath(Vec3(1, 0, 0), 3.0);
+  // Heard in every band up to 4 kHz: λ = (Σ λ_b⁻²)^−½ ≈ 0.0743 m, σ = 0.15 λ / 0.3 m ≈ 2.13°.
   const double clap_spread = GeometricFrontEnd(options, clap).PathSpreadRad(p);
-  const double speech_spread = GeometricFrontEnd(options, speech).PathSpreadRad(p);
-  EXPECT_GT(speech_spread, 2 * clap_spread);  // longer wavelengths, wider spread
-  EXPECT_GT(clap_spread, 3 * kDeg);
-  EXPECT_LT(clap_spread, 10 * kDeg);
+  EXPECT_NEAR(clap_spread / kDeg, 2.13, 0.02);
+  // The same path with everything above 500 Hz lost (a low-pass, as behind an obstacle): wider.
+  PropagationPath low = p;
+  for (int b = 4; b < kNumBands; ++b) low.gain[b] *= 1e-4;
+  const double low_spread = GeometricFrontEnd(options, clap).PathSpreadRad(low);
+  EXPECT_GT(low_spread, 3 * clap_spread);
+  EXPECT_LE(low_spread, options.max_spread_deg * kDeg + 1e-12);
   // Measured spread of many reported directions matches σ (2D Gaussian: mean angle σ√(π/2)).
   GeometricFrontEndOptions quiet;
   quiet.spurious_rate = 0;

@@ -1,0 +1,84 @@
+// `diffloc localize`: the localizer on a robot's inputs — mesh, ODAS output, poses (DESIGN §9).
+#include <memory>
+#include <optional>
+
+#include "bench/command.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/localizer.h"
+#include "core/mesh_loader.h"
+#include "scenarios/localizer_params.h"
+
+namespace diffloc {
+namespace {
+
+struct LocalizeArgs {
+  std::string mesh, observations, poses, pose, params, out;
+  std::optional<int> N_d;
+  std::optional<double> hop_s;
+  std::optional<std::uint64_t> seed;
+  double scale = 1.0;
+};
+
+int RunLocalize(const LocalizeArgs& args, CommandIo io) {
+  if (args.poses.empty() == args.pose.empty()) throw InputError("give exactly one of --poses FILE and --pose x,y,z[,qx,qy,qz,qw]");
+  LocalizerOptions options;
+  OdasReadOptions odas;
+  if (!args.params.empty()) LoadLocalizerParams(args.params, &options, &odas);
+  if (args.N_d) options.tracer.N_d = *args.N_d;
+  if (args.hop_s) odas.hop_s = *args.hop_s;
+  if (args.seed) options.seed = *args.seed;
+  std::string why;
+  if (!options.IsValid(&why)) throw InputError("--nd/--params: " + why);
+  if (!odas.IsValid(&why)) throw InputError("--hop: " + why);
+
+  TumReadSummary tum;
+  const Trajectory poses = args.poses.empty() ? Trajectory::Fixed(ParsePose(args.pose, "--pose"))
+                                              : ReadTumTrajectory(args.poses, &tum);
+  if (tum.normalised_quaternions > 0)
+    io.err << "diffloc: note: " << args.poses << ": normalised " << tum.normalised_quaternions
+           << " non-unit quaternion(s)\n";
+  const std::vector<OdasHop> hops = ReadOdasSsl(args.observations, odas);
+  MeshLoadOptions mesh_options;
+  mesh_options.scale = args.scale;
+  mesh_options.orientation.interior_point = poses.At(poses.IsFixed() ? 0.0 : poses.Begin()).position;
+  const Mesh mesh = LoadMesh(args.mesh, mesh_options);
+  Localizer localizer(mesh, options);
+  const std::vector<WindowEstimate> estimates = localizer.Run(hops, poses);
+  int converged = 0, heard = 0;
+  for (const WindowEstimate& e : estimates) {
+    converged += e.converged;
+    heard += e.has_observations;
+  }
+  io.out << estimates.size() << " windows of " << options.window_s * 1000 << " ms, " << heard
+         << " with sound, " << converged << " estimates (N_d = " << options.tracer.N_d << ", "
+         << localizer.tracer().wedges().size() << " wedges)\n";
+  const std::string csv = EstimatesToCsv(estimates);
+  if (args.out.empty()) {
+    io.out << csv;
+  } else {
+    WriteFileAtomically(args.out, csv);
+    io.out << "wrote " << args.out << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+void RegisterLocalizeCommand(CLI::App& app, CommandIo io, CommandAction* action) {
+  auto args = std::make_shared<LocalizeArgs>();
+  CLI::App* sub = app.add_subcommand("localize", "Localize a source from a mesh, ODAS output and poses");
+  sub->add_option("--mesh", args->mesh, "The robot's mesh of the room")->required();
+  sub->add_option("--observations", args->observations, "ODAS SSL JSON")->required();
+  sub->add_option("--poses", args->poses, "TUM trajectory of the array");
+  sub->add_option("--pose", args->pose, "A fixed array pose x,y,z[,qx,qy,qz,qw]");
+  sub->add_option("--params", args->params, "Localizer parameters (YAML)");
+  sub->add_option("--nd", args->N_d, "N_d, diffraction rays per diffraction (0 = RA-SSL)");
+  sub->add_option("--hop", args->hop_s, "ODAS hop length, s");
+  sub->add_option("--seed", args->seed, "Particle filter seed");
+  sub->add_option("--scale", args->scale, "Scale of the mesh file's coordinates")->capture_default_str();
+  sub->add_option("--out", args->out, "Write estimates.csv here (default: standard output)");
+  sub->callback([=] { *action = [=] { return RunLocalize(*args, io); }; });
+}
+
+}  // namespace diffloc

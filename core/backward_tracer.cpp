@@ -1,0 +1,214 @@
+#include "core/backward_tracer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "core/error.h"
+
+namespace diffloc {
+
+bool TracerOptions::IsValid(std::string* error) const {
+  auto fail = [&](const std::string& why) {
+    if (error) *error = why;
+    return false;
+  };
+  if (!std::isfinite(theta_merge_deg) || theta_merge_deg < 0 || theta_merge_deg >= 90)
+    return fail("theta_merge must be in [0, 90) degrees");
+  if (max_arrivals < 1) return fail("max_arrivals must be at least 1");
+  if (N_d < 0 || N_d > 100) return fail("N_d must be in [0, 100]");
+  if (!std::isfinite(v_th) || v_th <= 0 || v_th > 1) return fail("v_th must be in (0, 1]");
+  if (max_order < 0 || max_order > 8) return fail("max_order must be in [0, 8]");
+  if (max_diffractions < 0 || max_diffractions > 4) return fail("max_diffractions must be in [0, 4]");
+  if (!std::isfinite(max_length_m) || !(max_length_m > 0)) return fail("max_length must be positive");
+  return wedges.IsValid(error);
+}
+
+BackwardTracer::BackwardTracer(const Mesh& mesh, const TracerOptions& options) : options_(options) {
+  std::string why;
+  if (!options.IsValid(&why)) throw InputError("tracer options: " + why);
+  wedges_ = ExtractWedges(mesh, options.wedges);
+  index_ = std::make_unique<WedgeIndex>(wedges_);
+  caster_ = std::make_unique<RayCaster>(mesh);
+}
+
+std::vector<WorldDirection> BackwardTracer::MergeArrivals(
+    const std::vector<WorldDirection>& directions) const {
+  std::vector<WorldDirection> sorted = directions;
+  std::stable_sort(sorted.begin(), sorted.end(),
+                   [](const WorldDirection& a, const WorldDirection& b) { return a.energy > b.energy; });
+  const double cos_merge = std::cos(options_.theta_merge_deg * std::numbers::pi / 180.0);
+  struct Cluster {
+    Vec3 sum = Vec3::Zero();  // energy-weighted sum of unit directions
+    double energy = 0;
+  };
+  std::vector<Cluster> clusters;
+  for (const WorldDirection& d : sorted) {
+    const Vec3 u = d.direction.normalized();
+    Cluster* target = nullptr;
+    for (Cluster& c : clusters)
+      if (c.sum.normalized().dot(u) >= cos_merge) {
+        target = &c;
+        break;
+      }
+    if (!target) {
+      clusters.emplace_back();
+      target = &clusters.back();
+    }
+    target->sum += d.energy * u;
+    target->energy += d.energy;
+  }
+  std::stable_sort(clusters.begin(), clusters.end(),
+                   [](const Cluster& a, const Cluster& b) { return a.energy > b.energy; });
+  std::vector<WorldDirection> out;
+  for (const Cluster& c : clusters) {
+    if (static_cast<int>(out.size()) >= options_.max_arrivals) break;
+    if (c.sum.norm() < 1e-12) continue;  // opposite directions cancelled out
+    out.push_back({c.sum.normalized(), c.energy});
+  }
+  return out;
+}
+
+namespace {
+
+// Closest points of the segments p0 + s (p1 − p0) and q0 + u (q1 − q0), s, u ∈ [0, 1].
+void ClosestPoints(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1, double* s_out,
+                   double* u_out) {
+  const Vec3 d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
+  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
+  double s = 0, u = 0;
+  if (a <= 1e-18 && e <= 1e-18) {
+    s = u = 0;
+  } else if (a <= 1e-18) {
+    u = std::clamp(f / e, 0.0, 1.0);
+  } else {
+    const double c = d1.dot(r);
+    if (e <= 1e-18) {
+      s = std::clamp(-c / a, 0.0, 1.0);
+    } else {
+      const double b = d1.dot(d2), denom = a * e - b * b;
+      s = denom > 1e-18 ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
+      u = (b * s + f) / e;
+      if (u < 0) {
+        u = 0;
+        s = std::clamp(-c / a, 0.0, 1.0);
+      } else if (u > 1) {
+        u = 1;
+        s = std::clamp((b - c) / a, 0.0, 1.0);
+      }
+    }
+  }
+  *s_out = s;
+  *u_out = u;
+}
+
+// How far behind the hit surface an edge may lie and still count as "not behind" it: a ray aimed
+// within θ_D of an edge often meets the face next to it a little before the edge.
+constexpr double kBehindTolerance = 0.1;
+
+}  // namespace
+
+std::vector<DiffractionPoint> BackwardTracer::Diffractions(const Vec3& q, const Vec3& d, double t,
+                                                           int exclude) const {
+  std::vector<DiffractionPoint> out;
+  if (wedges_.empty() || !(t > 0)) return out;
+  const Vec3 end = q + t * d;
+  // Candidates: wedges near the cone of half-angle θ_D,max = acos(v_th) around the segment.
+  const double tan_max = std::sqrt(std::max(0.0, 1 - options_.v_th * options_.v_th)) / options_.v_th;
+  Box3 box(q);
+  box.extend(end);
+  const double pad = t * tan_max + kBehindTolerance;
+  box.extend(box.min() - Vec3::Constant(pad)).extend(box.max() + Vec3::Constant(pad));
+  for (int w : index_->Query(box)) {
+    if (w == exclude) continue;
+    const Wedge& wedge = wedges_[w];
+    double s = 0, u = 0;
+    ClosestPoints(q, end + kBehindTolerance * d, wedge.a, wedge.b, &s, &u);
+    if (!(u > 1e-6 && u < 1 - 1e-6)) continue;  // m_d must lie inside the edge
+    const Vec3 m_d = wedge.a + u * (wedge.b - wedge.a);
+    const Vec3 to_edge = m_d - q;
+    const double dist = to_edge.norm();
+    if (dist < 1e-6) continue;
+    const double v_d = d.dot(to_edge) / dist;  // cos θ_D
+    if (v_d < options_.v_th) continue;
+    if (d.dot(to_edge) > t + kBehindTolerance) continue;  // behind the surface the ray hits
+    if (caster_->Occluded(q, m_d + 1e-3 * wedge.Bisector(), 1e-5)) continue;  // hidden from q
+    out.push_back({w, m_d, v_d});
+  }
+  return out;
+}
+
+std::vector<Vec3> BackwardTracer::ConeDirections(const Wedge& wedge, const Vec3& q,
+                                                 const Vec3& m_d) const {
+  std::vector<Vec3> out;
+  const double pi = std::numbers::pi;
+  const double phi_q = wedge.Azimuth(q);
+  double phi_a, phi_b;  // the shadow region seen from q (DESIGN §5.1)
+  if (phi_q < (wedge.n - 1) * pi) {
+    phi_a = phi_q + pi;
+    phi_b = wedge.n * pi;
+  } else if (phi_q > pi && phi_q <= wedge.n * pi) {
+    phi_a = 0;
+    phi_b = phi_q - pi;
+  } else {
+    return out;
+  }
+  const Vec3 d_in = (m_d - q).normalized();
+  const double cos_beta = d_in.dot(wedge.e_z);  // Keller's cone: d_out · e_z = d_in · e_z (Eq. 1)
+  const double sin_beta = std::sqrt(std::max(0.0, 1 - cos_beta * cos_beta));
+  for (int p = 1; p <= options_.N_d; ++p) {
+    const double phi = phi_a + p * (phi_b - phi_a) / (options_.N_d + 1);
+    out.push_back(cos_beta * wedge.e_z +
+                  sin_beta * (std::cos(phi) * wedge.t1 + std::sin(phi) * wedge.n1));
+  }
+  return out;
+}
+
+void BackwardTracer::TraceRay(const Vec3& origin, const Vec3& direction, double start_length,
+                              int order, int diffractions, RayKind kind, int parent, int wedge,
+                              RayPathTree* tree, TraceCounts* counts) const {
+  const double remaining = options_.max_length_m - start_length;
+  if (!(remaining > 0)) return;
+  const std::optional<Hit> hit = caster_->ClosestHit({origin, direction, 1e-4, remaining});
+  const double t = hit ? hit->distance : remaining;
+  const int index = static_cast<int>(tree->segments.size());
+  tree->segments.push_back({origin, origin + t * direction, start_length, kind, parent, wedge});
+  if (counts) {
+    if (kind == RayKind::kPrimary) ++counts->direct;
+    if (kind == RayKind::kReflection) ++counts->reflection;
+    if (kind == RayKind::kDiffraction) ++counts->diffraction;
+  }
+  if (order >= options_.max_order) return;
+  if (options_.N_d > 0 && diffractions < options_.max_diffractions) {
+    for (const DiffractionPoint& dp : Diffractions(origin, direction, t, wedge)) {
+      const Wedge& w = wedges_[dp.wedge];
+      const double length = start_length + (dp.m_d - origin).norm();
+      // Children start 1 mm off the edge, into the air, so they do not hit its own faces.
+      const Vec3 start = dp.m_d + 1e-3 * w.Bisector();
+      for (const Vec3& d_out : ConeDirections(w, origin, dp.m_d))
+        TraceRay(start, d_out, length, order + 1, diffractions + 1, RayKind::kDiffraction, index,
+                 dp.wedge, tree, counts);
+    }
+  }
+  if (hit) {
+    const Vec3 reflected = direction - 2.0 * direction.dot(hit->normal) * hit->normal;
+    TraceRay(hit->point + 1e-4 * hit->normal, reflected, start_length + t, order + 1,
+             diffractions, RayKind::kReflection, index, -1, tree, counts);
+  }
+}
+
+std::vector<RayPathTree> BackwardTracer::Trace(const Vec3& array,
+                                               const std::vector<WorldDirection>& directions,
+                                               TraceCounts* counts) const {
+  std::vector<RayPathTree> trees;
+  for (const WorldDirection& arrival : MergeArrivals(directions)) {
+    RayPathTree tree;
+    tree.direction = arrival.direction;
+    tree.energy = arrival.energy;
+    TraceRay(array, arrival.direction, 0.0, 0, 0, RayKind::kPrimary, -1, -1, &tree, counts);
+    trees.push_back(std::move(tree));
+  }
+  return trees;
+}
+
+}  // namespace diffloc

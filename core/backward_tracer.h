@@ -1,0 +1,113 @@
+// diffloc: diffraction-aware backward acoustic ray tracing (paper Sec. 3.2–3.3, DESIGN §5.1).
+//
+// From the array, one primary ray per distinct arrival goes back the way the sound came; at a
+// surface it reflects, and where it passes close to a wedge it spawns N_d diffraction rays on
+// Keller's cone into the wedge's shadow region. Every ray is a segment of a ray-path tree; the
+// source is where the trees of different arrivals meet (the particle filter finds that).
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/mesh.h"
+#include "core/ray_caster.h"
+#include "core/wedge.h"
+#include "core/wedge_index.h"
+
+namespace diffloc {
+
+struct TracerOptions {
+  double theta_merge_deg = 10.0;  // θ_merge: directions closer than this form one arrival
+  int max_arrivals = 32;          // strongest clusters kept per window
+  int N_d = 5;                    // N_d: diffraction rays per diffraction (0: RA-SSL)
+  double v_th = 0.95;             // v_th: diffractability threshold on v_d = cos θ_D
+  int max_order = 3;              // reflections + diffractions per path
+  int max_diffractions = 2;       // diffractions per path
+  double max_length_m = 20.0;     // path length budget
+  WedgeOptions wedges;            // θ_W for the wedges of the localizer's mesh
+
+  bool IsValid(std::string* error) const;
+};
+
+enum class RayKind { kPrimary, kReflection, kDiffraction };
+
+// One ray of a tree: the segment origin → end, `start_length` metres along the path from the
+// array at its origin.
+struct RaySegment {
+  Vec3 origin = Vec3::Zero();
+  Vec3 end = Vec3::Zero();
+  double start_length = 0;
+  RayKind kind = RayKind::kPrimary;
+  int parent = -1;  // index of the parent segment in the tree, -1 for the primary ray
+  int wedge = -1;   // for a diffraction ray, the wedge it left
+};
+
+// The ray-path tree R_n of one arrival.
+struct RayPathTree {
+  Vec3 direction = Vec3::UnitX();  // world frame, towards where the sound came from
+  double energy = 0;               // summed E of the merged directions
+  std::vector<RaySegment> segments;
+};
+
+struct TraceCounts {
+  int direct = 0;       // primary rays
+  int reflection = 0;
+  int diffraction = 0;
+};
+
+// An observed direction in the world frame with its energy.
+struct WorldDirection {
+  Vec3 direction = Vec3::UnitX();
+  double energy = 1.0;
+};
+
+// A ray's diffraction at one wedge: where (m_d) and how well (v_d = cos θ_D).
+struct DiffractionPoint {
+  int wedge = -1;
+  Vec3 m_d = Vec3::Zero();
+  double v_d = 0;
+};
+
+class BackwardTracer {
+ public:
+  // Extracts the wedges of `mesh` (whose normals face the air) and builds the ray caster and the
+  // wedge index. Throws InputError for invalid options.
+  BackwardTracer(const Mesh& mesh, const TracerOptions& options);
+
+  // Merges the window's directions into arrivals (strongest first; a direction joins the first
+  // cluster whose mean lies within θ_merge) and traces one tree per arrival from `array`.
+  std::vector<RayPathTree> Trace(const Vec3& array, const std::vector<WorldDirection>& directions,
+                                 TraceCounts* counts = nullptr) const;
+
+  // The merge step alone: (mean direction, summed energy) per cluster, strongest first.
+  std::vector<WorldDirection> MergeArrivals(const std::vector<WorldDirection>& directions) const;
+
+  // The diffraction condition (DESIGN §5.1) for the segment q → q + t·d (t = distance to the
+  // surface it hits, or its length budget): every wedge, other than `exclude`, with v_d ≥ v_th,
+  // m_d inside the edge, not behind the hit surface and visible from q.
+  std::vector<DiffractionPoint> Diffractions(const Vec3& q, const Vec3& d, double t,
+                                             int exclude) const;
+
+  // The N_d directions on Keller's cone at m_d (same angle to the edge as q → m_d), azimuths
+  // spread evenly strictly inside the wedge's shadow region seen from q; empty when q sees no
+  // shadow region.
+  std::vector<Vec3> ConeDirections(const Wedge& wedge, const Vec3& q, const Vec3& m_d) const;
+
+  const std::vector<Wedge>& wedges() const { return wedges_; }
+  const TracerOptions& options() const { return options_; }
+  const RayCaster& caster() const { return *caster_; }
+
+ private:
+  void TraceRay(const Vec3& origin, const Vec3& direction, double start_length, int order,
+                int diffractions, RayKind kind, int parent, int wedge, RayPathTree* tree,
+                TraceCounts* counts) const;
+
+  TracerOptions options_;
+  std::vector<Wedge> wedges_;
+  std::unique_ptr<WedgeIndex> index_;
+  std::unique_ptr<RayCaster> caster_;
+};
+
+}  // namespace diffloc

@@ -1,0 +1,101 @@
+#include "core/localizer.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace diffloc {
+
+bool LocalizerOptions::IsValid(std::string* error) const {
+  if (!std::isfinite(window_s) || !(window_s > 0)) {
+    if (error) *error = "window must be positive";
+    return false;
+  }
+  return tracer.IsValid(error) && filter.IsValid(error);
+}
+
+namespace {
+const LocalizerOptions& Checked(const LocalizerOptions& options) {
+  std::string why;
+  if (!options.IsValid(&why)) throw InputError("localizer options: " + why);
+  return options;
+}
+}  // namespace
+
+Localizer::Localizer(const Mesh& mesh, const LocalizerOptions& options)
+    : options_(Checked(options)),
+      tracer_(mesh, options.tracer),
+      filter_(mesh.Bounds(), tracer_.caster(), options.filter, options.seed) {
+  if (mesh.Empty()) throw InputError("localizer: the mesh has no triangles");
+}
+
+WindowEstimate Localizer::Step(double t, const Vec3& array,
+                               const std::vector<WorldDirection>& directions) {
+  WindowEstimate out;
+  out.t = t;
+  if (directions.empty()) return out;  // silence: no estimate, particles untouched
+  out.has_observations = true;
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<RayPathTree> trees = tracer_.Trace(array, directions, &out.counts);
+  const auto t1 = std::chrono::steady_clock::now();
+  const FilterEstimate estimate = filter_.Update(trees, array);
+  const auto t2 = std::chrono::steady_clock::now();
+  out.converged = estimate.converged;
+  out.position = estimate.mean;
+  out.gv = estimate.gv;
+  out.trace_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
+  out.filter_ms = std::chrono::duration<double, std::milli>(t2 - t1).count();
+  return out;
+}
+
+std::vector<WindowEstimate> Localizer::Run(const std::vector<OdasHop>& hops, const Trajectory& poses) {
+  std::vector<WindowEstimate> out;
+  if (hops.empty()) return out;
+  if (!poses.Covers(hops.front().time_s, hops.back().time_s, 0.05)) {
+    std::ostringstream msg;
+    msg << "the poses (" << poses.Begin() << " .. " << poses.End()
+        << " s) do not cover the observations (" << hops.front().time_s << " .. "
+        << hops.back().time_s << " s)";
+    throw InputError(msg.str());
+  }
+  const double W = options_.window_s;
+  const long long windows = static_cast<long long>(std::floor(hops.back().time_s / W)) + 1;
+  std::size_t h = 0;
+  for (long long k = 0; k < windows; ++k) {
+    const double begin = k * W, end = (k + 1) * W;
+    std::vector<WorldDirection> directions;
+    for (; h < hops.size() && hops[h].time_s < end - 1e-12; ++h) {
+      if (hops[h].time_s < begin - 1e-12) continue;
+      const Pose pose = poses.At(hops[h].time_s, 0.05);
+      for (const ArrayDirection& d : hops[h].directions)
+        directions.push_back({pose.orientation * d.direction, d.energy});
+    }
+    const double centre = begin + 0.5 * W;
+    const double clamped = poses.IsFixed() ? centre : std::clamp(centre, poses.Begin(), poses.End());
+    out.push_back(Step(centre, poses.At(clamped).position, directions));
+  }
+  return out;
+}
+
+std::string EstimatesToCsv(const std::vector<WindowEstimate>& estimates) {
+  std::string csv = "t,x,y,z,converged,gv,n_direct,n_reflection,n_diffraction,trace_ms,filter_ms\n";
+  char line[320];
+  for (const WindowEstimate& e : estimates) {
+    if (e.converged) {
+      std::snprintf(line, sizeof line, "%.3f,%.4f,%.4f,%.4f,1,%.6g,%d,%d,%d,%.4f,%.4f\n", e.t,
+                    e.position.x(), e.position.y(), e.position.z(), e.gv, e.counts.direct,
+                    e.counts.reflection, e.counts.diffraction, e.trace_ms, e.filter_ms);
+    } else {
+      std::snprintf(line, sizeof line, "%.3f,,,,0,%.6g,%d,%d,%d,%.4f,%.4f\n", e.t, e.gv,
+                    e.counts.direct, e.counts.reflection, e.counts.diffraction, e.trace_ms,
+                    e.filter_ms);
+    }
+    csv += line;
+  }
+  return csv;
+}
+
+}  // namespace diffloc

@@ -1,0 +1,62 @@
+// diffloc: the localizer — per window, backward ray tracing then the particle filter
+// (DESIGN §5). It sees only what a real robot has: a mesh, poses and ODAS output.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/backward_tracer.h"
+#include "core/odas_reader.h"
+#include "core/particle_filter.h"
+#include "core/trajectory.h"
+
+namespace diffloc {
+
+struct LocalizerOptions {
+  double window_s = 0.2;  // the paper's 200 ms budget per estimate
+  std::uint64_t seed = 1;
+  TracerOptions tracer;
+  ParticleFilterOptions filter;
+
+  bool IsValid(std::string* error) const;
+};
+
+// One row of estimates.csv (DESIGN §8).
+struct WindowEstimate {
+  double t = 0;                  // window centre
+  bool has_observations = false;
+  bool converged = false;        // an estimate was reported
+  Vec3 position = Vec3::Zero();  // meaningful when converged
+  double gv = 0;
+  TraceCounts counts;
+  double trace_ms = 0, filter_ms = 0;  // measured, for the report only
+};
+
+class Localizer {
+ public:
+  // Precomputes the wedges of `mesh` (normals into the air). Throws InputError.
+  Localizer(const Mesh& mesh, const LocalizerOptions& options);
+
+  // One window: directions already in the world frame, the array at `array`.
+  WindowEstimate Step(double t, const Vec3& array, const std::vector<WorldDirection>& directions);
+
+  // Every window from 0 to the last hop. Each hop's directions are rotated into the world with
+  // the pose at its time; the array position is the pose at the window's centre. Throws
+  // InputError when the poses do not cover the observations.
+  std::vector<WindowEstimate> Run(const std::vector<OdasHop>& hops, const Trajectory& poses);
+
+  const BackwardTracer& tracer() const { return tracer_; }
+  const ParticleFilter& filter() const { return filter_; }
+
+ private:
+  LocalizerOptions options_;
+  BackwardTracer tracer_;
+  ParticleFilter filter_;
+};
+
+// estimates.csv: t,x,y,z,converged,gv,n_direct,n_reflection,n_diffraction,trace_ms,filter_ms;
+// x, y, z empty for windows without an estimate.
+std::string EstimatesToCsv(const std::vector<WindowEstimate>& estimates);
+
+}  // namespace diffloc

@@ -1,0 +1,125 @@
+#include "core/particle_filter.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "core/error.h"
+#include "core/free_space.h"
+
+namespace diffloc {
+
+bool ParticleFilterOptions::IsValid(std::string* error) const {
+  auto fail = [&](const std::string& why) {
+    if (error) *error = why;
+    return false;
+  };
+  if (N_p < 1 || N_p > 1000000) return fail("N_p must be in [1, 1e6]");
+  for (double v : {sigma_m, sigma_w, sigma_c})
+    if (!std::isfinite(v) || !(v > 0)) return fail("sigma_m, sigma_w and sigma_c must be positive");
+  if (!std::isfinite(sigma_theta_deg) || sigma_theta_deg < 0 || sigma_theta_deg >= 90)
+    return fail("sigma_theta must be in [0, 90) degrees");
+  if (!std::isfinite(r_0) || r_0 < 0) return fail("r_0 must be non-negative");
+  if (!std::isfinite(recovery_fraction) || recovery_fraction < 0 || recovery_fraction > 1)
+    return fail("recovery_fraction must be in [0, 1]");
+  if (!std::isfinite(box_margin) || box_margin < 0) return fail("box_margin must be non-negative");
+  return true;
+}
+
+ParticleFilter::ParticleFilter(const Box3& bounds, const RayCaster& caster,
+                               const ParticleFilterOptions& options, std::uint64_t seed)
+    : caster_(caster), options_(options),
+      tan_sigma_theta_(std::tan(options.sigma_theta_deg * std::numbers::pi / 180.0)), rng_(seed) {
+  std::string why;
+  if (!options.IsValid(&why)) throw InputError("particle filter options: " + why);
+  box_ = Box3(bounds.min() + Vec3::Constant(options.box_margin),
+              bounds.max() - Vec3::Constant(options.box_margin));
+  if (box_.isEmpty() || !(box_.sizes().minCoeff() > 0))
+    throw InputError("particle filter: the mesh's bounds are too small for the particles");
+}
+
+Vec3 ParticleFilter::DrawUniform(const Vec3& array) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Vec3 x;
+  for (int attempt = 0; attempt < 10000; ++attempt) {
+    for (int k = 0; k < 3; ++k) x[k] = box_.min()[k] + u(rng_) * box_.sizes()[k];
+    if ((x - array).norm() >= options_.r_0 && InFreeSpace(caster_, x)) return x;
+  }
+  return x;  // a mesh with (almost) no free space: keep the last draw rather than hang
+}
+
+void ParticleFilter::KeepAwayFromArray(Vec3* x, const Vec3& array) const {
+  const Vec3 r = *x - array;
+  const double d = r.norm();
+  if (d < options_.r_0) *x = array + (d > 1e-9 ? Vec3(r / d) : Vec3::UnitX()) * options_.r_0;
+  for (int k = 0; k < 3; ++k) (*x)[k] = std::clamp((*x)[k], box_.min()[k], box_.max()[k]);
+}
+
+double ParticleFilter::Weight(const Vec3& x, const std::vector<RayPathTree>& trees) const {
+  double w = 0;
+  for (const RayPathTree& tree : trees) {
+    double best = 0;
+    for (const RaySegment& s : tree.segments) {
+      const Vec3 d = s.end - s.origin;
+      const double len2 = d.squaredNorm();
+      const double along = len2 > 0 ? std::clamp((x - s.origin).dot(d) / len2, 0.0, 1.0) : 0.0;
+      const Vec3 foot = s.origin + along * d;
+      const double dist2 = (x - foot).squaredNorm();
+      const double ell = s.start_length + along * std::sqrt(len2);
+      const double sigma = options_.sigma_w + ell * tan_sigma_theta_;
+      best = std::max(best, std::exp(-dist2 / (2.0 * sigma * sigma)));
+    }
+    w += best;
+  }
+  return w;
+}
+
+FilterEstimate ParticleFilter::Update(const std::vector<RayPathTree>& trees, const Vec3& array) {
+  if (particles_.empty()) {
+    particles_.resize(options_.N_p);
+    for (Vec3& x : particles_) x = DrawUniform(array);
+  }
+  // 1. Move.
+  std::normal_distribution<double> motion(0.0, options_.sigma_m);
+  for (Vec3& x : particles_) {
+    x += Vec3(motion(rng_), motion(rng_), motion(rng_));
+    KeepAwayFromArray(&x, array);
+  }
+  // 2. Weigh.
+  std::vector<double> w(particles_.size());
+  double total = 0;
+  for (std::size_t i = 0; i < particles_.size(); ++i) total += (w[i] = Weight(particles_[i], trees));
+  if (!(total > 0)) {
+    std::fill(w.begin(), w.end(), 1.0 / w.size());
+  } else {
+    for (double& x : w) x /= total;
+  }
+  // 3. Converge: weighted mean, covariance, generalized variance.
+  FilterEstimate estimate;
+  for (std::size_t i = 0; i < particles_.size(); ++i) estimate.mean += w[i] * particles_[i];
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    const Vec3 r = particles_[i] - estimate.mean;
+    cov += w[i] * r * r.transpose();
+  }
+  estimate.gv = cov.determinant();
+  estimate.converged = estimate.gv < options_.sigma_c;
+  // 4. Resample (systematic), then replace a fraction by uniform particles.
+  std::vector<Vec3> next;
+  next.reserve(particles_.size());
+  const double step = 1.0 / particles_.size();
+  double u = std::uniform_real_distribution<double>(0.0, step)(rng_);
+  double cumulative = w[0];
+  std::size_t i = 0;
+  for (std::size_t k = 0; k < particles_.size(); ++k) {
+    while (u > cumulative && i + 1 < particles_.size()) cumulative += w[++i];
+    next.push_back(particles_[i]);
+    u += step;
+  }
+  particles_ = std::move(next);
+  const int replace = static_cast<int>(std::round(options_.recovery_fraction * particles_.size()));
+  std::uniform_int_distribution<std::size_t> pick(0, particles_.size() - 1);
+  for (int k = 0; k < replace; ++k) particles_[pick(rng_)] = DrawUniform(array);
+  return estimate;
+}
+
+}  // namespace diffloc

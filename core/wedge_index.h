@@ -1,0 +1,30 @@
+// diffloc: a uniform grid over wedges, so that a ray's diffraction test looks only at the
+// wedges near it (DESIGN §10: no scan of every wedge for every ray on a mesh with thousands).
+#pragma once
+
+#include <vector>
+
+#include "core/wedge.h"
+
+namespace diffloc {
+
+class WedgeIndex {
+ public:
+  // Cells of `cell_m` metres over the wedges' bounds; each wedge is listed in every cell its
+  // segment's bounding box touches.
+  explicit WedgeIndex(const std::vector<Wedge>& wedges, double cell_m = 0.5);
+
+  // Indices of the wedges whose cells meet the box, each once, in increasing order.
+  std::vector<int> Query(const Box3& box) const;
+  std::size_t size() const { return num_wedges_; }
+
+ private:
+  Eigen::Vector3i Cell(const Vec3& p) const;
+  Box3 bounds_;
+  double cell_ = 0.5;
+  Eigen::Vector3i dims_ = Eigen::Vector3i::Ones();
+  std::vector<std::vector<int>> cells_;
+  std::size_t num_wedges_ = 0;
+};
+
+}  // namespace diffloc
