@@ -21,8 +21,9 @@ target_link_libraries(diffloc PRIVATE diffloc::bench diffloc::warnings)
 
 if(DIFFLOC_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
-  add_executable(diffloc_microbench micro/geometry_benchmark.cpp micro/sim_benchmark.cpp)
-  target_link_libraries(diffloc_microbench PRIVATE diffloc::core diffloc::sim diffloc::scenarios
+  add_executable(diffloc_microbench micro/geometry_benchmark.cpp micro/sim_benchmark.cpp
+                 micro/localizer_benchmark.cpp)
+  target_link_libraries(diffloc_microbench PRIVATE diffloc::bench diffloc::core diffloc::sim diffloc::scenarios
                         benchmark::benchmark benchmark::benchmark_main diffloc::warnings)
   target_compile_definitions(diffloc_microbench PRIVATE
     DIFFLOC_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")

@@ -79,7 +79,7 @@ std::vector<OdasHop> ParseOdasSsl(const std::string& text, const std::string& or
     nlohmann::json object;
     try {
       object = nlohmann::json::parse(text.begin() + static_cast<long>(pos), text.begin() + static_cast<long>(end));
-    } catch (const nlohmann::json::parse_error& e) {
+    } catch (const nlohmann::json::exception& e) {  // syntax errors and number overflow
       throw InputError(where + "malformed JSON: " + e.what());
     }
     OdasHop hop;

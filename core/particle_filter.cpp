@@ -1,6 +1,7 @@
 #include "core/particle_filter.h"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "core/error.h"
@@ -54,23 +55,47 @@ void ParticleFilter::KeepAwayFromArray(Vec3* x, const Vec3& array) const {
   for (int k = 0; k < 3; ++k) (*x)[k] = std::clamp((*x)[k], box_.min()[k], box_.max()[k]);
 }
 
-double ParticleFilter::Weight(const Vec3& x, const std::vector<RayPathTree>& trees) const {
-  double w = 0;
-  for (const RayPathTree& tree : trees) {
-    double best = 0;
-    for (const RaySegment& s : tree.segments) {
+namespace {
+
+// A segment prepared for the weight: origin, direction, 1/|d|², |d|, the path length at its origin.
+struct PreparedSegment {
+  Vec3 origin, d;
+  double inv_len2, len, start_length;
+};
+
+std::vector<std::vector<PreparedSegment>> Prepare(const std::vector<RayPathTree>& trees) {
+  std::vector<std::vector<PreparedSegment>> out(trees.size());
+  for (std::size_t n = 0; n < trees.size(); ++n)
+    for (const RaySegment& s : trees[n].segments) {
       const Vec3 d = s.end - s.origin;
       const double len2 = d.squaredNorm();
-      const double along = len2 > 0 ? std::clamp((x - s.origin).dot(d) / len2, 0.0, 1.0) : 0.0;
-      const Vec3 foot = s.origin + along * d;
-      const double dist2 = (x - foot).squaredNorm();
-      const double ell = s.start_length + along * std::sqrt(len2);
-      const double sigma = options_.sigma_w + ell * tan_sigma_theta_;
-      best = std::max(best, std::exp(-dist2 / (2.0 * sigma * sigma)));
+      out[n].push_back({s.origin, d, len2 > 0 ? 1.0 / len2 : 0.0, std::sqrt(len2), s.start_length});
     }
-    w += best;
+  return out;
+}
+
+// Σ_n max_s exp(−dist²/(2σ(ℓ)²)) = Σ_n exp(−min_s dist²/(2σ(ℓ)²)): one exp per tree.
+double PreparedWeight(const Vec3& x, const std::vector<std::vector<PreparedSegment>>& trees,
+                      double sigma_w, double tan_sigma_theta) {
+  double w = 0;
+  for (const auto& tree : trees) {
+    double best = std::numeric_limits<double>::infinity();
+    for (const PreparedSegment& s : tree) {
+      const Vec3 r = x - s.origin;
+      const double along = std::clamp(r.dot(s.d) * s.inv_len2, 0.0, 1.0);
+      const double dist2 = (r - along * s.d).squaredNorm();
+      const double sigma = sigma_w + (s.start_length + along * s.len) * tan_sigma_theta;
+      best = std::min(best, dist2 / (2.0 * sigma * sigma));
+    }
+    if (best < 700) w += std::exp(-best);
   }
   return w;
+}
+
+}  // namespace
+
+double ParticleFilter::Weight(const Vec3& x, const std::vector<RayPathTree>& trees) const {
+  return PreparedWeight(x, Prepare(trees), options_.sigma_w, tan_sigma_theta_);
 }
 
 FilterEstimate ParticleFilter::Update(const std::vector<RayPathTree>& trees, const Vec3& array) {
@@ -85,9 +110,11 @@ FilterEstimate ParticleFilter::Update(const std::vector<RayPathTree>& trees, con
     KeepAwayFromArray(&x, array);
   }
   // 2. Weigh.
+  const auto prepared = Prepare(trees);
   std::vector<double> w(particles_.size());
   double total = 0;
-  for (std::size_t i = 0; i < particles_.size(); ++i) total += (w[i] = Weight(particles_[i], trees));
+  for (std::size_t i = 0; i < particles_.size(); ++i)
+    total += (w[i] = PreparedWeight(particles_[i], prepared, options_.sigma_w, tan_sigma_theta_));
   if (!(total > 0)) {
     std::fill(w.begin(), w.end(), 1.0 / w.size());
   } else {

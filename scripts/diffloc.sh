@@ -19,8 +19,10 @@ build() {  # build DIR [cmake options…]
 case "${1:-}" in
   main)
     build build/release -DCMAKE_BUILD_TYPE=Release -DDIFFLOC_BUILD_TESTS=OFF
-    # Until the benchmark suite exists, the main job prints the wedges of the paper's room.
-    build/release/bench/diffloc wedges --room paper --out results/wedges_paper.json
+    # The paper suite: every built-in scenario simulated, localized with RA-SSL and DA-SSL,
+    # scored; tables in results/.
+    build/release/bench/diffloc bench --out results \
+      --scenarios static-clap-nlos,static-speech-nlos,moving-clap,l-corridor-clap,two-rooms-speech,cluttered-clap
     ;;
   test)
     build build/test -DCMAKE_BUILD_TYPE=Release -DDIFFLOC_BUILD_TESTS=ON

@@ -11,6 +11,9 @@ add_executable(diffloc_tests
   propagation_paths_test.cpp
   scenario_test.cpp
   front_end_test.cpp
+  backward_tracer_test.cpp
+  localizer_test.cpp
+  readers_test.cpp
   wedge_test.cpp
 )
 target_link_libraries(diffloc_tests PRIVATE diffloc::bench diffloc::core diffloc::scenarios diffloc::sim

@@ -1,0 +1,74 @@
+// Google Benchmark: the localizer per 200 ms window of static-clap-nlos (reported, not asserted).
+#include <benchmark/benchmark.h>
+
+#include "bench/experiment.h"
+#include "core/localizer.h"
+#include "core/mesh_loader.h"
+#include "sim/odas_writer.h"
+
+namespace diffloc {
+namespace {
+
+// The windows with sound of static-clap-nlos, directions in the world frame (built once).
+struct Windows {
+  Mesh mesh;
+  Vec3 array;
+  std::vector<std::vector<WorldDirection>> windows;
+};
+
+const Windows& ClapWindows() {
+  static const Windows w = [] {
+    Windows out;
+    const Scenario s = LoadScenario("static-clap-nlos");
+    const SimulationResult sim = Simulate(s, TrueMesh(s));
+    const auto hops = ParseOdasSsl(WriteOdasSsl(sim.frames, 4), "bench", {});
+    out.mesh = LocalizerMesh(s);
+    out.array = sim.poses.front().position;
+    std::vector<WorldDirection> current;
+    long long window = 0;
+    for (const OdasHop& h : hops) {
+      const long long k = static_cast<long long>(h.time_s / 0.2);
+      if (k != window) {
+        if (!current.empty()) out.windows.push_back(current);
+        current.clear();
+        window = k;
+      }
+      for (const ArrayDirection& d : h.directions) current.push_back({d.direction, d.energy});
+    }
+    return out;
+  }();
+  return w;
+}
+
+void BM_TracePerWindow(benchmark::State& state) {
+  const Windows& w = ClapWindows();
+  TracerOptions options;
+  options.N_d = static_cast<int>(state.range(0));
+  const BackwardTracer tracer(w.mesh, options);
+  TraceCounts counts;
+  std::size_t i = 0, traced = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(tracer.Trace(w.array, w.windows[i++ % w.windows.size()], &counts));
+    ++traced;
+  }
+  state.counters["direct"] = static_cast<double>(counts.direct) / traced;
+  state.counters["reflection"] = static_cast<double>(counts.reflection) / traced;
+  state.counters["diffraction"] = static_cast<double>(counts.diffraction) / traced;
+}
+BENCHMARK(BM_TracePerWindow)->Arg(0)->Arg(5)->Unit(benchmark::kMicrosecond);
+
+void BM_FilterPerWindow(benchmark::State& state) {
+  const Windows& w = ClapWindows();
+  const BackwardTracer tracer(w.mesh, {});
+  std::vector<std::vector<RayPathTree>> trees;
+  for (const auto& dirs : w.windows) trees.push_back(tracer.Trace(w.array, dirs));
+  ParticleFilterOptions options;
+  options.N_p = static_cast<int>(state.range(0));
+  ParticleFilter filter(w.mesh.Bounds(), tracer.caster(), options, 1);
+  std::size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(filter.Update(trees[i++ % trees.size()], w.array));
+}
+BENCHMARK(BM_FilterPerWindow)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace diffloc
