@@ -14,6 +14,7 @@ add_executable(diffloc_tests
   backward_tracer_test.cpp
   localizer_test.cpp
   readers_test.cpp
+  accuracy_gate_test.cpp
   wedge_test.cpp
 )
 target_link_libraries(diffloc_tests PRIVATE diffloc::bench diffloc::core diffloc::scenarios diffloc::sim
