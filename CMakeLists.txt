@@ -19,6 +19,8 @@ find_package(assimp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET GLOBAL sndfile)
 
 # Warnings for our own code only; third-party headers are included as SYSTEM by their targets.
 add_library(diffloc_warnings INTERFACE)

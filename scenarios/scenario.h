@@ -19,8 +19,9 @@
 namespace diffloc {
 
 struct SourceSpec {
-  std::string signal = "clap";  // a signal class (sim/source_signal.h)
-  std::optional<double> level_db;  // overrides the class's level at 1 m
+  std::string signal = "clap";  // a signal class (sim/source_signal.h), or "wav"
+  std::filesystem::path wav;    // with signal: wav, the recording (looped over the duration)
+  std::optional<double> level_db;  // overrides the class's level at 1 m (required for wav)
   ActivityOptions activity;
   Track track;
 };

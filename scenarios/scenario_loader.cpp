@@ -162,8 +162,19 @@ Scenario ParseScenario(const std::string& text, const std::string& origin,
     YamlMap src = top.Map("source");
     top.Require(top.Has("source"), "source", "a scenario needs a source");
     std::vector<std::string> signals = SignalClassNames();
+    signals.push_back("wav");
     s.source.signal = src.String("signal", s.source.signal, signals);
     if (src.Has("level_db")) s.source.level_db = src.Number("level_db", 0);
+    if (s.source.signal == "wav") {
+      const std::string file = src.String("wav", "");
+      src.Require(!file.empty(), "wav", "signal: wav needs the recording's file");
+      s.source.wav = std::filesystem::path(file).is_absolute() ? std::filesystem::path(file) : base_dir / file;
+      src.Require(std::filesystem::exists(s.source.wav), "wav", "no such file: " + s.source.wav.string());
+      src.Require(s.source.level_db.has_value(), "level_db",
+                  "a recording needs its level at 1 m (dB SPL): the file's digital level is not one");
+    } else {
+      src.Require(!src.Has("wav"), "wav", "only with signal: wav");
+    }
     s.source.track = ReadTrack(src, "source");
     s.source.activity = ReadActivity(src.Map("activity"));
     src.Finish();
@@ -346,6 +357,7 @@ std::string ScenarioToYaml(const Scenario& s) {
   const ActivityOptions& a = s.source.activity;
   out << YAML::Key << "source" << YAML::Value << YAML::BeginMap << YAML::Key << "signal"
       << YAML::Value << s.source.signal;
+  if (!s.source.wav.empty()) out << YAML::Key << "wav" << YAML::Value << s.source.wav.string();
   if (s.source.level_db) out << YAML::Key << "level_db" << YAML::Value << *s.source.level_db;
   track(s.source.track);
   out << YAML::Key << "activity" << YAML::Value << YAML::BeginMap << YAML::Key << "clap_period_s"

@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "core/mesh_export.h"
 #include "core/ray_caster.h"
+#include "sim/wav_source.h"
 
 namespace diffloc {
 
@@ -25,13 +26,20 @@ RobotPose RobotPoseAt(const Scenario& scenario, double t) {
 SimulationResult Simulate(const Scenario& scenario, const Mesh& true_mesh) {
   ValidateScenarioGeometry(scenario, true_mesh);
   SignalClass signal;
-  if (!FindSignalClass(scenario.source.signal, &signal))
-    throw InputError(scenario.file.string() + ": source.signal: unknown signal class");
+  std::optional<Activity> activity;
+  if (scenario.source.signal == "wav") {
+    const WavAnalysis wav = AnalyzeWav(scenario.source.wav);
+    signal = {"wav", wav.profile_db, 0.0};
+    activity.emplace(wav.active, wav.duration_s, scenario.duration_s);
+  } else {
+    if (!FindSignalClass(scenario.source.signal, &signal))
+      throw InputError(scenario.file.string() + ": source.signal: unknown signal class");
+    activity.emplace(scenario.source.signal, scenario.duration_s, scenario.source.activity,
+                     scenario.seed);
+  }
   if (scenario.source.level_db) signal.level_db = *scenario.source.level_db;
   const PathFinder finder(true_mesh, scenario.MakePathOptions());
   const GeometricFrontEnd front_end(scenario.geometric, signal);
-  const Activity activity(scenario.source.signal, scenario.duration_s, scenario.source.activity,
-                          scenario.seed);
   std::mt19937_64 rng(scenario.seed);
 
   SimulationResult result;
@@ -43,7 +51,7 @@ SimulationResult Simulate(const Scenario& scenario, const Mesh& true_mesh) {
   bool have_paths = false;
   for (long long h = 0; h < hops; ++h) {
     const double t = h * hop;
-    const bool active = activity.Active(t);
+    const bool active = activity->Active(t);
     const Vec3 source = scenario.source.track.At(t);
     const RobotPose pose = RobotPoseAt(scenario, t);
     if (active && (!have_paths || (moving && t - paths_time >= scenario.simulation.path_update_s))) {

@@ -7,7 +7,8 @@ add_library(diffloc_sim STATIC
   paths_json.cpp
   source_signal.cpp
   track.cpp
+  wav_source.cpp
   utd.cpp
 )
 add_library(diffloc::sim ALIAS diffloc_sim)
-target_link_libraries(diffloc_sim PUBLIC diffloc::core PRIVATE diffloc::warnings)
+target_link_libraries(diffloc_sim PUBLIC diffloc::core PRIVATE PkgConfig::SNDFILE diffloc::warnings)

@@ -62,6 +62,14 @@ Activity::Activity(const std::string& signal, double duration_s, const ActivityO
   }
 }
 
+Activity::Activity(const std::vector<std::pair<double, double>>& recording, double period_s,
+                   double duration_s) {
+  if (!(period_s > 0)) return;
+  for (double offset = 0; offset < duration_s; offset += period_s)
+    for (const auto& [a, b] : recording)
+      if (offset + a < duration_s) intervals_.push_back({offset + a, std::min(duration_s, offset + b)});
+}
+
 bool Activity::Active(double t) const {
   auto it = std::upper_bound(intervals_.begin(), intervals_.end(), t,
                              [](double x, const std::pair<double, double>& iv) { return x < iv.first; });

@@ -48,6 +48,9 @@ class Activity {
   // `clap` bursts, or speech spurts drawn from `seed`; `always` for a continuous source.
   Activity(const std::string& signal, double duration_s, const ActivityOptions& options,
            std::uint64_t seed);
+  // A recording's active intervals over `period_s` seconds, repeated to fill `duration_s`.
+  Activity(const std::vector<std::pair<double, double>>& recording, double period_s,
+           double duration_s);
   bool Active(double t) const;
   const std::vector<std::pair<double, double>>& intervals() const { return intervals_; }
 

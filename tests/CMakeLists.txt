@@ -15,10 +15,11 @@ add_executable(diffloc_tests
   localizer_test.cpp
   readers_test.cpp
   accuracy_gate_test.cpp
+  wav_source_test.cpp
   wedge_test.cpp
 )
 target_link_libraries(diffloc_tests PRIVATE diffloc::bench diffloc::core diffloc::scenarios diffloc::sim
-                      GTest::gtest_main diffloc::warnings)
+                      GTest::gtest_main PkgConfig::SNDFILE diffloc::warnings)
 target_compile_definitions(diffloc_tests PRIVATE
   DIFFLOC_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
 gtest_discover_tests(diffloc_tests DISCOVERY_TIMEOUT 60)

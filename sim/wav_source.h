@@ -1,0 +1,27 @@
+// diffloc: a recorded source signal (WAV) as the geometric front end needs it — its band energy
+// profile and when it sounds (DESIGN §6.3).
+#pragma once
+
+#include <filesystem>
+#include <utility>
+#include <vector>
+
+#include "sim/bands.h"
+
+namespace diffloc {
+
+struct WavAnalysis {
+  BandArray profile_db{};  // octave-band energy relative to the strongest band (dB)
+  // Intervals [start, end) in seconds over the file where the signal sounds: 8 ms frames whose
+  // level is within `dynamic_range_db` of the loudest frame.
+  std::vector<std::pair<double, double>> active;
+  double duration_s = 0;
+  int sample_rate = 0;
+};
+
+// Reads any format libsndfile reads (channels are averaged), filters it into the 8 octave bands
+// (second-order band-pass per band; bands at or above Nyquist get −120 dB) and finds its active
+// frames. Throws InputError naming the file for a missing, unreadable, empty or silent file.
+WavAnalysis AnalyzeWav(const std::filesystem::path& path, double dynamic_range_db = 30.0);
+
+}  // namespace diffloc
