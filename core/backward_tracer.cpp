@@ -9,10 +9,7 @@
 namespace diffloc {
 
 bool TracerOptions::IsValid(std::string* error) const {
-  auto fail = [&](const std::string& why) {
-    if (error) *error = why;
-    return false;
-  };
+  auto fail = [&](const std::string& why) { return InvalidBecause(error, why); };
   if (!std::isfinite(theta_merge_deg) || theta_merge_deg < 0 || theta_merge_deg >= 90)
     return fail("theta_merge must be in [0, 90) degrees");
   if (max_arrivals < 1) return fail("max_arrivals must be at least 1");

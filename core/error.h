@@ -15,4 +15,11 @@ class InputError : public std::runtime_error {
   explicit InputError(const std::string& message) : std::runtime_error(message) {}
 };
 
+// For the `IsValid(std::string* error)` of every options struct: stores `why` in *error (when
+// error is not null) and returns false.
+inline bool InvalidBecause(std::string* error, const std::string& why) {
+  if (error) *error = why;
+  return false;
+}
+
 }  // namespace diffloc

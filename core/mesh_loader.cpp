@@ -13,10 +13,7 @@
 namespace diffloc {
 
 bool MeshLoadOptions::IsValid(std::string* error) const {
-  auto fail = [&](const std::string& why) {
-    if (error) *error = why;
-    return false;
-  };
+  auto fail = [&](const std::string& why) { return InvalidBecause(error, why); };
   if (!std::isfinite(scale) || !(scale > 0)) return fail("mesh scale must be a positive number");
   if (!std::isfinite(clean.weld_tolerance_m) || clean.weld_tolerance_m < 0)
     return fail("weld tolerance must be a non-negative number of metres");

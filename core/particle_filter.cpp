@@ -10,10 +10,7 @@
 namespace diffloc {
 
 bool ParticleFilterOptions::IsValid(std::string* error) const {
-  auto fail = [&](const std::string& why) {
-    if (error) *error = why;
-    return false;
-  };
+  auto fail = [&](const std::string& why) { return InvalidBecause(error, why); };
   if (N_p < 1 || N_p > 1000000) return fail("N_p must be in [1, 1e6]");
   for (double v : {sigma_m, sigma_w, sigma_c})
     if (!std::isfinite(v) || !(v > 0)) return fail("sigma_m, sigma_w and sigma_c must be positive");

@@ -31,10 +31,7 @@ Vec3 Wedge::Bisector() const {
 }
 
 bool WedgeOptions::IsValid(std::string* error) const {
-  auto fail = [&](const std::string& why) {
-    if (error) *error = why;
-    return false;
-  };
+  auto fail = [&](const std::string& why) { return InvalidBecause(error, why); };
   if (!std::isfinite(theta_W_deg) || theta_W_deg < 0 || theta_W_deg >= 180)
     return fail("theta_W must be in [0, 180) degrees");
   if (!std::isfinite(merge_direction_deg) || merge_direction_deg < 0 || merge_direction_deg >= 90)

@@ -33,10 +33,7 @@ bool BoxRoom::InAir(const Vec3& p) const {
 }
 
 bool BoxRoom::IsValid(std::string* error) const {
-  auto fail = [&](const std::string& why) {
-    if (error) *error = why;
-    return false;
-  };
+  auto fail = [&](const std::string& why) { return InvalidBecause(error, why); };
   if (!std::isfinite(size.z()) || !(size.z() > 0)) return fail("room height must be positive");
   if (footprint.empty() && (!size.allFinite() || !(size.minCoeff() > 0)))
     return fail("room size must be positive");
@@ -115,10 +112,7 @@ std::vector<std::string> BuiltinRoomNames() {
 }
 
 bool ReconstructionOptions::IsValid(std::string* error) const {
-  auto fail = [&](const std::string& why) {
-    if (error) *error = why;
-    return false;
-  };
+  auto fail = [&](const std::string& why) { return InvalidBecause(error, why); };
   if (!std::isfinite(grid_m) || !(grid_m > 0)) return fail("reconstruction grid must be positive");
   if (!std::isfinite(jitter_sigma_m) || jitter_sigma_m < 0)
     return fail("reconstruction jitter must be non-negative");

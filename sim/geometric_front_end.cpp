@@ -1,4 +1,5 @@
 #include "sim/geometric_front_end.h"
+#include "core/error.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,10 +8,7 @@
 namespace diffloc {
 
 bool GeometricFrontEndOptions::IsValid(std::string* error) const {
-  auto fail = [&](const std::string& why) {
-    if (error) *error = why;
-    return false;
-  };
+  auto fail = [&](const std::string& why) { return InvalidBecause(error, why); };
   if (!std::isfinite(hop_s) || !(hop_s > 0)) return fail("hop_s must be positive");
   if (max_directions < 1 || max_directions > 32) return fail("max_directions must be in [1, 32]");
   if (!std::isfinite(noise_level_db)) return fail("noise_level_db must be a number");

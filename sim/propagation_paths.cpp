@@ -10,10 +10,7 @@
 namespace diffloc {
 
 bool PathOptions::IsValid(std::string* error) const {
-  auto fail = [&](const std::string& why) {
-    if (error) *error = why;
-    return false;
-  };
+  auto fail = [&](const std::string& why) { return InvalidBecause(error, why); };
   if (max_order < 0 || max_order > 6) return fail("max_order must be in [0, 6]");
   if (max_diffractions < 0 || max_diffractions > 2) return fail("max_diffractions must be in [0, 2]");
   if (!std::isfinite(speed_of_sound) || !(speed_of_sound > 0))

@@ -1,4 +1,5 @@
 #include "sim/source_signal.h"
+#include "core/error.h"
 
 #include <algorithm>
 #include <cmath>
@@ -30,10 +31,7 @@ bool FindSignalClass(const std::string& name, SignalClass* out) {
 std::vector<std::string> SignalClassNames() { return {"clap", "speech_male"}; }
 
 bool ActivityOptions::IsValid(std::string* error) const {
-  auto fail = [&](const std::string& why) {
-    if (error) *error = why;
-    return false;
-  };
+  auto fail = [&](const std::string& why) { return InvalidBecause(error, why); };
   for (double v : {clap_period_s, clap_burst_s, talk_min_s, talk_max_s, pause_min_s, pause_max_s})
     if (!std::isfinite(v) || !(v > 0)) return fail("activity durations must be positive");
   if (!std::isfinite(start_s) || start_s < 0) return fail("activity start must be non-negative");

@@ -1,4 +1,5 @@
 #include "sim/track.h"
+#include "core/error.h"
 
 #include <cmath>
 
@@ -36,10 +37,7 @@ Vec3 Track::Heading(double t) const {
 }
 
 bool Track::IsValid(std::string* error) const {
-  auto fail = [&](const std::string& why) {
-    if (error) *error = why;
-    return false;
-  };
+  auto fail = [&](const std::string& why) { return InvalidBecause(error, why); };
   if (waypoints.empty()) return fail("a track needs at least one point");
   for (const Vec3& p : waypoints)
     if (!p.allFinite()) return fail("track points must be finite");
