@@ -24,7 +24,8 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
   if (!known)
     for (const CLI::App* sub : app.get_subcommands({})) known |= sub->get_name() == argv[1];
   if (!known) {
-    err << "diffloc: error: unknown command '" << argv[1] << "'\n(run 'diffloc --help' for the commands)\n";
+    err << "diffloc: error: unknown command '" << argv[1]
+        << "'\n(run 'diffloc --help' for the commands)\n";
     return 2;
   }
   try {

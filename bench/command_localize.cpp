@@ -21,7 +21,8 @@ struct LocalizeArgs {
 };
 
 int RunLocalize(const LocalizeArgs& args, CommandIo io) {
-  if (args.poses.empty() == args.pose.empty()) throw InputError("give exactly one of --poses FILE and --pose x,y,z[,qx,qy,qz,qw]");
+  if (args.poses.empty() == args.pose.empty())
+    throw InputError("give exactly one of --poses FILE and --pose x,y,z[,qx,qy,qz,qw]");
   LocalizerOptions options;
   OdasReadOptions odas;
   if (!args.params.empty()) LoadLocalizerParams(args.params, &options, &odas);
@@ -41,7 +42,8 @@ int RunLocalize(const LocalizeArgs& args, CommandIo io) {
   const std::vector<OdasHop> hops = ReadOdasSsl(args.observations, odas);
   MeshLoadOptions mesh_options;
   mesh_options.scale = args.scale;
-  mesh_options.orientation.interior_point = poses.At(poses.IsFixed() ? 0.0 : poses.Begin()).position;
+  mesh_options.orientation.interior_point =
+      poses.At(poses.IsFixed() ? 0.0 : poses.Begin()).position;
   const Mesh mesh = LoadMesh(args.mesh, mesh_options);
   Localizer localizer(mesh, options);
   const std::vector<WindowEstimate> estimates = localizer.Run(hops, poses);
@@ -67,7 +69,8 @@ int RunLocalize(const LocalizeArgs& args, CommandIo io) {
 
 void RegisterLocalizeCommand(CLI::App& app, CommandIo io, CommandAction* action) {
   auto args = std::make_shared<LocalizeArgs>();
-  CLI::App* sub = app.add_subcommand("localize", "Localize a source from a mesh, ODAS output and poses");
+  CLI::App* sub =
+      app.add_subcommand("localize", "Localize a source from a mesh, ODAS output and poses");
   sub->add_option("--mesh", args->mesh, "The robot's mesh of the room")->required();
   sub->add_option("--observations", args->observations, "ODAS SSL JSON")->required();
   sub->add_option("--poses", args->poses, "TUM trajectory of the array");
@@ -76,7 +79,8 @@ void RegisterLocalizeCommand(CLI::App& app, CommandIo io, CommandAction* action)
   sub->add_option("--nd", args->N_d, "N_d, diffraction rays per diffraction (0 = RA-SSL)");
   sub->add_option("--hop", args->hop_s, "ODAS hop length, s");
   sub->add_option("--seed", args->seed, "Particle filter seed");
-  sub->add_option("--scale", args->scale, "Scale of the mesh file's coordinates")->capture_default_str();
+  sub->add_option("--scale", args->scale, "Scale of the mesh file's coordinates")
+      ->capture_default_str();
   sub->add_option("--out", args->out, "Write estimates.csv here (default: standard output)");
   sub->callback([=] { *action = [=] { return RunLocalize(*args, io); }; });
 }

@@ -35,8 +35,8 @@ int RunMeshInfo(const MeshSourceArgs& args, CommandIo io) {
   for (std::size_t i = 0; i < mesh.material_names.size(); ++i)
     io.out << (i ? ", " : "") << mesh.material_names[i];
   io.out << "\n";
-  io.out << "wedges:             " << ExtractWedges(mesh).size() << " (theta_W = "
-         << WedgeOptions{}.theta_W_deg << " deg)\n";
+  io.out << "wedges:             " << ExtractWedges(mesh).size()
+         << " (theta_W = " << WedgeOptions{}.theta_W_deg << " deg)\n";
   return 0;
 }
 
@@ -44,7 +44,8 @@ int RunMeshInfo(const MeshSourceArgs& args, CommandIo io) {
 
 void RegisterMeshInfoCommand(CLI::App& app, CommandIo io, CommandAction* action) {
   auto args = std::make_shared<MeshSourceArgs>();
-  CLI::App* sub = app.add_subcommand("mesh-info", "Describe a mesh: triangles, bounds, open edges, wedges");
+  CLI::App* sub =
+      app.add_subcommand("mesh-info", "Describe a mesh: triangles, bounds, open edges, wedges");
   AddMeshSourceOptions(sub, args.get(), /*positional=*/true);
   sub->callback([=] { *action = [=] { return RunMeshInfo(*args, io); }; });
 }

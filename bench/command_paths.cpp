@@ -54,7 +54,8 @@ int RunPaths(const PathsArgs& args, CommandIo io) {
   const std::vector<PropagationPath> paths = finder.Find(source, receiver);
   io.out << paths.size() << " paths (max order " << options.max_order << ", up to "
          << options.max_diffractions << " diffractions)\n";
-  io.out << "  delay(ms)  length(m)  order  kind                                   250Hz(dB) 2kHz(dB)\n";
+  io.out << "  delay(ms)  length(m)  order  kind                                   250Hz(dB) "
+            "2kHz(dB)\n";
   for (const PropagationPath& p : paths) {
     char line[200];
     const BandArray db = p.GainDb();

@@ -14,7 +14,8 @@ struct ScoreArgs {
 };
 
 int RunScore(const ScoreArgs& args, CommandIo io) {
-  const Score s = ScoreEstimates(ReadEstimatesCsv(args.estimates), ReadTruthCsv(args.truth), args.window_s);
+  const Score s =
+      ScoreEstimates(ReadEstimatesCsv(args.estimates), ReadTruthCsv(args.truth), args.window_s);
   char line[256];
   std::snprintf(line, sizeof line,
                 "mean L2 error: %.3f m over %d windows with an estimate\n"

@@ -28,10 +28,10 @@ int RunSimulate(const SimulateArgs& args, CommandIo io) {
     los += s.active && s.los;
   }
   for (const OdasFrame& f : result.frames) directions += f.sources.size();
-  io.out << "scenario " << scenario.name << ": " << result.frames.size() << " hops ("
-         << active << " active, " << los << " of them in line of sight), " << directions
-         << " directions, " << result.path_computations << " path computations ("
-         << result.paths_last << " paths at the last), " << seconds << " s\n";
+  io.out << "scenario " << scenario.name << ": " << result.frames.size() << " hops (" << active
+         << " active, " << los << " of them in line of sight), " << directions << " directions, "
+         << result.path_computations << " path computations (" << result.paths_last
+         << " paths at the last), " << seconds << " s\n";
   io.out << "wrote observations.json, poses.txt, truth.csv, localizer_mesh.ply, scenario.yaml in "
          << args.out << "\n";
   return 0;

@@ -36,7 +36,8 @@ int RunWedges(const WedgesArgs& args, CommandIo io) {
 
   io.out << wedges.size() << " wedges (theta_W = " << options.theta_W_deg << " deg) in " << source
          << "\n";
-  io.out << "   #  a (m)                     b (m)                     length(m)  theta_w(deg)  n\n";
+  io.out
+      << "   #  a (m)                     b (m)                     length(m)  theta_w(deg)  n\n";
   for (std::size_t i = 0; i < wedges.size(); ++i) {
     const Wedge& w = wedges[i];
     char line[64];
@@ -56,7 +57,8 @@ int RunWedges(const WedgesArgs& args, CommandIo io) {
 
 void RegisterWedgesCommand(CLI::App& app, CommandIo io, CommandAction* action) {
   auto args = std::make_shared<WedgesArgs>();
-  CLI::App* sub = app.add_subcommand("wedges", "Extract the wedges (convex diffracting edges) of a mesh");
+  CLI::App* sub =
+      app.add_subcommand("wedges", "Extract the wedges (convex diffracting edges) of a mesh");
   AddMeshSourceOptions(sub, &args->mesh, /*positional=*/false);
   sub->add_option("--theta-w", args->theta_W_deg,
                   "theta_W: minimum angle between the two face normals, degrees")

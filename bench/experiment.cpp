@@ -59,7 +59,8 @@ ExperimentResult RunExperiment(const Scenario& scenario, const std::vector<int>&
   const auto start = std::chrono::steady_clock::now();
   const Mesh true_mesh = TrueMesh(scenario);
   result.simulation = Simulate(scenario, true_mesh);
-  result.simulate_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.simulate_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   // The localizer gets exactly what a robot would: the ODAS text, the poses, its own mesh with
   // normals oriented from the robot's first position.
   OdasReadOptions odas;

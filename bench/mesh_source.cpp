@@ -10,8 +10,10 @@
 namespace diffloc {
 
 void AddMeshSourceOptions(CLI::App* sub, MeshSourceArgs* args, bool positional) {
-  CLI::Option* mesh = positional ? sub->add_option("--mesh,file", args->mesh_path, "Mesh file (any format assimp reads)")
-                                 : sub->add_option("--mesh", args->mesh_path, "Mesh file (any format assimp reads)");
+  CLI::Option* mesh =
+      positional
+          ? sub->add_option("--mesh,file", args->mesh_path, "Mesh file (any format assimp reads)")
+          : sub->add_option("--mesh", args->mesh_path, "Mesh file (any format assimp reads)");
   std::string rooms;
   for (const std::string& n : BuiltinRoomNames()) rooms += (rooms.empty() ? "" : ", ") + n;
   CLI::Option* room = sub->add_option("--room", args->room, "Built-in room: " + rooms);
@@ -21,7 +23,8 @@ void AddMeshSourceOptions(CLI::App* sub, MeshSourceArgs* args, bool positional) 
   sub->add_option("--seed", args->seed, "Seed of the reconstruction")->capture_default_str();
   sub->add_option("--scale", args->scale, "Scale applied to the mesh file's coordinates")
       ->capture_default_str();
-  sub->add_option("--up", args->up, "The mesh file's up axis")->check(CLI::IsMember({"z", "y"}))
+  sub->add_option("--up", args->up, "The mesh file's up axis")
+      ->check(CLI::IsMember({"z", "y"}))
       ->capture_default_str();
   sub->add_option("--interior", args->interior,
                   "A point in the air, x,y,z (orients normals of open scans)");
@@ -58,7 +61,8 @@ Mesh ResolveMesh(const MeshSourceArgs& args, MeshLoadSummary* summary, std::stri
     if (!room) throw InputError("--room: unknown room '" + args.room + "'");
     ReconstructionOptions recon;
     recon.seed = args.seed;
-    Mesh mesh = args.reconstructed ? BuildReconstructedRoomMesh(*room, recon) : BuildRoomMesh(*room);
+    Mesh mesh =
+        args.reconstructed ? BuildReconstructedRoomMesh(*room, recon) : BuildRoomMesh(*room);
     if (summary) {
       const MeshTopology topo = BuildTopology(mesh);
       summary->triangles_in_file = mesh.NumTriangles();
@@ -68,8 +72,9 @@ Mesh ResolveMesh(const MeshSourceArgs& args, MeshLoadSummary* summary, std::stri
       summary->closed = topo.IsClosed();
     }
     if (description)
-      *description = "built-in room '" + args.room + "'" +
-                     (args.reconstructed ? " (reconstructed, seed " + std::to_string(args.seed) + ")" : "");
+      *description =
+          "built-in room '" + args.room + "'" +
+          (args.reconstructed ? " (reconstructed, seed " + std::to_string(args.seed) + ")" : "");
     return mesh;
   }
   MeshLoadOptions options;

@@ -10,12 +10,12 @@
 namespace diffloc {
 
 struct MeshSourceArgs {
-  std::string mesh_path;       // --mesh FILE
-  std::string room;            // --room NAME (built-in)
-  bool reconstructed = false;  // --reconstructed: the room's reconstruction (DESIGN §5.4)
-  std::uint64_t seed = 1;      // --seed for the reconstruction
-  double scale = 1.0;          // --scale
-  std::string up = "z";        // --up z|y
+  std::string mesh_path;                // --mesh FILE
+  std::string room;                     // --room NAME (built-in)
+  bool reconstructed = false;           // --reconstructed: the room's reconstruction (DESIGN §5.4)
+  std::uint64_t seed = 1;               // --seed for the reconstruction
+  double scale = 1.0;                   // --scale
+  std::string up = "z";                 // --up z|y
   std::optional<std::string> interior;  // --interior x,y,z
 };
 

@@ -46,7 +46,8 @@ Score ScoreEstimates(const std::vector<WindowEstimate>& estimates,
   score.mean_l2_m = score.estimated_windows ? sum / score.estimated_windows : nan;
   score.mean_l2_nlos_m = score.nlos_estimated ? sum_nlos / score.nlos_estimated : nan;
   score.fraction_estimated =
-      score.active_windows ? static_cast<double>(score.estimated_windows) / score.active_windows : 0.0;
+      score.active_windows ? static_cast<double>(score.estimated_windows) / score.active_windows
+                           : 0.0;
   return score;
 }
 
@@ -82,7 +83,8 @@ template <typename Row>
 std::vector<Row> ReadCsv(const std::filesystem::path& path, const std::string& header,
                          Row (*parse)(const std::vector<std::string>&, const std::string&)) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path.string() + ": no such file");
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError(path.string() + ": no such file");
   std::ifstream in(path);
   std::string line;
   if (!std::getline(in, line)) throw InputError(path.string() + ": empty file");
@@ -103,21 +105,25 @@ std::vector<Row> ReadCsv(const std::filesystem::path& path, const std::string& h
 }
 
 WindowEstimate ParseEstimate(const std::vector<std::string>& f, const std::string& where) {
-  if (f.size() != 11) throw InputError(where + "expected 11 fields, found " + std::to_string(f.size()));
+  if (f.size() != 11)
+    throw InputError(where + "expected 11 fields, found " + std::to_string(f.size()));
   WindowEstimate e;
   e.t = ParseField(f[0], where, "t");
   e.converged = ParseField(f[4], where, "converged") != 0;
   if (e.converged)
-    e.position = Vec3(ParseField(f[1], where, "x"), ParseField(f[2], where, "y"), ParseField(f[3], where, "z"));
+    e.position = Vec3(ParseField(f[1], where, "x"), ParseField(f[2], where, "y"),
+                      ParseField(f[3], where, "z"));
   e.has_observations = true;
   return e;
 }
 
 TruthSample ParseTruth(const std::vector<std::string>& f, const std::string& where) {
-  if (f.size() != 6) throw InputError(where + "expected 6 fields, found " + std::to_string(f.size()));
+  if (f.size() != 6)
+    throw InputError(where + "expected 6 fields, found " + std::to_string(f.size()));
   TruthSample s;
   s.t = ParseField(f[0], where, "t");
-  s.source = Vec3(ParseField(f[1], where, "x"), ParseField(f[2], where, "y"), ParseField(f[3], where, "z"));
+  s.source = Vec3(ParseField(f[1], where, "x"), ParseField(f[2], where, "y"),
+                  ParseField(f[3], where, "z"));
   s.active = ParseField(f[4], where, "active") != 0;
   s.los = ParseField(f[5], where, "los") != 0;
   return s;
@@ -127,7 +133,8 @@ TruthSample ParseTruth(const std::vector<std::string>& f, const std::string& whe
 
 std::vector<WindowEstimate> ReadEstimatesCsv(const std::filesystem::path& path) {
   return ReadCsv<WindowEstimate>(
-      path, "t,x,y,z,converged,gv,n_direct,n_reflection,n_diffraction,trace_ms,filter_ms", &ParseEstimate);
+      path, "t,x,y,z,converged,gv,n_direct,n_reflection,n_diffraction,trace_ms,filter_ms",
+      &ParseEstimate);
 }
 
 std::vector<TruthSample> ReadTruthCsv(const std::filesystem::path& path) {

@@ -11,13 +11,13 @@
 namespace diffloc {
 
 struct Score {
-  int windows = 0;             // windows scored
-  int active_windows = 0;      // windows in which the source sounded
-  int estimated_windows = 0;   // active windows with an estimate
-  int nlos_windows = 0;        // active windows out of line of sight
+  int windows = 0;            // windows scored
+  int active_windows = 0;     // windows in which the source sounded
+  int estimated_windows = 0;  // active windows with an estimate
+  int nlos_windows = 0;       // active windows out of line of sight
   int nlos_estimated = 0;
-  double mean_l2_m = 0;        // mean L2 error over active windows with an estimate (NaN if none)
-  double mean_l2_nlos_m = 0;   // the same over NLOS windows
+  double mean_l2_m = 0;       // mean L2 error over active windows with an estimate (NaN if none)
+  double mean_l2_nlos_m = 0;  // the same over NLOS windows
   double fraction_estimated = 0;  // estimated / active
 };
 

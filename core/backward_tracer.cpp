@@ -16,8 +16,10 @@ bool TracerOptions::IsValid(std::string* error) const {
   if (N_d < 0 || N_d > 100) return fail("N_d must be in [0, 100]");
   if (!std::isfinite(v_th) || v_th <= 0 || v_th > 1) return fail("v_th must be in (0, 1]");
   if (max_order < 0 || max_order > 8) return fail("max_order must be in [0, 8]");
-  if (max_diffractions < 0 || max_diffractions > 4) return fail("max_diffractions must be in [0, 4]");
-  if (!std::isfinite(max_length_m) || !(max_length_m > 0)) return fail("max_length must be positive");
+  if (max_diffractions < 0 || max_diffractions > 4)
+    return fail("max_diffractions must be in [0, 4]");
+  if (!std::isfinite(max_length_m) || !(max_length_m > 0))
+    return fail("max_length must be positive");
   return wedges.IsValid(error);
 }
 
@@ -32,8 +34,9 @@ BackwardTracer::BackwardTracer(const Mesh& mesh, const TracerOptions& options) :
 std::vector<WorldDirection> BackwardTracer::MergeArrivals(
     const std::vector<WorldDirection>& directions) const {
   std::vector<WorldDirection> sorted = directions;
-  std::stable_sort(sorted.begin(), sorted.end(),
-                   [](const WorldDirection& a, const WorldDirection& b) { return a.energy > b.energy; });
+  std::stable_sort(
+      sorted.begin(), sorted.end(),
+      [](const WorldDirection& a, const WorldDirection& b) { return a.energy > b.energy; });
   const double cos_merge = std::cos(options_.theta_merge_deg * std::numbers::pi / 180.0);
   struct Cluster {
     Vec3 sum = Vec3::Zero();  // energy-weighted sum of unit directions
@@ -111,7 +114,8 @@ std::vector<DiffractionPoint> BackwardTracer::Diffractions(const Vec3& q, const 
   if (wedges_.empty() || !(t > 0)) return out;
   const Vec3 end = q + t * d;
   // Candidates: wedges near the cone of half-angle θ_D,max = acos(v_th) around the segment.
-  const double tan_max = std::sqrt(std::max(0.0, 1 - options_.v_th * options_.v_th)) / options_.v_th;
+  const double tan_max =
+      std::sqrt(std::max(0.0, 1 - options_.v_th * options_.v_th)) / options_.v_th;
   Box3 box(q);
   box.extend(end);
   const double pad = t * tan_max + kBehindTolerance;
@@ -189,8 +193,8 @@ void BackwardTracer::TraceRay(const Vec3& origin, const Vec3& direction, double 
   }
   if (hit) {
     const Vec3 reflected = direction - 2.0 * direction.dot(hit->normal) * hit->normal;
-    TraceRay(hit->point + 1e-4 * hit->normal, reflected, start_length + t, order + 1,
-             diffractions, RayKind::kReflection, index, -1, tree, counts);
+    TraceRay(hit->point + 1e-4 * hit->normal, reflected, start_length + t, order + 1, diffractions,
+             RayKind::kReflection, index, -1, tree, counts);
   }
 }
 

@@ -52,7 +52,7 @@ struct RayPathTree {
 };
 
 struct TraceCounts {
-  int direct = 0;       // primary rays
+  int direct = 0;  // primary rays
   int reflection = 0;
   int diffraction = 0;
 };

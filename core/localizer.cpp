@@ -51,7 +51,8 @@ WindowEstimate Localizer::Step(double t, const Vec3& array,
   return out;
 }
 
-std::vector<WindowEstimate> Localizer::Run(const std::vector<OdasHop>& hops, const Trajectory& poses) {
+std::vector<WindowEstimate> Localizer::Run(const std::vector<OdasHop>& hops,
+                                           const Trajectory& poses) {
   std::vector<WindowEstimate> out;
   if (hops.empty()) return out;
   if (!poses.Covers(hops.front().time_s, hops.back().time_s, 0.05)) {
@@ -74,7 +75,8 @@ std::vector<WindowEstimate> Localizer::Run(const std::vector<OdasHop>& hops, con
         directions.push_back({pose.orientation * d.direction, d.energy});
     }
     const double centre = begin + 0.5 * W;
-    const double clamped = poses.IsFixed() ? centre : std::clamp(centre, poses.Begin(), poses.End());
+    const double clamped =
+        poses.IsFixed() ? centre : std::clamp(centre, poses.Begin(), poses.End());
     out.push_back(Step(centre, poses.At(clamped).position, directions));
   }
   return out;

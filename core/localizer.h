@@ -24,7 +24,7 @@ struct LocalizerOptions {
 
 // One row of estimates.csv (DESIGN §8).
 struct WindowEstimate {
-  double t = 0;                  // window centre
+  double t = 0;  // window centre
   bool has_observations = false;
   bool converged = false;        // an estimate was reported
   Vec3 position = Vec3::Zero();  // meaningful when converged

@@ -46,8 +46,9 @@ void Mesh::Append(const Mesh& other) {
     triangles.push_back({tri[0] + offset, tri[1] + offset, tri[2] + offset});
     normals.push_back(t < other.normals.size() ? other.normals[t] : Vec3::Zero());
     const std::string& name =
-        other.material_names.empty() ? std::string("default")
-                                     : other.material_names[other.material.empty() ? 0 : other.material[t]];
+        other.material_names.empty()
+            ? std::string("default")
+            : other.material_names[other.material.empty() ? 0 : other.material[t]];
     auto it = std::find(material_names.begin(), material_names.end(), name);
     if (it == material_names.end()) {
       material_names.push_back(name);
@@ -121,8 +122,7 @@ MeshCleanSummary CleanMesh(Mesh* mesh, const MeshCleanOptions& options) {
     std::array<int, 3> tri;
     for (int k = 0; k < 3; ++k) tri[k] = weld[mesh->triangles[t][k]];
     const Vec3& a = mesh->vertices[tri[0]];
-    const double area =
-        0.5 * (mesh->vertices[tri[1]] - a).cross(mesh->vertices[tri[2]] - a).norm();
+    const double area = 0.5 * (mesh->vertices[tri[1]] - a).cross(mesh->vertices[tri[2]] - a).norm();
     std::array<int, 3> sorted = tri;
     std::rotate(sorted.begin(), std::min_element(sorted.begin(), sorted.end()), sorted.end());
     if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2] ||

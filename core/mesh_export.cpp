@@ -89,7 +89,8 @@ void ExportMesh(const Mesh& mesh, const std::filesystem::path& path) {
       folder / (".diffloc-export-" + std::to_string(device() % 1000000u));
   std::error_code ec;
   std::filesystem::create_directories(tmp_dir, ec);
-  if (ec) throw InputError(path.string() + ": cannot write to " + folder.string() + ": " + ec.message());
+  if (ec)
+    throw InputError(path.string() + ": cannot write to " + folder.string() + ": " + ec.message());
   try {
     const std::unique_ptr<aiScene> scene = ToAssimp(mesh);
     Assimp::Exporter exporter;

@@ -116,10 +116,11 @@ Mesh LoadMesh(const std::filesystem::path& path, const MeshLoadOptions& options,
 
   Assimp::Importer importer;
   // Points and lines are dropped; everything else becomes triangles in world coordinates.
-  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-  const aiScene* scene = importer.ReadFile(
-      name, aiProcess_Triangulate | aiProcess_PreTransformVertices | aiProcess_SortByPType |
-                aiProcess_ValidateDataStructure);
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
+                              aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  const aiScene* scene =
+      importer.ReadFile(name, aiProcess_Triangulate | aiProcess_PreTransformVertices |
+                                  aiProcess_SortByPType | aiProcess_ValidateDataStructure);
   if (!scene) {
     std::string message = importer.GetErrorString();
     if (message.empty()) message = "unrecognised or malformed mesh file";

@@ -14,7 +14,8 @@ MeshTopology BuildTopology(const Mesh& mesh) {
     for (int k = 0; k < 3; ++k) {
       int a = mesh.triangles[t][k], b = mesh.triangles[t][(k + 1) % 3];
       if (a > b) std::swap(a, b);
-      const std::uint64_t key = (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b);
+      const std::uint64_t key =
+          (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b);
       auto [it, inserted] = index.try_emplace(key, static_cast<int>(topo.edges.size()));
       if (inserted) topo.edges.push_back({a, b, {}});
       topo.edges[it->second].triangles.push_back(static_cast<int>(t));

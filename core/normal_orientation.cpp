@@ -86,7 +86,8 @@ NormalOrientationSummary OrientNormalsIntoAir(Mesh* mesh, const NormalOrientatio
     winding[topo.component[t]] += 2.0 * std::atan2(triple, denom) / (4.0 * std::numbers::pi);
   }
 
-  // Ray votes for open components: a hit whose normal faces the ray origin is a vote for keeping the component as it is.
+  // Ray votes for open components: a hit whose normal faces the ray origin is a vote for keeping
+  // the component as it is.
   std::vector<double> vote(topo.num_components, 0.0);
   std::vector<int> hits(topo.num_components, 0);
   {
@@ -116,8 +117,8 @@ NormalOrientationSummary OrientNormalsIntoAir(Mesh* mesh, const NormalOrientatio
       ++summary.closed_components;
       // A shell must face inwards, an obstacle outwards. With an interior point, the shell is a
       // component that encloses it; without one, the component with the largest bounds.
-      const bool encloses = options.interior_point ? std::abs(winding[c]) > 0.5
-                                                   : c == largest_closed;
+      const bool encloses =
+          options.interior_point ? std::abs(winding[c]) > 0.5 : c == largest_closed;
       flip = encloses ? signed_volume[c] > 0 : signed_volume[c] < 0;
     } else if (hits[c] > 0 && vote[c] != 0) {
       flip = vote[c] < 0;
@@ -125,7 +126,8 @@ NormalOrientationSummary OrientNormalsIntoAir(Mesh* mesh, const NormalOrientatio
       double facing = 0;
       for (std::size_t t = 0; t < mesh->NumTriangles(); ++t)
         if (topo.component[t] == c)
-          facing += mesh->Area(t) * mesh->normals[t].dot((interior - mesh->Centroid(t)).normalized());
+          facing +=
+              mesh->Area(t) * mesh->normals[t].dot((interior - mesh->Centroid(t)).normalized());
       flip = facing < 0;
     }
     if (flip)

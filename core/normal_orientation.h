@@ -34,6 +34,7 @@ struct NormalOrientationSummary {
 // - an open component (a scan) is flipped by the majority vote of rays cast from the interior
 //   point: the surfaces they meet should face them; a component no ray reaches is voted on by
 //   whether its faces look towards the interior point, weighted by area.
-NormalOrientationSummary OrientNormalsIntoAir(Mesh* mesh, const NormalOrientationOptions& options = {});
+NormalOrientationSummary OrientNormalsIntoAir(Mesh* mesh,
+                                              const NormalOrientationOptions& options = {});
 
 }  // namespace diffloc

@@ -31,14 +31,20 @@ std::size_t ObjectEnd(const std::string& text, std::size_t begin) {
   for (std::size_t i = begin; i < text.size(); ++i) {
     const char c = text[i];
     if (in_string) {
-      if (escaped) escaped = false;
-      else if (c == '\\') escaped = true;
-      else if (c == '"') in_string = false;
+      if (escaped)
+        escaped = false;
+      else if (c == '\\')
+        escaped = true;
+      else if (c == '"')
+        in_string = false;
       continue;
     }
-    if (c == '"') in_string = true;
-    else if (c == '{') ++depth;
-    else if (c == '}' && --depth == 0) return i + 1;
+    if (c == '"')
+      in_string = true;
+    else if (c == '{')
+      ++depth;
+    else if (c == '}' && --depth == 0)
+      return i + 1;
   }
   return std::string::npos;
 }
@@ -75,21 +81,24 @@ std::vector<OdasHop> ParseOdasSsl(const std::string& text, const std::string& or
     if (text[pos] != '{')
       throw InputError(where + "expected a JSON object, found '" + std::string(1, text[pos]) + "'");
     const std::size_t end = ObjectEnd(text, pos);
-    if (end == std::string::npos) throw InputError(where + "truncated JSON object at the end of the file");
+    if (end == std::string::npos)
+      throw InputError(where + "truncated JSON object at the end of the file");
     nlohmann::json object;
     try {
-      object = nlohmann::json::parse(text.begin() + static_cast<long>(pos), text.begin() + static_cast<long>(end));
+      object = nlohmann::json::parse(text.begin() + static_cast<long>(pos),
+                                     text.begin() + static_cast<long>(end));
     } catch (const nlohmann::json::exception& e) {  // syntax errors and number overflow
       throw InputError(where + "malformed JSON: " + e.what());
     }
     OdasHop hop;
     const double stamp = Number(object, "timeStamp", where);
-    if (stamp < 0 || stamp != std::floor(stamp)) throw InputError(where + "\"timeStamp\" must be a whole number >= 0");
+    if (stamp < 0 || stamp != std::floor(stamp))
+      throw InputError(where + "\"timeStamp\" must be a whole number >= 0");
     hop.time_stamp = static_cast<long long>(stamp);
     hop.time_s = hop.time_stamp * options.hop_s;
     if (!hops.empty() && hop.time_stamp < hops.back().time_stamp)
-      throw InputError(where + "timeStamp " + std::to_string(hop.time_stamp) + " goes backwards (previous " +
-                       std::to_string(hops.back().time_stamp) + ")");
+      throw InputError(where + "timeStamp " + std::to_string(hop.time_stamp) +
+                       " goes backwards (previous " + std::to_string(hops.back().time_stamp) + ")");
     auto src = object.find("src");
     if (src == object.end() || !src->is_array()) throw InputError(where + "missing \"src\" array");
     for (const auto& entry : *src) {
@@ -108,9 +117,11 @@ std::vector<OdasHop> ParseOdasSsl(const std::string& text, const std::string& or
   return hops;
 }
 
-std::vector<OdasHop> ReadOdasSsl(const std::filesystem::path& path, const OdasReadOptions& options) {
+std::vector<OdasHop> ReadOdasSsl(const std::filesystem::path& path,
+                                 const OdasReadOptions& options) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path.string() + ": no such file");
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError(path.string() + ": no such file");
   std::ifstream in(path, std::ios::binary);
   std::stringstream text;
   text << in.rdbuf();

@@ -10,8 +10,8 @@
 namespace diffloc {
 
 struct OdasReadOptions {
-  double hop_s = 0.008;            // ODAS's hop: 128 samples at 16 kHz
-  double energy_threshold = 0.3;   // entries with a lower E are dropped
+  double hop_s = 0.008;           // ODAS's hop: 128 samples at 16 kHz
+  double energy_threshold = 0.3;  // entries with a lower E are dropped
 
   bool IsValid(std::string* error) const;
 };
@@ -23,8 +23,8 @@ struct ArrayDirection {
 };
 
 struct OdasHop {
-  long long time_stamp = 0;  // hop index
-  double time_s = 0;         // time_stamp × hop_s
+  long long time_stamp = 0;                // hop index
+  double time_s = 0;                       // time_stamp × hop_s
   std::vector<ArrayDirection> directions;  // after dropping weak entries and zero vectors
 };
 

@@ -25,8 +25,10 @@ bool ParticleFilterOptions::IsValid(std::string* error) const {
 
 ParticleFilter::ParticleFilter(const Box3& bounds, const RayCaster& caster,
                                const ParticleFilterOptions& options, std::uint64_t seed)
-    : caster_(caster), options_(options),
-      tan_sigma_theta_(std::tan(options.sigma_theta_deg * std::numbers::pi / 180.0)), rng_(seed) {
+    : caster_(caster),
+      options_(options),
+      tan_sigma_theta_(std::tan(options.sigma_theta_deg * std::numbers::pi / 180.0)),
+      rng_(seed) {
   std::string why;
   if (!options.IsValid(&why)) throw InputError("particle filter options: " + why);
   box_ = Box3(bounds.min() + Vec3::Constant(options.box_margin),

@@ -13,14 +13,15 @@
 namespace diffloc {
 
 struct ParticleFilterOptions {
-  int N_p = 100;                 // N_p: particles (the paper's value)
-  double sigma_m = 0.15;         // σ_m: motion noise per window, m
-  double sigma_w = 0.3;          // σ_w: ray width at the array, m
-  double sigma_theta_deg = 5.0;  // σ_θ: angular spread of the front end; the width grows as ℓ·tan σ_θ
-  double sigma_c = 0.5;          // σ_c: converged when the generalized variance det Σ is below it
-  double r_0 = 0.5;              // no particle within r_0 of the array: the source is not the robot
+  int N_p = 100;          // N_p: particles (the paper's value)
+  double sigma_m = 0.15;  // σ_m: motion noise per window, m
+  double sigma_w = 0.3;   // σ_w: ray width at the array, m
+  double sigma_theta_deg =
+      5.0;  // σ_θ: angular spread of the front end; the width grows as ℓ·tan σ_θ
+  double sigma_c = 0.5;  // σ_c: converged when the generalized variance det Σ is below it
+  double r_0 = 0.5;      // no particle within r_0 of the array: the source is not the robot
   double recovery_fraction = 0.05;  // share replaced by uniform particles after resampling
-  double box_margin = 0.1;       // particles stay in the mesh's bounds shrunk by this much
+  double box_margin = 0.1;          // particles stay in the mesh's bounds shrunk by this much
 
   bool IsValid(std::string* error) const;
 };
@@ -28,7 +29,7 @@ struct ParticleFilterOptions {
 struct FilterEstimate {
   bool converged = false;  // GV < σ_c
   Vec3 mean = Vec3::Zero();
-  double gv = 0;           // generalized variance det Σ of the weighted particles
+  double gv = 0;  // generalized variance det Σ of the weighted particles
 };
 
 class ParticleFilter {

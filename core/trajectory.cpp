@@ -51,7 +51,8 @@ Pose Trajectory::At(double t, double slack) const {
 
 Trajectory ReadTumTrajectory(const std::filesystem::path& path, TumReadSummary* summary) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path.string() + ": no such file");
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError(path.string() + ": no such file");
   std::ifstream in(path);
   std::string line;
   int number = 0;

@@ -38,8 +38,8 @@ bool WedgeOptions::IsValid(std::string* error) const {
     return fail("merge direction tolerance must be in [0, 90) degrees");
   if (!std::isfinite(merge_normal_deg) || merge_normal_deg < 0 || merge_normal_deg >= 90)
     return fail("merge normal tolerance must be in [0, 90) degrees");
-  if (!std::isfinite(straightness_m) || straightness_m < 0 || !std::isfinite(straightness_fraction) ||
-      straightness_fraction < 0)
+  if (!std::isfinite(straightness_m) || straightness_m < 0 ||
+      !std::isfinite(straightness_fraction) || straightness_fraction < 0)
     return fail("straightness tolerances must be non-negative");
   return true;
 }
@@ -81,9 +81,7 @@ void SetFrame(Wedge* w, const Vec3& e_z, const Vec3& n1_raw, const Vec3& n2_raw)
 }
 
 // Relabel a piece so that its faces are swapped (which reverses e).
-Piece Swapped(const Piece& p) {
-  return {p.v1, p.v0, p.face2, p.face1, -p.e, p.n2, p.n1, p.length};
-}
+Piece Swapped(const Piece& p) { return {p.v1, p.v0, p.face2, p.face1, -p.e, p.n2, p.n1, p.length}; }
 
 }  // namespace
 
@@ -176,7 +174,8 @@ std::vector<Wedge> ExtractWedges(const Mesh& mesh, const WedgeOptions& options) 
       mean /= 2.0 * chain.size();
       Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
       for (const Piece& p : chain)
-        for (int v : {p.v0, p.v1}) cov += (mesh.vertices[v] - mean) * (mesh.vertices[v] - mean).transpose();
+        for (int v : {p.v0, p.v1})
+          cov += (mesh.vertices[v] - mean) * (mesh.vertices[v] - mean).transpose();
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(cov);
       const Vec3 axis = solver.eigenvectors().col(2);
       double max_off = 0, s_min = 0, s_max = 0;
@@ -196,7 +195,7 @@ std::vector<Wedge> ExtractWedges(const Mesh& mesh, const WedgeOptions& options) 
   }
 
   std::vector<Wedge> wedges;
-  std::vector<std::array<int, 2>> end_vertices;  // mesh vertex at each wedge's a and b
+  std::vector<std::array<int, 2>> end_vertices;   // mesh vertex at each wedge's a and b
   std::vector<std::array<Vec3, 2>> face_normals;  // area-weighted n1, n2 before orthogonalising
   for (const std::vector<Piece>& chain : straight) {
     const Piece& first = chain.front();

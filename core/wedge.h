@@ -59,9 +59,9 @@ struct WedgeOptions {
 // Extracts the wedges of a mesh whose normals point into the air: convex manifold edges with an
 // angle between normals above θ_W, collinear adjacent pieces merged. Concave edges (room corners)
 // are not wedges. A zero-thickness two-sided surface (two coincident faces of opposite winding)
-// has knife edges with θ_w = 0, n = 2. Boundary and non-manifold edges and edges whose two triangles are wound
-// inconsistently are skipped. Each wedge is the least-squares line through its pieces' vertices,
-// clipped to their extent, with area-weighted face normals. Deterministic order.
+// has knife edges with θ_w = 0, n = 2. Boundary and non-manifold edges and edges whose two
+// triangles are wound inconsistently are skipped. Each wedge is the least-squares line through its
+// pieces' vertices, clipped to their extent, with area-weighted face normals. Deterministic order.
 // Throws InputError for invalid options.
 std::vector<Wedge> ExtractWedges(const Mesh& mesh, const WedgeOptions& options = {});
 

@@ -10,7 +10,8 @@ WedgeIndex::WedgeIndex(const std::vector<Wedge>& wedges, double cell_m)
   for (const Wedge& w : wedges) bounds_.extend(w.a).extend(w.b);
   if (wedges.empty()) bounds_ = Box3(Vec3::Zero(), Vec3::Zero());
   const Vec3 size = bounds_.sizes();
-  for (int k = 0; k < 3; ++k) dims_[k] = std::max(1, static_cast<int>(std::ceil(size[k] / cell_)) + 1);
+  for (int k = 0; k < 3; ++k)
+    dims_[k] = std::max(1, static_cast<int>(std::ceil(size[k] / cell_)) + 1);
   cells_.resize(static_cast<std::size_t>(dims_.prod()));
   for (std::size_t i = 0; i < wedges.size(); ++i) {
     const Box3 box = Box3(wedges[i].a).extend(wedges[i].b);
@@ -18,14 +19,16 @@ WedgeIndex::WedgeIndex(const std::vector<Wedge>& wedges, double cell_m)
     for (int x = lo.x(); x <= hi.x(); ++x)
       for (int y = lo.y(); y <= hi.y(); ++y)
         for (int z = lo.z(); z <= hi.z(); ++z)
-          cells_[(static_cast<std::size_t>(z) * dims_.y() + y) * dims_.x() + x].push_back(static_cast<int>(i));
+          cells_[(static_cast<std::size_t>(z) * dims_.y() + y) * dims_.x() + x].push_back(
+              static_cast<int>(i));
   }
 }
 
 Eigen::Vector3i WedgeIndex::Cell(const Vec3& p) const {
   Eigen::Vector3i c;
   for (int k = 0; k < 3; ++k)
-    c[k] = std::clamp(static_cast<int>(std::floor((p[k] - bounds_.min()[k]) / cell_)), 0, dims_[k] - 1);
+    c[k] = std::clamp(static_cast<int>(std::floor((p[k] - bounds_.min()[k]) / cell_)), 0,
+                      dims_[k] - 1);
   return c;
 }
 

@@ -7,14 +7,17 @@
 
 namespace diffloc {
 
-void LoadLocalizerParams(const std::filesystem::path& path, LocalizerOptions* o, OdasReadOptions* odas) {
+void LoadLocalizerParams(const std::filesystem::path& path, LocalizerOptions* o,
+                         OdasReadOptions* odas) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path.string() + ": no such file");
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError(path.string() + ": no such file");
   YAML::Node root;
   try {
     root = YAML::LoadFile(path.string());
   } catch (const YAML::ParserException& e) {
-    throw InputError(path.string() + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+    throw InputError(path.string() + ":" + std::to_string(e.mark.line + 1) +
+                     ": not valid YAML: " + e.msg);
   }
   YamlMap m(root, path.string(), "");
   o->window_s = m.Number("window_s", o->window_s);

@@ -49,20 +49,21 @@ bool BoxRoom::IsValid(std::string* error) const {
     const std::string name = "obstacle " + std::to_string(i);
     if (!o.size.allFinite() || !o.center_xy.allFinite() || !(o.size.minCoeff() >= 0) ||
         !(o.size.z() > 0) || !(o.size.x() > 0 || o.size.y() > 0))
-      return fail(name + ": size and centre must be finite, the size positive (one horizontal "
+      return fail(name +
+                  ": size and centre must be finite, the size positive (one horizontal "
                   "extent may be 0 for a thin screen)");
     const Box3 b = o.Bounds();
     bool inside = false;
     for (const FloorRect& r : plan)
-      inside |= b.min().x() > r.x0 && b.min().y() > r.y0 && b.max().x() < r.x1 && b.max().y() < r.y1;
+      inside |=
+          b.min().x() > r.x0 && b.min().y() > r.y0 && b.max().x() < r.x1 && b.max().y() < r.y1;
     if (!inside) return fail(name + ": must stand inside the room without touching a wall");
     if (!(b.max().z() < size.z())) return fail(name + ": must be lower than the ceiling");
     for (std::size_t j = 0; j < i; ++j) {
       const Box3 c = obstacles[j].Bounds();
       const bool apart = b.min().x() > c.max().x() || c.min().x() > b.max().x() ||
                          b.min().y() > c.max().y() || c.min().y() > b.max().y();
-      if (!apart)
-        return fail(name + ": overlaps or touches obstacle " + std::to_string(j));
+      if (!apart) return fail(name + ": overlaps or touches obstacle " + std::to_string(j));
     }
   }
   return true;
@@ -139,8 +140,9 @@ std::vector<double> CutsWithin(const std::vector<double>& cuts, double lo, doubl
 // `max_cell`, so two faces sharing a span share its vertices. Cells for which `skip` is true
 // (by their centre) are left out.
 template <typename Skip>
-void AddFace(Mesh* mesh, int fixed, double value, int normal_sign, const std::vector<double>& u_cuts,
-             const std::vector<double>& v_cuts, double max_cell, int material, Skip skip) {
+void AddFace(Mesh* mesh, int fixed, double value, int normal_sign,
+             const std::vector<double>& u_cuts, const std::vector<double>& v_cuts, double max_cell,
+             int material, Skip skip) {
   const int ua = (fixed + 1) % 3, va = (fixed + 2) % 3;
   auto point = [&](double u, double v) {
     Vec3 p;

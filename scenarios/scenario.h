@@ -19,8 +19,8 @@
 namespace diffloc {
 
 struct SourceSpec {
-  std::string signal = "clap";  // a signal class (sim/source_signal.h), or "wav"
-  std::filesystem::path wav;    // with signal: wav, the recording (looped over the duration)
+  std::string signal = "clap";     // a signal class (sim/source_signal.h), or "wav"
+  std::filesystem::path wav;       // with signal: wav, the recording (looped over the duration)
   std::optional<double> level_db;  // overrides the class's level at 1 m (required for wav)
   ActivityOptions activity;
   Track track;
@@ -41,8 +41,8 @@ struct LocalizerMeshSpec {
 struct SimulationSpec {
   int max_order = 3;
   int max_diffractions = 2;
-  double temperature_c = 20.0;   // sets the speed of sound
-  double path_update_s = 0.05;   // paths are recomputed this often while anything moves
+  double temperature_c = 20.0;  // sets the speed of sound
+  double path_update_s = 0.05;  // paths are recomputed this often while anything moves
 };
 
 struct Scenario {

@@ -87,7 +87,8 @@ BoxRoom ReadRoom(YamlMap m) {
     return room;
   }
   room.size = m.Vector3("size", room.size);
-  for (const auto& r : m.NumberRows("footprint", 4)) room.footprint.push_back({r[0], r[1], r[2], r[3]});
+  for (const auto& r : m.NumberRows("footprint", 4))
+    room.footprint.push_back({r[0], r[1], r[2], r[3]});
   const auto materials = MaterialNames();
   room.floor_material = m.String("floor_material", room.floor_material, materials);
   room.wall_material = m.String("wall_material", room.wall_material, materials);
@@ -123,7 +124,8 @@ Scenario ParseScenario(const std::string& text, const std::string& origin,
   s.name = top.String("name", std::filesystem::path(origin).stem().string());
   s.description = top.String("description", "");
   s.duration_s = top.Number("duration_s", s.duration_s);
-  top.Require(s.duration_s > 0 && s.duration_s <= 3600, "duration_s", "must be in (0, 3600] seconds");
+  top.Require(s.duration_s > 0 && s.duration_s <= 3600, "duration_s",
+              "must be in (0, 3600] seconds");
   s.seed = top.Unsigned("seed", s.seed);
 
   top.Require(top.Has("room") != top.Has("mesh"), "", "give exactly one of 'room' and 'mesh'");
@@ -133,7 +135,8 @@ Scenario ParseScenario(const std::string& text, const std::string& origin,
     YamlMap mesh = top.Map("mesh");
     const std::string file = mesh.String("file", "");
     mesh.Require(!file.empty(), "file", "a mesh file is required");
-    s.mesh_file = std::filesystem::path(file).is_absolute() ? std::filesystem::path(file) : base_dir / file;
+    s.mesh_file =
+        std::filesystem::path(file).is_absolute() ? std::filesystem::path(file) : base_dir / file;
     s.mesh_options.scale = mesh.Number("scale", 1.0);
     mesh.Require(s.mesh_options.scale > 0, "scale", "must be positive");
     s.mesh_options.up_axis = mesh.String("up", "z", {"z", "y"}) == "y" ? UpAxis::kY : UpAxis::kZ;
@@ -168,10 +171,13 @@ Scenario ParseScenario(const std::string& text, const std::string& origin,
     if (s.source.signal == "wav") {
       const std::string file = src.String("wav", "");
       src.Require(!file.empty(), "wav", "signal: wav needs the recording's file");
-      s.source.wav = std::filesystem::path(file).is_absolute() ? std::filesystem::path(file) : base_dir / file;
-      src.Require(std::filesystem::exists(s.source.wav), "wav", "no such file: " + s.source.wav.string());
-      src.Require(s.source.level_db.has_value(), "level_db",
-                  "a recording needs its level at 1 m (dB SPL): the file's digital level is not one");
+      s.source.wav =
+          std::filesystem::path(file).is_absolute() ? std::filesystem::path(file) : base_dir / file;
+      src.Require(std::filesystem::exists(s.source.wav), "wav",
+                  "no such file: " + s.source.wav.string());
+      src.Require(
+          s.source.level_db.has_value(), "level_db",
+          "a recording needs its level at 1 m (dB SPL): the file's digital level is not one");
     } else {
       src.Require(!src.Has("wav"), "wav", "only with signal: wav");
     }
@@ -232,8 +238,8 @@ Scenario LoadScenario(const std::string& name_or_path) {
   if (!std::filesystem::is_regular_file(path, ec)) {
     std::string names;
     for (const std::string& n : BuiltinScenarioNames()) names += (names.empty() ? "" : ", ") + n;
-    throw InputError(name_or_path + ": no such scenario file or built-in scenario (built-in: " +
-                     names + ")");
+    throw InputError(name_or_path +
+                     ": no such scenario file or built-in scenario (built-in: " + names + ")");
   }
   std::ifstream in(path, std::ios::binary);
   std::stringstream text;
@@ -257,8 +263,8 @@ namespace {
 
 // In the air of a mesh room: rays in six fixed directions all meet a surface that faces them.
 bool InMeshAir(const RayCaster& caster, const Vec3& p) {
-  for (const Vec3& d : {Vec3(1, 0, 0), Vec3(-1, 0, 0), Vec3(0, 1, 0), Vec3(0, -1, 0),
-                        Vec3(0, 0, 1), Vec3(0, 0, -1)}) {
+  for (const Vec3& d : {Vec3(1, 0, 0), Vec3(-1, 0, 0), Vec3(0, 1, 0), Vec3(0, -1, 0), Vec3(0, 0, 1),
+                        Vec3(0, 0, -1)}) {
     const auto hit = caster.ClosestHit({p, d});
     if (!hit || hit->normal.dot(d) >= 0) return false;
   }
@@ -384,9 +390,8 @@ std::string ScenarioToYaml(const Scenario& s) {
       << "max_spread_deg" << YAML::Value << g.max_spread_deg << YAML::Key << "max_frequency_hz"
       << YAML::Value << g.max_frequency_hz << YAML::Key << "level_fluctuation_db" << YAML::Value
       << g.level_fluctuation_db << YAML::Key << "max_suppression_deg" << YAML::Value
-      << g.max_suppression_deg << YAML::Key << "spurious_rate"
-      << YAML::Value << g.spurious_rate << YAML::Key << "spurious_max_energy" << YAML::Value
-      << g.spurious_max_energy << YAML::EndMap;
+      << g.max_suppression_deg << YAML::Key << "spurious_rate" << YAML::Value << g.spurious_rate
+      << YAML::Key << "spurious_max_energy" << YAML::Value << g.spurious_max_energy << YAML::EndMap;
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

@@ -54,7 +54,8 @@ SimulationResult Simulate(const Scenario& scenario, const Mesh& true_mesh) {
     const bool active = activity->Active(t);
     const Vec3 source = scenario.source.track.At(t);
     const RobotPose pose = RobotPoseAt(scenario, t);
-    if (active && (!have_paths || (moving && t - paths_time >= scenario.simulation.path_update_s))) {
+    if (active &&
+        (!have_paths || (moving && t - paths_time >= scenario.simulation.path_update_s))) {
       paths = finder.Find(source, pose.position);
       paths_time = t;
       have_paths = true;
@@ -78,7 +79,8 @@ SimulationResult Simulate(const Scenario& scenario, const Mesh& true_mesh) {
     }
     s.los = los;
   }
-  for (double t = 0; t <= scenario.duration_s + 1e-9; t += 0.1) result.poses.push_back(RobotPoseAt(scenario, t));
+  for (double t = 0; t <= scenario.duration_s + 1e-9; t += 0.1)
+    result.poses.push_back(RobotPoseAt(scenario, t));
   return result;
 }
 
@@ -89,7 +91,8 @@ void WriteSimulation(const SimulationResult& result, const Scenario& scenario,
   if (ec) throw InputError(dir.string() + ": cannot create folder: " + ec.message());
   WriteFileAtomically(dir / "observations.json",
                       WriteOdasSsl(result.frames, scenario.geometric.max_directions));
-  std::string poses = "# diffloc robot (array) poses, TUM RGB-D format: timestamp tx ty tz qx qy qz qw\n";
+  std::string poses =
+      "# diffloc robot (array) poses, TUM RGB-D format: timestamp tx ty tz qx qy qz qw\n";
   char line[256];
   for (const RobotPose& p : result.poses) {
     const Eigen::Quaterniond& q = p.orientation;

@@ -28,7 +28,7 @@ struct SimulationResult {
   std::vector<RobotPose> poses;    // every 0.1 s
   std::vector<TruthSample> truth;  // one per hop
   std::size_t path_computations = 0;
-  std::size_t paths_last = 0;      // paths found at the last computation
+  std::size_t paths_last = 0;  // paths found at the last computation
 };
 
 // The robot's pose at t: position from its track, yaw along its direction of travel.

@@ -7,7 +7,8 @@ namespace diffloc {
 YamlMap::YamlMap(const YAML::Node& node, std::string origin, std::string path)
     : node_(node), origin_(std::move(origin)), path_(std::move(path)) {
   if (node_ && !node_.IsNull() && !node_.IsMap())
-    throw InputError(Where(node_) + (path_.empty() ? "the scenario" : path_) + ": expected a mapping");
+    throw InputError(Where(node_) + (path_.empty() ? "the scenario" : path_) +
+                     ": expected a mapping");
   if (node_ && node_.IsMap()) {
     std::set<std::string> seen;
     for (const auto& kv : node_)
@@ -172,8 +173,7 @@ void YamlMap::Finish() const {
   if (!node_ || !node_.IsMap()) return;
   for (const auto& kv : node_) {
     const std::string key = kv.first.Scalar();
-    if (!used_.count(key))
-      throw InputError(Where(kv.first) + Qualified(key) + ": unknown key");
+    if (!used_.count(key)) throw InputError(Where(kv.first) + Qualified(key) + ": unknown key");
   }
 }
 

@@ -32,7 +32,8 @@ bool GeometricFrontEndOptions::IsValid(std::string* error) const {
   return true;
 }
 
-GeometricFrontEnd::GeometricFrontEnd(const GeometricFrontEndOptions& options, const SignalClass& signal)
+GeometricFrontEnd::GeometricFrontEnd(const GeometricFrontEndOptions& options,
+                                     const SignalClass& signal)
     : options_(options), signal_(signal), weights_(signal.Weights()) {}
 
 double GeometricFrontEnd::PathLevelDb(const PropagationPath& path) const {
@@ -107,7 +108,8 @@ std::vector<ObservedDirection> GeometricFrontEnd::Hop(const std::vector<Propagat
       std::vector<std::pair<double, int>> ranked;
       for (std::size_t i = 0; i < audible.size(); ++i)
         ranked.push_back({snr[i] + fluctuation(rng), static_cast<int>(i)});
-      std::sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+      std::sort(ranked.begin(), ranked.end(),
+                [](const auto& a, const auto& b) { return a.first > b.first; });
       std::vector<Vec3> picked;
       for (const auto& [score, i] : ranked) {
         if (static_cast<int>(out.size()) >= options_.max_directions) break;

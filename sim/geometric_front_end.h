@@ -16,8 +16,8 @@ namespace diffloc {
 // Every default comes from the physics of the array and the room, not from the localizer's
 // results:
 struct GeometricFrontEndOptions {
-  double hop_s = 0.008;      // ODAS: 128 samples at 16 kHz
-  int max_directions = 4;    // ODAS tracks up to 4 potential sources per hop
+  double hop_s = 0.008;    // ODAS: 128 samples at 16 kHz
+  int max_directions = 4;  // ODAS tracks up to 4 potential sources per hop
   // Background noise of a quiet lab or office with ventilation (about NC-30).
   double noise_level_db = 35.0;
   // A path is audible when its level exceeds the noise by this much (an SRP-PHAT peak stands

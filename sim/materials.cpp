@@ -19,13 +19,13 @@ const std::vector<Material>& MaterialTable() {
   // 4 kHz value (materials change slowly outside that range; air absorption is not modelled).
   //                              63     125    250    500    1k     2k     4k     8k
   static const std::vector<Material> kTable = {
-      {"concrete", {0.01, 0.01, 0.01, 0.015, 0.02, 0.02, 0.02, 0.02}},  // floor, sealed
+      {"concrete", {0.01, 0.01, 0.01, 0.015, 0.02, 0.02, 0.02, 0.02}},   // floor, sealed
       {"plaster", {0.013, 0.013, 0.015, 0.02, 0.03, 0.04, 0.05, 0.05}},  // gypsum on masonry
-      {"wood", {0.15, 0.15, 0.11, 0.10, 0.07, 0.06, 0.07, 0.07}},       // wooden floor/panels
-      {"carpet", {0.02, 0.02, 0.06, 0.14, 0.37, 0.60, 0.65, 0.65}},     // heavy, on concrete
-      {"glass", {0.35, 0.35, 0.25, 0.18, 0.12, 0.07, 0.04, 0.04}},      // ordinary window
-      {"furniture", {0.28, 0.28, 0.22, 0.17, 0.09, 0.10, 0.11, 0.11}},  // plywood cabinet
-      {"rigid", {0, 0, 0, 0, 0, 0, 0, 0}},                              // ideal, for tests
+      {"wood", {0.15, 0.15, 0.11, 0.10, 0.07, 0.06, 0.07, 0.07}},        // wooden floor/panels
+      {"carpet", {0.02, 0.02, 0.06, 0.14, 0.37, 0.60, 0.65, 0.65}},      // heavy, on concrete
+      {"glass", {0.35, 0.35, 0.25, 0.18, 0.12, 0.07, 0.04, 0.04}},       // ordinary window
+      {"furniture", {0.28, 0.28, 0.22, 0.17, 0.09, 0.10, 0.11, 0.11}},   // plywood cabinet
+      {"rigid", {0, 0, 0, 0, 0, 0, 0, 0}},                               // ideal, for tests
   };
   return kTable;
 }

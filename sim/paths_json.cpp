@@ -31,8 +31,11 @@ nlohmann::json PathsToJson(const std::vector<PropagationPath>& paths, const Vec3
                     {"gain_re", re},
                     {"gain_im", im}});
   }
-  return {{"bands_hz", kBandCentresHz}, {"source", ToJson(source)}, {"receiver", ToJson(receiver)},
-          {"count", paths.size()}, {"paths", list}};
+  return {{"bands_hz", kBandCentresHz},
+          {"source", ToJson(source)},
+          {"receiver", ToJson(receiver)},
+          {"count", paths.size()},
+          {"paths", list}};
 }
 
 }  // namespace diffloc

@@ -22,7 +22,8 @@ std::vector<PlanarPolygon> MergeCoplanarTriangles(const Mesh& mesh,
     const int a = e.triangles[0], b = e.triangles[1];
     const Vec3& na = mesh.normals[a];
     if (na.dot(mesh.normals[b]) < cos_tol) continue;
-    if (std::abs(na.dot(mesh.Centroid(b) - mesh.Centroid(a))) > options.offset_tolerance_m) continue;
+    if (std::abs(na.dot(mesh.Centroid(b) - mesh.Centroid(a))) > options.offset_tolerance_m)
+      continue;
     const int ra = find(a), rb = find(b);
     if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb);
   }

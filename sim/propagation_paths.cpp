@@ -12,16 +12,19 @@ namespace diffloc {
 bool PathOptions::IsValid(std::string* error) const {
   auto fail = [&](const std::string& why) { return InvalidBecause(error, why); };
   if (max_order < 0 || max_order > 6) return fail("max_order must be in [0, 6]");
-  if (max_diffractions < 0 || max_diffractions > 2) return fail("max_diffractions must be in [0, 2]");
+  if (max_diffractions < 0 || max_diffractions > 2)
+    return fail("max_diffractions must be in [0, 2]");
   if (!std::isfinite(speed_of_sound) || !(speed_of_sound > 0))
     return fail("speed of sound must be positive");
-  if (!std::isfinite(edge_offset_m) || !(edge_offset_m > 0)) return fail("edge offset must be positive");
+  if (!std::isfinite(edge_offset_m) || !(edge_offset_m > 0))
+    return fail("edge offset must be positive");
   return wedges.IsValid(error);
 }
 
 BandArray PropagationPath::GainDb() const {
   BandArray db;
-  for (int b = 0; b < kNumBands; ++b) db[b] = 20.0 * std::log10(std::max(std::abs(gain[b]), 1e-300));
+  for (int b = 0; b < kNumBands; ++b)
+    db[b] = 20.0 * std::log10(std::max(std::abs(gain[b]), 1e-300));
   return db;
 }
 
@@ -53,7 +56,9 @@ double EqualAngleParameter(const Vec3& a, const Vec3& e, const Vec3& P, const Ve
 // Azimuth about the wedge clamped into [0, nπ] (a point grazing face 1 may come out as 2π − ε).
 double AirAzimuth(const Wedge& w, const Vec3& p) {
   const double phi = w.Azimuth(p);
-  return phi > w.n * std::numbers::pi ? (phi > std::numbers::pi * (1 + 0.5 * w.n) ? 0.0 : w.n * std::numbers::pi) : phi;
+  return phi > w.n * std::numbers::pi
+             ? (phi > std::numbers::pi * (1 + 0.5 * w.n) ? 0.0 : w.n * std::numbers::pi)
+             : phi;
 }
 
 std::string KindName(const std::vector<bool>& is_diffraction) {
@@ -78,8 +83,8 @@ PathFinder::PathFinder(const Mesh& mesh, const PathOptions& options)
   if (!options.IsValid(&why)) throw InputError("path options: " + why);
   polygons_ = MergeCoplanarTriangles(mesh_, options.polygons);
   for (const PlanarPolygon& p : polygons_) {
-    const std::string& name = mesh_.material_names.empty() ? std::string("default")
-                                                           : mesh_.material_names[p.material];
+    const std::string& name =
+        mesh_.material_names.empty() ? std::string("default") : mesh_.material_names[p.material];
     const Material* m = FindMaterial(name);
     if (!m) throw InputError("material '" + name + "' is not in the material table");
     polygon_reflection_.push_back(m->ReflectionFactor());
@@ -94,8 +99,9 @@ std::vector<PropagationPath> PathFinder::Find(const Vec3& source, const Vec3& re
   PropagationPath direct;
   if (Evaluate(sequence, source, receiver, &direct)) paths.push_back(direct);
   Enumerate(&sequence, 0, source, receiver, &paths);
-  std::stable_sort(paths.begin(), paths.end(),
-                   [](const PropagationPath& a, const PropagationPath& b) { return a.delay_s < b.delay_s; });
+  std::stable_sort(
+      paths.begin(), paths.end(),
+      [](const PropagationPath& a, const PropagationPath& b) { return a.delay_s < b.delay_s; });
   return paths;
 }
 
@@ -206,7 +212,9 @@ bool PathFinder::Evaluate(const std::vector<Element>& sequence, const Vec3& S, c
       const Wedge& w = wedges_[sequence[i].index];
       const double limit = w.n * std::numbers::pi;
       // In the air or grazing along a face (a leg across a face shared by two wedges).
-      auto in_air = [&](double phi) { return phi <= limit + 1e-9 || phi >= 2 * std::numbers::pi - 1e-9; };
+      auto in_air = [&](double phi) {
+        return phi <= limit + 1e-9 || phi >= 2 * std::numbers::pi - 1e-9;
+      };
       if (!in_air(w.Azimuth(prev)) || !in_air(w.Azimuth(next))) return false;
     } else {
       const PlanarPolygon& poly = polygons_[sequence[i].index];
@@ -236,13 +244,15 @@ bool PathFinder::Evaluate(const std::vector<Element>& sequence, const Vec3& S, c
       ++out.diffractions;
     } else {
       ++out.reflections;
-      for (int b = 0; b < kNumBands; ++b) reflection[b] *= polygon_reflection_[sequence[i].index][b];
+      for (int b = 0; b < kNumBands; ++b)
+        reflection[b] *= polygon_reflection_[sequence[i].index][b];
     }
   }
   out.order = static_cast<int>(m);
   out.kind = KindName(out.is_diffraction);
   std::vector<double> s;  // unfolded distances between source, edges and receiver
-  for (std::size_t k = 0; k + 1 < nodes_u.size(); ++k) s.push_back((nodes_u[k + 1] - nodes_u[k]).norm());
+  for (std::size_t k = 0; k + 1 < nodes_u.size(); ++k)
+    s.push_back((nodes_u[k + 1] - nodes_u[k]).norm());
   for (double d : s) out.length_m += d;
   out.delay_s = out.length_m / options_.speed_of_sound;
   out.arrival_dir = (points[points.size() - 2] - R).normalized();

@@ -16,8 +16,8 @@
 namespace diffloc {
 
 struct PathOptions {
-  int max_order = 3;          // K: reflections + diffractions per path
-  int max_diffractions = 2;   // diffractions per path (two are needed behind a deep obstacle)
+  int max_order = 3;         // K: reflections + diffractions per path
+  int max_diffractions = 2;  // diffractions per path (two are needed behind a deep obstacle)
   double speed_of_sound = kDefaultSpeedOfSound;
   PlanarPolygonOptions polygons;
   WedgeOptions wedges;
@@ -36,10 +36,10 @@ struct PropagationPath {
   int order = 0;  // reflections + diffractions
   int reflections = 0;
   int diffractions = 0;
-  std::vector<Vec3> points;       // source, every reflection/diffraction point, receiver
-  std::vector<int> elements;      // per inner point: polygon index (reflection) or wedge index
+  std::vector<Vec3> points;          // source, every reflection/diffraction point, receiver
+  std::vector<int> elements;         // per inner point: polygon index (reflection) or wedge index
   std::vector<bool> is_diffraction;  // per inner point
-  double length_m = 0;            // unfolded length
+  double length_m = 0;               // unfolded length
   double delay_s = 0;
   Vec3 arrival_dir = Vec3::Zero();  // unit, from the receiver towards where the sound comes from
   BandComplex gain{};               // complex pressure at the receiver for a unit point source

@@ -65,12 +65,14 @@ Activity::Activity(const std::vector<std::pair<double, double>>& recording, doub
   if (!(period_s > 0)) return;
   for (double offset = 0; offset < duration_s; offset += period_s)
     for (const auto& [a, b] : recording)
-      if (offset + a < duration_s) intervals_.push_back({offset + a, std::min(duration_s, offset + b)});
+      if (offset + a < duration_s)
+        intervals_.push_back({offset + a, std::min(duration_s, offset + b)});
 }
 
 bool Activity::Active(double t) const {
-  auto it = std::upper_bound(intervals_.begin(), intervals_.end(), t,
-                             [](double x, const std::pair<double, double>& iv) { return x < iv.first; });
+  auto it =
+      std::upper_bound(intervals_.begin(), intervals_.end(), t,
+                       [](double x, const std::pair<double, double>& iv) { return x < iv.first; });
   if (it == intervals_.begin()) return false;
   --it;
   return t >= it->first && t < it->second;

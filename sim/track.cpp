@@ -7,7 +7,8 @@ namespace diffloc {
 
 double Track::Length() const {
   double length = 0;
-  for (std::size_t i = 1; i < waypoints.size(); ++i) length += (waypoints[i] - waypoints[i - 1]).norm();
+  for (std::size_t i = 1; i < waypoints.size(); ++i)
+    length += (waypoints[i] - waypoints[i - 1]).norm();
   return length;
 }
 
@@ -41,7 +42,8 @@ bool Track::IsValid(std::string* error) const {
   if (waypoints.empty()) return fail("a track needs at least one point");
   for (const Vec3& p : waypoints)
     if (!p.allFinite()) return fail("track points must be finite");
-  if (!std::isfinite(speed_mps) || speed_mps < 0) return fail("speed must be a non-negative number");
+  if (!std::isfinite(speed_mps) || speed_mps < 0)
+    return fail("speed must be a non-negative number");
   if (!IsStatic() && !(speed_mps > 0)) return fail("a track with waypoints needs a positive speed");
   return true;
 }

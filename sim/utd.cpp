@@ -33,8 +33,7 @@ cd TransitionFunction(double X) {
     // ∫_u^∞ e^{−jτ²} dτ = (√π/2) e^{−jπ/4} erfc(z), z = e^{jπ/4} u, and for Re z > 0
     // erfc(z) = e^{−z²}/√π · 1/(z + (1/2)/(z + 1/(z + (3/2)/(z + …)))) (Laplace's continued
     // fraction, evaluated backwards). With e^{−z²} = e^{−jX} this gives F(X) = u e^{jπ/4} K(z).
-    const std::complex<long double> z =
-        std::polar(u, static_cast<long double>(kPi) / 4.0L);
+    const std::complex<long double> z = std::polar(u, static_cast<long double>(kPi) / 4.0L);
     std::complex<long double> t = 0.0L;
     for (int m = 400; m >= 1; --m) t = (0.5L * m) / (z + t);
     const std::complex<long double> F =
@@ -42,11 +41,11 @@ cd TransitionFunction(double X) {
     return {static_cast<double>(F.real()), static_cast<double>(F.imag())};
   }
   // ∫_0^∞ e^{−jτ²} dτ = (√π / 2) e^{−jπ/4}.
-  const std::complex<long double> total =
-      std::polar(std::sqrt(static_cast<long double>(kPi)) / 2.0L, -static_cast<long double>(kPi) / 4.0L);
+  const std::complex<long double> total = std::polar(
+      std::sqrt(static_cast<long double>(kPi)) / 2.0L, -static_cast<long double>(kPi) / 4.0L);
   const std::complex<long double> tail = total - FresnelSeries(u);
-  const std::complex<long double> F =
-      std::complex<long double>(0.0L, 2.0L) * u * std::polar(1.0L, static_cast<long double>(X)) * tail;
+  const std::complex<long double> F = std::complex<long double>(0.0L, 2.0L) * u *
+                                      std::polar(1.0L, static_cast<long double>(X)) * tail;
   return {static_cast<double>(F.real()), static_cast<double>(F.imag())};
 }
 
@@ -62,7 +61,8 @@ cd Term(double n, double beta, int s, double kL) {
   const double eps = kPi + s * (beta - 2.0 * n * kPi * N);
   if (std::abs(eps) < 1e-7) {
     const double sign = eps > 0 ? 1.0 : (eps < 0 ? -1.0 : 0.0);
-    return n * (sign * std::sqrt(2.0 * kPi * kL) * std::polar(1.0, kPi / 4.0) - 2.0 * kJ * kL * eps);
+    return n *
+           (sign * std::sqrt(2.0 * kPi * kL) * std::polar(1.0, kPi / 4.0) - 2.0 * kJ * kL * eps);
   }
   const double c = std::cos((2.0 * n * kPi * N - beta) / 2.0);
   const double a = 2.0 * c * c;

@@ -18,12 +18,12 @@ std::complex<double> TransitionFunction(double X);
 
 // Geometry of one diffraction in the wedge's frame (core/wedge.h): azimuths from face 1.
 struct UtdGeometry {
-  double n = 1.5;          // exterior angle / π, in (1, 2]
-  double phi_source = 0;   // φ′ ∈ [0, nπ], azimuth of the incident direction's origin
-  double phi_receiver = 0; // φ ∈ [0, nπ]
+  double n = 1.5;           // exterior angle / π, in (1, 2]
+  double phi_source = 0;    // φ′ ∈ [0, nπ], azimuth of the incident direction's origin
+  double phi_receiver = 0;  // φ ∈ [0, nπ]
   double beta0 = 1.5707963267948966;  // angle between the incident ray and the edge, (0, π)
-  double s_source = 1;     // s′: (unfolded) distance from the source to the edge
-  double s_receiver = 1;   // s: distance from the edge to the receiver
+  double s_source = 1;                // s′: (unfolded) distance from the source to the edge
+  double s_receiver = 1;              // s: distance from the edge to the receiver
 };
 
 // The diffraction coefficient D of DESIGN §6.2 at wavenumber k: all four cotangent terms added

@@ -17,16 +17,20 @@ WavAnalysis AnalyzeWav(const std::filesystem::path& path, double dynamic_range_d
   SF_INFO info{};
   SNDFILE* file = sf_open(name.c_str(), SFM_READ, &info);
   if (!file) throw InputError(name + ": cannot read audio: " + sf_strerror(nullptr));
-  std::vector<double> interleaved(static_cast<std::size_t>(info.frames) * std::max(1, info.channels));
+  std::vector<double> interleaved(static_cast<std::size_t>(info.frames) *
+                                  std::max(1, info.channels));
   const sf_count_t read = sf_readf_double(file, interleaved.data(), info.frames);
   sf_close(file);
-  if (read <= 0 || info.channels < 1 || info.samplerate <= 0) throw InputError(name + ": no audio samples");
+  if (read <= 0 || info.channels < 1 || info.samplerate <= 0)
+    throw InputError(name + ": no audio samples");
   std::vector<double> x(static_cast<std::size_t>(read));
   for (sf_count_t i = 0; i < read; ++i) {
     double sum = 0;
-    for (int c = 0; c < info.channels; ++c) sum += interleaved[static_cast<std::size_t>(i) * info.channels + c];
+    for (int c = 0; c < info.channels; ++c)
+      sum += interleaved[static_cast<std::size_t>(i) * info.channels + c];
     x[static_cast<std::size_t>(i)] = sum / info.channels;
-    if (!std::isfinite(x[static_cast<std::size_t>(i)])) throw InputError(name + ": non-finite sample");
+    if (!std::isfinite(x[static_cast<std::size_t>(i)]))
+      throw InputError(name + ": non-finite sample");
   }
   WavAnalysis out;
   out.sample_rate = info.samplerate;
@@ -43,7 +47,8 @@ WavAnalysis AnalyzeWav(const std::filesystem::path& path, double dynamic_range_d
     }
     const double w0 = 2 * std::numbers::pi * f0 / fs, alpha = std::sin(w0) / (2 * std::sqrt(2.0));
     const double a0 = 1 + alpha;
-    const double b0 = alpha / a0, b2 = -alpha / a0, a1 = -2 * std::cos(w0) / a0, a2 = (1 - alpha) / a0;
+    const double b0 = alpha / a0, b2 = -alpha / a0, a1 = -2 * std::cos(w0) / a0,
+                 a2 = (1 - alpha) / a0;
     double x1 = 0, x2 = 0, y1 = 0, y2 = 0, e = 0;
     for (double s : x) {
       const double y = b0 * s + b2 * x2 - a1 * y1 - a2 * y2;
@@ -58,7 +63,8 @@ WavAnalysis AnalyzeWav(const std::filesystem::path& path, double dynamic_range_d
   const double max_energy = *std::max_element(energy.begin(), energy.end());
   if (!(max_energy > 0)) throw InputError(name + ": the signal is silent");
   for (int b = 0; b < kNumBands; ++b)
-    out.profile_db[b] = energy[b] > 0 ? std::max(-120.0, 10 * std::log10(energy[b] / max_energy)) : -120.0;
+    out.profile_db[b] =
+        energy[b] > 0 ? std::max(-120.0, 10 * std::log10(energy[b] / max_energy)) : -120.0;
 
   // Activity: 8 ms frames within the dynamic range of the loudest.
   const std::size_t frame = std::max<std::size_t>(1, static_cast<std::size_t>(0.008 * fs));
@@ -72,7 +78,8 @@ WavAnalysis AnalyzeWav(const std::filesystem::path& path, double dynamic_range_d
   const double loudest = *std::max_element(level.begin(), level.end());
   for (std::size_t f = 0; f < level.size(); ++f) {
     if (level[f] < loudest - dynamic_range_db) continue;
-    const double t0 = static_cast<double>(f * frame) / fs, t1 = static_cast<double>((f + 1) * frame) / fs;
+    const double t0 = static_cast<double>(f * frame) / fs,
+                 t1 = static_cast<double>((f + 1) * frame) / fs;
     if (!out.active.empty() && std::abs(out.active.back().second - t0) < 1e-9) {
       out.active.back().second = t1;
     } else {

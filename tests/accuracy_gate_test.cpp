@@ -15,8 +15,9 @@ struct Gate {
 };
 
 TEST(AccuracyGate, PaperStaticScenarios) {
-  for (const Gate& g : {Gate{"static-clap-nlos", 0.6, 0.6, 0.6}, Gate{"static-speech-nlos", 1.2, 1.2, 0.6},
-                        Gate{"cluttered-clap", 1.2, 1.2, 0.6}}) {
+  for (const Gate& g :
+       {Gate{"static-clap-nlos", 0.6, 0.6, 0.6}, Gate{"static-speech-nlos", 1.2, 1.2, 0.6},
+        Gate{"cluttered-clap", 1.2, 1.2, 0.6}}) {
     SCOPED_TRACE(g.scenario);
     const ExperimentResult r = RunExperiment(LoadScenario(g.scenario), {0, 5}, {});
     ASSERT_EQ(r.runs.size(), 2u);

@@ -112,7 +112,8 @@ TEST(BackwardTracer, NoiseFreeInversionReachesTheSource) {
         closest = std::min(closest, (S - s.origin - a * d).norm());
       }
       if (p.diffractions == 0) {
-        EXPECT_LT(closest, 1e-3) << p.kind << " order " << p.order << " via " << p.points[1].transpose();
+        EXPECT_LT(closest, 1e-3) << p.kind << " order " << p.order << " via "
+                                 << p.points[1].transpose();
         ++reflections;
       } else {
         // The edge index along the path, and the unfolded length from it to the source.

@@ -87,7 +87,8 @@ TEST(Cli, SimulateWritesTheRobotsInputs) {
   const CliResult r = RunDiffloc({"simulate", (dir / "short.yaml").string(), "--out", out});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("250 hops"), std::string::npos) << r.out;
-  for (const char* f : {"observations.json", "poses.txt", "truth.csv", "localizer_mesh.ply", "scenario.yaml"})
+  for (const char* f :
+       {"observations.json", "poses.txt", "truth.csv", "localizer_mesh.ply", "scenario.yaml"})
     EXPECT_TRUE(std::filesystem::exists(dir / "out" / f)) << f;
 }
 
@@ -125,7 +126,8 @@ TEST(Cli, BadScenariosExitTwo) {
       {{"paths", "--scenario", "static-clap-nlos", "--time", "99"}, "--time"},
       {{"paths", "--room", "paper", "--source", "1,1"}, "--receiver"},
       {{"paths", "--room", "paper", "--source", "1,1,1", "--receiver", "2,2,nan"}, "--receiver"},
-      {{"paths", "--room", "paper", "--source", "1,1,1", "--receiver", "2,2,1", "--max-order", "-1"},
+      {{"paths", "--room", "paper", "--source", "1,1,1", "--receiver", "2,2,1", "--max-order",
+        "-1"},
        "max_order"},
   };
   for (const auto& [args, expected] : cases) {
@@ -143,38 +145,49 @@ TEST(Cli, SimulateLocalizeScoreEndToEnd) {
   const std::string out = (dir / "sim").string();
   ASSERT_EQ(RunDiffloc({"simulate", (dir / "s.yaml").string(), "--out", out}).code, 0);
   const std::string est = (dir / "est.csv").string();
-  const CliResult loc = RunDiffloc({"localize", "--mesh", out + "/localizer_mesh.ply", "--observations",
-                                    out + "/observations.json", "--poses", out + "/poses.txt",
-                                    "--nd", "5", "--out", est});
+  const CliResult loc = RunDiffloc({"localize", "--mesh", out + "/localizer_mesh.ply",
+                                    "--observations", out + "/observations.json", "--poses",
+                                    out + "/poses.txt", "--nd", "5", "--out", est});
   ASSERT_EQ(loc.code, 0) << loc.err;
   EXPECT_NE(loc.out.find("20 windows"), std::string::npos) << loc.out;
   const std::string csv = testing::ReadText(est);
-  EXPECT_EQ(csv.rfind("t,x,y,z,converged,gv,n_direct,n_reflection,n_diffraction,trace_ms,filter_ms\n", 0), 0u);
+  EXPECT_EQ(
+      csv.rfind("t,x,y,z,converged,gv,n_direct,n_reflection,n_diffraction,trace_ms,filter_ms\n", 0),
+      0u);
   const CliResult score = RunDiffloc({"score", "--estimates", est, "--truth", out + "/truth.csv"});
   ASSERT_EQ(score.code, 0) << score.err;
   EXPECT_NE(score.out.find("mean L2 error"), std::string::npos);
   // A fixed pose instead of a trajectory works too.
   EXPECT_EQ(RunDiffloc({"localize", "--mesh", out + "/localizer_mesh.ply", "--observations",
-                        out + "/observations.json", "--pose", "3.5,1.4,0.6"}).code, 0);
+                        out + "/observations.json", "--pose", "3.5,1.4,0.6"})
+                .code,
+            0);
   // Bad inputs: exit 2 with the file named.
   testing::WriteText(dir / "trunc.json", "{\"timeStamp\": 1, \"src\": [");
   testing::WriteText(dir / "short_poses.txt", "0 3.5 1.4 0.6 0 0 0 1\n0.5 3.5 1.4 0.6 0 0 0 1\n");
   testing::WriteText(dir / "params.yaml", "N_d: -2\n");
   testing::WriteText(dir / "params2.yaml", "sigma_q: 1\n");
   const std::vector<std::pair<std::vector<std::string>, std::string>> bad = {
-      {{"localize", "--mesh", out + "/localizer_mesh.ply", "--observations", (dir / "trunc.json").string(),
-        "--pose", "1,1,1"}, "truncated"},
-      {{"localize", "--mesh", out + "/localizer_mesh.ply", "--observations", out + "/observations.json",
-        "--poses", (dir / "short_poses.txt").string()}, "do not cover"},
-      {{"localize", "--mesh", out + "/localizer_mesh.ply", "--observations", out + "/observations.json",
-        "--pose", "1,1,1", "--params", (dir / "params.yaml").string()}, "N_d"},
-      {{"localize", "--mesh", out + "/localizer_mesh.ply", "--observations", out + "/observations.json",
-        "--pose", "1,1,1", "--params", (dir / "params2.yaml").string()}, "params2.yaml:1: sigma_q: unknown key"},
-      {{"localize", "--mesh", out + "/localizer_mesh.ply", "--observations", out + "/observations.json",
-        "--pose", "1,1,1", "--nd", "-1"}, "N_d"},
-      {{"localize", "--mesh", out + "/localizer_mesh.ply", "--observations", out + "/observations.json"},
+      {{"localize", "--mesh", out + "/localizer_mesh.ply", "--observations",
+        (dir / "trunc.json").string(), "--pose", "1,1,1"},
+       "truncated"},
+      {{"localize", "--mesh", out + "/localizer_mesh.ply", "--observations",
+        out + "/observations.json", "--poses", (dir / "short_poses.txt").string()},
+       "do not cover"},
+      {{"localize", "--mesh", out + "/localizer_mesh.ply", "--observations",
+        out + "/observations.json", "--pose", "1,1,1", "--params", (dir / "params.yaml").string()},
+       "N_d"},
+      {{"localize", "--mesh", out + "/localizer_mesh.ply", "--observations",
+        out + "/observations.json", "--pose", "1,1,1", "--params", (dir / "params2.yaml").string()},
+       "params2.yaml:1: sigma_q: unknown key"},
+      {{"localize", "--mesh", out + "/localizer_mesh.ply", "--observations",
+        out + "/observations.json", "--pose", "1,1,1", "--nd", "-1"},
+       "N_d"},
+      {{"localize", "--mesh", out + "/localizer_mesh.ply", "--observations",
+        out + "/observations.json"},
        "--poses"},
-      {{"score", "--estimates", out + "/truth.csv", "--truth", out + "/truth.csv"}, "expected the header"},
+      {{"score", "--estimates", out + "/truth.csv", "--truth", out + "/truth.csv"},
+       "expected the header"},
   };
   for (const auto& [args, expected] : bad) {
     const CliResult r = RunDiffloc(args);
@@ -189,7 +202,8 @@ TEST(Cli, BenchWritesTheSuiteResults) {
                      "name: tiny\nduration_s: 3\nroom:\n  builtin: paper\nsource:\n"
                      "  position: [3.5, 5.4, 1.2]\nrobot:\n  position: [3.5, 1.4, 0.6]\n");
   const std::string out = (dir / "results").string();
-  const CliResult r = RunDiffloc({"bench", "--scenarios", (dir / "tiny.yaml").string(), "--out", out});
+  const CliResult r =
+      RunDiffloc({"bench", "--scenarios", (dir / "tiny.yaml").string(), "--out", out});
   ASSERT_EQ(r.code, 0) << r.err;
   for (const char* f : {"paper_suite.md", "paper_suite.csv", "paper_suite.json"})
     EXPECT_TRUE(std::filesystem::exists(dir / "results" / f)) << f;

@@ -73,7 +73,8 @@ TEST(ParticleFilter, ParticlesStayInFreeSpaceAwayFromTheArray) {
   EXPECT_NEAR(filter.Weight(array + Vec3(0, 2, 0), {tree, tree}), 2.0, 1e-12);
   EXPECT_LT(filter.Weight(array + Vec3(3, 2, 0), {tree}), 1e-6);
   // σ(ℓ) = σ_w + ℓ tan σ_θ: the same offset costs less farther along the ray.
-  EXPECT_GT(filter.Weight(array + Vec3(0.4, 3.5, 0), {tree}), filter.Weight(array + Vec3(0.4, 0.6, 0), {tree}));
+  EXPECT_GT(filter.Weight(array + Vec3(0.4, 3.5, 0), {tree}),
+            filter.Weight(array + Vec3(0.4, 0.6, 0), {tree}));
 }
 
 TEST(Localizer, OptionsAreValidated) {

@@ -21,8 +21,8 @@ using testing::WriteText;
 TEST(CleanMesh, WeldsVerticesWithinToleranceAndDropsDegenerates) {
   Mesh mesh;
   // Two triangles of a unit square whose shared corners differ by 0.4 mm, plus a sliver.
-  mesh.vertices = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0.0004, 0, 0}, {1, 1.0004, 0}, {0, 1, 0},
-                   {2, 0, 0}, {3, 0, 0}, {4, 0, 0}};
+  mesh.vertices = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0.0004, 0, 0}, {1, 1.0004, 0},
+                   {0, 1, 0}, {2, 0, 0}, {3, 0, 0}, {4, 0, 0}};
   mesh.triangles = {{0, 1, 2}, {3, 4, 5}, {6, 7, 8}};
   const MeshCleanSummary s = CleanMesh(&mesh);
   EXPECT_EQ(mesh.NumTriangles(), 2u);

@@ -24,8 +24,7 @@ std::vector<LatticeImage> ShoeboxImages(const Vec3& L, const Vec3& s, int order)
         if (std::abs(i) + std::abs(j) + std::abs(k) > order) continue;
         Vec3 p;
         const int idx[3] = {i, j, k};
-        for (int a = 0; a < 3; ++a)
-          p[a] = idx[a] * L[a] + (idx[a] % 2 == 0 ? s[a] : L[a] - s[a]);
+        for (int a = 0; a < 3; ++a) p[a] = idx[a] * L[a] + (idx[a] % 2 == 0 ? s[a] : L[a] - s[a]);
         images.push_back({p, {i, j, k}});
       }
   return images;

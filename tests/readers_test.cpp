@@ -21,7 +21,8 @@ void ExpectOdasError(const std::string& text, const std::string& what) {
 }
 
 TEST(OdasReader, ConcatenatedObjectsWithOrWithoutNewlines) {
-  const std::string a = R"({"timeStamp": 3, "src": [{"x": 0, "y": 2, "z": 0, "E": 0.8}, {"x": 0, "y": 0, "z": 0, "E": 0}, {"x": 1, "y": 0, "z": 0, "E": 0.1}]})";
+  const std::string a =
+      R"({"timeStamp": 3, "src": [{"x": 0, "y": 2, "z": 0, "E": 0.8}, {"x": 0, "y": 0, "z": 0, "E": 0}, {"x": 1, "y": 0, "z": 0, "E": 0.1}]})";
   const std::string b = R"({"timeStamp": 4, "src": [{"x": 0.6, "y": 0.8, "z": 0.0, "E": 0.5}]})";
   for (const std::string& text : {a + "\n" + b + "\n", a + b, "[" + a + ",\n" + b + "]"}) {
     const auto hops = ParseOdasSsl(text, "ssl.json");
@@ -46,13 +47,15 @@ TEST(OdasReader, RejectsBadInputNamingTheLine) {
   ExpectOdasError("{\"timeStamp\": 1, \"src\": []}\n{\"timeStamp\": 1, \"src\": [{\"x\": NaN}]}",
                   "ssl.json:2: malformed JSON");
   ExpectOdasError(R"({"timeStamp": 1, "src": [{"x": 1, "y": 0, "z": 0}]})", "missing \"E\"");
-  ExpectOdasError(R"({"timeStamp": 1, "src": [{"x": "a", "y": 0, "z": 0, "E": 1}]})", "not a number");
+  ExpectOdasError(R"({"timeStamp": 1, "src": [{"x": "a", "y": 0, "z": 0, "E": 1}]})",
+                  "not a number");
   ExpectOdasError(R"({"timeStamp": 1, "src": [{"x": 1, "y": 0, "z": 0, "E": 1.5}]})", "[0, 1]");
   ExpectOdasError(R"({"src": []})", "timeStamp");
   ExpectOdasError("{\"timeStamp\": 5, \"src\": []}\n{\"timeStamp\": 4, \"src\": []}",
                   "ssl.json:2: timeStamp 4 goes backwards");
   ExpectOdasError("garbage", "expected a JSON object");
-  ExpectOdasError(R"({"timeStamp": 1, "src": [{"x": 1e999, "y": 0, "z": 0, "E": 1}]})", "ssl.json:1");
+  ExpectOdasError(R"({"timeStamp": 1, "src": [{"x": 1e999, "y": 0, "z": 0, "E": 1}]})",
+                  "ssl.json:1");
   EXPECT_THROW(ReadOdasSsl("/nonexistent/ssl.json"), InputError);
 }
 

@@ -46,10 +46,10 @@ TEST(RoomBuilder, ReconstructionIsFineJitteredAndStillClosed) {
   // Jitter: every vertex off its true plane by a few sigma at most, but not all on it.
   double max_off = 0, mean_sq = 0;
   for (const Vec3& v : mesh.vertices) {
-    const double off = std::min({std::abs(v.x()), std::abs(v.x() - 7), std::abs(v.y()),
-                                 std::abs(v.y() - 7), std::abs(v.z()), std::abs(v.z() - 3),
-                                 std::abs(v.x() - 2.7), std::abs(v.x() - 4.3), std::abs(v.y() - 3.1),
-                                 std::abs(v.y() - 3.9), std::abs(v.z() - 2.0)});
+    const double off = std::min(
+        {std::abs(v.x()), std::abs(v.x() - 7), std::abs(v.y()), std::abs(v.y() - 7),
+         std::abs(v.z()), std::abs(v.z() - 3), std::abs(v.x() - 2.7), std::abs(v.x() - 4.3),
+         std::abs(v.y() - 3.1), std::abs(v.y() - 3.9), std::abs(v.z() - 2.0)});
     max_off = std::max(max_off, off);
     mean_sq += off * off;
   }

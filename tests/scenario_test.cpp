@@ -90,25 +90,30 @@ TEST(Scenarios, BadScenariosNameFileLineAndKey) {
   ExpectBadScenario(good + "duration_s: .nan\n", "bad.yaml:8: duration_s", "not a finite number");
   ExpectBadScenario(good + "duration_s: abc\n", "bad.yaml:8: duration_s", "not a number");
   ExpectBadScenario(
-      "room:\n  builtin: paper\nsource:\n  position: [3.5, 3.5, 1.0]\nrobot:\n  position: [3.5, 1.4, 0.6]\n",
+      "room:\n  builtin: paper\nsource:\n  position: [3.5, 3.5, 1.0]\nrobot:\n  position: [3.5, "
+      "1.4, 0.6]\n",
       "source.position", "not in the room's air");  // inside the obstacle
   ExpectBadScenario(
-      "room:\n  builtin: paper\nsource:\n  position: [9, 5.4, 1.2]\nrobot:\n  position: [3.5, 1.4, 0.6]\n",
+      "room:\n  builtin: paper\nsource:\n  position: [9, 5.4, 1.2]\nrobot:\n  position: [3.5, 1.4, "
+      "0.6]\n",
       "source.position", "not in the room's air");  // outside the room
   ExpectBadScenario(
       "room:\n  builtin: paper\nsource:\n  waypoints: [[1, 1, 1], [2, 2, 1]]\n  speed_mps: -0.3\n"
       "robot:\n  position: [3.5, 1.4, 0.6]\n",
       "bad.yaml:5: source.speed_mps", "must be positive");
   ExpectBadScenario(
-      "mesh:\n  file: /nonexistent/room.ply\nsource:\n  position: [1, 1, 1]\nrobot:\n  position: [2, 2, 1]\n",
+      "mesh:\n  file: /nonexistent/room.ply\nsource:\n  position: [1, 1, 1]\nrobot:\n  position: "
+      "[2, 2, 1]\n",
       "bad.yaml:2: mesh.file", "no such file");
   ExpectBadScenario(
       "room:\n  builtin: castle\nsource:\n  position: [1, 1, 1]\nrobot:\n  position: [2, 2, 1]\n",
       "bad.yaml:2: room.builtin", "not one of");
-  ExpectBadScenario("room:\n  size: [7, 7, 3]\n  obstacles:\n    - {center: [3, 3], size: [1, 1, 9]}\n"
-                    "source:\n  position: [1, 1, 1]\nrobot:\n  position: [2, 2, 1]\n",
-                    "room", "lower than the ceiling");
-  ExpectBadScenario(good + "source:\n  position: [1, 1, 1]\n", "bad.yaml:8: source", "duplicate key");
+  ExpectBadScenario(
+      "room:\n  size: [7, 7, 3]\n  obstacles:\n    - {center: [3, 3], size: [1, 1, 9]}\n"
+      "source:\n  position: [1, 1, 1]\nrobot:\n  position: [2, 2, 1]\n",
+      "room", "lower than the ceiling");
+  ExpectBadScenario(good + "source:\n  position: [1, 1, 1]\n", "bad.yaml:8: source",
+                    "duplicate key");
   ExpectBadScenario("room: [1, 2\n", "bad.yaml:", "not valid YAML");
   ExpectBadScenario("", "bad.yaml", "empty scenario");
   ExpectBadScenario(good + "frontend:\n  spurious_rate: 2\n", "frontend", "spurious_rate");
@@ -141,7 +146,8 @@ TEST(Simulation, WritesAllOutputsThatParseBack) {
   s.duration_s = 3;
   const SimulationResult r = Simulate(s, TrueMesh(s));
   WriteSimulation(r, s, LocalizerMesh(s), dir.path());
-  for (const char* f : {"observations.json", "poses.txt", "truth.csv", "localizer_mesh.ply", "scenario.yaml"})
+  for (const char* f :
+       {"observations.json", "poses.txt", "truth.csv", "localizer_mesh.ply", "scenario.yaml"})
     EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
   const Scenario again = LoadScenario((dir / "scenario.yaml").string());
   EXPECT_EQ(ScenarioToYaml(again), ScenarioToYaml(s));

@@ -9,8 +9,8 @@
 namespace diffloc {
 namespace {
 
-#define REQUIRE_SHARED_DATA()                                                  \
-  const std::filesystem::path data = testing::SharedData();                    \
+#define REQUIRE_SHARED_DATA()                               \
+  const std::filesystem::path data = testing::SharedData(); \
   if (data.empty()) GTEST_SKIP() << "no ../shared/data folder: " DIFFLOC_SHARED_DATA
 
 TEST(SharedData, InriaMusisIsAClosedTenByTwelveMetreRoom) {
@@ -30,8 +30,8 @@ TEST(SharedData, InriaMusisIsAClosedTenByTwelveMetreRoom) {
   const RayCaster caster(mesh);
   const Vec3 centre = mesh.Bounds().center();
   int facing = 0, hits = 0;
-  for (const Vec3& d : {Vec3(1, 0, 0), Vec3(-1, 0, 0), Vec3(0, 1, 0), Vec3(0, -1, 0),
-                        Vec3(0, 0, 1), Vec3(0, 0, -1), Vec3(1, 1, 1)}) {
+  for (const Vec3& d : {Vec3(1, 0, 0), Vec3(-1, 0, 0), Vec3(0, 1, 0), Vec3(0, -1, 0), Vec3(0, 0, 1),
+                        Vec3(0, 0, -1), Vec3(1, 1, 1)}) {
     if (auto hit = caster.ClosestHit({centre, d})) {
       ++hits;
       facing += hit->normal.dot(d) < 0;
@@ -46,7 +46,7 @@ TEST(SharedData, CopyroomScanLoadsWithOpenEdgesAndWedges) {
   MeshLoadSummary summary;
   const Mesh mesh = LoadMesh(data / "copyroom_c2000_opt.ply", {}, &summary);
   EXPECT_GT(mesh.NumTriangles(), 25000u);
-  EXPECT_GT(summary.boundary_edges, 1000u);  // README: about 2,700
+  EXPECT_GT(summary.boundary_edges, 1000u);     // README: about 2,700
   EXPECT_GT(summary.non_manifold_edges, 100u);  // README: about 460
   EXPECT_FALSE(summary.closed);
   const Vec3 size = mesh.Bounds().sizes();

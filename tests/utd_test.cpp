@@ -146,7 +146,8 @@ TEST(Utd, ThinScreenInsertionLossFollowsKurzeAnderson) {
     const double alpha = std::atan2(a, h);
     const Cyl S{std::hypot(a, h), alpha, 0}, R{std::hypot(a, h), 2 * kPi - alpha, 0};
     const double free = 1.0 / (2 * a);
-    const double il = 20 * std::log10(free / std::abs(UtdDiffractedPressure(Geometry(2.0, S, R), k)));
+    const double il =
+        20 * std::log10(free / std::abs(UtdDiffractedPressure(Geometry(2.0, S, R), k)));
     const double x = std::sqrt(2 * kPi * N);
     const double ka = 5 + 20 * std::log10(x / std::tanh(x));
     EXPECT_NEAR(il, ka, 3.0) << "N = " << N;

@@ -63,14 +63,17 @@ TEST(WavSource, ScenarioWithARecordingSimulates) {
                      "room:\n  builtin: paper\nsource:\n  signal: wav\n  wav: bursts.wav\n"
                      "  position: [3.5, 5.4, 1.2]\nrobot:\n  position: [3.5, 1.4, 0.6]\n");
   EXPECT_THROW(LoadScenario((dir / "nolevel.yaml").string()), InputError);
-  testing::WriteText(dir / "missing.yaml",
-                     "room:\n  builtin: paper\nsource:\n  signal: wav\n  wav: none.wav\n  level_db: 90\n"
-                     "  position: [3.5, 5.4, 1.2]\nrobot:\n  position: [3.5, 1.4, 0.6]\n");
+  testing::WriteText(
+      dir / "missing.yaml",
+      "room:\n  builtin: paper\nsource:\n  signal: wav\n  wav: none.wav\n  level_db: 90\n"
+      "  position: [3.5, 5.4, 1.2]\nrobot:\n  position: [3.5, 1.4, 0.6]\n");
   try {
     LoadScenario((dir / "missing.yaml").string());
     ADD_FAILURE();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("missing.yaml:5: source.wav: no such file"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("missing.yaml:5: source.wav: no such file"),
+              std::string::npos)
+        << e.what();
   }
 }
 

@@ -79,7 +79,8 @@ TEST(Wedges, ReconstructedPaperRoomGivesTheSameEightWedges) {
     SCOPED_TRACE(seed);
     ReconstructionOptions options;
     options.seed = seed;
-    const std::vector<Wedge> wedges = ExtractWedges(BuildReconstructedRoomMesh(PaperRoom(), options));
+    const std::vector<Wedge> wedges =
+        ExtractWedges(BuildReconstructedRoomMesh(PaperRoom(), options));
     // Issue 2: endpoints within 3 cm, directions within 2°. θ_w comes from the jittered faces'
     // normals next to the edge (each off by ~4° rms on a 0.25 m grid), so it gets 5°.
     ExpectWedgesMatch(wedges, 0.03, 2.0, 5.0);

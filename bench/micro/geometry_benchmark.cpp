@@ -81,4 +81,3 @@ BENCHMARK(BM_OcclusionBatch10k)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace diffloc
-
