@@ -23,6 +23,11 @@ case "${1:-}" in
     # scored; tables in results/.
     build/release/bench/diffloc bench --out results \
       --scenarios static-clap-nlos,static-speech-nlos,moving-clap,l-corridor-clap,two-rooms-speech,cluttered-clap
+    # Speed, measured with Google Benchmark (medians of 3 repetitions); never asserted.
+    build/release/bench/diffloc_microbench --benchmark_repetitions=3 \
+      --benchmark_report_aggregates_only=true --benchmark_out_format=json \
+      --benchmark_out=results/microbench.json.tmp
+    mv results/microbench.json.tmp results/microbench.json
     ;;
   test)
     build build/test -DCMAKE_BUILD_TYPE=Release -DDIFFLOC_BUILD_TESTS=ON
