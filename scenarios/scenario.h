@@ -55,6 +55,9 @@ struct Scenario {
   std::optional<BoxRoom> room;
   std::filesystem::path mesh_file;
   MeshLoadOptions mesh_options;
+  // For a mesh file: the material of every surface whose name is not in the material table
+  // (scans and most exports name none).
+  std::string mesh_default_material = "plaster";
   LocalizerMeshSpec localizer_mesh;
   SourceSpec source;
   RobotSpec robot;

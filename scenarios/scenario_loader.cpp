@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/free_space.h"
 #include "core/ray_caster.h"
 #include "scenarios/scenario.h"
 #include "scenarios/yaml_reader.h"
@@ -140,6 +141,7 @@ Scenario ParseScenario(const std::string& text, const std::string& origin,
     s.mesh_options.scale = mesh.Number("scale", 1.0);
     mesh.Require(s.mesh_options.scale > 0, "scale", "must be positive");
     s.mesh_options.up_axis = mesh.String("up", "z", {"z", "y"}) == "y" ? UpAxis::kY : UpAxis::kZ;
+    s.mesh_default_material = mesh.String("material", s.mesh_default_material, MaterialNames());
     mesh.Require(std::filesystem::exists(s.mesh_file), "file",
                  "no such file: " + s.mesh_file.string());
     mesh.Finish();
@@ -250,7 +252,10 @@ Scenario LoadScenario(const std::string& name_or_path) {
 
 Mesh TrueMesh(const Scenario& s) {
   if (s.room) return BuildRoomMesh(*s.room);
-  return LoadMesh(s.mesh_file, s.mesh_options);
+  Mesh mesh = LoadMesh(s.mesh_file, s.mesh_options);
+  for (std::string& name : mesh.material_names)
+    if (!FindMaterial(name)) name = s.mesh_default_material;
+  return mesh;
 }
 
 Mesh LocalizerMesh(const Scenario& s) {
@@ -259,19 +264,7 @@ Mesh LocalizerMesh(const Scenario& s) {
   return TrueMesh(s);
 }
 
-namespace {
-
-// In the air of a mesh room: rays in six fixed directions all meet a surface that faces them.
-bool InMeshAir(const RayCaster& caster, const Vec3& p) {
-  for (const Vec3& d : {Vec3(1, 0, 0), Vec3(-1, 0, 0), Vec3(0, 1, 0), Vec3(0, -1, 0), Vec3(0, 0, 1),
-                        Vec3(0, 0, -1)}) {
-    const auto hit = caster.ClosestHit({p, d});
-    if (!hit || hit->normal.dot(d) >= 0) return false;
-  }
-  return true;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 void ValidateScenarioGeometry(const Scenario& s, const Mesh& true_mesh) {
   std::unique_ptr<RayCaster> caster;
@@ -280,7 +273,7 @@ void ValidateScenarioGeometry(const Scenario& s, const Mesh& true_mesh) {
     for (const Vec3& d : {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(-1, 0, 0), Vec3(0, 1, 0),
                           Vec3(0, -1, 0), Vec3(0, 0, 1), Vec3(0, 0, -1)}) {
       const Vec3 q = p + margin * d;
-      if (s.room ? !s.room->InAir(q) : !InMeshAir(*caster, q)) return false;
+      if (s.room ? !s.room->InAir(q) : !InFreeSpace(*caster, q)) return false;
     }
     return true;
   };
@@ -349,9 +342,10 @@ std::string ScenarioToYaml(const Scenario& s) {
     out << YAML::EndSeq << YAML::EndMap;
   } else {
     out << YAML::Key << "mesh" << YAML::Value << YAML::BeginMap << YAML::Key << "file"
-        << YAML::Value << s.mesh_file.string() << YAML::Key << "scale" << YAML::Value
-        << s.mesh_options.scale << YAML::Key << "up" << YAML::Value
-        << (s.mesh_options.up_axis == UpAxis::kY ? "y" : "z") << YAML::EndMap;
+        << YAML::Value << s.mesh_file.string() << YAML::Key << "material" << YAML::Value
+        << s.mesh_default_material << YAML::Key << "scale" << YAML::Value << s.mesh_options.scale
+        << YAML::Key << "up" << YAML::Value << (s.mesh_options.up_axis == UpAxis::kY ? "y" : "z")
+        << YAML::EndMap;
   }
   const ReconstructionOptions& rc = s.localizer_mesh.reconstruction;
   out << YAML::Key << "localizer_mesh" << YAML::Value << YAML::BeginMap << YAML::Key

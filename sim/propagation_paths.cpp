@@ -90,6 +90,18 @@ PathFinder::PathFinder(const Mesh& mesh, const PathOptions& options)
     polygon_reflection_.push_back(m->ReflectionFactor());
   }
   if (options.max_diffractions > 0) wedges_ = ExtractWedges(mesh_, options.wedges);
+  // The search visits every sequence of reflectors and edges up to max_order: refuse a mesh on
+  // which that would not finish (a raw scan with thousands of wedges) instead of hanging.
+  const double elements = static_cast<double>(polygons_.size() + wedges_.size());
+  double sequences = 0, power = 1;
+  for (int k = 1; k <= options.max_order; ++k) sequences += (power *= elements);
+  if (sequences > kMaxPathSequences)
+    throw InputError("path search: " + std::to_string(polygons_.size()) + " reflectors and " +
+                     std::to_string(wedges_.size()) + " wedges at order " +
+                     std::to_string(options.max_order) + " would test about " +
+                     std::to_string(static_cast<long long>(sequences)) +
+                     " sequences; lower the order or the diffractions, or simulate on a simpler "
+                     "(true) room mesh");
   caster_ = std::make_unique<RayCaster>(mesh_);
 }
 

@@ -55,8 +55,12 @@ struct PropagationPath {
 // caster; Find is const and can be called for many source/receiver pairs.
 class PathFinder {
  public:
-  // Throws InputError when a triangle's material is not in the material table, or for invalid
-  // options.
+  // The largest search accepted: Σ_k (reflectors + wedges)^k for k ≤ max_order (the paper room
+  // needs 7 × 10³, the cluttered room 2 × 10⁵).
+  static constexpr double kMaxPathSequences = 5e6;
+
+  // Throws InputError when a triangle's material is not in the material table, for invalid
+  // options, or when the search would exceed kMaxPathSequences.
   PathFinder(const Mesh& mesh, const PathOptions& options = {});
 
   // All valid paths, sorted by delay. A source or receiver outside the air is the caller's

@@ -1,9 +1,12 @@
 // Real meshes that nobody on this project made (../shared/data; skipped when absent).
 #include <gtest/gtest.h>
 
+#include "core/error.h"
+#include "core/localizer.h"
 #include "core/mesh_loader.h"
 #include "core/ray_caster.h"
 #include "core/wedge.h"
+#include "sim/propagation_paths.h"
 #include "test_util.h"
 
 namespace diffloc {
@@ -59,6 +62,31 @@ TEST(SharedData, CopyroomScanLoadsWithOpenEdgesAndWedges) {
     EXPECT_LE(w.n, 2.0);
     EXPECT_TRUE(w.a.allFinite() && w.b.allFinite());
   }
+}
+
+TEST(SharedData, CopyroomScanRefusesAnOverlongPathSearchButLocalizes) {
+  REQUIRE_SHARED_DATA();
+  Mesh mesh = LoadMesh(data / "copyroom_c2000_opt.ply");
+  for (std::string& name : mesh.material_names) name = "plaster";  // a scan names none
+  // Thousands of wedges at order 3: a clear error instead of a search that would not finish.
+  try {
+    PathFinder finder(mesh, {});
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("sequences"), std::string::npos) << e.what();
+  }
+  PathOptions first_order;
+  first_order.max_order = 1;
+  first_order.max_diffractions = 0;
+  const auto paths = PathFinder(mesh, first_order).Find(Vec3(0.5, 1.0, 0.0), Vec3(0.5, -0.5, 0.0));
+  ASSERT_FALSE(paths.empty());
+  EXPECT_EQ(paths.front().kind, "direct");
+  // The localizer traces on the scan with its thousands of wedges.
+  Localizer localizer(mesh, {});
+  std::vector<WorldDirection> directions;
+  for (const PropagationPath& p : paths) directions.push_back({p.arrival_dir, 1.0});
+  for (int w = 0; w < 20; ++w) localizer.Step(0.2 * w, Vec3(0.5, -0.5, 0.0), directions);
+  EXPECT_GT(localizer.tracer().wedges().size(), 1000u);
 }
 
 TEST(SharedData, SimpleRoomGlbLoads) {
