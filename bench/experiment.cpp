@@ -7,14 +7,6 @@
 #include "sim/odas_writer.h"
 
 namespace diffloc {
-namespace {
-double Median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
-}
-}  // namespace
-
 Trajectory TrajectoryOf(const SimulationResult& simulation) {
   std::vector<TimedPose> poses;
   for (const RobotPose& p : simulation.poses) poses.push_back({p.t, {p.position, p.orientation}});
@@ -31,7 +23,6 @@ MethodRun Localize(const Mesh& mesh, const std::vector<OdasHop>& hops, const Tra
   run.N_d = N_d;
   run.estimates = localizer.Run(hops, poses);
   run.score = ScoreEstimates(run.estimates, truth, options.window_s);
-  std::vector<double> trace, filter;
   int heard = 0;
   for (const WindowEstimate& e : run.estimates) {
     if (!e.has_observations) continue;
@@ -39,16 +30,12 @@ MethodRun Localize(const Mesh& mesh, const std::vector<OdasHop>& hops, const Tra
     run.mean_direct += e.counts.direct;
     run.mean_reflection += e.counts.reflection;
     run.mean_diffraction += e.counts.diffraction;
-    trace.push_back(e.trace_ms);
-    filter.push_back(e.filter_ms);
   }
   if (heard) {
     run.mean_direct /= heard;
     run.mean_reflection /= heard;
     run.mean_diffraction /= heard;
   }
-  run.median_trace_ms = Median(trace);
-  run.median_filter_ms = Median(filter);
   return run;
 }
 

@@ -16,7 +16,6 @@ struct MethodRun {
   Score score;
   std::vector<WindowEstimate> estimates;
   double mean_direct = 0, mean_reflection = 0, mean_diffraction = 0;  // rays per window
-  double median_trace_ms = 0, median_filter_ms = 0;                   // per window with sound
 };
 
 struct ExperimentResult {

@@ -64,12 +64,8 @@ Mesh ResolveMesh(const MeshSourceArgs& args, MeshLoadSummary* summary, std::stri
     Mesh mesh =
         args.reconstructed ? BuildReconstructedRoomMesh(*room, recon) : BuildRoomMesh(*room);
     if (summary) {
-      const MeshTopology topo = BuildTopology(mesh);
       summary->triangles_in_file = mesh.NumTriangles();
-      summary->boundary_edges = topo.num_boundary_edges;
-      summary->non_manifold_edges = topo.num_non_manifold_edges;
-      summary->components = topo.num_components;
-      summary->closed = topo.IsClosed();
+      SummarizeTopology(mesh, summary);
     }
     if (description)
       *description =

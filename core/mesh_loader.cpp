@@ -95,6 +95,14 @@ void CheckDeclaredSize(const std::filesystem::path& path, const std::string& hea
 
 }  // namespace
 
+void SummarizeTopology(const Mesh& mesh, MeshLoadSummary* summary) {
+  const MeshTopology topo = BuildTopology(mesh);
+  summary->boundary_edges = topo.num_boundary_edges;
+  summary->non_manifold_edges = topo.num_non_manifold_edges;
+  summary->components = topo.num_components;
+  summary->closed = topo.IsClosed();
+}
+
 Mesh LoadMesh(const std::filesystem::path& path, const MeshLoadOptions& options,
               MeshLoadSummary* summary) {
   const std::string name = path.string();
@@ -175,11 +183,7 @@ Mesh LoadMesh(const std::filesystem::path& path, const MeshLoadOptions& options,
   if (mesh.triangles.empty())
     throw InputError(name + ": the mesh has no triangles once degenerate ones are dropped");
   if (options.orient_normals) local.orientation = OrientNormalsIntoAir(&mesh, options.orientation);
-  const MeshTopology topo = BuildTopology(mesh);
-  local.boundary_edges = topo.num_boundary_edges;
-  local.non_manifold_edges = topo.num_non_manifold_edges;
-  local.components = topo.num_components;
-  local.closed = topo.IsClosed();
+  SummarizeTopology(mesh, &local);
   if (summary) *summary = local;
   return mesh;
 }

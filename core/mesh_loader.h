@@ -43,6 +43,9 @@ struct MeshLoadSummary {
 // it has none). Throws InputError naming the file for a missing, empty, unreadable or
 // truncated file, a non-finite coordinate, or a mesh with no triangles. Open and non-manifold
 // meshes load: their edges are counted in *summary, not rejected.
+// Fills the edge and component counts of *summary from `mesh` (any mesh, loaded or built).
+void SummarizeTopology(const Mesh& mesh, MeshLoadSummary* summary);
+
 Mesh LoadMesh(const std::filesystem::path& path, const MeshLoadOptions& options = {},
               MeshLoadSummary* summary = nullptr);
 
