@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   cmake ninja-build g++ pkg-config
   libeigen3-dev libembree-dev libassimp-dev
-  libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libsndfile1-dev
+  libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libsndfile1-dev libfftw3-dev
   libgtest-dev libbenchmark-dev
 )
 

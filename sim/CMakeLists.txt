@@ -1,4 +1,14 @@
 add_library(diffloc_sim STATIC
+  array_signal.cpp
+  band_spectrum.cpp
+  fft.cpp
+  impulse_response.cpp
+  mic_array.cpp
+  room_acoustics.cpp
+  source_waveform.cpp
+  sphere_grid.cpp
+  srp_phat.cpp
+  wav_writer.cpp
   materials.cpp
   planar_polygons.cpp
   propagation_paths.cpp
@@ -11,4 +21,4 @@ add_library(diffloc_sim STATIC
   utd.cpp
 )
 add_library(diffloc::sim ALIAS diffloc_sim)
-target_link_libraries(diffloc_sim PUBLIC diffloc::core PRIVATE PkgConfig::SNDFILE diffloc::warnings)
+target_link_libraries(diffloc_sim PUBLIC diffloc::core PRIVATE PkgConfig::SNDFILE PkgConfig::FFTW3 diffloc::warnings)

@@ -10,7 +10,7 @@
 
 namespace diffloc {
 
-WavAnalysis AnalyzeWav(const std::filesystem::path& path, double dynamic_range_db) {
+MonoAudio ReadMonoAudio(const std::filesystem::path& path) {
   const std::string name = path.string();
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw InputError(name + ": no such file");
@@ -23,21 +23,30 @@ WavAnalysis AnalyzeWav(const std::filesystem::path& path, double dynamic_range_d
   sf_close(file);
   if (read <= 0 || info.channels < 1 || info.samplerate <= 0)
     throw InputError(name + ": no audio samples");
-  std::vector<double> x(static_cast<std::size_t>(read));
+  MonoAudio audio;
+  audio.sample_rate = info.samplerate;
+  audio.samples.resize(static_cast<std::size_t>(read));
   for (sf_count_t i = 0; i < read; ++i) {
     double sum = 0;
     for (int c = 0; c < info.channels; ++c)
       sum += interleaved[static_cast<std::size_t>(i) * info.channels + c];
-    x[static_cast<std::size_t>(i)] = sum / info.channels;
-    if (!std::isfinite(x[static_cast<std::size_t>(i)]))
-      throw InputError(name + ": non-finite sample");
+    const double v = sum / info.channels;
+    if (!std::isfinite(v)) throw InputError(name + ": non-finite sample");
+    audio.samples[static_cast<std::size_t>(i)] = v;
   }
+  return audio;
+}
+
+WavAnalysis AnalyzeWav(const std::filesystem::path& path, double dynamic_range_db) {
+  const std::string name = path.string();
+  const MonoAudio audio = ReadMonoAudio(path);
+  const std::vector<double>& x = audio.samples;
   WavAnalysis out;
-  out.sample_rate = info.samplerate;
-  out.duration_s = static_cast<double>(x.size()) / info.samplerate;
+  out.sample_rate = audio.sample_rate;
+  out.duration_s = static_cast<double>(x.size()) / audio.sample_rate;
 
   // Octave bands: a constant-peak-gain biquad band-pass (Q = √2, one octave) per centre.
-  const double fs = info.samplerate;
+  const double fs = audio.sample_rate;
   BandArray energy{};
   for (int b = 0; b < kNumBands; ++b) {
     const double f0 = kBandCentresHz[b];

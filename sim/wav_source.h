@@ -10,6 +10,16 @@
 
 namespace diffloc {
 
+// A recording mixed down to one channel (the mean of its channels).
+struct MonoAudio {
+  std::vector<double> samples;
+  int sample_rate = 0;
+};
+
+// Reads any format libsndfile reads. Throws InputError naming the file for a missing,
+// unreadable or empty file, or a non-finite sample.
+MonoAudio ReadMonoAudio(const std::filesystem::path& path);
+
 struct WavAnalysis {
   BandArray profile_db{};  // octave-band energy relative to the strongest band (dB)
   // Intervals [start, end) in seconds over the file where the signal sounds: 8 ms frames whose

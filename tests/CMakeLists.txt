@@ -15,6 +15,7 @@ add_executable(diffloc_tests
   localizer_test.cpp
   readers_test.cpp
   accuracy_gate_test.cpp
+  signal_front_end_test.cpp
   wav_source_test.cpp
   wedge_test.cpp
 )

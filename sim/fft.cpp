@@ -1,0 +1,63 @@
+#include "sim/fft.h"
+
+#include <fftw3.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace diffloc {
+
+struct RealFft::Plans {
+  double* time = nullptr;
+  fftw_complex* freq = nullptr;
+  fftw_plan forward = nullptr;
+  fftw_plan inverse = nullptr;
+};
+
+RealFft::RealFft(int n) : n_(n), plans_(std::make_unique<Plans>()) {
+  if (n < 2 || n % 2 != 0) throw std::invalid_argument("RealFft: length must be even and >= 2");
+  plans_->time = fftw_alloc_real(n);
+  plans_->freq = fftw_alloc_complex(n / 2 + 1);
+  // FFTW_ESTIMATE: no timing runs, so plans (and results) do not depend on the machine's load.
+  plans_->forward = fftw_plan_dft_r2c_1d(n, plans_->time, plans_->freq, FFTW_ESTIMATE);
+  plans_->inverse = fftw_plan_dft_c2r_1d(n, plans_->freq, plans_->time, FFTW_ESTIMATE);
+  if (!plans_->time || !plans_->freq || !plans_->forward || !plans_->inverse)
+    throw std::runtime_error("RealFft: FFTW could not plan a transform");
+}
+
+RealFft::~RealFft() {
+  fftw_destroy_plan(plans_->forward);
+  fftw_destroy_plan(plans_->inverse);
+  fftw_free(plans_->time);
+  fftw_free(plans_->freq);
+}
+
+void RealFft::Forward(const double* in, int count, std::vector<std::complex<double>>* out) {
+  const int m = std::min(count, n_);
+  std::copy(in, in + m, plans_->time);
+  std::fill(plans_->time + m, plans_->time + n_, 0.0);
+  fftw_execute(plans_->forward);
+  out->resize(bins());
+  for (int k = 0; k < bins(); ++k) (*out)[k] = {plans_->freq[k][0], plans_->freq[k][1]};
+}
+
+void RealFft::Inverse(const std::vector<std::complex<double>>& in, std::vector<double>* out) {
+  if (static_cast<int>(in.size()) != bins())
+    throw std::invalid_argument("RealFft::Inverse: wrong number of bins");
+  for (int k = 0; k < bins(); ++k) {
+    plans_->freq[k][0] = in[k].real();
+    plans_->freq[k][1] = in[k].imag();
+  }
+  fftw_execute(plans_->inverse);  // c2r destroys its input; it is our scratch copy
+  out->resize(n_);
+  const double scale = 1.0 / n_;
+  for (int i = 0; i < n_; ++i) (*out)[i] = plans_->time[i] * scale;
+}
+
+int RealFft::NextPowerOfTwo(int n) {
+  int p = 1;
+  while (p < n) p <<= 1;
+  return p;
+}
+
+}  // namespace diffloc

@@ -1,0 +1,44 @@
+// diffloc: real-to-complex FFTs of any length, for impulse responses, convolution and SRP-PHAT.
+//
+// Backed by FFTW3 (Debian's libfftw3-dev): its plans are the fastest here at both the 512-point
+// frames of SRP-PHAT and the 2^15–2^21-point convolutions of whole recordings. FFTW is GPL-2+;
+// a permissive build can swap in KissFFT behind this one interface without touching callers.
+#pragma once
+
+#include <complex>
+#include <memory>
+#include <vector>
+
+namespace diffloc {
+
+// One transform length n. Forward: n real samples → n/2 + 1 bins, X_k = Σ_t x_t e^{−2πikt/n}.
+// Inverse: n/2 + 1 bins → n real samples, scaled by 1/n so Inverse(Forward(x)) = x.
+// Not thread-safe (plans share FFTW's planner); one object per thread.
+class RealFft {
+ public:
+  explicit RealFft(int n);
+  ~RealFft();
+  RealFft(const RealFft&) = delete;
+  RealFft& operator=(const RealFft&) = delete;
+
+  int size() const { return n_; }
+  int bins() const { return n_ / 2 + 1; }
+
+  // `in` holds at most n samples (zero-padded to n); `out` is resized to bins().
+  void Forward(const double* in, int count, std::vector<std::complex<double>>* out);
+  void Forward(const std::vector<double>& in, std::vector<std::complex<double>>* out) {
+    Forward(in.data(), static_cast<int>(in.size()), out);
+  }
+  // `in` must hold bins() values; `out` is resized to n.
+  void Inverse(const std::vector<std::complex<double>>& in, std::vector<double>* out);
+
+  // The smallest power of two ≥ n.
+  static int NextPowerOfTwo(int n);
+
+ private:
+  struct Plans;
+  int n_;
+  std::unique_ptr<Plans> plans_;
+};
+
+}  // namespace diffloc

@@ -1,0 +1,175 @@
+#include "sim/srp_phat.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+
+namespace diffloc {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+}  // namespace
+
+bool SrpPhatOptions::IsValid(std::string* error) const {
+  auto fail = [&](const std::string& why) { return InvalidBecause(error, why); };
+  if (frame < 64 || frame > 8192 || (frame & (frame - 1)) != 0)
+    return fail("frame must be a power of two in [64, 8192]");
+  if (hop < 1 || hop > frame) return fail("hop must be in [1, frame]");
+  if (max_directions < 1 || max_directions > 16) return fail("max_directions must be in [1, 16]");
+  if (grid_level < 1 || grid_level > 6) return fail("grid_level must be in [1, 6]");
+  if (!(min_frequency_hz >= 0 && max_frequency_hz > min_frequency_hz))
+    return fail("need 0 <= min_frequency_hz < max_frequency_hz");
+  if (interpolation < 1 || interpolation > 16) return fail("interpolation must be in [1, 16]");
+  if (!(suppression_samples >= 0 && suppression_samples <= 64))
+    return fail("suppression_samples must be in [0, 64]");
+  if (!(refine_radius_deg >= 0 && refine_radius_deg <= 20 && refine_step_deg > 0))
+    return fail("refine_radius_deg must be in [0, 20] and refine_step_deg positive");
+  if (!(speed_of_sound > 0)) return fail("speed_of_sound must be positive");
+  return true;
+}
+
+SrpPhat::SrpPhat(const MicArray& array, double sample_rate_hz, const SrpPhatOptions& options)
+    : array_(array), fs_(sample_rate_hz), options_(options) {
+  std::string why;
+  if (!options.IsValid(&why)) throw InputError("srp-phat: " + why);
+  if (!array.IsValid(&why)) throw InputError("microphone array: " + why);
+  if (!(sample_rate_hz > 0)) throw InputError("srp-phat: sample rate must be positive");
+  grid_ = SphereGrid::Icosahedral(options.grid_level);
+  const double scale = fs_ * options.interpolation / options.speed_of_sound;
+  for (int i = 0; i < array.size(); ++i)
+    for (int j = i + 1; j < array.size(); ++j) {
+      pairs_.push_back({i, j});
+      baselines_.push_back((array.positions[j] - array.positions[i]) * scale);
+    }
+  const std::size_t P = pairs_.size();
+  lags_.resize(grid_.directions.size() * P);
+  for (std::size_t g = 0; g < grid_.directions.size(); ++g)
+    for (std::size_t p = 0; p < P; ++p)
+      lags_[g * P + p] = static_cast<float>(baselines_[p].dot(grid_.directions[g]));
+  const int N = options.frame;
+  kmin_ = std::max(1, static_cast<int>(std::ceil(options.min_frequency_hz * N / fs_)));
+  kmax_ = std::min(N / 2 - 1, static_cast<int>(std::floor(options.max_frequency_hz * N / fs_)));
+  if (kmax_ < kmin_) throw InputError("srp-phat: no frequency bin between the limits");
+  const int M = N * options.interpolation;
+  // A coherent pair has |C_k| = 1 in every used bin: the inverse transform peaks at 2K / M.
+  normalisation_ = static_cast<double>(M) / (2.0 * (kmax_ - kmin_ + 1));
+  frame_fft_ = std::make_unique<RealFft>(N);
+  lag_fft_ = std::make_unique<RealFft>(M);
+  window_.resize(N);
+  for (int n = 0; n < N; ++n) window_[n] = 0.5 - 0.5 * std::cos(2 * kPi * n / N);
+  spectra_.resize(array.size());
+  correlations_.resize(P);
+}
+
+SrpPhat::~SrpPhat() = default;
+
+double SrpPhat::Response(const Vec3& u) const {
+  const int M = lag_fft_->size();
+  double sum = 0;
+  for (std::size_t p = 0; p < pairs_.size(); ++p) {
+    const double lag = baselines_[p].dot(u);
+    const double floor = std::floor(lag);
+    const double f = lag - floor;
+    const int i0 = ((static_cast<int>(floor) % M) + M) % M;
+    const std::vector<double>& r = correlations_[p];
+    sum += (1 - f) * r[i0] + f * r[i0 + 1 == M ? 0 : i0 + 1];
+  }
+  return sum;
+}
+
+void SrpPhat::Scan(std::vector<double>* out) const {
+  const int M = lag_fft_->size();
+  const std::size_t P = pairs_.size();
+  out->resize(grid_.directions.size());
+  for (std::size_t g = 0; g < grid_.directions.size(); ++g) {
+    const float* lag = &lags_[g * P];
+    double sum = 0;
+    for (std::size_t p = 0; p < P; ++p) {
+      const float floor = std::floor(lag[p]);
+      const double f = lag[p] - floor;
+      const int i0 = floor < 0 ? static_cast<int>(floor) + M : static_cast<int>(floor);
+      const std::vector<double>& r = correlations_[p];
+      sum += (1 - f) * r[i0] + f * r[i0 + 1 == M ? 0 : i0 + 1];
+    }
+    (*out)[g] = sum;
+  }
+}
+
+std::vector<ObservedDirection> SrpPhat::Hop(const Channels& channels, long long h) {
+  const int N = options_.frame;
+  const int M = lag_fft_->size();
+  if (static_cast<int>(channels.size()) != array_.size())
+    throw InputError("srp-phat: " + std::to_string(channels.size()) + " channels for " +
+                     std::to_string(array_.size()) + " microphones");
+  const long long end = (h + 1) * options_.hop;
+  std::vector<double> frame(N);
+  for (int m = 0; m < array_.size(); ++m) {
+    const std::vector<double>& x = channels[m];
+    for (int n = 0; n < N; ++n) {
+      const long long i = end - N + n;
+      frame[n] = (i >= 0 && i < static_cast<long long>(x.size())) ? x[i] * window_[n] : 0.0;
+    }
+    frame_fft_->Forward(frame, &spectra_[m]);
+  }
+  std::vector<std::complex<double>> cross(lag_fft_->bins());
+  for (std::size_t p = 0; p < pairs_.size(); ++p) {
+    std::fill(cross.begin(), cross.end(), std::complex<double>(0, 0));
+    const auto& Xi = spectra_[pairs_[p].first];
+    const auto& Xj = spectra_[pairs_[p].second];
+    for (int k = kmin_; k <= kmax_; ++k) {
+      const std::complex<double> c = Xi[k] * std::conj(Xj[k]);
+      const double a = std::abs(c);
+      if (a > 1e-30) cross[k] = c / a;
+    }
+    lag_fft_->Inverse(cross, &correlations_[p]);
+    for (double& v : correlations_[p]) v *= normalisation_;
+  }
+
+  std::vector<ObservedDirection> found;
+  std::vector<double> scan;
+  const double radius = options_.refine_radius_deg * kPi / 180.0;
+  const double step = options_.refine_step_deg * kPi / 180.0;
+  const int steps = static_cast<int>(std::floor(radius / step));
+  const double pairs = static_cast<double>(pairs_.size());
+  const int width =
+      static_cast<int>(std::ceil(options_.suppression_samples * options_.interpolation));
+  for (int d = 0; d < options_.max_directions; ++d) {
+    Scan(&scan);
+    if (d == 0) response_ = scan;
+    const std::size_t best = std::max_element(scan.begin(), scan.end()) - scan.begin();
+    // Refine on a local tangent-plane grid around the coarse peak.
+    Vec3 u = grid_.directions[best];
+    double power = scan[best];
+    const Vec3 e1 = u.unitOrthogonal(), e2 = u.cross(e1);
+    const Vec3 centre = u;
+    for (int a = -steps; a <= steps; ++a)
+      for (int b = -steps; b <= steps; ++b) {
+        const Vec3 v = (centre + std::tan(a * step) * e1 + std::tan(b * step) * e2).normalized();
+        const double pv = Response(v);
+        if (pv > power) {
+          power = pv;
+          u = v;
+        }
+      }
+    found.push_back({u, std::clamp(power / pairs, 0.0, 1.0)});
+    // Suppress this peak's main lobe in every pair.
+    for (std::size_t p = 0; p < pairs_.size(); ++p) {
+      const int centre_lag = static_cast<int>(std::lround(baselines_[p].dot(u)));
+      for (int o = -width; o <= width; ++o) correlations_[p][((centre_lag + o) % M + M) % M] = 0.0;
+    }
+  }
+  return found;
+}
+
+std::vector<OdasFrame> SrpPhat::Process(const Channels& channels) {
+  std::vector<OdasFrame> frames;
+  if (channels.empty()) return frames;
+  const long long hops = static_cast<long long>(channels.front().size()) / options_.hop;
+  frames.reserve(hops);
+  for (long long h = 0; h < hops; ++h) frames.push_back({h, Hop(channels, h)});
+  return frames;
+}
+
+}  // namespace diffloc

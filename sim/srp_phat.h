@@ -1,0 +1,81 @@
+// diffloc: SRP-PHAT directions of arrival, as ODAS computes them (DESIGN §6.4): what a real
+// array's localizer reports, from the microphones' signals.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sim/array_signal.h"
+#include "sim/fft.h"
+#include "sim/mic_array.h"
+#include "sim/odas_writer.h"
+#include "sim/sphere_grid.h"
+
+namespace diffloc {
+
+struct SrpPhatOptions {
+  int frame = 512;         // samples per frame (32 ms at 16 kHz), Hann-windowed
+  int hop = 128;           // samples between frames (8 ms): one ODAS hop
+  int max_directions = 4;  // ODAS reports up to 4 potential sources per hop
+  int grid_level = 4;      // icosahedral scan grid: 2562 directions, about 4° apart
+  // PHAT weighting over these frequencies (below, room modes and noise; above, nothing).
+  double min_frequency_hz = 100.0;
+  double max_frequency_hz = 8000.0;
+  // The cross-correlations are evaluated on a grid `interpolation` times finer than the
+  // samples (zero-padded inverse FFT), then interpolated linearly.
+  int interpolation = 4;
+  // After a peak, each pair's cross-correlation is zeroed within this many samples of the
+  // peak's delay (its main lobe), so the next peak is another sound, not the same one again.
+  double suppression_samples = 2.0;
+  // Each peak is refined on a local grid this wide and this fine (degrees) around its grid
+  // point, as ODAS refines its coarse scan.
+  double refine_radius_deg = 4.0;
+  double refine_step_deg = 0.5;
+  double speed_of_sound = 343.0;
+
+  bool IsValid(std::string* error) const;
+};
+
+// The steered response power with phase transform on all microphone pairs:
+// P(u) = Σ_{i<j} R_ij(τ_ij(u)), τ_ij(u) = (p_j − p_i)·u / c, with R_ij the inverse transform of
+// X_i X_j* / |X_i X_j*| normalised so that one coherent plane wave gives R_ij = 1 at its delay.
+// E = P / (number of pairs), clamped to [0, 1]. Directions are unit vectors in the array's
+// frame, pointing to where the sound comes from.
+class SrpPhat {
+ public:
+  // Throws InputError for invalid options or array.
+  SrpPhat(const MicArray& array, double sample_rate_hz, const SrpPhatOptions& options);
+  ~SrpPhat();
+
+  // The directions of hop h, from the frame that ends at sample (h + 1)·hop (earlier samples
+  // are zero), strongest first.
+  std::vector<ObservedDirection> Hop(const Channels& channels, long long h);
+  // Every hop that fits in the signal: one frame per hop, time_stamp = h.
+  std::vector<OdasFrame> Process(const Channels& channels);
+
+  const SphereGrid& grid() const { return grid_; }
+  // The steered response of the last hop's first scan (before any suppression), per grid point.
+  const std::vector<double>& last_response() const { return response_; }
+
+ private:
+  double Response(const Vec3& u) const;
+  void Scan(std::vector<double>* out) const;
+
+  MicArray array_;
+  double fs_;
+  SrpPhatOptions options_;
+  SphereGrid grid_;
+  std::vector<std::pair<int, int>> pairs_;
+  std::vector<Vec3> baselines_;  // (p_j − p_i) fs·interpolation / c per pair: lag = b·u
+  std::vector<float> lags_;      // [grid point][pair], in interpolated samples
+  int kmin_ = 0, kmax_ = 0;
+  double normalisation_ = 1;
+  std::unique_ptr<RealFft> frame_fft_, lag_fft_;
+  std::vector<double> window_;
+  std::vector<std::vector<std::complex<double>>> spectra_;
+  std::vector<std::vector<double>> correlations_;  // [pair][interpolated lag, circular]
+  std::vector<double> response_;
+};
+
+}  // namespace diffloc
