@@ -1,5 +1,6 @@
 // `diffloc simulate SCENARIO --out DIR`: what the robot's array would hear (DESIGN §6, §9).
 #include <chrono>
+#include <cstdio>
 #include <memory>
 
 #include "bench/command.h"
@@ -32,8 +33,18 @@ int RunSimulate(const SimulateArgs& args, CommandIo io) {
          << " active, " << los << " of them in line of sight), " << directions << " directions, "
          << result.path_computations << " path computations (" << result.paths_last
          << " paths at the last), " << seconds << " s\n";
-  io.out << "wrote observations.json, poses.txt, truth.csv, localizer_mesh.ply, scenario.yaml in "
-         << args.out << "\n";
+  if (!result.audio.empty()) {
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "signal-level front end: %zu microphones at %.0f Hz, SNR %.1f dB over the active "
+                  "samples, T60 (Eyring) %.2f s at 500 Hz / %.2f s at 2 kHz; synthesis %.2f s, "
+                  "SRP-PHAT %.2f s\n",
+                  result.audio.size(), result.sample_rate_hz, result.snr_db, result.room.t60_s[3],
+                  result.room.t60_s[5], result.synthesis_s, result.doa_s);
+    io.out << line;
+  }
+  io.out << "wrote observations.json, poses.txt, truth.csv, localizer_mesh.ply, scenario.yaml"
+         << (result.audio.empty() ? "" : ", audio.wav") << " in " << args.out << "\n";
   return 0;
 }
 

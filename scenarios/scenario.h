@@ -12,8 +12,11 @@
 #include "core/mesh_loader.h"
 #include "scenarios/room_builder.h"
 #include "sim/geometric_front_end.h"
+#include "sim/impulse_response.h"
+#include "sim/mic_array.h"
 #include "sim/propagation_paths.h"
 #include "sim/source_signal.h"
+#include "sim/srp_phat.h"
 #include "sim/track.h"
 
 namespace diffloc {
@@ -45,6 +48,18 @@ struct SimulationSpec {
   double path_update_s = 0.05;  // paths are recomputed this often while anything moves
 };
 
+// The signal-level front end (DESIGN §6.4): the array, the audio synthesis and SRP-PHAT. Its hop,
+// number of directions and background noise level are the front end's shared keys
+// (GeometricFrontEndOptions::hop_s, max_directions, noise_level_db).
+struct SignalFrontEndSpec {
+  MicArray array = MicArray::Cube(0.3);
+  ImpulseResponseOptions audio;  // speed_of_sound is set from the scenario's temperature
+  SrpPhatOptions srp;            // hop and max_directions are set from the shared keys
+  // Sensor noise at this SNR (dB, over the active samples of all microphones) instead of at
+  // noise_level_db.
+  std::optional<double> snr_db;
+};
+
 struct Scenario {
   std::string name;
   std::string description;
@@ -62,8 +77,9 @@ struct Scenario {
   SourceSpec source;
   RobotSpec robot;
   SimulationSpec simulation;
-  std::string frontend = "geometric";
+  std::string frontend = "geometric";  // or "srp-phat"
   GeometricFrontEndOptions geometric;
+  SignalFrontEndSpec signal;
 
   double SpeedOfSound() const;
   PathOptions MakePathOptions() const;

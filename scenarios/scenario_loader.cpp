@@ -208,13 +208,23 @@ Scenario ParseScenario(const std::string& text, const std::string& origin,
     sim.Require(spec.path_update_s > 0, "path_update_s", "must be positive");
     sim.Finish();
   }
-  {
+  if (top.IsScalar("frontend")) {
+    s.frontend = top.String("frontend", s.frontend, {"geometric", "srp-phat"});
+  } else {
     YamlMap fe = top.Map("frontend");
-    s.frontend = fe.String("kind", s.frontend, {"geometric"});
+    s.frontend = fe.String("kind", s.frontend, {"geometric", "srp-phat"});
+    const bool geometric = s.frontend == "geometric";
     GeometricFrontEndOptions& g = s.geometric;
     g.hop_s = fe.Number("hop_s", g.hop_s);
     g.max_directions = fe.Integer("max_directions", g.max_directions);
     g.noise_level_db = fe.Number("noise_level_db", g.noise_level_db);
+    // Keys of one kind only: given for the other, they would be silently ignored.
+    for (const char* key : {"snr_threshold_db", "array_aperture_m", "spread_fraction",
+                            "max_spread_deg", "max_frequency_hz", "level_fluctuation_db",
+                            "max_suppression_deg", "spurious_rate", "spurious_max_energy"})
+      fe.Require(geometric || !fe.Has(key), key, "only for kind: geometric");
+    for (const char* key : {"array", "audio", "srp"})
+      fe.Require(!geometric || !fe.Has(key), key, "only for kind: srp-phat");
     g.snr_threshold_db = fe.Number("snr_threshold_db", g.snr_threshold_db);
     g.array_aperture_m = fe.Number("array_aperture_m", g.array_aperture_m);
     g.spread_fraction = fe.Number("spread_fraction", g.spread_fraction);
@@ -226,7 +236,65 @@ Scenario ParseScenario(const std::string& text, const std::string& origin,
     g.spurious_max_energy = fe.Number("spurious_max_energy", g.spurious_max_energy);
     std::string why;
     fe.Require(g.IsValid(&why), "", why);
+
+    SignalFrontEndSpec& sig = s.signal;
+    {
+      YamlMap array = fe.Map("array");
+      array.Require(!(array.Has("side_m") && array.Has("microphones")), "",
+                    "give side_m (a cube) or microphones, not both");
+      if (array.Has("microphones")) {
+        sig.array.positions = array.Vector3List("microphones");
+      } else {
+        const double side = array.Number("side_m", 0.3);
+        array.Require(side >= 0.02 && side <= 5, "side_m", "must be in [0.02, 5] m");
+        sig.array = MicArray::Cube(side);
+      }
+      array.Require(sig.array.IsValid(&why), "microphones", why);
+      array.Finish();
+    }
+    {
+      YamlMap audio = fe.Map("audio");
+      ImpulseResponseOptions& a = sig.audio;
+      a.sample_rate_hz = audio.Number("sample_rate_hz", a.sample_rate_hz);
+      a.filter_taps = audio.Integer("filter_taps", a.filter_taps);
+      a.diffuse_tail = audio.Boolean("diffuse_tail", a.diffuse_tail);
+      a.max_length_s = audio.Number("max_ir_length_s", a.max_length_s);
+      if (audio.Has("snr_db")) {
+        sig.snr_db = audio.Number("snr_db", 0);
+        audio.Require(*sig.snr_db > -30 && *sig.snr_db < 120, "snr_db", "must be in (-30, 120) dB");
+      }
+      audio.Require(a.IsValid(&why), "", why);
+      audio.Finish();
+    }
+    {
+      YamlMap srp = fe.Map("srp");
+      SrpPhatOptions& o = sig.srp;
+      o.frame = srp.Integer("frame", o.frame);
+      o.grid_level = srp.Integer("grid_level", o.grid_level);
+      o.min_frequency_hz = srp.Number("min_frequency_hz", o.min_frequency_hz);
+      o.max_frequency_hz = srp.Number("max_frequency_hz", o.max_frequency_hz);
+      o.interpolation = srp.Integer("interpolation", o.interpolation);
+      o.suppression_samples = srp.Number("suppression_samples", o.suppression_samples);
+      o.refine_radius_deg = srp.Number("refine_radius_deg", o.refine_radius_deg);
+      o.refine_step_deg = srp.Number("refine_step_deg", o.refine_step_deg);
+      srp.Require(o.max_frequency_hz <= 0.5 * sig.audio.sample_rate_hz, "max_frequency_hz",
+                  "must not exceed half the sample rate");
+      srp.Finish();
+    }
+    const double hop = g.hop_s * sig.audio.sample_rate_hz;
+    fe.Require(geometric || std::abs(hop - std::round(hop)) < 1e-6, "hop_s",
+               "must be a whole number of samples at the sample rate");
     fe.Finish();
+  }
+  {
+    // The signal front end's hop is the shared hop in samples.
+    SignalFrontEndSpec& sig = s.signal;
+    sig.srp.hop = std::max(1, static_cast<int>(std::lround(s.geometric.hop_s * sig.audio.sample_rate_hz)));
+    sig.srp.max_directions = s.geometric.max_directions;
+    sig.audio.speed_of_sound = sig.srp.speed_of_sound = s.SpeedOfSound();
+    std::string why;
+    if (s.frontend == "srp-phat" && !sig.srp.IsValid(&why))
+      throw InputError(s.file.string() + ": frontend.srp: " + why);
   }
   top.Finish();
   return s;
@@ -378,14 +446,42 @@ std::string ScenarioToYaml(const Scenario& s) {
   out << YAML::Key << "frontend" << YAML::Value << YAML::BeginMap << YAML::Key << "kind"
       << YAML::Value << s.frontend << YAML::Key << "hop_s" << YAML::Value << g.hop_s << YAML::Key
       << "max_directions" << YAML::Value << g.max_directions << YAML::Key << "noise_level_db"
-      << YAML::Value << g.noise_level_db << YAML::Key << "snr_threshold_db" << YAML::Value
-      << g.snr_threshold_db << YAML::Key << "array_aperture_m" << YAML::Value << g.array_aperture_m
-      << YAML::Key << "spread_fraction" << YAML::Value << g.spread_fraction << YAML::Key
-      << "max_spread_deg" << YAML::Value << g.max_spread_deg << YAML::Key << "max_frequency_hz"
-      << YAML::Value << g.max_frequency_hz << YAML::Key << "level_fluctuation_db" << YAML::Value
-      << g.level_fluctuation_db << YAML::Key << "max_suppression_deg" << YAML::Value
-      << g.max_suppression_deg << YAML::Key << "spurious_rate" << YAML::Value << g.spurious_rate
-      << YAML::Key << "spurious_max_energy" << YAML::Value << g.spurious_max_energy << YAML::EndMap;
+      << YAML::Value << g.noise_level_db;
+  if (s.frontend == "geometric") {
+    out << YAML::Key << "snr_threshold_db" << YAML::Value << g.snr_threshold_db << YAML::Key
+        << "array_aperture_m" << YAML::Value << g.array_aperture_m << YAML::Key
+        << "spread_fraction" << YAML::Value << g.spread_fraction << YAML::Key << "max_spread_deg"
+        << YAML::Value << g.max_spread_deg << YAML::Key << "max_frequency_hz" << YAML::Value
+        << g.max_frequency_hz << YAML::Key << "level_fluctuation_db" << YAML::Value
+        << g.level_fluctuation_db << YAML::Key << "max_suppression_deg" << YAML::Value
+        << g.max_suppression_deg << YAML::Key << "spurious_rate" << YAML::Value
+        << g.spurious_rate << YAML::Key << "spurious_max_energy" << YAML::Value
+        << g.spurious_max_energy;
+  } else {
+    const SignalFrontEndSpec& sig = s.signal;
+    out << YAML::Key << "array" << YAML::Value << YAML::BeginMap << YAML::Key << "microphones"
+        << YAML::Value << YAML::BeginSeq;
+    for (const Vec3& p : sig.array.positions)
+      out << YAML::Flow << YAML::BeginSeq << p.x() << p.y() << p.z() << YAML::EndSeq;
+    out << YAML::EndSeq << YAML::EndMap;
+    const ImpulseResponseOptions& a = sig.audio;
+    out << YAML::Key << "audio" << YAML::Value << YAML::BeginMap << YAML::Key << "sample_rate_hz"
+        << YAML::Value << a.sample_rate_hz << YAML::Key << "filter_taps" << YAML::Value
+        << a.filter_taps << YAML::Key << "diffuse_tail" << YAML::Value << a.diffuse_tail
+        << YAML::Key << "max_ir_length_s" << YAML::Value << a.max_length_s;
+    if (sig.snr_db) out << YAML::Key << "snr_db" << YAML::Value << *sig.snr_db;
+    out << YAML::EndMap;
+    const SrpPhatOptions& o = sig.srp;
+    out << YAML::Key << "srp" << YAML::Value << YAML::BeginMap << YAML::Key << "frame"
+        << YAML::Value << o.frame << YAML::Key << "grid_level" << YAML::Value << o.grid_level
+        << YAML::Key << "min_frequency_hz" << YAML::Value << o.min_frequency_hz << YAML::Key
+        << "max_frequency_hz" << YAML::Value << o.max_frequency_hz << YAML::Key << "interpolation"
+        << YAML::Value << o.interpolation << YAML::Key << "suppression_samples" << YAML::Value
+        << o.suppression_samples << YAML::Key << "refine_radius_deg" << YAML::Value
+        << o.refine_radius_deg << YAML::Key << "refine_step_deg" << YAML::Value
+        << o.refine_step_deg << YAML::EndMap;
+  }
+  out << YAML::EndMap;
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

@@ -1,14 +1,19 @@
 #include "scenarios/simulation.h"
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <memory>
+#include <optional>
 #include <random>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/mesh_export.h"
 #include "core/ray_caster.h"
+#include "sim/source_waveform.h"
 #include "sim/wav_source.h"
+#include "sim/wav_writer.h"
 
 namespace diffloc {
 
@@ -23,50 +28,152 @@ RobotPose RobotPoseAt(const Scenario& scenario, double t) {
   return pose;
 }
 
-SimulationResult Simulate(const Scenario& scenario, const Mesh& true_mesh) {
-  ValidateScenarioGeometry(scenario, true_mesh);
+namespace {
+
+// What the source emits: its class (band profile, level) and when it sounds.
+struct SourceModel {
   SignalClass signal;
   std::optional<Activity> activity;
+  std::optional<MonoAudio> recording;
+};
+
+SourceModel MakeSource(const Scenario& scenario, bool need_waveform) {
+  SourceModel m;
   if (scenario.source.signal == "wav") {
     const WavAnalysis wav = AnalyzeWav(scenario.source.wav);
-    signal = {"wav", wav.profile_db, 0.0};
-    activity.emplace(wav.active, wav.duration_s, scenario.duration_s);
+    m.signal = {"wav", wav.profile_db, 0.0};
+    m.activity.emplace(wav.active, wav.duration_s, scenario.duration_s);
+    if (need_waveform) m.recording = ReadMonoAudio(scenario.source.wav);
   } else {
-    if (!FindSignalClass(scenario.source.signal, &signal))
+    if (!FindSignalClass(scenario.source.signal, &m.signal))
       throw InputError(scenario.file.string() + ": source.signal: unknown signal class");
-    activity.emplace(scenario.source.signal, scenario.duration_s, scenario.source.activity,
-                     scenario.seed);
+    m.activity.emplace(scenario.source.signal, scenario.duration_s, scenario.source.activity,
+                       scenario.seed);
   }
-  if (scenario.source.level_db) signal.level_db = *scenario.source.level_db;
-  const PathFinder finder(true_mesh, scenario.MakePathOptions());
-  const GeometricFrontEnd front_end(scenario.geometric, signal);
-  std::mt19937_64 rng(scenario.seed);
+  if (scenario.source.level_db) m.signal.level_db = *scenario.source.level_db;
+  return m;
+}
 
-  SimulationResult result;
+bool IsMoving(const Scenario& scenario) {
+  return !scenario.source.track.IsStatic() || !scenario.robot.track.IsStatic();
+}
+
+long long HopCount(const Scenario& scenario) {
+  return static_cast<long long>(std::floor(scenario.duration_s / scenario.geometric.hop_s));
+}
+
+void SimulateGeometric(const Scenario& scenario, const SourceModel& source,
+                       const PathFinder& finder, SimulationResult* result) {
+  const GeometricFrontEnd front_end(scenario.geometric, source.signal);
+  std::mt19937_64 rng(scenario.seed);
   const double hop = scenario.geometric.hop_s;
-  const long long hops = static_cast<long long>(std::floor(scenario.duration_s / hop));
-  const bool moving = !scenario.source.track.IsStatic() || !scenario.robot.track.IsStatic();
+  const bool moving = IsMoving(scenario);
   std::vector<PropagationPath> paths;
   double paths_time = -1e9;
   bool have_paths = false;
-  for (long long h = 0; h < hops; ++h) {
+  for (long long h = 0; h < HopCount(scenario); ++h) {
     const double t = h * hop;
-    const bool active = activity->Active(t);
-    const Vec3 source = scenario.source.track.At(t);
+    const bool active = source.activity->Active(t);
+    const Vec3 position = scenario.source.track.At(t);
     const RobotPose pose = RobotPoseAt(scenario, t);
     if (active &&
         (!have_paths || (moving && t - paths_time >= scenario.simulation.path_update_s))) {
-      paths = finder.Find(source, pose.position);
+      paths = finder.Find(position, pose.position);
       paths_time = t;
       have_paths = true;
-      ++result.path_computations;
-      result.paths_last = paths.size();
+      ++result->path_computations;
+      result->paths_last = paths.size();
     }
     OdasFrame frame;
     frame.time_stamp = h;
     frame.sources = front_end.Hop(paths, active, pose.orientation.inverse(), rng);
-    result.frames.push_back(std::move(frame));
-    result.truth.push_back({t, source, active, false});
+    result->frames.push_back(std::move(frame));
+    result->truth.push_back({t, position, active, false});
+  }
+}
+
+void SimulateSignal(const Scenario& scenario, const Mesh& true_mesh, const SourceModel& source,
+                    const PathFinder& finder, SimulationResult* result) {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  const SignalFrontEndSpec& sig = scenario.signal;
+  const double fs = sig.audio.sample_rate_hz;
+  const Activity& activity = *source.activity;
+  std::vector<double> x;
+  if (source.recording) {
+    x = RecordingWaveform(*source.recording, scenario.duration_s, fs);
+    if (!CalibrateLevel(activity, source.signal.level_db, fs, &x))
+      throw InputError(scenario.source.wav.string() + ": the recording is silent");
+  } else if (source.signal.name == "clap") {
+    x = ClapWaveform(activity, source.signal, scenario.duration_s, fs, scenario.seed);
+  } else {
+    x = SpeechWaveform(activity, source.signal, scenario.duration_s, fs, scenario.seed);
+  }
+  result->room = ComputeRoomAcoustics(true_mesh, scenario.SpeedOfSound());
+  const RoomImpulseResponder responder(sig.array, result->room, sig.audio, scenario.seed);
+  const bool moving = IsMoving(scenario);
+  std::shared_ptr<const ArrayImpulseResponse> ir;
+  double ir_time = -1e9;
+  const double update = scenario.simulation.path_update_s;
+  const ImpulseResponseAt ir_at = [&](double t) {
+    if (!ir || (moving && t - ir_time >= update - 1e-9)) {
+      const RobotPose pose = RobotPoseAt(scenario, t);
+      const std::vector<PropagationPath> paths =
+          finder.Find(scenario.source.track.At(t), pose.position);
+      ir = std::make_shared<const ArrayImpulseResponse>(responder(paths, pose.orientation));
+      ir_time = t;
+      ++result->path_computations;
+      result->paths_last = paths.size();
+    }
+    return ir;
+  };
+  // Emission blocks as long as the path updates: a moving scene gets new responses as often as
+  // the geometric front end gets new paths.
+  const Channels clean = RenderArraySignals(x, fs, sig.array.size(), update, ir_at);
+  Channels noise(clean.size(), std::vector<double>(x.size(), 0.0));
+  std::vector<bool> active(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) active[i] = activity.Active(i / fs);
+  std::seed_seq seq{scenario.seed, std::uint64_t{0x5e45}};
+  std::uint64_t noise_seed = 0;
+  seq.generate(&noise_seed, &noise_seed + 1);
+  AddSensorNoise(scenario.geometric.noise_level_db, fs, noise_seed, &noise);
+  if (sig.snr_db) {
+    // Scale the noise to the requested SNR over the active samples.
+    const double scale =
+        std::pow(10.0, (MeasuredSnrDb(clean, noise, active) - *sig.snr_db) / 20.0);
+    for (auto& channel : noise)
+      for (double& v : channel) v *= scale;
+  }
+  result->snr_db = MeasuredSnrDb(clean, noise, active);
+  result->audio = clean;
+  for (std::size_t m = 0; m < clean.size(); ++m)
+    for (std::size_t i = 0; i < x.size(); ++i) result->audio[m][i] += noise[m][i];
+  result->sample_rate_hz = fs;
+  const auto synthesized = Clock::now();
+  result->synthesis_s = std::chrono::duration<double>(synthesized - start).count();
+
+  SrpPhat srp(sig.array, fs, sig.srp);
+  const long long hops = HopCount(scenario);
+  for (long long h = 0; h < hops; ++h) {
+    result->frames.push_back({h, srp.Hop(result->audio, h)});
+    const double t = h * scenario.geometric.hop_s;
+    result->truth.push_back({t, scenario.source.track.At(t), activity.Active(t), false});
+  }
+  result->doa_s = std::chrono::duration<double>(Clock::now() - synthesized).count();
+}
+
+}  // namespace
+
+SimulationResult Simulate(const Scenario& scenario, const Mesh& true_mesh) {
+  ValidateScenarioGeometry(scenario, true_mesh);
+  const bool signal_level = scenario.frontend == "srp-phat";
+  const SourceModel source = MakeSource(scenario, signal_level);
+  const PathFinder finder(true_mesh, scenario.MakePathOptions());
+  SimulationResult result;
+  if (signal_level) {
+    SimulateSignal(scenario, true_mesh, source, finder, &result);
+  } else {
+    SimulateGeometric(scenario, source, finder, &result);
   }
   // Line of sight, sampled every 0.1 s and held (it changes slowly).
   const RayCaster caster(true_mesh);
@@ -110,6 +217,9 @@ void WriteSimulation(const SimulationResult& result, const Scenario& scenario,
   WriteFileAtomically(dir / "truth.csv", truth);
   ExportMesh(localizer_mesh, dir / "localizer_mesh.ply");
   WriteFileAtomically(dir / "scenario.yaml", ScenarioToYaml(scenario));
+  if (!result.audio.empty())
+    WriteMultichannelWav(dir / "audio.wav", result.audio,
+                         static_cast<int>(std::lround(result.sample_rate_hz)));
 }
 
 }  // namespace diffloc

@@ -6,7 +6,9 @@
 #include <vector>
 
 #include "scenarios/scenario.h"
+#include "sim/array_signal.h"
 #include "sim/odas_writer.h"
+#include "sim/room_acoustics.h"
 
 namespace diffloc {
 
@@ -29,16 +31,27 @@ struct SimulationResult {
   std::vector<TruthSample> truth;  // one per hop
   std::size_t path_computations = 0;
   std::size_t paths_last = 0;  // paths found at the last computation
+  // The signal-level front end only: the microphones' recording (Pa), its sample rate, the SNR
+  // over the active samples, the room's acoustics, and the time spent on synthesis (paths,
+  // impulse responses, convolution, noise) and on SRP-PHAT.
+  Channels audio;
+  double sample_rate_hz = 0;
+  double snr_db = 0;
+  RoomAcoustics room;
+  double synthesis_s = 0, doa_s = 0;
 };
 
 // The robot's pose at t: position from its track, yaw along its direction of travel.
 RobotPose RobotPoseAt(const Scenario& scenario, double t);
 
-// Simulates the whole scenario on its true mesh. Deterministic for the scenario's seed.
+// Simulates the whole scenario on its true mesh with its front end: the geometric one draws
+// directions from the paths; the signal-level one (srp-phat) renders the array's audio and runs
+// SRP-PHAT on it. Deterministic for the scenario's seed.
 SimulationResult Simulate(const Scenario& scenario, const Mesh& true_mesh);
 
-// Writes observations.json (ODAS SSL), poses.txt (TUM), truth.csv, localizer_mesh.ply and the
-// resolved scenario.yaml into `dir` (created if needed); each file atomically.
+// Writes observations.json (ODAS SSL), poses.txt (TUM), truth.csv, localizer_mesh.ply, the
+// resolved scenario.yaml and, for the signal-level front end, audio.wav (one float channel per
+// microphone, pascals) into `dir` (created if needed); each file atomically.
 void WriteSimulation(const SimulationResult& result, const Scenario& scenario,
                      const Mesh& localizer_mesh, const std::filesystem::path& dir);
 

@@ -38,6 +38,8 @@ bool YamlMap::Has(const std::string& key) const {
   return node_ && node_.IsMap() && static_cast<bool>(node_[key]);
 }
 
+bool YamlMap::IsScalar(const std::string& key) const { return Has(key) && node_[key].IsScalar(); }
+
 std::optional<YAML::Node> YamlMap::Get(const std::string& key) {
   used_.insert(key);
   if (!Has(key)) return std::nullopt;

@@ -21,6 +21,8 @@ class YamlMap {
   YamlMap(const YAML::Node& node, std::string origin, std::string path);
 
   bool Has(const std::string& key) const;
+  // True when the key is present and holds a plain value (not a mapping or list).
+  bool IsScalar(const std::string& key) const;
   double Number(const std::string& key, double fallback);
   int Integer(const std::string& key, int fallback);
   std::uint64_t Unsigned(const std::string& key, std::uint64_t fallback);

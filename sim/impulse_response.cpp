@@ -82,8 +82,12 @@ ArrayImpulseResponse PathImpulseResponses(const std::vector<PropagationPath>& pa
       const double whole = std::floor(delay);
       const double fraction = delay - whole;
       // Linear phase: the filter's centre at tap N/2 + fraction.
-      for (int k = 0; k < bins; ++k)
-        spectrum[k] = shape[k] * std::polar(1.0, -2 * kPi * k * (N / 2 + fraction) / N);
+      const std::complex<double> step = std::polar(1.0, -2 * kPi * (N / 2 + fraction) / N);
+      std::complex<double> rotation(1.0, 0.0);
+      for (int k = 0; k < bins; ++k) {
+        spectrum[k] = shape[k] * rotation;
+        rotation *= step;
+      }
       spectrum[0] = spectrum[0].real();
       spectrum[bins - 1] = spectrum[bins - 1].real();
       fft.Inverse(spectrum, &taps);

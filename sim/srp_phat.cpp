@@ -44,15 +44,20 @@ SrpPhat::SrpPhat(const MicArray& array, double sample_rate_hz, const SrpPhatOpti
       baselines_.push_back((array.positions[j] - array.positions[i]) * scale);
     }
   const std::size_t P = pairs_.size();
-  lags_.resize(grid_.directions.size() * P);
+  const int M = options.frame * options.interpolation;
+  lag_index_.resize(grid_.directions.size() * P);
+  lag_fraction_.resize(grid_.directions.size() * P);
   for (std::size_t g = 0; g < grid_.directions.size(); ++g)
-    for (std::size_t p = 0; p < P; ++p)
-      lags_[g * P + p] = static_cast<float>(baselines_[p].dot(grid_.directions[g]));
+    for (std::size_t p = 0; p < P; ++p) {
+      const double lag = baselines_[p].dot(grid_.directions[g]);
+      const double floor = std::floor(lag);
+      lag_index_[g * P + p] = ((static_cast<int>(floor) % M) + M) % M;
+      lag_fraction_[g * P + p] = static_cast<float>(lag - floor);
+    }
   const int N = options.frame;
   kmin_ = std::max(1, static_cast<int>(std::ceil(options.min_frequency_hz * N / fs_)));
   kmax_ = std::min(N / 2 - 1, static_cast<int>(std::floor(options.max_frequency_hz * N / fs_)));
   if (kmax_ < kmin_) throw InputError("srp-phat: no frequency bin between the limits");
-  const int M = N * options.interpolation;
   // A coherent pair has |C_k| = 1 in every used bin: the inverse transform peaks at 2K / M.
   normalisation_ = static_cast<double>(M) / (2.0 * (kmax_ - kmin_ + 1));
   frame_fft_ = std::make_unique<RealFft>(N);
@@ -61,6 +66,7 @@ SrpPhat::SrpPhat(const MicArray& array, double sample_rate_hz, const SrpPhatOpti
   for (int n = 0; n < N; ++n) window_[n] = 0.5 - 0.5 * std::cos(2 * kPi * n / N);
   spectra_.resize(array.size());
   correlations_.resize(P);
+  padded_.assign(P, std::vector<float>(M + 1, 0.0f));
 }
 
 SrpPhat::~SrpPhat() = default;
@@ -80,18 +86,15 @@ double SrpPhat::Response(const Vec3& u) const {
 }
 
 void SrpPhat::Scan(std::vector<double>* out) const {
-  const int M = lag_fft_->size();
   const std::size_t P = pairs_.size();
   out->resize(grid_.directions.size());
   for (std::size_t g = 0; g < grid_.directions.size(); ++g) {
-    const float* lag = &lags_[g * P];
-    double sum = 0;
+    const int* index = &lag_index_[g * P];
+    const float* fraction = &lag_fraction_[g * P];
+    float sum = 0;
     for (std::size_t p = 0; p < P; ++p) {
-      const float floor = std::floor(lag[p]);
-      const double f = lag[p] - floor;
-      const int i0 = floor < 0 ? static_cast<int>(floor) + M : static_cast<int>(floor);
-      const std::vector<double>& r = correlations_[p];
-      sum += (1 - f) * r[i0] + f * r[i0 + 1 == M ? 0 : i0 + 1];
+      const float* r = padded_[p].data() + index[p];
+      sum += r[0] + fraction[p] * (r[1] - r[0]);
     }
     (*out)[g] = sum;
   }
@@ -120,18 +123,18 @@ std::vector<ObservedDirection> SrpPhat::Hop(const Channels& channels, long long 
     const auto& Xj = spectra_[pairs_[p].second];
     for (int k = kmin_; k <= kmax_; ++k) {
       const std::complex<double> c = Xi[k] * std::conj(Xj[k]);
-      const double a = std::abs(c);
-      if (a > 1e-30) cross[k] = c / a;
+      const double a2 = std::norm(c);
+      if (a2 > 1e-60) cross[k] = c / std::sqrt(a2);
     }
     lag_fft_->Inverse(cross, &correlations_[p]);
-    for (double& v : correlations_[p]) v *= normalisation_;
+    for (int i = 0; i < M; ++i) padded_[p][i] = static_cast<float>(correlations_[p][i] *= normalisation_);
+    padded_[p][M] = padded_[p][0];
   }
 
   std::vector<ObservedDirection> found;
   std::vector<double> scan;
   const double radius = options_.refine_radius_deg * kPi / 180.0;
   const double step = options_.refine_step_deg * kPi / 180.0;
-  const int steps = static_cast<int>(std::floor(radius / step));
   const double pairs = static_cast<double>(pairs_.size());
   const int width =
       static_cast<int>(std::ceil(options_.suppression_samples * options_.interpolation));
@@ -139,25 +142,36 @@ std::vector<ObservedDirection> SrpPhat::Hop(const Channels& channels, long long 
     Scan(&scan);
     if (d == 0) response_ = scan;
     const std::size_t best = std::max_element(scan.begin(), scan.end()) - scan.begin();
-    // Refine on a local tangent-plane grid around the coarse peak.
+    // Refine around the coarse peak on tangent-plane grids: ±radius at 4 steps, then ±1 step at
+    // step/4 around the best of those.
     Vec3 u = grid_.directions[best];
     double power = scan[best];
-    const Vec3 e1 = u.unitOrthogonal(), e2 = u.cross(e1);
-    const Vec3 centre = u;
-    for (int a = -steps; a <= steps; ++a)
-      for (int b = -steps; b <= steps; ++b) {
-        const Vec3 v = (centre + std::tan(a * step) * e1 + std::tan(b * step) * e2).normalized();
-        const double pv = Response(v);
-        if (pv > power) {
-          power = pv;
-          u = v;
+    for (const auto& [half, spacing] : {std::pair{radius, step * 4}, std::pair{step * 4, step}}) {
+      const Vec3 centre = u;
+      const Vec3 e1 = centre.unitOrthogonal(), e2 = centre.cross(e1);
+      const int n = static_cast<int>(std::floor(half / spacing + 1e-9));
+      for (int a = -n; a <= n; ++a)
+        for (int b = -n; b <= n; ++b) {
+          if (a == 0 && b == 0) continue;
+          const Vec3 v =
+              (centre + std::tan(a * spacing) * e1 + std::tan(b * spacing) * e2).normalized();
+          const double pv = Response(v);
+          if (pv > power) {
+            power = pv;
+            u = v;
+          }
         }
-      }
+    }
     found.push_back({u, std::clamp(power / pairs, 0.0, 1.0)});
     // Suppress this peak's main lobe in every pair.
     for (std::size_t p = 0; p < pairs_.size(); ++p) {
       const int centre_lag = static_cast<int>(std::lround(baselines_[p].dot(u)));
-      for (int o = -width; o <= width; ++o) correlations_[p][((centre_lag + o) % M + M) % M] = 0.0;
+      for (int o = -width; o <= width; ++o) {
+        const int i = ((centre_lag + o) % M + M) % M;
+        correlations_[p][i] = 0.0;
+        padded_[p][i] = 0.0f;
+        if (i == 0) padded_[p][M] = 0.0f;
+      }
     }
   }
   return found;

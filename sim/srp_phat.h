@@ -28,8 +28,9 @@ struct SrpPhatOptions {
   // After a peak, each pair's cross-correlation is zeroed within this many samples of the
   // peak's delay (its main lobe), so the next peak is another sound, not the same one again.
   double suppression_samples = 2.0;
-  // Each peak is refined on a local grid this wide and this fine (degrees) around its grid
-  // point, as ODAS refines its coarse scan.
+  // Each peak is refined around its grid point, as ODAS refines its coarse scan: a local grid
+  // of ±refine_radius_deg at 4·refine_step_deg, then ±4·refine_step_deg at refine_step_deg
+  // around the best of those (degrees).
   double refine_radius_deg = 4.0;
   double refine_step_deg = 0.5;
   double speed_of_sound = 343.0;
@@ -68,13 +69,17 @@ class SrpPhat {
   SphereGrid grid_;
   std::vector<std::pair<int, int>> pairs_;
   std::vector<Vec3> baselines_;  // (p_j − p_i) fs·interpolation / c per pair: lag = b·u
-  std::vector<float> lags_;      // [grid point][pair], in interpolated samples
+  // Per [grid point][pair]: the interpolated-sample index below the pair's delay (wrapped into
+  // the circular correlation) and the fraction towards the next one.
+  std::vector<int> lag_index_;
+  std::vector<float> lag_fraction_;
   int kmin_ = 0, kmax_ = 0;
   double normalisation_ = 1;
   std::unique_ptr<RealFft> frame_fft_, lag_fft_;
   std::vector<double> window_;
   std::vector<std::vector<std::complex<double>>> spectra_;
   std::vector<std::vector<double>> correlations_;  // [pair][interpolated lag, circular]
+  std::vector<std::vector<float>> padded_;  // the same as floats, with r[0] repeated at the end
   std::vector<double> response_;
 };
 

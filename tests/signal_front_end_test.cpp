@@ -311,8 +311,11 @@ TEST(SourceWaveform, SpeechHasAMalePitchAndPauses) {
   const double f0 = kFs / best_lag;
   EXPECT_GT(f0, 85);
   EXPECT_LT(f0, 135);
-  for (std::size_t i = 0; i < x.size(); ++i)
-    if (!activity.Active(i / kFs)) ASSERT_EQ(x[i], 0.0) << i / kFs;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (!activity.Active(i / kFs)) {
+      ASSERT_EQ(x[i], 0.0) << i / kFs;
+    }
+  }
 }
 
 TEST(SensorNoise, LevelAndEqualEnergyPerOctave) {
