@@ -7,6 +7,7 @@ add_library(diffloc_bench STATIC
   command_localize.cpp
   command_score.cpp
   command_bench.cpp
+  arrival_classification.cpp
   experiment.cpp
   scoring.cpp
   mesh_source.cpp

@@ -62,6 +62,7 @@ ActivityOptions ReadActivity(YamlMap m) {
   ActivityOptions a;
   a.clap_period_s = m.Number("clap_period_s", a.clap_period_s);
   a.clap_burst_s = m.Number("clap_burst_s", a.clap_burst_s);
+  a.clap_jitter_s = m.Number("clap_jitter_s", a.clap_jitter_s);
   a.start_s = m.Number("start_s", a.start_s);
   a.talk_min_s = m.Number("talk_min_s", a.talk_min_s);
   a.talk_max_s = m.Number("talk_max_s", a.talk_max_s);
@@ -289,7 +290,8 @@ Scenario ParseScenario(const std::string& text, const std::string& origin,
   {
     // The signal front end's hop is the shared hop in samples.
     SignalFrontEndSpec& sig = s.signal;
-    sig.srp.hop = std::max(1, static_cast<int>(std::lround(s.geometric.hop_s * sig.audio.sample_rate_hz)));
+    sig.srp.hop =
+        std::max(1, static_cast<int>(std::lround(s.geometric.hop_s * sig.audio.sample_rate_hz)));
     sig.srp.max_directions = s.geometric.max_directions;
     sig.audio.speed_of_sound = sig.srp.speed_of_sound = s.SpeedOfSound();
     std::string why;
@@ -430,10 +432,11 @@ std::string ScenarioToYaml(const Scenario& s) {
   track(s.source.track);
   out << YAML::Key << "activity" << YAML::Value << YAML::BeginMap << YAML::Key << "clap_period_s"
       << YAML::Value << a.clap_period_s << YAML::Key << "clap_burst_s" << YAML::Value
-      << a.clap_burst_s << YAML::Key << "start_s" << YAML::Value << a.start_s << YAML::Key
-      << "talk_min_s" << YAML::Value << a.talk_min_s << YAML::Key << "talk_max_s" << YAML::Value
-      << a.talk_max_s << YAML::Key << "pause_min_s" << YAML::Value << a.pause_min_s << YAML::Key
-      << "pause_max_s" << YAML::Value << a.pause_max_s << YAML::EndMap << YAML::EndMap;
+      << a.clap_burst_s << YAML::Key << "clap_jitter_s" << YAML::Value << a.clap_jitter_s
+      << YAML::Key << "start_s" << YAML::Value << a.start_s << YAML::Key << "talk_min_s"
+      << YAML::Value << a.talk_min_s << YAML::Key << "talk_max_s" << YAML::Value << a.talk_max_s
+      << YAML::Key << "pause_min_s" << YAML::Value << a.pause_min_s << YAML::Key << "pause_max_s"
+      << YAML::Value << a.pause_max_s << YAML::EndMap << YAML::EndMap;
   out << YAML::Key << "robot" << YAML::Value << YAML::BeginMap;
   track(s.robot.track);
   out << YAML::EndMap;
@@ -449,14 +452,13 @@ std::string ScenarioToYaml(const Scenario& s) {
       << YAML::Value << g.noise_level_db;
   if (s.frontend == "geometric") {
     out << YAML::Key << "snr_threshold_db" << YAML::Value << g.snr_threshold_db << YAML::Key
-        << "array_aperture_m" << YAML::Value << g.array_aperture_m << YAML::Key
-        << "spread_fraction" << YAML::Value << g.spread_fraction << YAML::Key << "max_spread_deg"
-        << YAML::Value << g.max_spread_deg << YAML::Key << "max_frequency_hz" << YAML::Value
-        << g.max_frequency_hz << YAML::Key << "level_fluctuation_db" << YAML::Value
-        << g.level_fluctuation_db << YAML::Key << "max_suppression_deg" << YAML::Value
-        << g.max_suppression_deg << YAML::Key << "spurious_rate" << YAML::Value
-        << g.spurious_rate << YAML::Key << "spurious_max_energy" << YAML::Value
-        << g.spurious_max_energy;
+        << "array_aperture_m" << YAML::Value << g.array_aperture_m << YAML::Key << "spread_fraction"
+        << YAML::Value << g.spread_fraction << YAML::Key << "max_spread_deg" << YAML::Value
+        << g.max_spread_deg << YAML::Key << "max_frequency_hz" << YAML::Value << g.max_frequency_hz
+        << YAML::Key << "level_fluctuation_db" << YAML::Value << g.level_fluctuation_db << YAML::Key
+        << "max_suppression_deg" << YAML::Value << g.max_suppression_deg << YAML::Key
+        << "spurious_rate" << YAML::Value << g.spurious_rate << YAML::Key << "spurious_max_energy"
+        << YAML::Value << g.spurious_max_energy;
   } else {
     const SignalFrontEndSpec& sig = s.signal;
     out << YAML::Key << "array" << YAML::Value << YAML::BeginMap << YAML::Key << "microphones"
@@ -478,8 +480,8 @@ std::string ScenarioToYaml(const Scenario& s) {
         << "max_frequency_hz" << YAML::Value << o.max_frequency_hz << YAML::Key << "interpolation"
         << YAML::Value << o.interpolation << YAML::Key << "suppression_samples" << YAML::Value
         << o.suppression_samples << YAML::Key << "refine_radius_deg" << YAML::Value
-        << o.refine_radius_deg << YAML::Key << "refine_step_deg" << YAML::Value
-        << o.refine_step_deg << YAML::EndMap;
+        << o.refine_radius_deg << YAML::Key << "refine_step_deg" << YAML::Value << o.refine_step_deg
+        << YAML::EndMap;
   }
   out << YAML::EndMap;
   out << YAML::EndMap;

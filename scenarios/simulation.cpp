@@ -92,25 +92,30 @@ void SimulateGeometric(const Scenario& scenario, const SourceModel& source,
   }
 }
 
-void SimulateSignal(const Scenario& scenario, const Mesh& true_mesh, const SourceModel& source,
-                    const PathFinder& finder, SimulationResult* result) {
-  using Clock = std::chrono::steady_clock;
-  const auto start = Clock::now();
+// The waveform the source emits, sampled at fs (Pa at 1 m).
+std::vector<double> SourceWaveform(const Scenario& scenario, const SourceModel& source, double fs) {
+  const Activity& activity = *source.activity;
+  if (source.recording) {
+    std::vector<double> x = RecordingWaveform(*source.recording, scenario.duration_s, fs);
+    if (!CalibrateLevel(activity, source.signal.level_db, fs, &x))
+      throw InputError(scenario.source.wav.string() + ": the recording is silent");
+    return x;
+  }
+  if (source.signal.name == "clap")
+    return ClapWaveform(activity, source.signal, scenario.duration_s, fs, scenario.seed);
+  return SpeechWaveform(activity, source.signal, scenario.duration_s, fs, scenario.seed);
+}
+
+ArrayRecording Synthesize(const Scenario& scenario, const Mesh& true_mesh,
+                          const SourceModel& source, const PathFinder& finder) {
   const SignalFrontEndSpec& sig = scenario.signal;
   const double fs = sig.audio.sample_rate_hz;
   const Activity& activity = *source.activity;
-  std::vector<double> x;
-  if (source.recording) {
-    x = RecordingWaveform(*source.recording, scenario.duration_s, fs);
-    if (!CalibrateLevel(activity, source.signal.level_db, fs, &x))
-      throw InputError(scenario.source.wav.string() + ": the recording is silent");
-  } else if (source.signal.name == "clap") {
-    x = ClapWaveform(activity, source.signal, scenario.duration_s, fs, scenario.seed);
-  } else {
-    x = SpeechWaveform(activity, source.signal, scenario.duration_s, fs, scenario.seed);
-  }
-  result->room = ComputeRoomAcoustics(true_mesh, scenario.SpeedOfSound());
-  const RoomImpulseResponder responder(sig.array, result->room, sig.audio, scenario.seed);
+  const std::vector<double> x = SourceWaveform(scenario, source, fs);
+  ArrayRecording rec;
+  rec.sample_rate_hz = fs;
+  rec.room = ComputeRoomAcoustics(true_mesh, scenario.SpeedOfSound());
+  const RoomImpulseResponder responder(sig.array, rec.room, sig.audio, scenario.seed);
   const bool moving = IsMoving(scenario);
   std::shared_ptr<const ArrayImpulseResponse> ir;
   double ir_time = -1e9;
@@ -122,8 +127,8 @@ void SimulateSignal(const Scenario& scenario, const Mesh& true_mesh, const Sourc
           finder.Find(scenario.source.track.At(t), pose.position);
       ir = std::make_shared<const ArrayImpulseResponse>(responder(paths, pose.orientation));
       ir_time = t;
-      ++result->path_computations;
-      result->paths_last = paths.size();
+      ++rec.path_computations;
+      rec.paths_last = paths.size();
     }
     return ir;
   };
@@ -139,30 +144,48 @@ void SimulateSignal(const Scenario& scenario, const Mesh& true_mesh, const Sourc
   AddSensorNoise(scenario.geometric.noise_level_db, fs, noise_seed, &noise);
   if (sig.snr_db) {
     // Scale the noise to the requested SNR over the active samples.
-    const double scale =
-        std::pow(10.0, (MeasuredSnrDb(clean, noise, active) - *sig.snr_db) / 20.0);
+    const double scale = std::pow(10.0, (MeasuredSnrDb(clean, noise, active) - *sig.snr_db) / 20.0);
     for (auto& channel : noise)
       for (double& v : channel) v *= scale;
   }
-  result->snr_db = MeasuredSnrDb(clean, noise, active);
-  result->audio = clean;
+  rec.snr_db = MeasuredSnrDb(clean, noise, active);
+  rec.audio = clean;
   for (std::size_t m = 0; m < clean.size(); ++m)
-    for (std::size_t i = 0; i < x.size(); ++i) result->audio[m][i] += noise[m][i];
-  result->sample_rate_hz = fs;
+    for (std::size_t i = 0; i < x.size(); ++i) rec.audio[m][i] += noise[m][i];
+  return rec;
+}
+
+void SimulateSignal(const Scenario& scenario, const Mesh& true_mesh, const SourceModel& source,
+                    const PathFinder& finder, SimulationResult* result) {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  ArrayRecording rec = Synthesize(scenario, true_mesh, source, finder);
+  result->path_computations = rec.path_computations;
+  result->paths_last = rec.paths_last;
+  result->sample_rate_hz = rec.sample_rate_hz;
+  result->snr_db = rec.snr_db;
+  result->room = rec.room;
+  result->audio = std::move(rec.audio);
   const auto synthesized = Clock::now();
   result->synthesis_s = std::chrono::duration<double>(synthesized - start).count();
 
-  SrpPhat srp(sig.array, fs, sig.srp);
-  const long long hops = HopCount(scenario);
-  for (long long h = 0; h < hops; ++h) {
+  SrpPhat srp(scenario.signal.array, result->sample_rate_hz, scenario.signal.srp);
+  for (long long h = 0; h < HopCount(scenario); ++h) {
     result->frames.push_back({h, srp.Hop(result->audio, h)});
     const double t = h * scenario.geometric.hop_s;
-    result->truth.push_back({t, scenario.source.track.At(t), activity.Active(t), false});
+    result->truth.push_back({t, scenario.source.track.At(t), source.activity->Active(t), false});
   }
   result->doa_s = std::chrono::duration<double>(Clock::now() - synthesized).count();
 }
 
 }  // namespace
+
+ArrayRecording SynthesizeRecording(const Scenario& scenario, const Mesh& true_mesh) {
+  ValidateScenarioGeometry(scenario, true_mesh);
+  const SourceModel source = MakeSource(scenario, true);
+  const PathFinder finder(true_mesh, scenario.MakePathOptions());
+  return Synthesize(scenario, true_mesh, source, finder);
+}
 
 SimulationResult Simulate(const Scenario& scenario, const Mesh& true_mesh) {
   ValidateScenarioGeometry(scenario, true_mesh);

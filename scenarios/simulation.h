@@ -41,6 +41,16 @@ struct SimulationResult {
   double synthesis_s = 0, doa_s = 0;
 };
 
+// What the array records in a scenario (the signal-level front end's first half).
+struct ArrayRecording {
+  Channels audio;  // per microphone, pascals, the scenario's duration
+  double sample_rate_hz = 0;
+  double snr_db = 0;  // over the samples where the source is active
+  RoomAcoustics room;
+  std::size_t path_computations = 0;
+  std::size_t paths_last = 0;
+};
+
 // The robot's pose at t: position from its track, yaw along its direction of travel.
 RobotPose RobotPoseAt(const Scenario& scenario, double t);
 
@@ -48,6 +58,12 @@ RobotPose RobotPoseAt(const Scenario& scenario, double t);
 // directions from the paths; the signal-level one (srp-phat) renders the array's audio and runs
 // SRP-PHAT on it. Deterministic for the scenario's seed.
 SimulationResult Simulate(const Scenario& scenario, const Mesh& true_mesh);
+
+// Renders the scenario's audio at its array (signal-level front end settings, whatever the
+// scenario's front end): the source waveform through per-microphone room impulse responses,
+// recomputed every path_update_s while anything moves, plus sensor noise. Deterministic for the
+// scenario's seed. Throws InputError.
+ArrayRecording SynthesizeRecording(const Scenario& scenario, const Mesh& true_mesh);
 
 // Writes observations.json (ODAS SSL), poses.txt (TUM), truth.csv, localizer_mesh.ply, the
 // resolved scenario.yaml and, for the signal-level front end, audio.wav (one float channel per

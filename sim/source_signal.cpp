@@ -36,6 +36,9 @@ bool ActivityOptions::IsValid(std::string* error) const {
     if (!std::isfinite(v) || !(v > 0)) return fail("activity durations must be positive");
   if (!std::isfinite(start_s) || start_s < 0) return fail("activity start must be non-negative");
   if (clap_burst_s > clap_period_s) return fail("a clap burst cannot outlast its period");
+  if (!std::isfinite(clap_jitter_s) || clap_jitter_s < 0 ||
+      clap_jitter_s > 0.25 * (clap_period_s - clap_burst_s))
+    return fail("clap jitter must be in [0, (period - burst) / 4]");
   if (talk_min_s > talk_max_s || pause_min_s > pause_max_s)
     return fail("activity ranges need min <= max");
   return true;
@@ -44,8 +47,12 @@ bool ActivityOptions::IsValid(std::string* error) const {
 Activity::Activity(const std::string& signal, double duration_s, const ActivityOptions& options,
                    std::uint64_t seed) {
   if (signal == "clap") {
-    for (double t = options.start_s; t < duration_s; t += options.clap_period_s)
-      intervals_.push_back({t, std::min(duration_s, t + options.clap_burst_s)});
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> jitter(-options.clap_jitter_s, options.clap_jitter_s);
+    for (double beat = options.start_s; beat < duration_s; beat += options.clap_period_s) {
+      const double t = std::max(0.0, beat + (options.clap_jitter_s > 0 ? jitter(rng) : 0.0));
+      if (t < duration_s) intervals_.push_back({t, std::min(duration_s, t + options.clap_burst_s)});
+    }
   } else if (signal == "speech_male") {
     std::mt19937_64 rng(seed);
     std::uniform_real_distribution<double> talk(options.talk_min_s, options.talk_max_s);

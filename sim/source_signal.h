@@ -35,6 +35,10 @@ struct ActivityOptions {
   // Claps: one burst every period, lasting `burst`; the first at `start`.
   double clap_period_s = 1.0;
   double clap_burst_s = 0.06;
+  // A person does not clap like a metronome: each onset moves by a uniform draw in ±jitter
+  // (tapping studies put the spread of a steady 1 Hz beat at tens of milliseconds). It also keeps
+  // onsets from locking to the 8 ms analysis hops. At most a quarter of the gap between bursts.
+  double clap_jitter_s = 0.03;
   double start_s = 0.5;
   // Speech: talk spurts and pauses, each uniform in its range (conversational turn-taking).
   double talk_min_s = 1.0, talk_max_s = 3.0;

@@ -127,7 +127,8 @@ std::vector<ObservedDirection> SrpPhat::Hop(const Channels& channels, long long 
       if (a2 > 1e-60) cross[k] = c / std::sqrt(a2);
     }
     lag_fft_->Inverse(cross, &correlations_[p]);
-    for (int i = 0; i < M; ++i) padded_[p][i] = static_cast<float>(correlations_[p][i] *= normalisation_);
+    for (int i = 0; i < M; ++i)
+      padded_[p][i] = static_cast<float>(correlations_[p][i] *= normalisation_);
     padded_[p][M] = padded_[p][0];
   }
 

@@ -16,6 +16,7 @@ add_executable(diffloc_tests
   readers_test.cpp
   accuracy_gate_test.cpp
   signal_front_end_test.cpp
+  signal_scenario_test.cpp
   wav_source_test.cpp
   wedge_test.cpp
 )

@@ -4,7 +4,10 @@
 #include "scenarios/room_builder.h"
 #include "scenarios/scenario.h"
 #include "scenarios/simulation.h"
+#include "sim/impulse_response.h"
 #include "sim/propagation_paths.h"
+#include "sim/room_acoustics.h"
+#include "sim/srp_phat.h"
 
 namespace diffloc {
 namespace {
@@ -27,6 +30,49 @@ void BM_SimulateMovingClap(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(Simulate(scenario, mesh).frames.size());
 }
 BENCHMARK(BM_SimulateMovingClap)->Unit(benchmark::kSecond)->Iterations(1);
+
+// The signal-level front end on the paper's 70 s moving case, in its two halves: synthesis
+// (paths every 50 ms of sound, impulse responses with the diffuse tail, convolution, noise) and
+// SRP-PHAT over every 8 ms hop. One core.
+void BM_SynthesizeMovingClap(benchmark::State& state) {
+  const Scenario scenario = LoadScenario("moving-clap-srp");
+  const Mesh mesh = TrueMesh(scenario);
+  std::size_t computations = 0;
+  for (auto _ : state) {
+    const ArrayRecording rec = SynthesizeRecording(scenario, mesh);
+    computations = rec.path_computations;
+    benchmark::DoNotOptimize(rec.audio.data());
+  }
+  state.counters["impulse_responses"] = static_cast<double>(computations);
+}
+BENCHMARK(BM_SynthesizeMovingClap)->Unit(benchmark::kSecond)->Iterations(1);
+
+void BM_SrpPhatMovingClap(benchmark::State& state) {
+  const Scenario scenario = LoadScenario("moving-clap-srp");
+  const ArrayRecording rec = SynthesizeRecording(scenario, TrueMesh(scenario));
+  SrpPhat srp(scenario.signal.array, rec.sample_rate_hz, scenario.signal.srp);
+  std::size_t hops = 0;
+  for (auto _ : state) {
+    const auto frames = srp.Process(rec.audio);
+    hops = frames.size();
+    benchmark::DoNotOptimize(frames.data());
+  }
+  state.counters["hops"] = static_cast<double>(hops);
+}
+BENCHMARK(BM_SrpPhatMovingClap)->Unit(benchmark::kSecond)->Iterations(1);
+
+// One paper-room impulse response set: 130 paths × 8 microphones plus the tails.
+void BM_RoomImpulseResponsePaperRoom(benchmark::State& state) {
+  const Mesh mesh = BuildRoomMesh(PaperRoom());
+  const PathFinder finder(mesh);
+  const auto paths = finder.Find(Vec3(3.5, 5.4, 1.2), Vec3(3.5, 1.4, 0.6));
+  const RoomImpulseResponder responder(MicArray::Cube(0.3), ComputeRoomAcoustics(mesh, 343.0), {},
+                                       1);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(responder(paths, Eigen::Quaterniond::Identity()).length());
+  state.counters["paths"] = static_cast<double>(paths.size());
+}
+BENCHMARK(BM_RoomImpulseResponsePaperRoom)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace diffloc

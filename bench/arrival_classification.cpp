@@ -1,0 +1,110 @@
+#include "bench/arrival_classification.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace diffloc {
+namespace {
+
+enum class Class { kEdge, kSurface, kUnexplained };
+
+Class Classify(const Vec3& world_dir, const std::vector<PropagationPath>& paths,
+               double cos_tolerance) {
+  double best = cos_tolerance;
+  const PropagationPath* nearest = nullptr;
+  for (const PropagationPath& p : paths) {
+    const double c = p.arrival_dir.dot(world_dir);
+    if (c >= best) {
+      best = c;
+      nearest = &p;
+    }
+  }
+  if (!nearest) return Class::kUnexplained;
+  return nearest->diffractions > 0 ? Class::kEdge : Class::kSurface;
+}
+
+double Quantile(std::vector<double> v, double q) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * v.size()))];
+}
+
+}  // namespace
+
+ArrivalClasses ClassifyArrivals(const SimulationResult& simulation,
+                                const std::vector<PropagationPath>& paths, double energy_threshold,
+                                double tolerance_deg, double tail_s) {
+  ArrivalClasses out;
+  const double cos_tolerance = std::cos(tolerance_deg * 3.14159265358979323846 / 180.0);
+  const std::size_t n = std::min(simulation.frames.size(), simulation.truth.size());
+  const double hop = n > 1 ? simulation.truth[1].t - simulation.truth[0].t : 0.008;
+  const long long tail_hops = static_cast<long long>(std::ceil(tail_s / hop));
+  // Bursts: [first active hop, last active hop + tail].
+  std::vector<std::pair<std::size_t, std::size_t>> bursts;
+  for (std::size_t h = 0; h < n; ++h) {
+    if (!simulation.truth[h].active) continue;
+    if (!bursts.empty() && h <= bursts.back().second + 1) {
+      bursts.back().second = h;
+    } else {
+      bursts.push_back({h, h});
+    }
+  }
+  for (auto& [first, last] : bursts)
+    last = std::min(n - 1, last + static_cast<std::size_t>(tail_hops));
+  std::vector<bool> in_burst(n, false);
+  for (const auto& [first, last] : bursts)
+    for (std::size_t h = first; h <= last; ++h) in_burst[h] = true;
+  auto strongest_of = [&](std::size_t h) {
+    double e = 0;
+    for (const ObservedDirection& d : simulation.frames[h].sources) e = std::max(e, d.energy);
+    return e;
+  };
+  std::vector<double> burst_energy, silent_energy;
+  for (std::size_t h = 0; h < n; ++h)
+    if (!in_burst[h]) silent_energy.push_back(strongest_of(h));
+  out.silent_energy_p99 = Quantile(silent_energy, 0.99);
+  // The onset: the first hop whose strongest peak stands out of the noise.
+  const double onset_energy = std::max(
+      energy_threshold, std::isfinite(out.silent_energy_p99) ? 2 * out.silent_energy_p99 : 0.0);
+  // The array's orientation: poses every 0.1 s, identity when there are none.
+  auto orientation = [&](double t) {
+    Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
+    for (const RobotPose& p : simulation.poses)
+      if (p.t <= t + 1e-9) q = p.orientation;
+    return q;
+  };
+  for (const auto& [first, last] : bursts) {
+    ++out.claps;
+    bool first_found = false, any_edge = false;
+    double burst_peak = 0;
+    for (std::size_t h = first; h <= last; ++h) {
+      const Eigen::Quaterniond q = orientation(simulation.truth[h].t);
+      const ObservedDirection* top = nullptr;
+      for (const ObservedDirection& d : simulation.frames[h].sources) {
+        if (!top || d.energy > top->energy) top = &d;
+        if (d.energy < energy_threshold || d.direction.norm() < 1e-9) continue;
+        const Class c = Classify(q * d.direction.normalized(), paths, cos_tolerance);
+        ++out.directions;
+        out.edge += c == Class::kEdge;
+        out.surface += c == Class::kSurface;
+        out.unexplained += c == Class::kUnexplained;
+        any_edge = any_edge || c == Class::kEdge;
+      }
+      if (!top) continue;
+      burst_peak = std::max(burst_peak, top->energy);
+      if (!first_found && top->energy >= onset_energy) {
+        first_found = true;
+        const Class c = Classify(q * top->direction.normalized(), paths, cos_tolerance);
+        out.first_edge += c == Class::kEdge;
+        out.first_surface += c == Class::kSurface;
+        out.first_unexplained += c == Class::kUnexplained;
+      }
+    }
+    out.any_edge += any_edge;
+    burst_energy.push_back(burst_peak);
+  }
+  out.burst_energy_median = Quantile(burst_energy, 0.5);
+  return out;
+}
+
+}  // namespace diffloc
