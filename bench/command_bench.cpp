@@ -19,7 +19,8 @@ namespace diffloc {
 namespace {
 
 struct BenchArgs {
-  std::vector<std::string> scenarios{"static-clap-nlos", "static-speech-nlos", "moving-clap"};
+  std::vector<std::string> scenarios{"static-clap-nlos-srp", "static-clap-nlos", "static-speech-nlos",
+                                     "moving-clap"};
   int N_d = 5;
   std::string out = "results";
 };
@@ -134,10 +135,11 @@ int RunBench(const BenchArgs& args, CommandIo io) {
         "directions with\n"
      << "E at or above the reader's threshold (" << Fmt(threshold)
      << "), or every peak (0), matched to the nearest path within 10°.\n"
-     << "First: the strongest direction of the first hop that reports one; any edge: bursts with "
-        "a direction\n"
-     << "towards an obstacle edge (a path with a diffraction); all: every reported direction by "
-        "kind.\n"
+     << "First: the strongest direction of the first hop whose strongest peak stands out of the "
+        "noise (E at\n"
+     << "or above the threshold and twice the silent p99); any edge: bursts with a direction "
+        "towards an\n"
+     << "obstacle edge (a path with a diffraction); all: every reported direction by kind.\n"
      << "E: median over bursts of each burst's highest, and the 99th percentile of silent hops' "
         "highest.\n\n"
      << "| scenario | front end | E >= | bursts | first: edge / surface / none | any edge | all: "
