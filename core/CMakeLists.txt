@@ -21,3 +21,8 @@ target_include_directories(diffloc_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(diffloc_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE embree assimp::assimp diffloc::warnings)
+
+# The particle weights loop is vectorised across particles; comparisons on doubles may only be
+# turned into vector min/max when floating-point exceptions are not observed (diffloc never
+# reads them).
+set_source_files_properties(particle_filter.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math")

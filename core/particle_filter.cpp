@@ -73,28 +73,50 @@ std::vector<std::vector<PreparedSegment>> Prepare(const std::vector<RayPathTree>
   return out;
 }
 
-// Σ_n max_s exp(−dist²/(2σ(ℓ)²)) = Σ_n exp(−min_s dist²/(2σ(ℓ)²)): one exp per tree.
-double PreparedWeight(const Vec3& x, const std::vector<std::vector<PreparedSegment>>& trees,
-                      double sigma_w, double tan_sigma_theta) {
-  double w = 0;
-  for (const auto& tree : trees) {
-    double best = std::numeric_limits<double>::infinity();
-    for (const PreparedSegment& s : tree) {
-      const Vec3 r = x - s.origin;
-      const double along = std::clamp(r.dot(s.d) * s.inv_len2, 0.0, 1.0);
-      const double dist2 = (r - along * s.d).squaredNorm();
-      const double sigma = sigma_w + (s.start_length + along * s.len) * tan_sigma_theta;
-      best = std::min(best, dist2 / (2.0 * sigma * sigma));
-    }
-    if (best < 700) w += std::exp(-best);
+// w_i = Σ_n max_s exp(−dist²/(2σ(ℓ)²)) = Σ_n exp(−min_s dist²/(2σ(ℓ)²)) for every particle: one
+// exp per tree and particle. Computed segment by segment over particle coordinates stored apart
+// (x, y, z arrays), which the compiler turns into vector instructions; built for AVX2 and for the
+// baseline, chosen at run time (GCC function multiversioning).
+__attribute__((target_clones("avx2", "default"))) void PreparedWeights(
+    const std::vector<Vec3>& particles, const std::vector<std::vector<PreparedSegment>>& trees,
+    double sigma_w, double tan_sigma_theta, std::vector<double>* weights) {
+  const std::size_t n = particles.size();
+  std::vector<double> px(n), py(n), pz(n), best(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    px[i] = particles[i].x();
+    py[i] = particles[i].y();
+    pz[i] = particles[i].z();
   }
-  return w;
+  weights->assign(n, 0.0);
+  for (const auto& tree : trees) {
+    std::fill(best.begin(), best.end(), std::numeric_limits<double>::infinity());
+    for (const PreparedSegment& s : tree) {
+      const double ox = s.origin.x(), oy = s.origin.y(), oz = s.origin.z();
+      const double dx = s.d.x(), dy = s.d.y(), dz = s.d.z();
+      const double inv_len2 = s.inv_len2;
+      const double sigma0 = sigma_w + s.start_length * tan_sigma_theta;
+      const double sigma_slope = s.len * tan_sigma_theta;
+      for (std::size_t i = 0; i < n; ++i) {
+        const double rx = px[i] - ox, ry = py[i] - oy, rz = pz[i] - oz;
+        double along = (rx * dx + ry * dy + rz * dz) * inv_len2;
+        along = along < 0.0 ? 0.0 : (along > 1.0 ? 1.0 : along);
+        const double ex = rx - along * dx, ey = ry - along * dy, ez = rz - along * dz;
+        const double sigma = sigma0 + along * sigma_slope;
+        const double value = (ex * ex + ey * ey + ez * ez) / (2.0 * sigma * sigma);
+        best[i] = value < best[i] ? value : best[i];
+      }
+    }
+    for (std::size_t i = 0; i < n; ++i)
+      if (best[i] < 700) (*weights)[i] += std::exp(-best[i]);
+  }
 }
 
 }  // namespace
 
 double ParticleFilter::Weight(const Vec3& x, const std::vector<RayPathTree>& trees) const {
-  return PreparedWeight(x, Prepare(trees), options_.sigma_w, tan_sigma_theta_);
+  std::vector<double> w;
+  PreparedWeights({x}, Prepare(trees), options_.sigma_w, tan_sigma_theta_, &w);
+  return w.front();
 }
 
 FilterEstimate ParticleFilter::Update(const std::vector<RayPathTree>& trees, const Vec3& array) {
@@ -110,10 +132,10 @@ FilterEstimate ParticleFilter::Update(const std::vector<RayPathTree>& trees, con
   }
   // 2. Weigh.
   const auto prepared = Prepare(trees);
-  std::vector<double> w(particles_.size());
+  std::vector<double> w;
+  PreparedWeights(particles_, prepared, options_.sigma_w, tan_sigma_theta_, &w);
   double total = 0;
-  for (std::size_t i = 0; i < particles_.size(); ++i)
-    total += (w[i] = PreparedWeight(particles_[i], prepared, options_.sigma_w, tan_sigma_theta_));
+  for (double x : w) total += x;
   if (!(total > 0)) {
     std::fill(w.begin(), w.end(), 1.0 / w.size());
   } else {

@@ -15,6 +15,7 @@ WedgeIndex::WedgeIndex(const std::vector<Wedge>& wedges, double cell_m)
   cells_.resize(static_cast<std::size_t>(dims_.prod()));
   for (std::size_t i = 0; i < wedges.size(); ++i) {
     const Box3 box = Box3(wedges[i].a).extend(wedges[i].b);
+    wedge_boxes_.push_back(box);
     const Eigen::Vector3i lo = Cell(box.min()), hi = Cell(box.max());
     for (int x = lo.x(); x <= hi.x(); ++x)
       for (int y = lo.y(); y <= hi.y(); ++y)
@@ -38,6 +39,11 @@ std::vector<int> WedgeIndex::Query(const Box3& box) const {
   // Boxes that miss the wedges' bounds entirely find nothing.
   const Box3 grown(bounds_.min() - Vec3::Constant(1e-9), bounds_.max() + Vec3::Constant(1e-9));
   if (!grown.intersects(box)) return out;
+  if (num_wedges_ <= kDirectScanMax) {
+    for (std::size_t i = 0; i < num_wedges_; ++i)
+      if (wedge_boxes_[i].intersects(box)) out.push_back(static_cast<int>(i));
+    return out;
+  }
   const Eigen::Vector3i lo = Cell(box.min()), hi = Cell(box.max());
   for (int x = lo.x(); x <= hi.x(); ++x)
     for (int y = lo.y(); y <= hi.y(); ++y)
@@ -47,6 +53,7 @@ std::vector<int> WedgeIndex::Query(const Box3& box) const {
       }
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
+  std::erase_if(out, [&](int i) { return !wedge_boxes_[i].intersects(box); });
   return out;
 }
 

@@ -14,8 +14,11 @@ class WedgeIndex {
   // segment's bounding box touches.
   explicit WedgeIndex(const std::vector<Wedge>& wedges, double cell_m = 0.5);
 
-  // Indices of the wedges whose cells meet the box, each once, in increasing order.
+  // Indices of the wedges whose own bounding boxes meet the box, each once, in increasing order.
+  // Meshes with few wedges (a box room has 8) are scanned directly; larger ones through the grid.
   std::vector<int> Query(const Box3& box) const;
+
+  static constexpr std::size_t kDirectScanMax = 64;
   std::size_t size() const { return num_wedges_; }
 
  private:
@@ -24,6 +27,7 @@ class WedgeIndex {
   double cell_ = 0.5;
   Eigen::Vector3i dims_ = Eigen::Vector3i::Ones();
   std::vector<std::vector<int>> cells_;
+  std::vector<Box3> wedge_boxes_;
   std::size_t num_wedges_ = 0;
 };
 
