@@ -5,26 +5,32 @@
 
 #include <cmath>
 #include <numbers>
+#include <random>
 
 #include "core/error.h"
 #include "scenarios/simulation.h"
+#include "sim/source_waveform.h"
 #include "test_util.h"
 
 namespace diffloc {
 namespace {
 
-// A 16 kHz mono WAV: 0.1 s bursts of a 2 kHz tone every 0.5 s, silence between, 2 s long.
-void WriteBursts(const std::filesystem::path& path) {
+// A mono WAV: 0.1 s bursts of a 2 kHz tone (or of white noise) every 0.5 s, silence between,
+// 2 s long.
+void WriteBursts(const std::filesystem::path& path, int rate = 16000, bool noise = false) {
   SF_INFO info{};
-  info.samplerate = 16000;
+  info.samplerate = rate;
   info.channels = 1;
   info.format = SF_FORMAT_WAV | SF_FORMAT_PCM_16;
   SNDFILE* f = sf_open(path.string().c_str(), SFM_WRITE, &info);
   ASSERT_NE(f, nullptr);
-  std::vector<double> x(32000, 0.0);
+  std::vector<double> x(2 * rate, 0.0);
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> white(-0.5, 0.5);
   for (std::size_t i = 0; i < x.size(); ++i) {
-    const double t = i / 16000.0;
-    if (std::fmod(t, 0.5) < 0.1) x[i] = 0.5 * std::sin(2 * std::numbers::pi * 2000 * t);
+    const double t = i / static_cast<double>(rate);
+    if (std::fmod(t, 0.5) < 0.1)
+      x[i] = noise ? white(rng) : 0.5 * std::sin(2 * std::numbers::pi * 2000 * t);
   }
   sf_writef_double(f, x.data(), static_cast<sf_count_t>(x.size()));
   sf_close(f);
@@ -75,6 +81,46 @@ TEST(WavSource, ScenarioWithARecordingSimulates) {
               std::string::npos)
         << e.what();
   }
+}
+
+// The signal-level front end plays the recording itself: a 44.1 kHz file is resampled to 16 kHz
+// (the tone stays at 2 kHz, the gaps stay silent) and calibrated to level_db while it sounds.
+TEST(WavSource, RecordingIsResampledAndPlayedThroughTheArray) {
+  testing::TempDir dir;
+  WriteBursts(dir / "bursts44.wav", 44100);
+  const MonoAudio audio = ReadMonoAudio(dir / "bursts44.wav");
+  const std::vector<double> x = RecordingWaveform(audio, 4.0, 16000);
+  ASSERT_EQ(x.size(), 64000u);
+  int crossings = 0;  // over the first burst, away from its edges
+  for (std::size_t i = 160; i < 1440; ++i) crossings += (x[i] < 0) != (x[i + 1] < 0);
+  EXPECT_NEAR(crossings / 2.0 / (1280 / 16000.0), 2000.0, 30.0);
+  double gap = 0;
+  for (std::size_t i = 2400; i < 7600; ++i) gap = std::max(gap, std::abs(x[i]));
+  EXPECT_LT(gap, 1e-3);  // windowed-sinc ringing dies within a few ms
+  EXPECT_NEAR(x[2000 + 32000], x[2000], 1e-12);  // looped
+
+  // Noise bursts (a pure tone gives PHAT a single bin to work with) in a furnished room (in the
+  // bare paper room, T60 = 4 s, each burst's reverberation drowns the next one's onset).
+  WriteBursts(dir / "noise44.wav", 44100, true);
+  testing::WriteText(dir / "wav.yaml",
+                     "name: wav\nduration_s: 4\nroom:\n  size: [7, 7, 3]\n  floor_material: carpet\n"
+                     "  wall_material: wood\n  ceiling_material: carpet\nsource:\n  signal: wav\n"
+                     "  wav: noise44.wav\n  level_db: 90\n  position: [3.5, 5.4, 1.2]\nrobot:\n"
+                     "  position: [3.5, 1.4, 0.6]\nfrontend: srp-phat\n");
+  // In line of sight here: the strongest direction of a strong hop is the direct one.
+  const Scenario s = LoadScenario((dir / "wav.yaml").string());
+  const SimulationResult r = Simulate(s, TrueMesh(s));
+  ASSERT_EQ(r.audio.size(), 8u);
+  EXPECT_GT(r.snr_db, 20);
+  const Vec3 direct = (Vec3(3.5, 5.4, 1.2) - Vec3(3.5, 1.4, 0.6)).normalized();
+  int strong = 0, towards = 0;
+  for (const OdasFrame& f : r.frames) {
+    if (f.sources.front().energy < 0.3) continue;
+    ++strong;
+    towards += f.sources.front().direction.dot(direct) > std::cos(5 * std::numbers::pi / 180);
+  }
+  EXPECT_GE(strong, 8);  // the bursts are heard: at least one strong hop per burst
+  EXPECT_GE(towards, 0.9 * strong);
 }
 
 TEST(WavSource, BadFilesAreInputErrors) {
