@@ -19,8 +19,8 @@ namespace diffloc {
 namespace {
 
 struct BenchArgs {
-  std::vector<std::string> scenarios{"static-clap-nlos-srp", "static-clap-nlos", "static-speech-nlos",
-                                     "moving-clap"};
+  std::vector<std::string> scenarios{"static-clap-nlos-srp", "static-clap-nlos",
+                                     "static-speech-nlos", "moving-clap"};
   int N_d = 5;
   std::string out = "results";
 };

@@ -96,17 +96,18 @@ TEST(WavSource, RecordingIsResampledAndPlayedThroughTheArray) {
   EXPECT_NEAR(crossings / 2.0 / (1280 / 16000.0), 2000.0, 30.0);
   double gap = 0;
   for (std::size_t i = 2400; i < 7600; ++i) gap = std::max(gap, std::abs(x[i]));
-  EXPECT_LT(gap, 1e-3);  // windowed-sinc ringing dies within a few ms
+  EXPECT_LT(gap, 1e-3);                          // windowed-sinc ringing dies within a few ms
   EXPECT_NEAR(x[2000 + 32000], x[2000], 1e-12);  // looped
 
   // Noise bursts (a pure tone gives PHAT a single bin to work with) in a furnished room (in the
   // bare paper room, T60 = 4 s, each burst's reverberation drowns the next one's onset).
   WriteBursts(dir / "noise44.wav", 44100, true);
-  testing::WriteText(dir / "wav.yaml",
-                     "name: wav\nduration_s: 4\nroom:\n  size: [7, 7, 3]\n  floor_material: carpet\n"
-                     "  wall_material: wood\n  ceiling_material: carpet\nsource:\n  signal: wav\n"
-                     "  wav: noise44.wav\n  level_db: 90\n  position: [3.5, 5.4, 1.2]\nrobot:\n"
-                     "  position: [3.5, 1.4, 0.6]\nfrontend: srp-phat\n");
+  testing::WriteText(
+      dir / "wav.yaml",
+      "name: wav\nduration_s: 4\nroom:\n  size: [7, 7, 3]\n  floor_material: carpet\n"
+      "  wall_material: wood\n  ceiling_material: carpet\nsource:\n  signal: wav\n"
+      "  wav: noise44.wav\n  level_db: 90\n  position: [3.5, 5.4, 1.2]\nrobot:\n"
+      "  position: [3.5, 1.4, 0.6]\nfrontend: srp-phat\n");
   // In line of sight here: the strongest direction of a strong hop is the direct one.
   const Scenario s = LoadScenario((dir / "wav.yaml").string());
   const SimulationResult r = Simulate(s, TrueMesh(s));
