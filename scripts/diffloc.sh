@@ -22,7 +22,7 @@ case "${1:-}" in
     # The paper suite: every built-in scenario simulated, localized with RA-SSL and DA-SSL,
     # scored; tables in results/.
     build/release/bench/diffloc bench --out results \
-      --scenarios static-clap-nlos-srp,static-clap-nlos-srp-furnished,static-clap-nlos,static-speech-nlos-srp,static-speech-nlos,moving-clap-srp,moving-clap,l-corridor-clap,two-rooms-speech,cluttered-clap
+      --scenarios static-clap-nlos-srp,static-clap-nlos-srp-furnished,static-clap-nlos,static-clap-los-srp,static-clap-los,static-speech-nlos-srp,static-speech-nlos,moving-clap-srp,moving-clap,l-corridor-clap,two-rooms-speech,cluttered-clap
     # Speed, measured with Google Benchmark (medians of 3 repetitions); never asserted.
     build/release/bench/diffloc_microbench --benchmark_repetitions=3 \
       --benchmark_report_aggregates_only=true --benchmark_out_format=json \

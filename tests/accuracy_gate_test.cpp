@@ -32,6 +32,29 @@ TEST(AccuracyGate, PaperStaticScenarios) {
   }
 }
 
+// The signal-level front end (audio + SRP-PHAT), first 15 s of each scenario. RA-SSL must keep
+// reporting and stay within its bound. Out of line of sight DA-SSL gets one ceiling ray per
+// window and reports rarely (README); only its diffraction rays are checked there.
+TEST(AccuracyGate, SignalLevelFrontEnd) {
+  for (const Gate& g :
+       {Gate{"static-clap-nlos-srp", 1.2, 0, 0.6}, Gate{"static-clap-los-srp", 1.8, 1.8, 0.35}}) {
+    SCOPED_TRACE(g.scenario);
+    Scenario s = LoadScenario(g.scenario);
+    s.duration_s = 15;
+    const ExperimentResult r = RunExperiment(s, {0, 5}, {});
+    EXPECT_LT(r.runs[0].score.mean_l2_m, g.max_error_ra);
+    EXPECT_GT(r.runs[0].score.fraction_estimated, g.min_fraction);
+    if (g.max_error_da > 0) {
+      EXPECT_LT(r.runs[1].score.mean_l2_m, g.max_error_da);
+    } else {
+      EXPECT_GT(r.runs[1].mean_diffraction, 1.0);  // the ceiling ray passes the box's top edges
+    }
+    // SRP-PHAT's peaks above the reader's 0.3 are about one arrival per window.
+    EXPECT_LT(r.runs[1].mean_direct, 2.0);
+    EXPECT_GE(r.runs[1].mean_direct, 1.0);
+  }
+}
+
 TEST(AccuracyGate, SameSeedSameEstimates) {
   Scenario s = LoadScenario("static-clap-nlos");
   s.duration_s = 6;
