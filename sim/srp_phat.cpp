@@ -65,8 +65,7 @@ SrpPhat::SrpPhat(const MicArray& array, double sample_rate_hz, const SrpPhatOpti
   window_.resize(N);
   for (int n = 0; n < N; ++n) window_[n] = 0.5 - 0.5 * std::cos(2 * kPi * n / N);
   spectra_.resize(array.size());
-  correlations_.resize(P);
-  padded_.assign(P, std::vector<float>(M + 1, 0.0f));
+  correlations_.assign(P, std::vector<float>(M + 1, 0.0f));
 }
 
 SrpPhat::~SrpPhat() = default;
@@ -77,10 +76,7 @@ double SrpPhat::Response(const Vec3& u) const {
   for (std::size_t p = 0; p < pairs_.size(); ++p) {
     const double lag = baselines_[p].dot(u);
     const double floor = std::floor(lag);
-    const double f = lag - floor;
-    const int i0 = ((static_cast<int>(floor) % M) + M) % M;
-    const std::vector<double>& r = correlations_[p];
-    sum += (1 - f) * r[i0] + f * r[i0 + 1 == M ? 0 : i0 + 1];
+    sum += Correlation(p, ((static_cast<int>(floor) % M) + M) % M, static_cast<float>(lag - floor));
   }
   return sum;
 }
@@ -92,10 +88,7 @@ void SrpPhat::Scan(std::vector<double>* out) const {
     const int* index = &lag_index_[g * P];
     const float* fraction = &lag_fraction_[g * P];
     float sum = 0;
-    for (std::size_t p = 0; p < P; ++p) {
-      const float* r = padded_[p].data() + index[p];
-      sum += r[0] + fraction[p] * (r[1] - r[0]);
-    }
+    for (std::size_t p = 0; p < P; ++p) sum += Correlation(p, index[p], fraction[p]);
     (*out)[g] = sum;
   }
 }
@@ -117,6 +110,7 @@ std::vector<ObservedDirection> SrpPhat::Hop(const Channels& channels, long long 
     frame_fft_->Forward(frame, &spectra_[m]);
   }
   std::vector<std::complex<double>> cross(lag_fft_->bins());
+  std::vector<double> correlation;
   for (std::size_t p = 0; p < pairs_.size(); ++p) {
     std::fill(cross.begin(), cross.end(), std::complex<double>(0, 0));
     const auto& Xi = spectra_[pairs_[p].first];
@@ -126,10 +120,10 @@ std::vector<ObservedDirection> SrpPhat::Hop(const Channels& channels, long long 
       const double a2 = std::norm(c);
       if (a2 > 1e-60) cross[k] = c / std::sqrt(a2);
     }
-    lag_fft_->Inverse(cross, &correlations_[p]);
+    lag_fft_->Inverse(cross, &correlation);
     for (int i = 0; i < M; ++i)
-      padded_[p][i] = static_cast<float>(correlations_[p][i] *= normalisation_);
-    padded_[p][M] = padded_[p][0];
+      correlations_[p][i] = static_cast<float>(correlation[i] * normalisation_);
+    correlations_[p][M] = correlations_[p][0];
   }
 
   std::vector<ObservedDirection> found;
@@ -169,9 +163,8 @@ std::vector<ObservedDirection> SrpPhat::Hop(const Channels& channels, long long 
       const int centre_lag = static_cast<int>(std::lround(baselines_[p].dot(u)));
       for (int o = -width; o <= width; ++o) {
         const int i = ((centre_lag + o) % M + M) % M;
-        correlations_[p][i] = 0.0;
-        padded_[p][i] = 0.0f;
-        if (i == 0) padded_[p][M] = 0.0f;
+        correlations_[p][i] = 0.0f;
+        if (i == 0) correlations_[p][M] = 0.0f;
       }
     }
   }

@@ -61,6 +61,11 @@ class SrpPhat {
 
  private:
   double Response(const Vec3& u) const;
+  // R_p linearly interpolated between lags `index` and `index + 1` (0 ≤ index < M).
+  float Correlation(std::size_t p, int index, float fraction) const {
+    const float* r = correlations_[p].data() + index;
+    return r[0] + fraction * (r[1] - r[0]);
+  }
   void Scan(std::vector<double>* out) const;
 
   MicArray array_;
@@ -78,8 +83,8 @@ class SrpPhat {
   std::unique_ptr<RealFft> frame_fft_, lag_fft_;
   std::vector<double> window_;
   std::vector<std::vector<std::complex<double>>> spectra_;
-  std::vector<std::vector<double>> correlations_;  // [pair][interpolated lag, circular]
-  std::vector<std::vector<float>> padded_;  // the same as floats, with r[0] repeated at the end
+  // [pair][interpolated lag, circular], with r[0] repeated at the end so that r[i + 1] exists.
+  std::vector<std::vector<float>> correlations_;
   std::vector<double> response_;
 };
 
