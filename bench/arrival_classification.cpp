@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 namespace diffloc {
 namespace {
@@ -66,12 +67,13 @@ ArrivalClasses ClassifyArrivals(const SimulationResult& simulation,
   // The onset: the first hop whose strongest peak stands out of the noise.
   const double onset_energy = std::max(
       energy_threshold, std::isfinite(out.silent_energy_p99) ? 2 * out.silent_energy_p99 : 0.0);
-  // The array's orientation: poses every 0.1 s, identity when there are none.
+  // The array's orientation: the last pose at or before t (poses are in time order), identity
+  // when there is none.
   auto orientation = [&](double t) {
-    Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
-    for (const RobotPose& p : simulation.poses)
-      if (p.t <= t + 1e-9) q = p.orientation;
-    return q;
+    const auto after = std::upper_bound(simulation.poses.begin(), simulation.poses.end(), t + 1e-9,
+                                        [](double time, const RobotPose& p) { return time < p.t; });
+    return after == simulation.poses.begin() ? Eigen::Quaterniond::Identity()
+                                             : std::prev(after)->orientation;
   };
   for (const auto& [first, last] : bursts) {
     ++out.claps;

@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <random>
+#include <utility>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -40,10 +41,11 @@ struct SourceModel {
 SourceModel MakeSource(const Scenario& scenario, bool need_waveform) {
   SourceModel m;
   if (scenario.source.signal == "wav") {
-    const WavAnalysis wav = AnalyzeWav(scenario.source.wav);
+    MonoAudio audio = ReadMonoAudio(scenario.source.wav);  // read once, for both uses
+    const WavAnalysis wav = AnalyzeAudio(audio, scenario.source.wav.string());
     m.signal = {"wav", wav.profile_db, 0.0};
     m.activity.emplace(wav.active, wav.duration_s, scenario.duration_s);
-    if (need_waveform) m.recording = ReadMonoAudio(scenario.source.wav);
+    if (need_waveform) m.recording = std::move(audio);
   } else {
     if (!FindSignalClass(scenario.source.signal, &m.signal))
       throw InputError(scenario.file.string() + ": source.signal: unknown signal class");
@@ -134,7 +136,7 @@ ArrayRecording Synthesize(const Scenario& scenario, const Mesh& true_mesh,
   };
   // Emission blocks as long as the path updates: a moving scene gets new responses as often as
   // the geometric front end gets new paths.
-  const Channels clean = RenderArraySignals(x, fs, sig.array.size(), update, ir_at);
+  Channels clean = RenderArraySignals(x, fs, sig.array.size(), update, ir_at);
   Channels noise(clean.size(), std::vector<double>(x.size(), 0.0));
   std::vector<bool> active(x.size());
   for (std::size_t i = 0; i < x.size(); ++i) active[i] = activity.Active(i / fs);
@@ -149,8 +151,8 @@ ArrayRecording Synthesize(const Scenario& scenario, const Mesh& true_mesh,
       for (double& v : channel) v *= scale;
   }
   rec.snr_db = MeasuredSnrDb(clean, noise, active);
-  rec.audio = clean;
-  for (std::size_t m = 0; m < clean.size(); ++m)
+  rec.audio = std::move(clean);
+  for (std::size_t m = 0; m < rec.audio.size(); ++m)
     for (std::size_t i = 0; i < x.size(); ++i) rec.audio[m][i] += noise[m][i];
   return rec;
 }

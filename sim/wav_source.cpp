@@ -38,8 +38,10 @@ MonoAudio ReadMonoAudio(const std::filesystem::path& path) {
 }
 
 WavAnalysis AnalyzeWav(const std::filesystem::path& path, double dynamic_range_db) {
-  const std::string name = path.string();
-  const MonoAudio audio = ReadMonoAudio(path);
+  return AnalyzeAudio(ReadMonoAudio(path), path.string(), dynamic_range_db);
+}
+
+WavAnalysis AnalyzeAudio(const MonoAudio& audio, const std::string& name, double dynamic_range_db) {
   const std::vector<double>& x = audio.samples;
   WavAnalysis out;
   out.sample_rate = audio.sample_rate;

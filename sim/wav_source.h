@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -33,5 +34,8 @@ struct WavAnalysis {
 // (second-order band-pass per band; bands at or above Nyquist get −120 dB) and finds its active
 // frames. Throws InputError naming the file for a missing, unreadable, empty or silent file.
 WavAnalysis AnalyzeWav(const std::filesystem::path& path, double dynamic_range_db = 30.0);
+// The same for audio already read; `name` names it in errors.
+WavAnalysis AnalyzeAudio(const MonoAudio& audio, const std::string& name,
+                         double dynamic_range_db = 30.0);
 
 }  // namespace diffloc

@@ -15,6 +15,7 @@ add_executable(diffloc_tests
   localizer_test.cpp
   readers_test.cpp
   accuracy_gate_test.cpp
+  arrival_classification_test.cpp
   signal_front_end_test.cpp
   signal_scenario_test.cpp
   wav_source_test.cpp
