@@ -10,6 +10,21 @@ namespace {
 
 enum class Class { kEdge, kSurface, kUnexplained };
 
+// The path nearest to `world_dir` within the tolerance, or null.
+const PropagationPath* Nearest(const Vec3& world_dir, const std::vector<PropagationPath>& paths,
+                               double cos_tolerance) {
+  double best = cos_tolerance;
+  const PropagationPath* nearest = nullptr;
+  for (const PropagationPath& p : paths) {
+    const double c = p.arrival_dir.dot(world_dir);
+    if (c >= best) {
+      best = c;
+      nearest = &p;
+    }
+  }
+  return nearest;
+}
+
 Class Classify(const Vec3& world_dir, const std::vector<PropagationPath>& paths,
                double cos_tolerance) {
   double best = cos_tolerance;
@@ -32,6 +47,56 @@ double Quantile(std::vector<double> v, double q) {
 }
 
 }  // namespace
+
+OnsetClasses ClassifyOnsets(const SimulationResult& simulation,
+                            const std::vector<PropagationPath>& paths, double tolerance_deg) {
+  OnsetClasses out;
+  const double cos_tolerance = std::cos(tolerance_deg * std::numbers::pi / 180.0);
+  const double fs = simulation.sample_rate_hz > 0 ? simulation.sample_rate_hz : 16000.0;
+  std::vector<double> delay_errors;
+  double distinct_sum = 0, arrivals_sum = 0;
+  for (const Onset& onset : simulation.onsets) {
+    ++out.onsets;
+    if (onset.arrivals.empty()) continue;
+    ++out.with_arrivals;
+    // The array's orientation at the onset: the pose nearest in time.
+    const double t = onset.sample / fs;
+    Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
+    double best_dt = 1e300;
+    for (const RobotPose& p : simulation.poses)
+      if (std::abs(p.t - t) < best_dt) {
+        best_dt = std::abs(p.t - t);
+        q = p.orientation;
+      }
+    std::vector<const PropagationPath*> matched;
+    for (const ObservedDirection& a : onset.arrivals)
+      matched.push_back(Nearest(q * a.direction, paths, cos_tolerance));
+    const PropagationPath* first = matched.front();
+    if (!first)
+      ++out.first_unexplained;
+    else if (first->diffractions > 0)
+      ++out.first_edge;
+    else
+      ++out.first_surface;
+    std::vector<const PropagationPath*> distinct;
+    for (std::size_t i = 0; i < matched.size(); ++i) {
+      if (!matched[i]) continue;
+      if (std::find(distinct.begin(), distinct.end(), matched[i]) == distinct.end())
+        distinct.push_back(matched[i]);
+      if (i > 0 && first && onset.arrivals[i].delay_ms)
+        delay_errors.push_back(
+            std::abs(*onset.arrivals[i].delay_ms - 1e3 * (matched[i]->delay_s - first->delay_s)));
+    }
+    distinct_sum += distinct.size();
+    arrivals_sum += onset.arrivals.size();
+  }
+  if (out.with_arrivals > 0) {
+    out.distinct_paths_mean = distinct_sum / out.with_arrivals;
+    out.arrivals_mean = arrivals_sum / out.with_arrivals;
+  }
+  if (!delay_errors.empty()) out.delay_error_median_ms = Quantile(delay_errors, 0.5);
+  return out;
+}
 
 ArrivalClasses ClassifyArrivals(const SimulationResult& simulation,
                                 const std::vector<PropagationPath>& paths, double energy_threshold,

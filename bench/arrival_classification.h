@@ -3,6 +3,7 @@
 // edge (a diffraction path) rather than off a wall or the ceiling.
 #pragma once
 
+#include <cmath>
 #include <vector>
 
 #include "scenarios/simulation.h"
@@ -31,6 +32,22 @@ struct ArrivalClasses {
 // "via an edge", one with only reflections (or the direct path) is "off a surface". A burst lasts
 // from its first active hop to `tail_s` after its last. Directions below `energy_threshold` are
 // not counted as reported.
+// The onset front end's measure (DESIGN §6.5): per onset, where its first arrival points and how
+// many distinct true paths its arrivals match.
+struct OnsetClasses {
+  int onsets = 0;               // onsets detected
+  int with_arrivals = 0;        // ... that yielded at least one arrival
+  int first_edge = 0, first_surface = 0, first_unexplained = 0;
+  double distinct_paths_mean = 0;  // distinct paths matched per onset with arrivals
+  double arrivals_mean = 0;        // arrivals per onset with arrivals
+  // |delay_ms − the matched paths' true delay difference| over the arrivals after a first one
+  // that matched a path, median (NaN when none).
+  double delay_error_median_ms = NAN;
+};
+
+OnsetClasses ClassifyOnsets(const SimulationResult& simulation,
+                            const std::vector<PropagationPath>& paths, double tolerance_deg = 10.0);
+
 ArrivalClasses ClassifyArrivals(const SimulationResult& simulation,
                                 const std::vector<PropagationPath>& paths, double energy_threshold,
                                 double tolerance_deg = 10.0, double tail_s = 0.05);

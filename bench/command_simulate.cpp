@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "bench/arrival_classification.h"
 #include "bench/command.h"
 #include "scenarios/simulation.h"
 
@@ -42,6 +43,25 @@ int RunSimulate(const SimulateArgs& args, CommandIo io) {
                   result.audio.size(), result.sample_rate_hz, result.snr_db, result.room.t60_s[3],
                   result.room.t60_s[5], result.synthesis_s, result.doa_s);
     io.out << line;
+  }
+  if (scenario.signal.onset.enabled) {
+    std::size_t arrivals = 0;
+    for (const Onset& o : result.onsets) arrivals += o.arrivals.size();
+    io.out << "onset front end: " << result.onsets.size() << " onsets, " << arrivals
+           << " arrivals\n";
+    if (scenario.source.track.IsStatic() && scenario.robot.track.IsStatic()) {
+      const PathFinder finder(true_mesh, scenario.MakePathOptions());
+      const OnsetClasses c = ClassifyOnsets(
+          result, finder.Find(scenario.source.track.At(0), scenario.robot.track.At(0)));
+      char line[320];
+      std::snprintf(line, sizeof line,
+                    "onsets' first arrival (within 10 deg of a true path): %d via an edge, %d off "
+                    "a surface, %d neither, of %d with arrivals; %.2f distinct paths and %.2f "
+                    "arrivals per onset; delay error median %.2f ms\n",
+                    c.first_edge, c.first_surface, c.first_unexplained, c.with_arrivals,
+                    c.distinct_paths_mean, c.arrivals_mean, c.delay_error_median_ms);
+      io.out << line;
+    }
   }
   io.out << "wrote observations.json, poses.txt, truth.csv, localizer_mesh.ply, scenario.yaml"
          << (result.audio.empty() ? "" : ", audio.wav") << " in " << args.out << "\n";

@@ -75,7 +75,7 @@ ExperimentResult RunSeed(const PreparedScenario& prepared, std::uint64_t seed,
   if (!keep_audio) Channels().swap(result.simulation.audio);
   // The localizer reads the ODAS text, as it would a real robot's.
   const std::string text =
-      WriteOdasSsl(result.simulation.frames, scenario.geometric.max_directions);
+      WriteOdasSsl(ObservationFrames(result.simulation), scenario.geometric.max_directions);
   std::map<double, std::vector<OdasHop>> hops_by_threshold;
   const Trajectory poses = TrajectoryOf(result.simulation);
   for (const Method& method : methods) {

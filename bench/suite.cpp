@@ -123,15 +123,18 @@ std::vector<std::string> SuiteScenarioNames() {
   // The paper's cases first (each front end beside the other), then what goes beyond it.
   static const std::vector<std::string> kFirst = {"static-clap-nlos",
                                                   "static-clap-nlos-srp",
+                                                  "static-clap-nlos-onset",
                                                   "static-speech-nlos",
                                                   "static-speech-nlos-srp",
                                                   "moving-clap",
                                                   "moving-clap-srp",
+                                                  "moving-clap-onset",
                                                   "static-clap-los",
                                                   "static-clap-los-srp",
                                                   "static-clap-nlos-tiled",
                                                   "static-clap-nlos-tiled-srp",
                                                   "static-clap-nlos-srp-furnished",
+                                                  "static-clap-nlos-onset-furnished",
                                                   "partition-clap"};
   std::vector<std::string> names;
   const std::vector<std::string> builtin = BuiltinScenarioNames();
@@ -159,6 +162,7 @@ SuiteResults RunSuite(const SuiteOptions& options, std::ostream& progress_out) {
   const std::size_t tasks = prepared.size() * options.seeds;
   std::vector<std::vector<SuiteRow>> slots(tasks);
   std::vector<std::optional<std::pair<ArrivalClasses, ArrivalClasses>>> arrivals(tasks);
+  std::vector<std::optional<OnsetClasses>> onset_classes(tasks);
   Progress progress(progress_out, "diffloc bench", options.progress);
   ParallelFor(
       tasks, options.jobs,
@@ -185,6 +189,8 @@ SuiteResults RunSuite(const SuiteOptions& options, std::ostream& progress_out) {
           const double threshold = OdasReadOptions{}.energy_threshold;
           arrivals[task] = {ClassifyArrivals(r.simulation, paths, threshold),
                             ClassifyArrivals(r.simulation, paths, 0.0)};
+          if (p.scenario.signal.onset.enabled)
+            onset_classes[task] = ClassifyOnsets(r.simulation, paths);
         }
       },
       [&](std::size_t done, std::size_t total) { progress.Update(done, total); });
@@ -192,6 +198,7 @@ SuiteResults RunSuite(const SuiteOptions& options, std::ostream& progress_out) {
   for (std::size_t t = 0; t < tasks; ++t) {
     out.rows.insert(out.rows.end(), slots[t].begin(), slots[t].end());
     if (arrivals[t]) out.arrivals[prepared[t / options.seeds].scenario.name] = *arrivals[t];
+    if (onset_classes[t]) out.onsets[prepared[t / options.seeds].scenario.name] = *onset_classes[t];
   }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
@@ -312,6 +319,23 @@ std::string WriteSuite(const SuiteResults& results, const SuiteOptions& options,
            << pct(a.unexplained, a.directions) << " | " << FormatNumber(a.burst_energy_median)
            << " | " << FormatNumber(a.silent_energy_p99) << " |\n";
       }
+    }
+  }
+  if (!results.onsets.empty()) {
+    md << "\nThe onset front end (DESIGN §6.5), out of line of sight (static scenes, first seed): "
+          "per onset, where its first\narrival points (the nearest path within 10°: via an edge, "
+          "off a surface, neither), how many arrivals\nand distinct true paths it yields, and the "
+          "median error of the delays after a first arrival that matched\na path.\n\n"
+       << "| scenario | onsets | with arrivals | first: edge / surface / none | arrivals per "
+          "onset | distinct paths | delay error median (ms) |\n|---|---|---|---|---|---|---|\n";
+    for (const auto& [name, c] : results.onsets) {
+      auto pct = [](int k, int n) { return n > 0 ? Pct(static_cast<double>(k) / n) : "–"; };
+      md << "| " << name << " | " << c.onsets << " | " << c.with_arrivals << " | "
+         << pct(c.first_edge, c.with_arrivals) << " / " << pct(c.first_surface, c.with_arrivals)
+         << " / " << pct(c.first_unexplained, c.with_arrivals) << " | "
+         << FormatNumber(c.arrivals_mean, "%.1f") << " | "
+         << FormatNumber(c.distinct_paths_mean, "%.1f") << " | "
+         << FormatNumber(c.delay_error_median_ms, "%.2f") << " |\n";
     }
   }
   md << "\nPer-seed rows: paper_suite_seeds.csv. Timings are measured by Google Benchmark "

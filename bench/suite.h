@@ -43,6 +43,7 @@ struct SuiteResults {
   // Per static out-of-sight scenario, its first seed's arrival classes at E ≥ the reader's
   // threshold and at any E.
   std::map<std::string, std::pair<ArrivalClasses, ArrivalClasses>> arrivals;
+  std::map<std::string, OnsetClasses> onsets;  // onset front-end scenarios among those
   double seconds = 0;
 };
 

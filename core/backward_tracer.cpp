@@ -13,6 +13,8 @@ bool TracerOptions::IsValid(std::string* error) const {
   auto fail = [&](const std::string& why) { return InvalidBecause(error, why); };
   if (!std::isfinite(theta_merge_deg) || theta_merge_deg < 0 || theta_merge_deg >= 90)
     return fail("theta_merge must be in [0, 90) degrees");
+  if (!std::isfinite(delay_merge_ms) || delay_merge_ms < 0 || delay_merge_ms > 1000)
+    return fail("delay_merge_ms must be in [0, 1000]");
   if (max_arrivals < 1) return fail("max_arrivals must be at least 1");
   if (N_d < 0 || N_d > 100) return fail("N_d must be in [0, 100]");
   if (!std::isfinite(v_th) || v_th <= 0 || v_th > 1) return fail("v_th must be in (0, 1]");
@@ -34,39 +36,57 @@ BackwardTracer::BackwardTracer(const Mesh& mesh, const TracerOptions& options) :
 }
 
 std::vector<WorldDirection> BackwardTracer::MergeArrivals(
-    const std::vector<WorldDirection>& directions) const {
-  std::vector<WorldDirection> sorted = directions;
-  std::stable_sort(
-      sorted.begin(), sorted.end(),
-      [](const WorldDirection& a, const WorldDirection& b) { return a.energy > b.energy; });
+    const std::vector<WorldDirection>& directions, std::vector<int>* arrival_of) const {
+  std::vector<std::size_t> order(directions.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return directions[a].energy > directions[b].energy;
+  });
   const double cos_merge = std::cos(options_.theta_merge_deg * std::numbers::pi / 180.0);
   struct Cluster {
     Vec3 sum = Vec3::Zero();  // energy-weighted sum of unit directions
     double energy = 0;
+    std::optional<double> delay_ms;  // its first delayed direction's delay
   };
   std::vector<Cluster> clusters;
-  for (const WorldDirection& d : sorted) {
+  std::vector<int> cluster_of(directions.size(), -1);
+  for (std::size_t i : order) {
+    const WorldDirection& d = directions[i];
     const Vec3 u = d.direction.normalized();
-    Cluster* target = nullptr;
-    for (Cluster& c : clusters)
-      if (c.sum.normalized().dot(u) >= cos_merge) {
-        target = &c;
+    int target = -1;
+    for (std::size_t c = 0; c < clusters.size(); ++c)
+      if (clusters[c].sum.normalized().dot(u) >= cos_merge &&
+          (!d.delay_ms || !clusters[c].delay_ms ||
+           std::abs(*d.delay_ms - *clusters[c].delay_ms) <= options_.delay_merge_ms)) {
+        target = static_cast<int>(c);
         break;
       }
-    if (!target) {
+    if (target < 0) {
       clusters.emplace_back();
-      target = &clusters.back();
+      target = static_cast<int>(clusters.size()) - 1;
     }
-    target->sum += d.energy * u;
-    target->energy += d.energy;
+    if (d.delay_ms && !clusters[target].delay_ms) clusters[target].delay_ms = d.delay_ms;
+    clusters[target].sum += d.energy * u;
+    clusters[target].energy += d.energy;
+    cluster_of[i] = target;
   }
-  std::stable_sort(clusters.begin(), clusters.end(),
-                   [](const Cluster& a, const Cluster& b) { return a.energy > b.energy; });
+  std::vector<std::size_t> by_energy(clusters.size());
+  for (std::size_t c = 0; c < by_energy.size(); ++c) by_energy[c] = c;
+  std::stable_sort(by_energy.begin(), by_energy.end(), [&](std::size_t a, std::size_t b) {
+    return clusters[a].energy > clusters[b].energy;
+  });
+  std::vector<int> rank(clusters.size(), -1);
   std::vector<WorldDirection> out;
-  for (const Cluster& c : clusters) {
+  for (std::size_t c : by_energy) {
     if (static_cast<int>(out.size()) >= options_.max_arrivals) break;
-    if (c.sum.norm() < 1e-12) continue;  // opposite directions cancelled out
-    out.push_back({c.sum.normalized(), c.energy});
+    if (clusters[c].sum.norm() < 1e-12) continue;  // opposite directions cancelled out
+    rank[c] = static_cast<int>(out.size());
+    out.push_back({clusters[c].sum.normalized(), clusters[c].energy});
+  }
+  if (arrival_of) {
+    arrival_of->assign(directions.size(), -1);
+    for (std::size_t i = 0; i < directions.size(); ++i)
+      if (cluster_of[i] >= 0) (*arrival_of)[i] = rank[cluster_of[i]];
   }
   return out;
 }
@@ -220,10 +240,13 @@ void BackwardTracer::TraceRay(const Vec3& origin, const Vec3& direction, double 
 
 std::vector<RayPathTree> BackwardTracer::Trace(const Vec3& array,
                                                const std::vector<WorldDirection>& directions,
-                                               TraceCounts* counts) const {
+                                               TraceCounts* counts,
+                                               std::vector<int>* tree_of) const {
   std::vector<RayPathTree> trees;
   TraceCounts local;
-  const std::vector<WorldDirection> arrivals = MergeArrivals(directions);
+  std::vector<int> arrival_of;
+  const std::vector<WorldDirection> arrivals = MergeArrivals(directions, &arrival_of);
+  std::vector<int> tree_of_arrival(arrivals.size(), -1);
   for (std::size_t k = 0; k < arrivals.size(); ++k) {
     const WorldDirection& arrival = arrivals[k];
     RayPathTree tree;
@@ -234,7 +257,15 @@ std::vector<RayPathTree> BackwardTracer::Trace(const Vec3& array,
     const int share = std::max(1, left / static_cast<int>(arrivals.size() - k));
     TraceRay(array, arrival.direction, 0.0, 0, 0, RayKind::kPrimary, -1, -1,
              std::min(options_.max_rays, local.total() + share), &tree, &local);
-    if (!tree.segments.empty()) trees.push_back(std::move(tree));
+    if (!tree.segments.empty()) {
+      tree_of_arrival[k] = static_cast<int>(trees.size());
+      trees.push_back(std::move(tree));
+    }
+  }
+  if (tree_of) {
+    tree_of->assign(directions.size(), -1);
+    for (std::size_t i = 0; i < directions.size(); ++i)
+      if (arrival_of[i] >= 0) (*tree_of)[i] = tree_of_arrival[arrival_of[i]];
   }
   if (counts) {
     counts->direct += local.direct;

@@ -20,6 +20,10 @@ namespace diffloc {
 
 struct TracerOptions {
   double theta_merge_deg = 10.0;  // θ_merge: directions closer than this form one arrival
+  // ... unless both carry delays (DESIGN §5.5) further apart than this: two paths from about the
+  // same direction but of different lengths stay two arrivals, so that each tree's delay is one
+  // path's.
+  double delay_merge_ms = 1.0;
   int max_arrivals = 32;          // strongest clusters kept per window
   int N_d = 5;                    // N_d: diffraction rays per diffraction (0: RA-SSL)
   double v_th = 0.95;             // v_th: diffractability threshold on v_d = cos θ_D
@@ -65,10 +69,13 @@ struct TraceCounts {
   int total() const { return direct + reflection + diffraction; }
 };
 
-// An observed direction in the world frame with its energy.
+// An observed direction in the world frame with its energy and, for a burst's arrivals
+// (DESIGN §5.5), its delay after the burst's first one and which burst of the window it is in.
 struct WorldDirection {
   Vec3 direction = Vec3::UnitX();
   double energy = 1.0;
+  std::optional<double> delay_ms;
+  int burst = -1;
 };
 
 // A ray's diffraction at one wedge: where (m_d) and how well (v_d = cos θ_D).
@@ -88,11 +95,18 @@ class BackwardTracer {
   // cluster whose mean lies within θ_merge) and traces one tree per arrival from `array`. The
   // window's max_rays are shared out evenly over its arrivals (what one tree leaves unused goes to
   // the next); `counts` (added to) tells how many rays of each kind were made and how many cut.
+  // `tree_of`, when given, gets for each input direction the index of the tree its arrival grew
+  // (−1 when the arrival was beyond max_arrivals or its tree is empty).
   std::vector<RayPathTree> Trace(const Vec3& array, const std::vector<WorldDirection>& directions,
-                                 TraceCounts* counts = nullptr) const;
+                                 TraceCounts* counts = nullptr,
+                                 std::vector<int>* tree_of = nullptr) const;
 
-  // The merge step alone: (mean direction, summed energy) per cluster, strongest first.
-  std::vector<WorldDirection> MergeArrivals(const std::vector<WorldDirection>& directions) const;
+  // The merge step alone: (mean direction, summed energy) per cluster, strongest first (a
+  // direction joins the first cluster within θ_merge whose delay, when both have one, is within
+  // delay_merge_ms of its own);
+  // `arrival_of` gets each input direction's cluster index in the output (−1 when cut).
+  std::vector<WorldDirection> MergeArrivals(const std::vector<WorldDirection>& directions,
+                                            std::vector<int>* arrival_of = nullptr) const;
 
   // The diffraction condition (DESIGN §5.1) for the segment q → q + t·d (t = distance to the
   // surface it hits, or its length budget): every wedge, other than `exclude`, with v_d ≥ v_th,

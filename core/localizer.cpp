@@ -43,9 +43,31 @@ WindowEstimate Localizer::Step(double t, const Vec3& array,
   if (directions.empty()) return out;  // silence: no estimate, particles untouched
   out.has_observations = true;
   const auto t0 = std::chrono::steady_clock::now();
-  const std::vector<RayPathTree> trees = tracer_.Trace(array, directions, &out.counts);
+  std::vector<int> tree_of;
+  const std::vector<RayPathTree> trees = tracer_.Trace(array, directions, &out.counts, &tree_of);
+  // The bursts' delays (DESIGN §5.5), each arrival tied to the tree its direction joined; two
+  // arrivals of one burst on the same tree keep the earlier delay.
+  std::vector<BurstDelays> bursts;
+  std::vector<int> burst_index;
+  for (std::size_t i = 0; i < directions.size(); ++i) {
+    const WorldDirection& d = directions[i];
+    if (!d.delay_ms || d.burst < 0 || tree_of[i] < 0) continue;
+    if (d.burst >= static_cast<int>(burst_index.size())) burst_index.resize(d.burst + 1, -1);
+    if (burst_index[d.burst] < 0) {
+      burst_index[d.burst] = static_cast<int>(bursts.size());
+      bursts.emplace_back();
+    }
+    auto& arrivals = bursts[burst_index[d.burst]].arrivals;
+    bool seen = false;
+    for (BurstDelays::Arrival& a : arrivals)
+      if (a.tree == tree_of[i]) {
+        a.tau_s = std::min(a.tau_s, *d.delay_ms * 1e-3);
+        seen = true;
+      }
+    if (!seen) arrivals.push_back({tree_of[i], *d.delay_ms * 1e-3});
+  }
   const auto t1 = std::chrono::steady_clock::now();
-  const FilterEstimate estimate = filter_.Update(trees, array);
+  const FilterEstimate estimate = filter_.Update(trees, array, bursts);
   const auto t2 = std::chrono::steady_clock::now();
   out.converged = estimate.converged;
   out.position = estimate.mean;
@@ -74,11 +96,17 @@ std::vector<WindowEstimate> Localizer::Run(const std::vector<OdasHop>& hops,
   for (long long k = 0; k < windows; ++k) {
     const double begin = k * W, end = (k + 1) * W;
     std::vector<WorldDirection> directions;
+    int burst = 0;  // each object's delayed directions are one burst
     for (; h < hops.size() && hops[h].time_s < end - 1e-12; ++h) {
       if (hops[h].time_s < begin - 1e-12) continue;
       const Pose pose = poses.At(hops[h].time_s, 0.05);
-      for (const ArrayDirection& d : hops[h].directions)
-        directions.push_back({pose.orientation * d.direction, d.energy});
+      bool delayed = false;
+      for (const ArrayDirection& d : hops[h].directions) {
+        directions.push_back({pose.orientation * d.direction, d.energy, d.delay_ms,
+                              d.delay_ms ? burst : -1});
+        delayed |= d.delay_ms.has_value();
+      }
+      burst += delayed;
     }
     const double centre = begin + 0.5 * W;
     const double clamped =

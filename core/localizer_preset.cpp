@@ -23,10 +23,12 @@ void ApplyPreset(Preset preset, LocalizerOptions* options) {
     f.likelihood = Likelihood::kSum;
     f.convergence = Convergence::kDet;
     f.draw = ParticleDraw::kUniform;
+    f.delays = DelayUse::kOff;
   } else {
     f.likelihood = Likelihood::kProduct;
     f.convergence = Convergence::kAxis;
     f.draw = ParticleDraw::kRays;
+    f.delays = DelayUse::kAuto;
   }
 }
 

@@ -1,11 +1,12 @@
 // diffloc: named settings of the localizer (DESIGN §5.2, "Presets").
 //
 //   paper    the method as published: likelihood sum, convergence det (GV < σ_c), new
-//            particles drawn uniformly
+//            particles drawn uniformly, delays between arrivals ignored
 //   diffloc  this project's defaults: likelihood product (ε = 0.2), convergence axis
-//            (√λ_max < σ_axis), new particles drawn near the window's rays
+//            (√λ_max < σ_axis), new particles drawn near the window's rays, delays used when
+//            the observations carry them (DESIGN §5.5)
 //
-// A preset sets only these keys (likelihood, epsilon, convergence, draw); everything else keeps
+// A preset sets only these keys (likelihood, epsilon, convergence, draw, delays); everything else keeps
 // its value, and a key given beside a preset (in a parameter file or on the command line)
 // overrides it.
 #pragma once

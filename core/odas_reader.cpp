@@ -19,12 +19,18 @@ bool OdasReadOptions::IsValid(std::string* error) const {
     if (error) *error = "energy threshold must be in [0, 1]";
     return false;
   }
+  if (!std::isfinite(onset_energy_threshold) || onset_energy_threshold < 0 ||
+      onset_energy_threshold > 1) {
+    if (error) *error = "onset energy threshold must be in [0, 1]";
+    return false;
+  }
   return true;
 }
 
 namespace {
 
 constexpr double kMaxTimeStamp = 1e9;
+constexpr double kMaxDelayMs = 1000.0;  // an onset's arrivals span tens of milliseconds
 
 // Finds the end (one past the closing brace) of the JSON object starting at `begin`, honouring
 // strings; npos when the text ends first.
@@ -113,8 +119,17 @@ std::vector<OdasHop> ParseOdasSsl(const std::string& text, const std::string& or
       const Vec3 v(Number(entry, "x", where), Number(entry, "y", where), Number(entry, "z", where));
       const double energy = Number(entry, "E", where);
       if (energy < 0 || energy > 1) throw InputError(where + "\"E\" must be in [0, 1]");
-      if (v.norm() < 1e-9 || energy < options.energy_threshold) continue;
-      hop.directions.push_back({v.normalized(), energy});
+      std::optional<double> delay_ms;
+      if (entry.contains("delay_ms")) {
+        delay_ms = Number(entry, "delay_ms", where);
+        if (*delay_ms < 0 || *delay_ms > kMaxDelayMs)
+          throw InputError(where + "\"delay_ms\" " + std::to_string(*delay_ms) +
+                           " must be in [0, 1000]");
+      }
+      const double threshold =
+          delay_ms ? options.onset_energy_threshold : options.energy_threshold;
+      if (v.norm() < 1e-9 || energy < threshold) continue;
+      hop.directions.push_back({v.normalized(), energy, delay_ms});
     }
     hops.push_back(std::move(hop));
     any = true;

@@ -1,6 +1,9 @@
 #include "core/particle_filter.h"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <array>
+#include <optional>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -30,6 +33,12 @@ bool ParticleFilterOptions::IsValid(std::string* error) const {
   if (motion_tries < 1 || motion_tries > 1000) return fail("motion_tries must be in [1, 1000]");
   if (uniform_tries < 1 || uniform_tries > 100000000)
     return fail("uniform_tries must be in [1, 1e8]");
+  if (!std::isfinite(sigma_tau_ms) || !(sigma_tau_ms > 0) || sigma_tau_ms > 100)
+    return fail("sigma_tau_ms must be in (0, 100]");
+  if (!std::isfinite(epsilon_tau) || epsilon_tau < 0 || epsilon_tau > 10)
+    return fail("epsilon_tau must be in [0, 10]");
+  if (!std::isfinite(speed_of_sound) || speed_of_sound < 100 || speed_of_sound > 2000)
+    return fail("speed_of_sound must be in [100, 2000] m/s");
   return true;
 }
 
@@ -215,7 +224,136 @@ std::vector<double> LogWeights(const std::vector<double>& best, std::size_t part
   return log_w;
 }
 
+// The segments of one tree that could explain a particle, for the delay term (DESIGN §5.5): the
+// kCandidates best by exponent e = dist²/(2σ(ℓ)²), each with the path length ℓ = the length
+// from the array to the segment's origin plus the straight line from there to the particle: the
+// path bends where the segment begins (at the array, a reflection or an edge), not at the foot.
+// DESIGN's "to the foot, plus the distance to x" adds the perpendicular offset to the length —
+// 1.5 ms at 0.5 m off a diffraction ray — and measured worse (oracle delays, 10 seeds: paper
+// room 0.34 against 0.17 m, partition 0.30 against 0.22 m, line of sight 0.33 against 0.22 m).
+struct Candidate {
+  double e = std::numeric_limits<double>::infinity();
+  double length = 0;
+};
+constexpr int kCandidates = 6;
+// Segments whose factor is below e^−kCandidateSpread of the best one are not candidates.
+constexpr double kCandidateSpread = 8.0;
+using CandidateSet = std::array<Candidate, kCandidates>;  // sorted by e, unused ones at +∞
+
+// candidates[t * n + i]: tree t, particle i; only for the trees some burst uses.
+std::vector<CandidateSet> DelayCandidates(const std::vector<Vec3>& particles,
+                                          const std::vector<std::vector<PreparedSegment>>& trees,
+                                          const std::vector<bool>& used, double sigma_w,
+                                          double tan_sigma_theta) {
+  const std::size_t n = particles.size();
+  std::vector<CandidateSet> out(trees.size() * n);
+  for (std::size_t t = 0; t < trees.size(); ++t) {
+    if (!used[t]) continue;
+    for (std::size_t i = 0; i < n; ++i) {
+      CandidateSet& set = out[t * n + i];
+      for (const PreparedSegment& s : trees[t]) {
+        const Vec3 r = particles[i] - s.origin;
+        const double along = std::clamp(r.dot(s.d) * s.inv_len2, 0.0, 1.0);
+        const Vec3 offset = r - along * s.d;
+        const double dist = offset.norm();
+        const double sigma = sigma_w + (s.start_length + along * s.len) * tan_sigma_theta;
+        const double e = dist * dist / (2.0 * sigma * sigma);
+        if (!(e < set.back().e) || e > set.front().e + kCandidateSpread) continue;
+        Candidate c{e, s.start_length + (particles[i] - s.origin).norm()};
+        for (Candidate& slot : set)
+          if (c.e < slot.e) std::swap(c, slot);  // insertion: the set stays sorted
+      }
+    }
+  }
+  return out;
+}
+
+// Σ_b Σ_n g_n · log(ε_τ + exp(−(r_n − t̂₀)²/(2σ_τ²))) for particle i, r_n = τ_n − ℓ_n/c and
+// t̂₀ = Σ g_n r_n / Σ g_n. Each arrival's segment is chosen jointly for its distance and its delay:
+// start from the nearest, fit t̂₀, then take the candidate minimising e + (r − t̂₀)²/(2σ_τ²),
+// refit, twice. Bursts with fewer than two delays carry no information and add nothing.
+double DelayLog(std::size_t i, std::size_t n, const std::vector<CandidateSet>& candidates,
+                const std::vector<BurstDelays>& bursts, const ParticleFilterOptions& o) {
+  const double c = o.speed_of_sound;
+  const double inv_2s2 = 1.0 / (2.0 * std::pow(o.sigma_tau_ms * 1e-3, 2));
+  double total = 0;
+  std::vector<const Candidate*> chosen;
+  for (const BurstDelays& burst : bursts) {
+    if (burst.arrivals.size() < 2) continue;
+    chosen.assign(burst.arrivals.size(), nullptr);
+    for (std::size_t a = 0; a < burst.arrivals.size(); ++a)
+      chosen[a] = &candidates[burst.arrivals[a].tree * n + i][0];
+    auto fit = [&] {
+      double sg = 0, sgr = 0;
+      for (std::size_t a = 0; a < chosen.size(); ++a) {
+        if (!std::isfinite(chosen[a]->e)) continue;
+        const double g = std::exp(-chosen[a]->e);
+        sg += g;
+        sgr += g * (burst.arrivals[a].tau_s - chosen[a]->length / c);
+      }
+      return sg > 1e-300 ? std::optional<double>(sgr / sg) : std::nullopt;
+    };
+    std::optional<double> t0 = fit();
+    if (!t0) continue;  // the particle is on none of the burst's trees
+    for (int round = 0; round < 2; ++round) {
+      for (std::size_t a = 0; a < chosen.size(); ++a) {
+        const CandidateSet& set = candidates[burst.arrivals[a].tree * n + i];
+        double best = std::numeric_limits<double>::infinity();
+        for (const Candidate& cand : set) {
+          if (!std::isfinite(cand.e)) break;
+          const double r = burst.arrivals[a].tau_s - cand.length / c - *t0;
+          const double cost = cand.e + r * r * inv_2s2;
+          if (cost < best) {
+            best = cost;
+            chosen[a] = &cand;
+          }
+        }
+      }
+      t0 = fit();
+      if (!t0) break;
+    }
+    if (!t0) continue;
+    for (std::size_t a = 0; a < chosen.size(); ++a) {
+      if (!std::isfinite(chosen[a]->e)) continue;
+      const double r = burst.arrivals[a].tau_s - chosen[a]->length / c - *t0;
+      total += std::exp(-chosen[a]->e) * std::log(o.epsilon_tau + std::exp(-r * r * inv_2s2));
+    }
+  }
+  return total;
+}
+
+// The delay term for every particle (0 when delays are off or no burst has two delays).
+std::vector<double> DelayLogs(const std::vector<Vec3>& particles,
+                              const std::vector<std::vector<PreparedSegment>>& trees,
+                              const std::vector<BurstDelays>& bursts,
+                              const ParticleFilterOptions& o, double tan_sigma_theta) {
+  std::vector<double> out(particles.size(), 0.0);
+  if (o.delays == DelayUse::kOff) return out;
+  std::vector<bool> used(trees.size(), false);
+  bool any = false;
+  for (const BurstDelays& b : bursts) {
+    if (b.arrivals.size() < 2) continue;
+    for (const BurstDelays::Arrival& a : b.arrivals) {
+      DIFFLOC_ASSERT(a.tree >= 0 && a.tree < static_cast<int>(trees.size()),
+                     "a burst's arrival names one of the window's trees");
+      used[a.tree] = true;
+    }
+    any = true;
+  }
+  if (!any) return out;
+  const std::vector<CandidateSet> candidates =
+      DelayCandidates(particles, trees, used, o.sigma_w, tan_sigma_theta);
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    out[i] = DelayLog(i, particles.size(), candidates, bursts, o);
+  return out;
+}
+
 }  // namespace
+
+double ParticleFilter::DelayLogFactor(const Vec3& x, const std::vector<RayPathTree>& trees,
+                                      const std::vector<BurstDelays>& bursts) const {
+  return DelayLogs({x}, Prepare(trees), bursts, options_, tan_sigma_theta_).front();
+}
 
 std::vector<double> ParticleFilter::TreeScores(const Vec3& x,
                                                const std::vector<RayPathTree>& trees) const {
@@ -225,13 +363,17 @@ std::vector<double> ParticleFilter::TreeScores(const Vec3& x,
   return best;
 }
 
-double ParticleFilter::Weight(const Vec3& x, const std::vector<RayPathTree>& trees) const {
+double ParticleFilter::Weight(const Vec3& x, const std::vector<RayPathTree>& trees,
+                              const std::vector<BurstDelays>& bursts) const {
   std::vector<double> best;
-  TreeExponents({x}, Prepare(trees), options_.sigma_w, tan_sigma_theta_, &best);
-  return std::exp(LogWeights(best, 1, trees.size(), options_).front());
+  const auto prepared = Prepare(trees);
+  TreeExponents({x}, prepared, options_.sigma_w, tan_sigma_theta_, &best);
+  return std::exp(LogWeights(best, 1, trees.size(), options_).front() +
+                  DelayLogs({x}, prepared, bursts, options_, tan_sigma_theta_).front());
 }
 
-FilterEstimate ParticleFilter::Update(const std::vector<RayPathTree>& trees, const Vec3& array) {
+FilterEstimate ParticleFilter::Update(const std::vector<RayPathTree>& trees, const Vec3& array,
+                                      const std::vector<BurstDelays>& bursts) {
   if (particles_.empty()) {
     particles_.resize(options_.N_p);
     for (Vec3& x : particles_) x = DrawNew(trees, array);
@@ -240,8 +382,14 @@ FilterEstimate ParticleFilter::Update(const std::vector<RayPathTree>& trees, con
   for (Vec3& x : particles_) Move(&x, array);
   // 2. Weigh, in log space; the maximum is subtracted before exponentiating.
   std::vector<double> best;
-  TreeExponents(particles_, Prepare(trees), options_.sigma_w, tan_sigma_theta_, &best);
+  const auto prepared = Prepare(trees);
+  TreeExponents(particles_, prepared, options_.sigma_w, tan_sigma_theta_, &best);
   std::vector<double> w = LogWeights(best, particles_.size(), trees.size(), options_);
+  if (!bursts.empty()) {
+    const std::vector<double> delay =
+        DelayLogs(particles_, prepared, bursts, options_, tan_sigma_theta_);
+    for (std::size_t i = 0; i < w.size(); ++i) w[i] += delay[i];
+  }
   double log_max = -std::numeric_limits<double>::infinity();
   for (double v : w) log_max = std::max(log_max, v);
   double total = 0;

@@ -27,6 +27,22 @@ enum class ParticleDraw {
           // Burgard & Dellaert 2001)
 };
 
+// Whether the delays between a burst's arrivals weigh the particles (DESIGN §5.5).
+enum class DelayUse {
+  kAuto,  // when the observations carry them
+  kOff,   // directions only (the paper)
+};
+
+// The arrivals of one burst that carry a delay: which tree each one's direction joined and its
+// time after the burst's first arrival. Only delays of the same burst are compared.
+struct BurstDelays {
+  struct Arrival {
+    int tree = -1;       // index into the window's trees
+    double tau_s = 0;    // τ_n, s
+  };
+  std::vector<Arrival> arrivals;
+};
+
 // When the cloud counts as an estimate (DESIGN §5.2, step 3).
 enum class Convergence {
   kAxis,  // √λ_max(Σ) < σ_axis: small in every direction (diffloc's default)
@@ -51,6 +67,12 @@ struct ParticleFilterOptions {
   int motion_tries = 4;       // a move into a solid, out of the box or into the r_0 ball is redrawn
                               // this many times before the particle stays where it was
   int uniform_tries = 10000;  // uniform draws before "no free space" is an error
+  // Delays between arrivals (DESIGN §5.5): residual r_n = τ_n − ℓ_n(x)/c against the burst's
+  // fitted emission time, scored as g_n · log(ε_τ + exp(−(r_n − t̂₀)²/(2σ_τ²))).
+  DelayUse delays = DelayUse::kAuto;
+  double sigma_tau_ms = 0.5;  // σ_τ: 0.5 ms ≈ 17 cm of path
+  double epsilon_tau = 0.2;   // ε_τ: the floor of each arrival's delay factor
+  double speed_of_sound = 343.0;  // c, m/s, turns path lengths into delays
 
   bool IsValid(std::string* error) const;
 };
@@ -73,14 +95,21 @@ class ParticleFilter {
   // One window with observations: move, weigh by the trees, estimate, resample and inject.
   // Particles are drawn the first time (uniform in free space, away from the array). Throws
   // InputError when no point of free space is found in `uniform_tries` draws.
-  FilterEstimate Update(const std::vector<RayPathTree>& trees, const Vec3& array);
+  // `bursts` (may be empty) add the delay term of DESIGN §5.5 unless options.delays is off.
+  FilterEstimate Update(const std::vector<RayPathTree>& trees, const Vec3& array,
+                        const std::vector<BurstDelays>& bursts = {});
 
   // g_n(x) = max_{s ∈ R_n} exp(−dist(x, s)² / (2σ(ℓ)²)) for every tree, with ℓ the path length
   // from the array to the segment's foot and σ(ℓ) = σ_w + ℓ·tan σ_θ (DESIGN §5.2).
   std::vector<double> TreeScores(const Vec3& x, const std::vector<RayPathTree>& trees) const;
 
-  // The unnormalised weight of a point: Σ_n g_n (sum) or Π_n (ε + g_n) (product).
-  double Weight(const Vec3& x, const std::vector<RayPathTree>& trees) const;
+  // The unnormalised weight of a point: Σ_n g_n (sum) or Π_n (ε + g_n) (product), times the
+  // delay factor of `bursts` (when delays are used).
+  double Weight(const Vec3& x, const std::vector<RayPathTree>& trees,
+                const std::vector<BurstDelays>& bursts = {}) const;
+  // log of the delay factor alone at x (0 without bursts or with delays off).
+  double DelayLogFactor(const Vec3& x, const std::vector<RayPathTree>& trees,
+                        const std::vector<BurstDelays>& bursts) const;
 
   const std::vector<Vec3>& particles() const { return particles_; }
   bool initialised() const { return !particles_.empty(); }

@@ -60,7 +60,9 @@ const std::vector<std::pair<std::string, Reader>>& KeyTable() {
       {"seed", DIFFLOC_FIELD(std::uint64_t, o->seed)},
       {"hop_s", DIFFLOC_FIELD(double, d->hop_s)},
       {"energy_threshold", DIFFLOC_FIELD(double, d->energy_threshold)},
+      {"onset_energy_threshold", DIFFLOC_FIELD(double, d->onset_energy_threshold)},
       {"theta_merge_deg", DIFFLOC_FIELD(double, o->tracer.theta_merge_deg)},
+      {"delay_merge_ms", DIFFLOC_FIELD(double, o->tracer.delay_merge_ms)},
       {"max_arrivals", DIFFLOC_FIELD(int, o->tracer.max_arrivals)},
       {"N_d", DIFFLOC_FIELD(int, o->tracer.N_d)},
       {"v_th", DIFFLOC_FIELD(double, o->tracer.v_th)},
@@ -91,6 +93,11 @@ const std::vector<std::pair<std::string, Reader>>& KeyTable() {
       {"recovery_fraction", DIFFLOC_FIELD(double, o->filter.recovery_fraction)},
       {"box_margin", DIFFLOC_FIELD(double, o->filter.box_margin)},
       {"motion_tries", DIFFLOC_FIELD(int, o->filter.motion_tries)},
+      {"delays", Choice(&LocalizerOptions::filter, &ParticleFilterOptions::delays,
+                        {{"auto", DelayUse::kAuto}, {"off", DelayUse::kOff}})},
+      {"sigma_tau_ms", DIFFLOC_FIELD(double, o->filter.sigma_tau_ms)},
+      {"epsilon_tau", DIFFLOC_FIELD(double, o->filter.epsilon_tau)},
+      {"speed_of_sound", DIFFLOC_FIELD(double, o->filter.speed_of_sound)},
   };
   return kKeys;
 }

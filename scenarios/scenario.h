@@ -16,6 +16,7 @@
 #include "sim/mic_array.h"
 #include "sim/propagation_paths.h"
 #include "sim/source_signal.h"
+#include "sim/onset_front_end.h"
 #include "sim/srp_phat.h"
 #include "sim/track.h"
 
@@ -55,6 +56,7 @@ struct SignalFrontEndSpec {
   MicArray array = MicArray::Cube(0.3);
   ImpulseResponseOptions audio;  // speed_of_sound is set from the scenario's temperature
   SrpPhatOptions srp;            // hop and max_directions are set from the shared keys
+  OnsetOptions onset;            // srp.onset: the onset front end (DESIGN §6.5), off by default
   // Sensor noise at this SNR (dB, over the active samples of all microphones) instead of at
   // noise_level_db.
   std::optional<double> snr_db;

@@ -223,7 +223,8 @@ Scenario ParseScenario(const std::string& text, const std::string& origin,
     // Keys of one kind only: given for the other, they would be silently ignored.
     for (const char* key : {"snr_threshold_db", "array_aperture_m", "spread_fraction",
                             "max_spread_deg", "max_frequency_hz", "level_fluctuation_db",
-                            "max_suppression_deg", "spurious_rate", "spurious_max_energy"})
+                            "max_suppression_deg", "spurious_rate", "spurious_max_energy",
+                            "delays", "delay_noise_ms"})
       fe.Require(geometric || !fe.Has(key), key, "only for kind: geometric");
     for (const char* key : {"array", "audio", "srp"})
       fe.Require(!geometric || !fe.Has(key), key, "only for kind: srp-phat");
@@ -236,6 +237,8 @@ Scenario ParseScenario(const std::string& text, const std::string& origin,
     g.max_suppression_deg = fe.Number("max_suppression_deg", g.max_suppression_deg);
     g.spurious_rate = fe.Number("spurious_rate", g.spurious_rate);
     g.spurious_max_energy = fe.Number("spurious_max_energy", g.spurious_max_energy);
+    g.delays = fe.Boolean("delays", g.delays);
+    g.delay_noise_ms = fe.Number("delay_noise_ms", g.delay_noise_ms);
     std::string why;
     fe.Require(g.IsValid(&why), "", why);
 
@@ -281,6 +284,39 @@ Scenario ParseScenario(const std::string& text, const std::string& origin,
       o.refine_step_deg = srp.Number("refine_step_deg", o.refine_step_deg);
       srp.Require(o.max_frequency_hz <= 0.5 * sig.audio.sample_rate_hz, "max_frequency_hz",
                   "must not exceed half the sample rate");
+      // onset: true | false, or a map of the onset front end's settings (given: on).
+      OnsetOptions& on = sig.onset;
+      if (srp.IsScalar("onset")) {
+        on.enabled = srp.Boolean("onset", on.enabled);
+      } else if (srp.Has("onset")) {
+        YamlMap m = srp.Map("onset");
+        on.enabled = m.Boolean("enabled", true);
+        on.energy_window_ms = m.Number("energy_window_ms", on.energy_window_ms);
+        on.energy_step_ms = m.Number("energy_step_ms", on.energy_step_ms);
+        on.rise_db = m.Number("rise_db", on.rise_db);
+        on.history_ms = m.Number("history_ms", on.history_ms);
+        on.floor_margin_db = m.Number("floor_margin_db", on.floor_margin_db);
+        on.min_gap_ms = m.Number("min_gap_ms", on.min_gap_ms);
+        on.backtrack_db = m.Number("backtrack_db", on.backtrack_db);
+        on.backtrack_ms = m.Number("backtrack_ms", on.backtrack_ms);
+        on.frame = m.Integer("frame", on.frame);
+        on.step = m.Integer("step", on.step);
+        on.before_ms = m.Number("before_ms", on.before_ms);
+        on.after_ms = m.Number("after_ms", on.after_ms);
+        on.tukey_alpha = m.Number("tukey_alpha", on.tukey_alpha);
+        on.min_frequency_hz = m.Number("min_frequency_hz", on.min_frequency_hz);
+        on.max_frequency_hz = m.Number("max_frequency_hz", on.max_frequency_hz);
+        on.threshold_factor = m.Number("threshold_factor", on.threshold_factor);
+        on.noise_frames = m.Integer("noise_frames", on.noise_frames);
+        on.rise_fraction = m.Number("rise_fraction", on.rise_fraction);
+        on.max_arrivals = m.Integer("max_arrivals", on.max_arrivals);
+        on.theta_merge_deg = m.Number("theta_merge_deg", on.theta_merge_deg);
+        std::string onset_why;
+        m.Require(on.IsValid(&onset_why), "", onset_why);
+        m.Require(on.max_frequency_hz <= 0.5 * sig.audio.sample_rate_hz, "max_frequency_hz",
+                  "must not exceed half the sample rate");
+        m.Finish();
+      }
       srp.Finish();
     }
     const double hop = g.hop_s * sig.audio.sample_rate_hz;
@@ -454,7 +490,8 @@ std::string ScenarioToYaml(const Scenario& s) {
         << YAML::Key << "level_fluctuation_db" << YAML::Value << g.level_fluctuation_db << YAML::Key
         << "max_suppression_deg" << YAML::Value << g.max_suppression_deg << YAML::Key
         << "spurious_rate" << YAML::Value << g.spurious_rate << YAML::Key << "spurious_max_energy"
-        << YAML::Value << g.spurious_max_energy;
+        << YAML::Value << g.spurious_max_energy << YAML::Key << "delays" << YAML::Value
+        << g.delays << YAML::Key << "delay_noise_ms" << YAML::Value << g.delay_noise_ms;
   } else {
     const SignalFrontEndSpec& sig = s.signal;
     out << YAML::Key << "array" << YAML::Value << YAML::BeginMap << YAML::Key << "microphones"
@@ -476,8 +513,25 @@ std::string ScenarioToYaml(const Scenario& s) {
         << "max_frequency_hz" << YAML::Value << o.max_frequency_hz << YAML::Key << "interpolation"
         << YAML::Value << o.interpolation << YAML::Key << "suppression_samples" << YAML::Value
         << o.suppression_samples << YAML::Key << "refine_radius_deg" << YAML::Value
-        << o.refine_radius_deg << YAML::Key << "refine_step_deg" << YAML::Value << o.refine_step_deg
-        << YAML::EndMap;
+        << o.refine_radius_deg << YAML::Key << "refine_step_deg" << YAML::Value << o.refine_step_deg;
+    const OnsetOptions& on = sig.onset;
+    if (on.enabled) {
+      out << YAML::Key << "onset" << YAML::Value << YAML::BeginMap;
+      const std::pair<const char*, double> numbers[] = {
+          {"energy_window_ms", on.energy_window_ms}, {"energy_step_ms", on.energy_step_ms},
+          {"rise_db", on.rise_db},                   {"history_ms", on.history_ms},
+          {"floor_margin_db", on.floor_margin_db},   {"min_gap_ms", on.min_gap_ms},
+          {"backtrack_db", on.backtrack_db},         {"backtrack_ms", on.backtrack_ms},
+          {"before_ms", on.before_ms},               {"after_ms", on.after_ms},
+          {"tukey_alpha", on.tukey_alpha},           {"min_frequency_hz", on.min_frequency_hz},
+          {"max_frequency_hz", on.max_frequency_hz}, {"threshold_factor", on.threshold_factor},
+          {"theta_merge_deg", on.theta_merge_deg},   {"rise_fraction", on.rise_fraction}};
+      for (const auto& [key, value] : numbers) out << YAML::Key << key << YAML::Value << value;
+      out << YAML::Key << "frame" << YAML::Value << on.frame << YAML::Key << "step" << YAML::Value
+          << on.step << YAML::Key << "noise_frames" << YAML::Value << on.noise_frames << YAML::Key
+          << "max_arrivals" << YAML::Value << on.max_arrivals << YAML::EndMap;
+    }
+    out << YAML::EndMap;
   }
   out << YAML::EndMap;
   out << YAML::EndMap;

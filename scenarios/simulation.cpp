@@ -179,6 +179,12 @@ void SimulateSignal(const Scenario& scenario, const Mesh& true_mesh, const Sourc
     const double t = h * scenario.geometric.hop_s;
     result->truth.push_back({t, scenario.source.track.At(t), source.activity->Active(t), false});
   }
+  if (scenario.signal.onset.enabled) {
+    OnsetFrontEnd onsets(scenario.signal.array, result->sample_rate_hz, scenario.signal.onset,
+                         scenario.signal.srp);
+    result->onsets = onsets.Process(result->audio);
+    result->onset_frames = OnsetFrontEnd::ToFrames(result->onsets, scenario.signal.srp.hop);
+  }
   result->doa_s = std::chrono::duration<double>(Clock::now() - synthesized).count();
 }
 
@@ -218,6 +224,20 @@ SimulationResult Simulate(const Scenario& scenario, const Mesh& true_mesh) {
   return result;
 }
 
+std::vector<OdasFrame> ObservationFrames(const SimulationResult& result) {
+  std::vector<OdasFrame> all;
+  all.reserve(result.frames.size() + result.onset_frames.size());
+  std::size_t o = 0;
+  for (const OdasFrame& hop : result.frames) {
+    all.push_back(hop);
+    for (; o < result.onset_frames.size() && result.onset_frames[o].time_stamp <= hop.time_stamp;
+         ++o)
+      all.push_back(result.onset_frames[o]);
+  }
+  for (; o < result.onset_frames.size(); ++o) all.push_back(result.onset_frames[o]);
+  return all;
+}
+
 std::string TruthToCsv(const std::vector<TruthSample>& truth) {
   std::string csv = "t,x,y,z,active,los\n";
   char line[256];
@@ -235,7 +255,7 @@ void WriteSimulation(const SimulationResult& result, const Scenario& scenario,
   std::filesystem::create_directories(dir, ec);
   if (ec) throw InputError(dir.string() + ": cannot create folder: " + ec.message());
   WriteFileAtomically(dir / "observations.json",
-                      WriteOdasSsl(result.frames, scenario.geometric.max_directions));
+                      WriteOdasSsl(ObservationFrames(result), scenario.geometric.max_directions));
   std::string poses =
       "# diffloc robot (array) poses, TUM RGB-D format: timestamp tx ty tz qx qy qz qw\n";
   char line[256];

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "scenarios/scenario.h"
+#include "sim/onset_front_end.h"
 #include "sim/array_signal.h"
 #include "sim/odas_writer.h"
 #include "sim/room_acoustics.h"
@@ -27,6 +28,10 @@ struct TruthSample {
 
 struct SimulationResult {
   std::vector<OdasFrame> frames;   // one per hop, directions in the array's frame
+  // The onset front end (DESIGN §6.5), when on: every onset found and its arrivals, and one ODAS
+  // object per onset with arrivals (OdasFrame::onset), at the hop holding the onset.
+  std::vector<Onset> onsets;
+  std::vector<OdasFrame> onset_frames;
   std::vector<RobotPose> poses;    // every 0.1 s
   std::vector<TruthSample> truth;  // one per hop
   std::size_t path_computations = 0;
@@ -40,6 +45,10 @@ struct SimulationResult {
   RoomAcoustics room;
   double synthesis_s = 0, doa_s = 0;
 };
+
+// What the localizer reads: the hops and the onsets' objects in time order (an onset's object
+// after its hop's).
+std::vector<OdasFrame> ObservationFrames(const SimulationResult& result);
 
 // What the array records in a scenario (the signal-level front end's first half).
 struct ArrayRecording {

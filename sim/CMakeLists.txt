@@ -8,6 +8,7 @@ add_library(diffloc_sim STATIC
   source_waveform.cpp
   sphere_grid.cpp
   srp_phat.cpp
+  onset_front_end.cpp
   wav_writer.cpp
   materials.cpp
   planar_polygons.cpp

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace diffloc {
@@ -29,6 +30,8 @@ bool GeometricFrontEndOptions::IsValid(std::string* error) const {
     return fail("spurious_rate must be in [0, 1]");
   if (!std::isfinite(spurious_max_energy) || spurious_max_energy < 0 || spurious_max_energy > 1)
     return fail("spurious_max_energy must be in [0, 1]");
+  if (!std::isfinite(delay_noise_ms) || delay_noise_ms < 0 || delay_noise_ms > 100)
+    return fail("delay_noise_ms must be in [0, 100]");
   return true;
 }
 
@@ -106,6 +109,16 @@ std::vector<ObservedDirection> GeometricFrontEnd::Hop(const std::vector<Propagat
     }
     if (!audible.empty()) {
       const double snr_max = *std::max_element(snr.begin(), snr.end());
+      // Measured arrival times (ms) of the audible paths, for the delay oracle.
+      std::vector<double> arrival_ms;
+      double first_ms = std::numeric_limits<double>::infinity();
+      if (options_.delays) {
+        std::normal_distribution<double> timing(0.0, options_.delay_noise_ms);
+        for (int i : audible) {
+          arrival_ms.push_back(paths[i].delay_s * 1e3 + timing(rng));
+          first_ms = std::min(first_ms, arrival_ms.back());
+        }
+      }
       // Rank by level + fluctuation; pick strongest first, suppressing neighbourhoods.
       std::normal_distribution<double> fluctuation(0.0, options_.level_fluctuation_db);
       std::vector<std::pair<double, int>> ranked;
@@ -127,6 +140,7 @@ std::vector<ObservedDirection> GeometricFrontEnd::Hop(const std::vector<Propagat
         picked.push_back(path.arrival_dir);
         const Vec3 world = Perturb(path.arrival_dir, PathSpreadRad(path), rng);
         out.push_back({world_to_array * world, std::clamp(snr[i] / snr_max, 0.0, 1.0)});
+        if (options_.delays) out.back().delay_ms = arrival_ms[i] - first_ms;
       }
     }
   }

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/odas_reader.h"
 #include "sim/bands.h"
 #include "sim/propagation_paths.h"
 #include "sim/source_signal.h"
@@ -49,21 +50,24 @@ struct GeometricFrontEndOptions {
   // below the 0.3 that readers use to drop them.
   double spurious_rate = 0.1;
   double spurious_max_energy = 0.3;
+  // The delay oracle (DESIGN §5.5): each hop is one burst and every reported path carries its
+  // exact arrival time plus Gaussian noise (σ delay_noise_ms), as delay_ms after the earliest of
+  // the hop's audible paths (each measured with the same noise). Off: directions only, as ODAS.
+  bool delays = false;
+  double delay_noise_ms = 0.1;
 
   bool IsValid(std::string* error) const;
 };
 
-// One reported direction: unit vector in the array's frame and the normalised peak energy.
-struct ObservedDirection {
-  Vec3 direction = Vec3::UnitX();
-  double energy = 0;
-};
+// One reported direction: unit vector in the array's frame, the normalised peak energy and, for
+// a burst's arrivals, the delay after its first one — what the readers read back.
+using ObservedDirection = ArrayDirection;
 
 // Per hop while the source is active: the audible paths ranked by level plus a Gaussian
 // fluctuation (the stronger paths win more often), peaks picked strongest first with
 // neighbourhood suppression, up to max_directions; each direction rotated by a Gaussian angular
 // error of spread σ; E = the path's SNR (dB) over the strongest audible path's SNR, in [0, 1].
-// Spurious directions at spurious_rate, active or not.
+// Spurious directions at spurious_rate, active or not (never with a delay).
 class GeometricFrontEnd {
  public:
   // `speed_of_sound` (m/s, from the scenario's temperature) turns band centres into wavelengths.

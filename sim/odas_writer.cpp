@@ -1,5 +1,6 @@
 #include "sim/odas_writer.h"
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 namespace diffloc {
@@ -8,7 +9,8 @@ std::string WriteOdasSsl(const std::vector<OdasFrame>& frames, int slots) {
   std::string out;
   for (const OdasFrame& frame : frames) {
     nlohmann::ordered_json src = nlohmann::ordered_json::array();
-    for (int i = 0; i < slots; ++i) {
+    const int count = frame.onset ? static_cast<int>(frame.sources.size()) : slots;
+    for (int i = 0; i < count; ++i) {
       nlohmann::ordered_json s;
       if (i < static_cast<int>(frame.sources.size())) {
         const ObservedDirection& d = frame.sources[i];
@@ -16,6 +18,7 @@ std::string WriteOdasSsl(const std::vector<OdasFrame>& frames, int slots) {
         s["y"] = d.direction.y();
         s["z"] = d.direction.z();
         s["E"] = d.energy;
+        if (d.delay_ms) s["delay_ms"] = std::round(*d.delay_ms * 1000.0) / 1000.0;
       } else {
         s["x"] = 0.0;
         s["y"] = 0.0;

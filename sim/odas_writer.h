@@ -12,11 +12,14 @@ namespace diffloc {
 struct OdasFrame {
   long long time_stamp = 0;  // hop index
   std::vector<ObservedDirection> sources;
+  // An onset's arrivals (DESIGN §6.5): written as they are, without empty slots.
+  bool onset = false;
 };
 
 // One JSON object per hop, newline-separated, as ODAS's SSL sink writes them:
 // {"timeStamp": 12, "src": [{"x": …, "y": …, "z": …, "E": …}, …]}. Each frame lists exactly
-// `slots` entries; unused ones are zero vectors with E = 0, as ODAS writes them.
+// `slots` entries; unused ones are zero vectors with E = 0, as ODAS writes them. An onset frame
+// lists its arrivals only, each with "delay_ms"; so does any direction that carries a delay.
 std::string WriteOdasSsl(const std::vector<OdasFrame>& frames, int slots);
 
 }  // namespace diffloc

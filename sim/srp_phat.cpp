@@ -28,6 +28,7 @@ bool SrpPhatOptions::IsValid(std::string* error) const {
   if (!(refine_radius_deg >= 0 && refine_radius_deg <= 20 && refine_step_deg > 0))
     return fail("refine_radius_deg must be in [0, 20] and refine_step_deg positive");
   if (!(speed_of_sound > 0)) return fail("speed_of_sound must be positive");
+  if (!(tukey_alpha > 0 && tukey_alpha <= 1)) return fail("tukey_alpha must be in (0, 1]");
   return true;
 }
 
@@ -64,7 +65,12 @@ SrpPhat::SrpPhat(const MicArray& array, double sample_rate_hz, const SrpPhatOpti
   frame_fft_ = std::make_unique<RealFft>(N);
   lag_fft_ = std::make_unique<RealFft>(M);
   window_.resize(N);
-  for (int n = 0; n < N; ++n) window_[n] = 0.5 - 0.5 * std::cos(2 * kPi * n / N);
+  // Tukey: cosine tapers over α·N/2 samples at each end, 1 between; α = 1 is the Hann window.
+  const double taper = options.tukey_alpha * N / 2.0;
+  for (int n = 0; n < N; ++n) {
+    const double edge = std::min<double>(n, N - n);
+    window_[n] = edge >= taper ? 1.0 : 0.5 - 0.5 * std::cos(kPi * edge / taper);
+  }
   spectra_.resize(array.size());
   correlations_.assign(P, std::vector<float>(M + 1, 0.0f));
 }
@@ -95,12 +101,15 @@ void SrpPhat::Scan(std::vector<double>* out) const {
 }
 
 std::vector<ObservedDirection> SrpPhat::Hop(const Channels& channels, long long h) {
+  return FrameEndingAt(channels, (h + 1) * options_.hop);
+}
+
+void SrpPhat::Correlate(const Channels& channels, long long end) {
   const int N = options_.frame;
   const int M = lag_fft_->size();
   if (static_cast<int>(channels.size()) != array_.size())
     throw InputError("srp-phat: " + std::to_string(channels.size()) + " channels for " +
                      std::to_string(array_.size()) + " microphones");
-  const long long end = (h + 1) * options_.hop;
   std::vector<double> frame(N);
   for (int m = 0; m < array_.size(); ++m) {
     const std::vector<double>& x = channels[m];
@@ -126,6 +135,20 @@ std::vector<ObservedDirection> SrpPhat::Hop(const Channels& channels, long long 
       correlations_[p][i] = static_cast<float>(correlation[i] * normalisation_);
     correlations_[p][M] = correlations_[p][0];
   }
+}
+
+std::vector<double> SrpPhat::ResponsesAt(const Channels& channels, long long end,
+                                         const std::vector<Vec3>& directions) {
+  Correlate(channels, end);
+  std::vector<double> out;
+  for (const Vec3& u : directions)
+    out.push_back(std::clamp(Response(u) / static_cast<double>(pairs_.size()), 0.0, 1.0));
+  return out;
+}
+
+std::vector<ObservedDirection> SrpPhat::FrameEndingAt(const Channels& channels, long long end) {
+  const int M = lag_fft_->size();
+  Correlate(channels, end);
 
   std::vector<ObservedDirection> found;
   std::vector<double> scan;

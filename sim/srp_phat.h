@@ -16,7 +16,10 @@
 namespace diffloc {
 
 struct SrpPhatOptions {
-  int frame = 512;         // samples per frame (32 ms at 16 kHz), Hann-windowed
+  int frame = 512;         // samples per frame (32 ms at 16 kHz)
+  // The frame's window: a Tukey window whose tapers take this fraction of it; 1 is the Hann
+  // window (ODAS's), smaller keeps more of a short frame at full weight (DESIGN §6.5).
+  double tukey_alpha = 1.0;
   int hop = 128;           // samples between frames (8 ms): one ODAS hop
   int max_directions = 4;  // ODAS reports up to 4 potential sources per hop
   int grid_level = 4;      // icosahedral scan grid: 2562 directions, about 4° apart
@@ -29,9 +32,10 @@ struct SrpPhatOptions {
   // After a peak, each pair's cross-correlation is zeroed within this many samples of the
   // peak's delay (its main lobe), so the next peak is another sound, not the same one again.
   double suppression_samples = 2.0;
-  // Each peak is refined around its grid point, as ODAS refines its coarse scan: a local grid
-  // of ±refine_radius_deg at 4·refine_step_deg, then ±4·refine_step_deg at refine_step_deg
-  // around the best of those (degrees).
+  // Each peak is refined around its grid point on a local grid of ±refine_radius_deg at
+  // 4·refine_step_deg, then ±4·refine_step_deg at refine_step_deg around the best of those
+  // (degrees). ODAS does less: it steps from its level-2 grid to its level-4 grid and reports
+  // grid points, about 2° coarser than this.
   double refine_radius_deg = 4.0;
   double refine_step_deg = 0.5;
   double speed_of_sound = kDefaultSpeedOfSound;
@@ -53,6 +57,12 @@ class SrpPhat {
   // The directions of hop h, from the frame that ends at sample (h + 1)·hop (earlier samples
   // are zero), strongest first.
   std::vector<ObservedDirection> Hop(const Channels& channels, long long h);
+  // The directions of the frame of `frame` samples ending at sample `end` (exclusive; samples
+  // outside the signal are zero), strongest first.
+  std::vector<ObservedDirection> FrameEndingAt(const Channels& channels, long long end);
+  // E of the same frame steered at each of `directions` (array frame, unit), no peak picking.
+  std::vector<double> ResponsesAt(const Channels& channels, long long end,
+                                  const std::vector<Vec3>& directions);
   // Every hop that fits in the signal: one frame per hop, time_stamp = h.
   std::vector<OdasFrame> Process(const Channels& channels);
 
@@ -66,6 +76,8 @@ class SrpPhat {
     return r[0] + fraction * (r[1] - r[0]);
   }
   void Scan(std::vector<double>* out) const;
+  // The PHAT cross-correlations of every pair for the frame ending at `end`.
+  void Correlate(const Channels& channels, long long end);
 
   MicArray array_;
   double fs_;

@@ -23,6 +23,8 @@ add_executable(diffloc_tests
   sweep_test.cpp
   seed_test.cpp
   user_mesh_test.cpp
+  onset_front_end_test.cpp
+  delay_test.cpp
 )
 target_link_libraries(diffloc_tests PRIVATE diffloc::bench diffloc::core diffloc::scenarios diffloc::sim
                       GTest::gtest_main PkgConfig::SNDFILE diffloc::warnings)

@@ -1,0 +1,222 @@
+#include "sim/onset_front_end.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "core/error.h"
+
+namespace diffloc {
+
+bool OnsetOptions::IsValid(std::string* error) const {
+  auto fail = [&](const std::string& why) { return InvalidBecause(error, why); };
+  auto positive = [](double v) { return std::isfinite(v) && v > 0; };
+  if (!positive(energy_window_ms) || energy_window_ms > 100)
+    return fail("onset.energy_window_ms must be in (0, 100]");
+  if (!positive(energy_step_ms) || energy_step_ms > energy_window_ms)
+    return fail("onset.energy_step_ms must be in (0, energy_window_ms]");
+  if (!positive(rise_db) || rise_db > 60) return fail("onset.rise_db must be in (0, 60]");
+  if (!positive(history_ms) || history_ms > 2000)
+    return fail("onset.history_ms must be in (0, 2000]");
+  if (!std::isfinite(floor_margin_db) || floor_margin_db < 0 || floor_margin_db > 80)
+    return fail("onset.floor_margin_db must be in [0, 80]");
+  if (!std::isfinite(min_gap_ms) || min_gap_ms < 0 || min_gap_ms > 60000)
+    return fail("onset.min_gap_ms must be in [0, 60000]");
+  if (!std::isfinite(backtrack_db) || backtrack_db < 0 || backtrack_db > rise_db)
+    return fail("onset.backtrack_db must be in [0, rise_db]");
+  if (!std::isfinite(backtrack_ms) || backtrack_ms < 0 || backtrack_ms > 100)
+    return fail("onset.backtrack_ms must be in [0, 100]");
+  if (frame < 16 || frame > 4096 || (frame & (frame - 1)) != 0)
+    return fail("onset.frame must be a power of two in [16, 4096]");
+  if (step < 1 || step > frame) return fail("onset.step must be in [1, frame]");
+  if (!std::isfinite(before_ms) || before_ms < 0 || before_ms > 100)
+    return fail("onset.before_ms must be in [0, 100]");
+  if (!positive(after_ms) || after_ms > 1000) return fail("onset.after_ms must be in (0, 1000]");
+  if (!(tukey_alpha > 0 && tukey_alpha <= 1)) return fail("onset.tukey_alpha must be in (0, 1]");
+  if (!(min_frequency_hz >= 0 && max_frequency_hz > min_frequency_hz))
+    return fail("onset: need 0 <= min_frequency_hz < max_frequency_hz");
+  if (!std::isfinite(threshold_factor) || threshold_factor < 1 || threshold_factor > 100)
+    return fail("onset.threshold_factor must be in [1, 100]");
+  if (noise_frames < 1 || noise_frames > 1000) return fail("onset.noise_frames must be in [1, 1000]");
+  if (!std::isfinite(rise_fraction) || rise_fraction < 0 || rise_fraction > 1)
+    return fail("onset.rise_fraction must be in [0, 1]");
+  if (max_arrivals < 1 || max_arrivals > 64) return fail("onset.max_arrivals must be in [1, 64]");
+  if (!std::isfinite(theta_merge_deg) || theta_merge_deg < 0 || theta_merge_deg >= 90)
+    return fail("onset.theta_merge_deg must be in [0, 90)");
+  return true;
+}
+
+namespace {
+
+SrpPhatOptions ShortFrameOptions(const OnsetOptions& o, SrpPhatOptions base) {
+  base.frame = o.frame;
+  base.hop = o.step;
+  base.tukey_alpha = o.tukey_alpha;
+  base.min_frequency_hz = o.min_frequency_hz;
+  base.max_frequency_hz = o.max_frequency_hz;
+  return base;
+}
+
+const OnsetOptions& Checked(const OnsetOptions& o, const MicArray& array, double fs,
+                            const SrpPhatOptions& base) {
+  std::string why;
+  if (!o.IsValid(&why)) throw InputError("frontend.srp." + why);
+  double largest = 0;
+  for (const Vec3& p : array.positions)
+    for (const Vec3& q : array.positions) largest = std::max(largest, (p - q).norm());
+  const double delay_samples = largest / base.speed_of_sound * fs;
+  if (o.frame < 2 * delay_samples)
+    throw InputError("frontend.srp.onset.frame = " + std::to_string(o.frame) +
+                     ": must be at least twice the array's largest delay (" +
+                     std::to_string(delay_samples) + " samples)");
+  return o;
+}
+
+double Percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  const std::size_t k = std::min(v.size() - 1, static_cast<std::size_t>(q * (v.size() - 1) + 0.5));
+  std::nth_element(v.begin(), v.begin() + static_cast<long>(k), v.end());
+  return v[k];
+}
+
+}  // namespace
+
+OnsetFrontEnd::OnsetFrontEnd(const MicArray& array, double sample_rate_hz,
+                             const OnsetOptions& options, const SrpPhatOptions& base)
+    : options_(Checked(options, array, sample_rate_hz, base)),
+      fs_(sample_rate_hz),
+      srp_(array, sample_rate_hz, ShortFrameOptions(options, base)) {}
+
+// E(k): the mean over microphones of Σ x² over the energy window ending at k·step.
+std::vector<double> OnsetFrontEnd::ShortTimeEnergy(const Channels& channels) const {
+  const long long window = std::max(1L, std::lround(options_.energy_window_ms * 1e-3 * fs_));
+  const long long step = std::max(1L, std::lround(options_.energy_step_ms * 1e-3 * fs_));
+  const long long n = channels.empty() ? 0 : static_cast<long long>(channels.front().size());
+  std::vector<double> prefix(n + 1, 0.0);
+  for (const std::vector<double>& x : channels)
+    for (long long i = 0; i < n; ++i) prefix[i + 1] += x[i] * x[i];
+  for (long long i = 0; i < n; ++i) prefix[i + 1] += prefix[i];
+  std::vector<double> energy;
+  for (long long end = window; end <= n; end += step)
+    energy.push_back((prefix[end] - prefix[end - window]) / channels.size());
+  return energy;
+}
+
+std::vector<Onset> OnsetFrontEnd::DetectOnsets(const Channels& channels) const {
+  std::vector<Onset> onsets;
+  const std::vector<double> energy = ShortTimeEnergy(channels);
+  if (energy.empty()) return onsets;
+  const long long window = std::max(1L, std::lround(options_.energy_window_ms * 1e-3 * fs_));
+  const long long step = std::max(1L, std::lround(options_.energy_step_ms * 1e-3 * fs_));
+  const double step_ms = 1e3 * step / fs_;
+  const int history = std::max(1, static_cast<int>(std::lround(options_.history_ms / step_ms)));
+  const int back = static_cast<int>(std::lround(options_.backtrack_ms / step_ms));
+  const double floor = Percentile(energy, 0.1) * std::pow(10.0, options_.floor_margin_db / 10);
+  const double rise = std::pow(10.0, options_.rise_db / 10);
+  const double backtrack = std::pow(10.0, options_.backtrack_db / 10);
+  long long last = -1;
+  std::vector<double> past;
+  for (std::size_t k = history; k < energy.size(); ++k) {
+    const long long sample = window + static_cast<long long>(k) * step;  // window's end
+    if (last >= 0 && 1e3 * (sample - last) / fs_ < options_.min_gap_ms) continue;
+    if (energy[k] < floor) continue;
+    past.assign(energy.begin() + static_cast<long>(k) - history, energy.begin() + static_cast<long>(k));
+    const double background = Percentile(past, 0.5);
+    if (energy[k] < rise * background) continue;
+    // Back to where the rise began: the earliest window, within backtrack_ms and after the
+    // previous onset, from which on the energy stays above backtrack × background.
+    std::size_t first = k;
+    for (std::size_t j = k; j-- > 0 && static_cast<int>(k - j) <= back;) {
+      const long long s = window + static_cast<long long>(j) * step;
+      if (energy[j] < backtrack * background || (last >= 0 && s <= last)) break;
+      first = j;
+    }
+    Onset onset;
+    // The window that first rose ends at its sample; the sound began within it.
+    onset.sample = window + static_cast<long long>(first) * step - window;
+    onset.detected = sample;
+    onsets.push_back(onset);
+    last = sample;
+  }
+  return onsets;
+}
+
+std::vector<Onset> OnsetFrontEnd::Process(const Channels& channels) {
+  std::vector<Onset> onsets = DetectOnsets(channels);
+  const int N = options_.frame;
+  const double cos_merge = std::cos(options_.theta_merge_deg * std::numbers::pi / 180.0);
+  const long long before = std::lround(options_.before_ms * 1e-3 * fs_);
+  const long long after = std::lround(options_.after_ms * 1e-3 * fs_);
+  const long long quiet_end_gap = std::lround(2e-3 * fs_);
+  const long long history = std::lround(options_.history_ms * 1e-3 * fs_);
+  for (Onset& onset : onsets) {
+    // The frames' noise floor: short frames spread over the quiet history before the onset.
+    std::vector<double> quiet;
+    const long long q_end = onset.sample - before - quiet_end_gap;
+    const long long q_begin = std::max<long long>(N, q_end - history);
+    for (int f = 0; f < options_.noise_frames && q_end > q_begin; ++f) {
+      const long long end =
+          q_begin + (q_end - q_begin) * (f + 1) / options_.noise_frames;
+      const std::vector<ObservedDirection> peaks = srp_.FrameEndingAt(channels, end);
+      if (!peaks.empty()) quiet.push_back(peaks.front().energy);
+    }
+    onset.noise_floor = Percentile(quiet, 0.9);
+    onset.threshold = options_.threshold_factor * onset.noise_floor;
+    const long long first_start = onset.sample - before;
+    std::vector<long long> found_at;  // each arrival's frame start, samples
+    for (long long start = first_start; start <= onset.sample + after; start += options_.step) {
+      if (static_cast<int>(onset.arrivals.size()) >= options_.max_arrivals) break;
+      for (const ObservedDirection& peak : srp_.FrameEndingAt(channels, start + N)) {
+        if (peak.energy < onset.threshold) break;  // peaks come strongest first
+        bool known = false;
+        for (const ObservedDirection& a : onset.arrivals)
+          known |= a.direction.dot(peak.direction) >= cos_merge;
+        if (known) continue;
+        // A later, weaker sound becomes a peak only once it stands out of what came before it;
+        // its arrival is the earliest frame, going back, from which the response towards it
+        // stays above rise_fraction of the peak's E and above the threshold.
+        // Back in whole steps, then within the last step in eighths of it.
+        const double needed = std::max(onset.threshold, options_.rise_fraction * peak.energy);
+        auto holds = [&](long long s) {
+          return s >= first_start &&
+                 srp_.ResponsesAt(channels, s + N, {peak.direction}).front() >= needed;
+        };
+        long long at = start;
+        while (holds(at - options_.step)) at -= options_.step;
+        const long long fine = std::max(1, options_.step / 8);
+        const long long coarse = at;
+        while (at - fine > coarse - options_.step && holds(at - fine)) at -= fine;
+        onset.arrivals.push_back(peak);
+        found_at.push_back(at);
+        if (static_cast<int>(onset.arrivals.size()) >= options_.max_arrivals) break;
+      }
+    }
+    // In order of arrival, each delay after the first.
+    std::vector<std::size_t> order(onset.arrivals.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return found_at[a] < found_at[b]; });
+    std::vector<ObservedDirection> sorted;
+    for (std::size_t i : order) {
+      sorted.push_back(onset.arrivals[i]);
+      sorted.back().delay_ms = 1e3 * (found_at[i] - found_at[order.front()]) / fs_;
+    }
+    onset.arrivals = std::move(sorted);
+  }
+  return onsets;
+}
+
+std::vector<OdasFrame> OnsetFrontEnd::ToFrames(const std::vector<Onset>& onsets, int hop) {
+  std::vector<OdasFrame> frames;
+  for (const Onset& onset : onsets) {
+    if (onset.arrivals.empty()) continue;
+    OdasFrame frame;
+    frame.time_stamp = onset.sample / hop;
+    frame.sources = onset.arrivals;
+    frame.onset = true;
+    frames.push_back(std::move(frame));
+  }
+  return frames;
+}
+
+}  // namespace diffloc

@@ -1,0 +1,88 @@
+// diffloc: the onset front end (DESIGN §6.5) — directions and delays of the first arrivals after
+// each sound onset, from short frames, where the weak diffracted sound is heard before the
+// strong reflections that follow it bury it in an ordinary 32 ms frame.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "sim/array_signal.h"
+#include "sim/mic_array.h"
+#include "sim/odas_writer.h"
+#include "sim/srp_phat.h"
+
+namespace diffloc {
+
+struct OnsetOptions {
+  bool enabled = false;  // off: the ordinary hops only
+  // Onset detection on the mean over microphones of the energy in energy_window_ms, every
+  // energy_step_ms: a rise of rise_db over the median of the preceding history_ms, at least
+  // floor_margin_db above the recording's noise floor (its 10th percentile of that energy), at
+  // least min_gap_ms after the previous onset.
+  double energy_window_ms = 2.0;
+  double energy_step_ms = 0.5;
+  double rise_db = 10.0;
+  double history_ms = 50.0;
+  double floor_margin_db = 10.0;
+  double min_gap_ms = 100.0;
+  // A detector set to rise_db fires on the strong sound, a few ms after a weak one that came
+  // first; the onset is moved back to where the energy first rose backtrack_db over the
+  // background, at most backtrack_ms before the detection.
+  double backtrack_db = 3.0;
+  double backtrack_ms = 10.0;
+  // Short frames from before_ms before the onset to after_ms after it, every step samples.
+  int frame = 64;  // 4 ms at 16 kHz: at least twice the array's largest inter-microphone delay
+  int step = 16;   // 1 ms
+  double before_ms = 1.0;
+  double after_ms = 30.0;
+  double tukey_alpha = 0.5;
+  double min_frequency_hz = 300.0;
+  double max_frequency_hz = 7000.0;
+  // A peak counts when its E is at least threshold_factor times the frames' noise floor: the
+  // 90th percentile of the strongest E of noise_frames short frames spread over the quiet
+  // history before the onset (short frames of diffuse sound reach E 0.06–0.08 on the cube).
+  double threshold_factor = 1.3;
+  int noise_frames = 12;
+  // An arrival's time: the earliest frame, going back from the one where it first peaked, from
+  // which the response towards it stays at or above rise_fraction of that peak's E.
+  double rise_fraction = 0.5;
+  int max_arrivals = 8;
+  double theta_merge_deg = 10.0;  // a peak this close to an arrival already found is not new
+
+  bool IsValid(std::string* error) const;
+};
+
+// One onset: where it is and what arrived after it.
+struct Onset {
+  long long sample = 0;       // the onset (after backtracking)
+  long long detected = 0;     // where the rise_db detector fired
+  double threshold = 0;       // the E a peak needed
+  double noise_floor = 0;     // the short frames' noise floor before the onset
+  std::vector<ObservedDirection> arrivals;  // in order of arrival, each with delay_ms
+};
+
+class OnsetFrontEnd {
+ public:
+  // `base` gives the grid, interpolation, suppression, refinement and speed of sound; the frame,
+  // window, band and peak count come from `options`. Throws InputError for invalid options, or
+  // a frame shorter than twice the array's largest delay.
+  OnsetFrontEnd(const MicArray& array, double sample_rate_hz, const OnsetOptions& options,
+                const SrpPhatOptions& base);
+
+  // Onset samples in order (detection and backtracking only).
+  std::vector<Onset> DetectOnsets(const Channels& channels) const;
+  // Every onset with its arrivals.
+  std::vector<Onset> Process(const Channels& channels);
+  // As ODAS objects: one per onset with arrivals, at the hop holding the onset (hop in samples),
+  // flagged OdasFrame::onset.
+  static std::vector<OdasFrame> ToFrames(const std::vector<Onset>& onsets, int hop);
+
+ private:
+  std::vector<double> ShortTimeEnergy(const Channels& channels) const;
+
+  OnsetOptions options_;
+  double fs_;
+  SrpPhat srp_;
+};
+
+}  // namespace diffloc
