@@ -9,6 +9,9 @@ add_library(diffloc_bench STATIC
   command_bench.cpp
   command_run.cpp
   command_sweep.cpp
+  command_doa.cpp
+  command_odas_config.cpp
+  array_spec.cpp
   arrival_classification.cpp
   experiment.cpp
   parallel.cpp

@@ -21,6 +21,8 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
   RegisterBenchCommand(app, io, &action);
   RegisterRunCommand(app, io, &action);
   RegisterSweepCommand(app, io, &action);
+  RegisterDoaCommand(app, io, &action);
+  RegisterOdasConfigCommand(app, io, &action);
 
   // CLI11 reports a mistyped command only as "a subcommand is required"; name it instead.
   bool known = argc < 2 || argv[1][0] == '-';

@@ -27,5 +27,7 @@ void RegisterScoreCommand(CLI::App& app, CommandIo io, CommandAction* action);
 void RegisterBenchCommand(CLI::App& app, CommandIo io, CommandAction* action);
 void RegisterRunCommand(CLI::App& app, CommandIo io, CommandAction* action);
 void RegisterSweepCommand(CLI::App& app, CommandIo io, CommandAction* action);
+void RegisterDoaCommand(CLI::App& app, CommandIo io, CommandAction* action);
+void RegisterOdasConfigCommand(CLI::App& app, CommandIo io, CommandAction* action);
 
 }  // namespace diffloc

@@ -81,7 +81,7 @@ std::vector<WorldDirection> BackwardTracer::MergeArrivals(
     if (static_cast<int>(out.size()) >= options_.max_arrivals) break;
     if (clusters[c].sum.norm() < 1e-12) continue;  // opposite directions cancelled out
     rank[c] = static_cast<int>(out.size());
-    out.push_back({clusters[c].sum.normalized(), clusters[c].energy});
+    out.push_back({clusters[c].sum.normalized(), clusters[c].energy, std::nullopt, -1});
   }
   if (arrival_of) {
     arrival_of->assign(directions.size(), -1);

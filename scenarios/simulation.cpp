@@ -225,17 +225,7 @@ SimulationResult Simulate(const Scenario& scenario, const Mesh& true_mesh) {
 }
 
 std::vector<OdasFrame> ObservationFrames(const SimulationResult& result) {
-  std::vector<OdasFrame> all;
-  all.reserve(result.frames.size() + result.onset_frames.size());
-  std::size_t o = 0;
-  for (const OdasFrame& hop : result.frames) {
-    all.push_back(hop);
-    for (; o < result.onset_frames.size() && result.onset_frames[o].time_stamp <= hop.time_stamp;
-         ++o)
-      all.push_back(result.onset_frames[o]);
-  }
-  for (; o < result.onset_frames.size(); ++o) all.push_back(result.onset_frames[o]);
-  return all;
+  return InterleaveOnsetFrames(result.frames, result.onset_frames);
 }
 
 std::string TruthToCsv(const std::vector<TruthSample>& truth) {

@@ -19,6 +19,7 @@ add_library(diffloc_sim STATIC
   source_signal.cpp
   track.cpp
   wav_source.cpp
+  array_recording.cpp
   utd.cpp
 )
 add_library(diffloc::sim ALIAS diffloc_sim)

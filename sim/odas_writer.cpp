@@ -5,6 +5,20 @@
 
 namespace diffloc {
 
+std::vector<OdasFrame> InterleaveOnsetFrames(const std::vector<OdasFrame>& hops,
+                                             const std::vector<OdasFrame>& onset_frames) {
+  std::vector<OdasFrame> all;
+  all.reserve(hops.size() + onset_frames.size());
+  std::size_t o = 0;
+  for (const OdasFrame& hop : hops) {
+    all.push_back(hop);
+    for (; o < onset_frames.size() && onset_frames[o].time_stamp <= hop.time_stamp; ++o)
+      all.push_back(onset_frames[o]);
+  }
+  all.insert(all.end(), onset_frames.begin() + static_cast<long>(o), onset_frames.end());
+  return all;
+}
+
 std::string WriteOdasSsl(const std::vector<OdasFrame>& frames, int slots) {
   std::string out;
   for (const OdasFrame& frame : frames) {

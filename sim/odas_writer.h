@@ -20,6 +20,11 @@ struct OdasFrame {
 // {"timeStamp": 12, "src": [{"x": …, "y": …, "z": …, "E": …}, …]}. Each frame lists exactly
 // `slots` entries; unused ones are zero vectors with E = 0, as ODAS writes them. An onset frame
 // lists its arrivals only, each with "delay_ms"; so does any direction that carries a delay.
+// The hops and the onsets' objects (each in time order) as one stream: an onset's object right
+// after its hop's.
+std::vector<OdasFrame> InterleaveOnsetFrames(const std::vector<OdasFrame>& hops,
+                                             const std::vector<OdasFrame>& onset_frames);
+
 std::string WriteOdasSsl(const std::vector<OdasFrame>& frames, int slots);
 
 }  // namespace diffloc

@@ -181,7 +181,7 @@ std::vector<ObservedDirection> SrpPhat::FrameEndingAt(const Channels& channels, 
           }
         }
     }
-    found.push_back({u, std::clamp(power / pairs, 0.0, 1.0)});
+    found.push_back({u, std::clamp(power / pairs, 0.0, 1.0), std::nullopt});
     // Suppress this peak's main lobe in every pair.
     for (std::size_t p = 0; p < pairs_.size(); ++p) {
       const int centre_lag = static_cast<int>(std::lround(baselines_[p].dot(u)));

@@ -30,6 +30,7 @@ target_link_libraries(diffloc_tests PRIVATE diffloc::bench diffloc::core diffloc
                       GTest::gtest_main PkgConfig::SNDFILE diffloc::warnings)
 target_compile_definitions(diffloc_tests PRIVATE
   DIFFLOC_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"
+  DIFFLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   DIFFLOC_BINARY="$<TARGET_FILE:diffloc>")
 add_dependencies(diffloc_tests diffloc)
 # The accuracy gates run whole scenarios over seeds, and the interrupted sweep renders audio in a

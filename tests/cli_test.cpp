@@ -2,11 +2,18 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <filesystem>
 #include <map>
+#include <random>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <vector>
 
+#include "core/odas_reader.h"
+#include "core/text_file.h"
+#include "sim/mic_array.h"
+#include "sim/wav_writer.h"
 #include "test_util.h"
 
 namespace diffloc {
@@ -323,6 +330,88 @@ TEST(Cli, HelpExitsZero) {
   const CliResult r = RunDiffloc({"--help"});
   EXPECT_EQ(r.code, 0);
   EXPECT_NE(r.out.find("wedges"), std::string::npos);
+}
+
+// `doa` on a 48 kHz recording of claps from one direction (integer-sample delays per microphone
+// at 48 kHz: 7 mm of path): resampled to 16 kHz, the hops' strongest direction and each onset's
+// first arrival point at it; bad recordings and arrays exit 2.
+TEST(Cli, DoaOnARecordingFindsTheClapsDirection) {
+  const MicArray array = MicArray::Cube(0.3);
+  const Vec3 from = Vec3(0.5, 0.8, 0.3).normalized();
+  const int fs = 48000, n = 2 * fs;
+  Channels channels(array.size(), std::vector<double>(n, 0.0));
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> g(0.0, 1.0);
+  for (double t0 : {0.4, 1.2}) {
+    std::vector<double> clap(960);  // 20 ms, smoothed white noise (no energy near 24 kHz)
+    double prev = 0;
+    for (double& v : clap) prev = v = 0.5 * (prev + g(rng));
+    for (int m = 0; m < array.size(); ++m) {
+      const long long start =
+          std::lround(t0 * fs - array.positions[m].dot(from) / 343.0 * fs);
+      for (std::size_t i = 0; i < clap.size(); ++i) channels[m][start + i] += 0.3 * clap[i];
+    }
+  }
+  for (auto& c : channels)
+    for (double& v : c) v += 1e-3 * g(rng);
+  const testing::TempDir dir;
+  WriteMultichannelWav(dir / "rec.wav", channels, fs);
+  const CliResult r = RunDiffloc({"doa", "--audio", (dir / "rec.wav").string(), "--array", "cube",
+                                  "--onset", "--out", (dir / "obs.json").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("resampled to 16000 Hz"), std::string::npos) << r.err;
+  const std::vector<OdasHop> hops = ParseOdasSsl(ReadTextFile(dir / "obs.json"), "obs.json");
+  int onsets = 0, loud = 0;
+  for (const OdasHop& h : hops) {
+    if (h.directions.empty()) continue;
+    const bool onset = h.directions.front().delay_ms.has_value();
+    const double angle =
+        std::acos(std::clamp(h.directions.front().direction.dot(from), -1.0, 1.0)) * 180 / M_PI;
+    if (onset) {
+      ++onsets;
+      EXPECT_LT(angle, 4.0) << "onset at hop " << h.time_stamp;
+    } else if (h.directions.front().energy > 0.5) {
+      ++loud;
+      EXPECT_LT(angle, 4.0) << "hop " << h.time_stamp;
+    }
+  }
+  EXPECT_EQ(onsets, 2);
+  EXPECT_GE(loud, 4);
+  // Bad input: channel count, silence, the array options.
+  WriteMultichannelWav(dir / "two.wav", Channels(2, std::vector<double>(16000, 0.1)), 16000);
+  WriteMultichannelWav(dir / "quiet.wav", Channels(8, std::vector<double>(16000, 0.0)), 16000);
+  for (const auto& [args, message] : std::vector<std::pair<std::vector<std::string>, std::string>>{
+           {{"doa", "--audio", (dir / "two.wav").string(), "--array", "cube"},
+            "2 channels, but the array has 8 microphones"},
+           {{"doa", "--audio", (dir / "quiet.wav").string(), "--array", "cube"}, "silent"},
+           {{"doa", "--audio", (dir / "rec.wav").string()}, "exactly one of --array"},
+           {{"doa", "--audio", (dir / "rec.wav").string(), "--array", "cube:9"}, "[0.02, 5]"},
+           {{"doa", "--audio", (dir / "missing.wav").string(), "--array", "cube"}, "no such file"}}) {
+    const CliResult bad = RunDiffloc(args);
+    EXPECT_EQ(bad.code, 2) << message;
+    EXPECT_NE(bad.err.find(message), std::string::npos) << bad.err;
+  }
+}
+
+// The configuration for the 0.3 m cube equals the committed reference, regenerated with
+// `build/release/bench/diffloc odas-config --array cube > tests/data/odas_cube_0.3.cfg`; a mics file
+// gives its positions in channel order.
+TEST(Cli, OdasConfigMatchesTheReference) {
+  const CliResult r = RunDiffloc({"odas-config", "--array", "cube"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out, ReadTextFile(std::filesystem::path(DIFFLOC_SOURCE_DIR) / "tests" / "data" /
+                                "odas_cube_0.3.cfg"));
+  const testing::TempDir dir;
+  testing::WriteText(dir / "mics.yaml", "microphones: [[0.1, 0, 0], [-0.1, 0, 0], [0, 0.1, 0.05]]\n");
+  const CliResult m = RunDiffloc({"odas-config", "--mics", (dir / "mics.yaml").string()});
+  ASSERT_EQ(m.code, 0) << m.err;
+  EXPECT_NE(m.out.find("nChannels = 3;"), std::string::npos);
+  EXPECT_NE(m.out.find("mu = ( +0.0000, +0.1000, +0.0500 )"), std::string::npos) << m.out;
+  EXPECT_NE(m.out.find("nPots = 4;"), std::string::npos);
+  testing::WriteText(dir / "bad.yaml", "microphones: [[0, 0, 0]]\nextra: 1\n");
+  const CliResult bad = RunDiffloc({"odas-config", "--mics", (dir / "bad.yaml").string()});
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("bad.yaml"), std::string::npos) << bad.err;
 }
 
 }  // namespace

@@ -34,7 +34,8 @@ const Windows& ClapWindows() {
         current.clear();
         window = k;
       }
-      for (const ArrayDirection& d : h.directions) current.push_back({d.direction, d.energy});
+      for (const ArrayDirection& d : h.directions)
+        current.push_back({d.direction, d.energy, std::nullopt, -1});
     }
     return out;
   }();

@@ -1,0 +1,75 @@
+// `diffloc doa --audio REC.wav (--array cube[:SIDE] | --mics mics.yaml) [--onset] [--out FILE]`:
+// the signal-level front end on a robot's own recording (DESIGN §6.4, §6.5) — SRP-PHAT hops as
+// ODAS reports them and, with --onset, each onset's arrivals with their delays — written as ODAS
+// SSL JSON for `diffloc localize`.
+#include <cstdio>
+#include <memory>
+
+#include "bench/array_spec.h"
+#include "bench/command.h"
+#include "core/atomic_file.h"
+#include "sim/array_recording.h"
+#include "sim/onset_front_end.h"
+#include "sim/srp_phat.h"
+
+namespace diffloc {
+namespace {
+
+struct DoaArgs {
+  std::string audio, array, mics, out;
+  bool onset = false;
+};
+
+int RunDoa(const DoaArgs& args, CommandIo io) {
+  const MicArray array = ArrayFromCommandLine(args.array, args.mics);
+  const RecordedChannels rec = ReadArrayRecording(args.audio, array.size());
+  const SrpPhatOptions srp_options;  // ODAS's: 512-sample frames every 128 (8 ms), 4 peaks
+  SrpPhat srp(array, rec.sample_rate_hz, srp_options);
+  const std::vector<OdasFrame> hops = srp.Process(rec.channels);
+  std::vector<OdasFrame> frames;
+  std::size_t onsets = 0, arrivals = 0;
+  if (args.onset) {
+    OnsetOptions options;
+    options.enabled = true;
+    OnsetFrontEnd front_end(array, rec.sample_rate_hz, options, srp_options);
+    const std::vector<Onset> found = front_end.Process(rec.channels);
+    onsets = found.size();
+    for (const Onset& o : found) arrivals += o.arrivals.size();
+    const std::vector<OdasFrame> onset_frames = OnsetFrontEnd::ToFrames(found, srp_options.hop);
+    frames = InterleaveOnsetFrames(hops, onset_frames);
+  } else {
+    frames = hops;
+  }
+  const std::string text = WriteOdasSsl(frames, srp_options.max_directions);
+  if (args.out.empty()) {
+    io.out << text;
+  } else {
+    WriteFileAtomically(args.out, text);
+  }
+  char line[320];
+  std::snprintf(line, sizeof line,
+                "doa: %zu channels, %.0f Hz%s, %zu hops of %d samples%s", rec.channels.size(),
+                rec.original_rate_hz,
+                rec.original_rate_hz != rec.sample_rate_hz ? " (resampled to 16000 Hz)" : "",
+                hops.size(), srp_options.hop, args.onset ? "" : "\n");
+  io.err << line;
+  if (args.onset) io.err << ", " << onsets << " onsets with " << arrivals << " arrivals\n";
+  return 0;
+}
+
+}  // namespace
+
+void RegisterDoaCommand(CLI::App& app, CommandIo io, CommandAction* action) {
+  auto args = std::make_shared<DoaArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "doa", "Directions of arrival (ODAS SSL JSON) from a multichannel recording");
+  sub->add_option("--audio", args->audio, "The array's recording (WAV, one channel per mic)")
+      ->required();
+  sub->add_option("--array", args->array, "cube or cube:SIDE (metres)");
+  sub->add_option("--mics", args->mics, "YAML: microphones: [[x, y, z], ...] in channel order");
+  sub->add_flag("--onset", args->onset, "Add each onset's arrivals with delay_ms (DESIGN 6.5)");
+  sub->add_option("--out", args->out, "Write here (default: standard output)");
+  sub->callback([=] { *action = [=] { return RunDoa(*args, io); }; });
+}
+
+}  // namespace diffloc
