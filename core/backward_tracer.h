@@ -72,6 +72,11 @@ struct TraceCounts {
 // An observed direction in the world frame with its energy and, for a burst's arrivals
 // (DESIGN §5.5), its delay after the burst's first one and which burst of the window it is in.
 struct WorldDirection {
+  WorldDirection() = default;
+  WorldDirection(const Vec3& direction_, double energy_,
+                 std::optional<double> delay_ms_ = std::nullopt, int burst_ = -1)
+      : direction(direction_), energy(energy_), delay_ms(delay_ms_), burst(burst_) {}
+
   Vec3 direction = Vec3::UnitX();
   double energy = 1.0;
   std::optional<double> delay_ms;

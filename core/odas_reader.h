@@ -25,6 +25,11 @@ struct OdasReadOptions {
 // for an onset's arrivals (DESIGN §6.5), its time after the first arrival of the same burst.
 // Both the readers and the simulator's front ends use this type.
 struct ArrayDirection {
+  ArrayDirection() = default;
+  ArrayDirection(const Vec3& direction_, double energy_,
+                 std::optional<double> delay_ms_ = std::nullopt)
+      : direction(direction_), energy(energy_), delay_ms(delay_ms_) {}
+
   Vec3 direction = Vec3::UnitX();
   double energy = 0;
   std::optional<double> delay_ms;  // ms after the burst's first arrival; none for ODAS output

@@ -300,9 +300,11 @@ TEST(Cli, BenchWritesTheSuiteResults) {
   EXPECT_EQ(std::count(sweep.begin(), sweep.end(), '\n'), 1 + 18);
   // Rerun, on two threads: identical numbers (the timing file aside).
   ASSERT_EQ(RunDiffloc(two_jobs).code, 0);
-  for (const char* f : files)
-    if (std::string(f) != "nd_sweep_timing.csv")
+  for (const char* f : files) {
+    if (std::string(f) != "nd_sweep_timing.csv") {
       EXPECT_EQ(testing::ReadText(dir / "results" / f), first[f]) << f;
+    }
+  }
 }
 
 TEST(Cli, RunSummarisesOneScenarioOverSeeds) {
