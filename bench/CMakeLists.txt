@@ -11,6 +11,8 @@ add_library(diffloc_bench STATIC
   command_sweep.cpp
   command_doa.cpp
   command_odas_config.cpp
+  command_render.cpp
+  figures.cpp
   array_spec.cpp
   arrival_classification.cpp
   experiment.cpp
@@ -24,7 +26,7 @@ add_library(diffloc_bench STATIC
 add_library(diffloc::bench ALIAS diffloc_bench)
 find_package(Threads REQUIRED)
 target_link_libraries(diffloc_bench
-  PUBLIC diffloc::core diffloc::sim diffloc::scenarios Threads::Threads
+  PUBLIC diffloc::core diffloc::sim diffloc::scenarios diffloc::render Threads::Threads
   PRIVATE CLI11::CLI11 yaml-cpp diffloc::warnings)
 
 add_executable(diffloc main.cpp)

@@ -29,5 +29,6 @@ void RegisterRunCommand(CLI::App& app, CommandIo io, CommandAction* action);
 void RegisterSweepCommand(CLI::App& app, CommandIo io, CommandAction* action);
 void RegisterDoaCommand(CLI::App& app, CommandIo io, CommandAction* action);
 void RegisterOdasConfigCommand(CLI::App& app, CommandIo io, CommandAction* action);
+void RegisterRenderCommand(CLI::App& app, CommandIo io, CommandAction* action);
 
 }  // namespace diffloc

@@ -119,6 +119,12 @@ std::string RowsCsv(const std::vector<SuiteRow>& rows, bool nd_sweep) {
 
 }  // namespace
 
+std::optional<std::pair<double, double>> PaperErrors(const std::string& scenario) {
+  const auto it = PaperNumbers().find(PaperCase(scenario));
+  if (it == PaperNumbers().end()) return std::nullopt;
+  return std::pair{it->second.ra, it->second.da};
+}
+
 std::vector<std::string> SuiteScenarioNames() {
   // The paper's cases first (each front end beside the other), then what goes beyond it.
   static const std::vector<std::string> kFirst = {"static-clap-nlos",

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <map>
 #include <ostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,10 @@ struct SuiteResults {
 
 // Every built-in scenario in the suite's order: the paper's cases first, then the rest.
 std::vector<std::string> SuiteScenarioNames();
+
+// An et al.'s Table I (avg. L2 error, m: RA-SSL, DA-SSL) for the paper case a scenario reproduces
+// (its name without a front-end suffix), or nullopt.
+std::optional<std::pair<double, double>> PaperErrors(const std::string& scenario);
 
 // Runs every (scenario, seed) on `jobs` threads. Throws InputError for a bad scenario.
 SuiteResults RunSuite(const SuiteOptions& options, std::ostream& progress_out);

@@ -44,7 +44,7 @@ WindowEstimate Localizer::Step(double t, const Vec3& array,
   out.has_observations = true;
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<int> tree_of;
-  const std::vector<RayPathTree> trees = tracer_.Trace(array, directions, &out.counts, &tree_of);
+  std::vector<RayPathTree> trees = tracer_.Trace(array, directions, &out.counts, &tree_of);
   // The bursts' delays (DESIGN §5.5), each arrival tied to the tree its direction joined; two
   // arrivals of one burst on the same tree keep the earlier delay.
   std::vector<BurstDelays> bursts;
@@ -69,6 +69,7 @@ WindowEstimate Localizer::Step(double t, const Vec3& array,
   const auto t1 = std::chrono::steady_clock::now();
   const FilterEstimate estimate = filter_.Update(trees, array, bursts);
   const auto t2 = std::chrono::steady_clock::now();
+  last_trees_ = std::move(trees);  // kept outside the timed span
   out.converged = estimate.converged;
   out.position = estimate.mean;
   out.gv = estimate.gv;

@@ -50,11 +50,14 @@ class Localizer {
 
   const BackwardTracer& tracer() const { return tracer_; }
   const ParticleFilter& filter() const { return filter_; }
+  // The trees of the last window with observations (for figures and inspection).
+  const std::vector<RayPathTree>& last_trees() const { return last_trees_; }
 
  private:
   LocalizerOptions options_;
   BackwardTracer tracer_;
   ParticleFilter filter_;
+  std::vector<RayPathTree> last_trees_;
 };
 
 // estimates.csv (DESIGN §8): t,x,y,z,converged,gv,axis_m,ess,n_direct,n_reflection,

@@ -22,6 +22,18 @@ case "${1:-}" in
     # The paper suite: every built-in scenario over 10 seeds, RA-SSL and DA-SSL under both
     # presets, the N_d sweep and Table I; tables in results/.
     build/release/bench/diffloc bench --out results
+    # The figures of DESIGN §13, offscreen, from those results and from single runs.
+    mkdir -p results/figures
+    d=build/release/bench/diffloc
+    $d render suite --results results --out results/figures/suite.png
+    $d render nd-sweep --results results --out results/figures/nd_sweep.png
+    $d render scene-top --scenario static-clap-nlos --out results/figures/scene_top_static_clap_nlos.png
+    $d render scene-perspective --scenario static-clap-nlos \
+      --out results/figures/scene_perspective_static_clap_nlos.png
+    $d render scene-top --scenario partition-clap --out results/figures/scene_top_partition_clap.png
+    $d render error-time --scenario static-clap-nlos --out results/figures/error_time_static_clap_nlos.png
+    $d render error-time --scenario moving-clap --out results/figures/error_time_moving_clap.png
+    $d render onsets --scenario static-clap-nlos-onset --out results/figures/onsets_static_clap_nlos.png
     # Speed, measured with Google Benchmark (medians of 3 repetitions); never asserted.
     build/release/bench/diffloc_microbench --benchmark_repetitions=3 \
       --benchmark_report_aggregates_only=true --benchmark_out_format=json \
@@ -35,7 +47,10 @@ case "${1:-}" in
     # accuracy gates (label "slow": whole scenarios over seeds, which the Release pass has run).
     build build/sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDIFFLOC_BUILD_TESTS=ON \
       -DDIFFLOC_BUILD_BENCHMARKS=OFF -DDIFFLOC_SANITIZE=ON
+    # Mesa's OSMesa keeps allocations for the process's life (its llvmpipe threads, compiled
+    # shaders): those reports are suppressed (scripts/lsan.supp), none of diffloc's own.
     (cd build/sanitize && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+      LSAN_OPTIONS=suppressions="$root/scripts/lsan.supp" \
       ctest --output-on-failure -j "$jobs" -LE slow)
     # The readers under libFuzzer (clang), each for a bounded time (scripts/fuzz.sh).
     build build/fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \

@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev libembree-dev libassimp-dev
   libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libsndfile1-dev libfftw3-dev
   libgtest-dev libbenchmark-dev
+  libosmesa6-dev libpng-dev libfreetype-dev fonts-dejavu-core
   clang libclang-rt-14-dev
 )
 

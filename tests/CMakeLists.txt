@@ -25,8 +25,9 @@ add_executable(diffloc_tests
   user_mesh_test.cpp
   onset_front_end_test.cpp
   delay_test.cpp
+  render_test.cpp
 )
-target_link_libraries(diffloc_tests PRIVATE diffloc::bench diffloc::core diffloc::scenarios diffloc::sim
+target_link_libraries(diffloc_tests PRIVATE diffloc::bench diffloc::render diffloc::core diffloc::scenarios diffloc::sim
                       GTest::gtest_main PkgConfig::SNDFILE diffloc::warnings)
 target_compile_definitions(diffloc_tests PRIVATE
   DIFFLOC_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"

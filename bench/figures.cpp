@@ -1,0 +1,370 @@
+#include "bench/figures.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <sstream>
+
+#include "bench/arrival_classification.h"
+#include "bench/experiment.h"
+#include "bench/suite.h"
+#include "core/error.h"
+#include "core/localizer_preset.h"
+#include "core/text_file.h"
+#include "core/wedge.h"
+#include "render/plot.h"
+#include "render/scene.h"
+
+namespace diffloc {
+namespace {
+
+using render::Image;
+using render::PlotSpec;
+using render::Series;
+using render::SeriesStyle;
+namespace palette = render::palette;
+
+// A CSV file with a header: rows as maps from column name to text.
+std::vector<std::map<std::string, std::string>> ReadCsv(const std::filesystem::path& path) {
+  std::istringstream in(ReadTextFile(path));
+  std::string line;
+  std::vector<std::string> header;
+  std::vector<std::map<std::string, std::string>> rows;
+  auto split = [](const std::string& s) {
+    std::vector<std::string> out;
+    std::stringstream ss(s);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) out.push_back(cell);
+    if (!s.empty() && s.back() == ',') out.push_back("");
+    return out;
+  };
+  if (!std::getline(in, line)) throw InputError(path.string() + ": empty file");
+  header = split(line);
+  int number = 1;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty()) continue;
+    const std::vector<std::string> cells = split(line);
+    if (cells.size() != header.size())
+      throw InputError(path.string() + ":" + std::to_string(number) + ": " +
+                       std::to_string(cells.size()) + " columns, the header has " +
+                       std::to_string(header.size()));
+    std::map<std::string, std::string> row;
+    for (std::size_t i = 0; i < cells.size(); ++i) row[header[i]] = cells[i];
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+double Number(const std::map<std::string, std::string>& row, const std::string& key,
+              const std::filesystem::path& file) {
+  const auto it = row.find(key);
+  if (it == row.end()) throw InputError(file.string() + ": no column '" + key + "'");
+  if (it->second.empty() || it->second == "nan") return NAN;
+  try {
+    return std::stod(it->second);
+  } catch (const std::exception&) {
+    throw InputError(file.string() + ": column '" + key + "': '" + it->second + "' is not a number");
+  }
+}
+
+std::string Title(const std::string& what, const Scenario& s, std::uint64_t seed) {
+  return what + " — " + s.name + " (seed " + std::to_string(seed) + ")";
+}
+
+// One seed of a scenario through the default preset's DA-SSL up to a window in its last
+// quarter that has observations: the mesh, that window's trees and particles, the estimates.
+Image SceneFigure(const FigureRequest& r, bool top) {
+  Scenario scenario = LoadScenario(r.scenario);
+  if (r.seed) scenario.seed = r.seed;
+  const PreparedScenario prepared = PrepareScenario(scenario);
+  const SimulationResult sim = Simulate(scenario, prepared.true_mesh);
+  OdasReadOptions odas;
+  odas.hop_s = scenario.geometric.hop_s;
+  std::vector<OdasHop> hops =
+      ParseOdasSsl(WriteOdasSsl(ObservationFrames(sim), scenario.geometric.max_directions),
+                   scenario.name, odas);
+  const Trajectory poses = TrajectoryOf(sim);
+  LocalizerOptions options = PresetOptions(Preset::kDiffloc);
+  options.seed = 1;
+  Localizer localizer(prepared.localizer_mesh, options);
+  // The last window with directions in the last quarter of the run (or the last one at all).
+  const double W = options.window_s;
+  double end = 0;
+  for (const OdasHop& h : hops)
+    if (!h.directions.empty() && (end == 0 || h.time_s <= 0.8 * scenario.duration_s))
+      end = std::floor(h.time_s / W) * W + W;
+  std::vector<OdasHop> until;
+  for (const OdasHop& h : hops)
+    if (h.time_s < end - 1e-9) until.push_back(h);
+  if (until.empty()) throw InputError(scenario.name + ": nothing was heard: no scene to draw");
+  const std::vector<WindowEstimate> estimates = localizer.Run(until, poses);
+  render::SceneContent content;
+  content.mesh = &prepared.localizer_mesh;
+  content.wedges = localizer.tracer().wedges();
+  content.trees = localizer.last_trees();
+  content.particles = localizer.filter().particles();
+  for (const WindowEstimate& e : estimates)
+    if (e.converged) content.estimates.push_back(e.position);
+  const double t = end - 0.5 * W;
+  content.source = scenario.source.track.At(t);
+  content.array = RobotPoseAt(scenario, t).position;
+  if (!scenario.source.track.IsStatic())
+    for (double s = 0; s <= std::min(t, scenario.duration_s); s += 0.2)
+      content.source_track.push_back(scenario.source.track.At(s));
+  char when[64];
+  std::snprintf(when, sizeof when, " at t = %.1f s", t);
+  content.title = Title(std::string(top ? "Top view" : "Perspective") + when +
+                            ", DA-SSL (N_d = 5)", scenario, scenario.seed);
+  const Box3 bounds = prepared.localizer_mesh.Bounds();
+  const render::Camera camera = top ? render::Camera::TopView(bounds, r.width, r.height)
+                                    : render::Camera::Perspective(bounds, r.width, r.height);
+  return render::RenderScene(content, camera, render::Font());
+}
+
+// Each method's L2 error per window against time, NLOS windows shaded, silent ones marked.
+Image ErrorTimeFigure(const FigureRequest& r) {
+  Scenario scenario = LoadScenario(r.scenario);
+  if (r.seed) scenario.seed = r.seed;
+  const PreparedScenario prepared = PrepareScenario(scenario);
+  std::vector<Method> methods;
+  for (const char* preset : {"paper", "diffloc"})
+    for (int N_d : {0, 5}) methods.push_back(MakeMethod(preset, PresetOptions(*ParsePreset(preset)), N_d));
+  const ExperimentResult run = RunSeed(prepared, scenario.seed, methods);
+  const std::vector<TruthSample>& truth = run.simulation.truth;
+  PlotSpec spec;
+  spec.title = Title("L2 error per window", scenario, scenario.seed);
+  spec.x_label = "time (s)";
+  spec.y_label = "L2 error (m)";
+  const double W = methods.front().options.window_s;
+  // Per window: active (any sample), out of line of sight (most samples), contiguous NLOS
+  // windows merged into one band.
+  const std::size_t windows = run.runs.front().estimates.size();
+  std::vector<bool> active(windows, false);
+  std::vector<int> nlos(windows, 0), count(windows, 0);
+  for (const TruthSample& s : truth) {
+    const std::size_t k = static_cast<std::size_t>(s.t / W);
+    if (k >= windows) continue;
+    active[k] = active[k] || s.active;
+    ++count[k];
+    nlos[k] += !s.los;
+  }
+  Series silent{"silent window", {}, {}, {}, {}, palette::kGrey, SeriesStyle::kMarkers};
+  silent.marker_px = 2.5;
+  for (std::size_t k = 0; k < windows; ++k) {
+    if (2 * nlos[k] > count[k]) {
+      if (!spec.bands.empty() && std::abs(spec.bands.back().x1 - k * W) < 1e-9)
+        spec.bands.back().x1 = (k + 1) * W;
+      else
+        spec.bands.push_back({k * W, (k + 1) * W, {{226, 226, 240}, 1.0}});
+    }
+    if (!active[k]) {
+      silent.x.push_back((k + 0.5) * W);
+      silent.y.push_back(0.0);
+    }
+  }
+  spec.band_label = "out of line of sight";
+  int colour = 0;
+  for (const MethodRun& m : run.runs) {
+    Series s;
+    s.label = m.preset + " " + m.method;
+    s.colour = palette::Series(colour++);
+    s.style = SeriesStyle::kLineAndMarkers;
+    s.width_px = 2.0;
+    s.marker_px = 4;
+    s.connect_gaps = true;
+    for (const WindowEstimate& e : m.estimates) {
+      s.x.push_back(e.t);
+      const std::size_t k = static_cast<std::size_t>(e.t / W);
+      double err = NAN;
+      if (e.converged && k < windows && active[k]) {
+        // The truth sample nearest the window's centre.
+        const auto it = std::min_element(truth.begin(), truth.end(), [&](const auto& a, const auto& b) {
+          return std::abs(a.t - e.t) < std::abs(b.t - e.t);
+        });
+        err = (e.position - it->source).norm();
+      }
+      s.y.push_back(err);
+    }
+    spec.series.push_back(std::move(s));
+  }
+  spec.series.push_back(silent);
+  spec.x_range = std::pair{0.0, scenario.duration_s};
+  return render::RenderPlot(spec, r.width, r.height, render::Font());
+}
+
+// The N_d sweep (the paper's Fig. 7): error with its IQR and per-window time against N_d.
+Image NdSweepFigure(const FigureRequest& r) {
+  const auto file = r.results / "nd_sweep.csv", timing = r.results / "nd_sweep_timing.csv";
+  const auto rows = ReadCsv(file), times = ReadCsv(timing);
+  PlotSpec spec;
+  spec.title = "N_d sweep (diffloc preset, median over seeds with IQR)";
+  spec.x_label = "N_d (diffraction rays per diffraction)";
+  spec.y_label = "L2 error (m)";
+  spec.y2_label = "time per window (ms)";
+  std::vector<std::string> scenarios;
+  for (const auto& row : rows)
+    if (row.at("preset") == "diffloc" &&
+        std::find(scenarios.begin(), scenarios.end(), row.at("scenario")) == scenarios.end())
+      scenarios.push_back(row.at("scenario"));
+  if (scenarios.empty()) throw InputError(file.string() + ": no rows for the diffloc preset");
+  int colour = 0;
+  for (const std::string& name : scenarios) {
+    Series e, t;
+    e.label = name + ": error";
+    t.label = name + ": trace + filter time";
+    e.colour = t.colour = palette::Series(colour++);
+    e.style = SeriesStyle::kLineAndMarkers;
+    t.style = SeriesStyle::kLine;
+    t.width_px = 2.0;
+    t.right_axis = true;
+    for (const auto& row : rows) {
+      if (row.at("preset") != "diffloc" || row.at("scenario") != name) continue;
+      e.x.push_back(Number(row, "N_d", file));
+      e.y.push_back(Number(row, "median_l2_m", file));
+      e.low.push_back(Number(row, "q25_l2_m", file));
+      e.high.push_back(Number(row, "q75_l2_m", file));
+    }
+    for (const auto& row : times) {
+      if (row.at("preset") != "diffloc" || row.at("scenario") != name) continue;
+      t.x.push_back(Number(row, "N_d", timing));
+      t.y.push_back(Number(row, "median_trace_ms", timing) + Number(row, "median_filter_ms", timing));
+    }
+    spec.series.push_back(std::move(e));
+    spec.series.push_back(std::move(t));
+  }
+  // Dashed look for time lines is not available: they are thinner and on the right axis.
+  return render::RenderPlot(spec, r.width, r.height, render::Font());
+}
+
+// Per scenario, each method's error as a bar with its IQR; An et al.'s numbers as rings.
+Image SuiteFigure(const FigureRequest& r) {
+  const auto file = r.results / "paper_suite.csv";
+  const auto rows = ReadCsv(file);
+  PlotSpec spec;
+  spec.title = "Suite: median L2 error over seeds with IQR; rings: An et al., Table I";
+  spec.y_label = "L2 error (m)";
+  for (const auto& row : rows)
+    if (std::find(spec.categories.begin(), spec.categories.end(), row.at("scenario")) ==
+        spec.categories.end())
+      spec.categories.push_back(row.at("scenario"));
+  if (spec.categories.empty()) throw InputError(file.string() + ": no rows");
+  const std::pair<const char*, const char*> methods[] = {
+      {"paper", "RA-SSL"}, {"paper", "DA-SSL"}, {"diffloc", "RA-SSL"}, {"diffloc", "DA-SSL"}};
+  const double width = 0.2;
+  Series none{"no estimate", {}, {}, {}, {}, palette::kGrey, SeriesStyle::kMarkers};
+  none.marker_px = 4;
+  Series paper_ra{"An et al. RA-SSL / DA-SSL", {}, {}, {}, {}, palette::kBlack, SeriesStyle::kMarkers};
+  paper_ra.hollow = true;
+  paper_ra.marker_px = 8;
+  for (int m = 0; m < 4; ++m) {
+    Series s;
+    s.label = std::string(methods[m].first) + " " + methods[m].second;
+    s.colour = palette::Series(m);
+    s.style = SeriesStyle::kBars;
+    s.bar_width = width * 0.9;
+    s.x_offset = (m - 1.5) * width;
+    for (std::size_t c = 0; c < spec.categories.size(); ++c) {
+      for (const auto& row : rows) {
+        if (row.at("scenario") != spec.categories[c] || row.at("preset") != methods[m].first ||
+            row.at("method") != methods[m].second)
+          continue;
+        const double y = Number(row, "median_l2_m", file);
+        s.x.push_back(c);
+        s.y.push_back(y);
+        s.low.push_back(Number(row, "q25_l2_m", file));
+        s.high.push_back(Number(row, "q75_l2_m", file));
+        if (!std::isfinite(y)) {
+          none.x.push_back(c + s.x_offset);
+          none.y.push_back(0.0);
+        }
+      }
+    }
+    spec.series.push_back(std::move(s));
+  }
+  for (std::size_t c = 0; c < spec.categories.size(); ++c)
+    if (const auto paper = PaperErrors(spec.categories[c])) {
+      // Beside the paper preset's bars: RA at its RA bar, DA at its DA bar.
+      paper_ra.x.push_back(c - 1.5 * width);
+      paper_ra.y.push_back(paper->first);
+      paper_ra.x.push_back(c - 0.5 * width);
+      paper_ra.y.push_back(paper->second);
+    }
+  spec.series.push_back(paper_ra);
+  spec.series.push_back(none);
+  return render::RenderPlot(spec, r.width, r.height, render::Font());
+}
+
+// Per onset: its arrivals' delays, coloured by the kind of true path each points at.
+Image OnsetFigure(const FigureRequest& r) {
+  Scenario scenario = LoadScenario(r.scenario);
+  if (r.seed) scenario.seed = r.seed;
+  if (!scenario.signal.onset.enabled)
+    throw InputError(scenario.name + ": the onset front end is off (frontend.srp.onset)");
+  const Mesh mesh = TrueMesh(scenario);
+  const SimulationResult sim = Simulate(scenario, mesh);
+  const PathFinder finder(mesh, scenario.MakePathOptions());
+  PlotSpec spec;
+  spec.title = Title("Arrivals after each onset", scenario, scenario.seed);
+  spec.x_label = "onset time (s)";
+  spec.y_label = "delay after the first arrival (ms)";
+  spec.y_from_zero = false;  // arrivals at 0 ms stay clear of the axis
+  Series edge{"via an edge (diffraction)", {}, {}, {}, {}, palette::kVermillion, SeriesStyle::kMarkers};
+  Series surface{"off a surface / direct", {}, {}, {}, {}, palette::kBlue, SeriesStyle::kMarkers};
+  Series none{"no path within 10°", {}, {}, {}, {}, palette::kGrey, SeriesStyle::kMarkers};
+  for (Series* s : {&edge, &surface, &none}) s->marker_px = 7;
+  const double cos_tol = std::cos(10.0 * std::numbers::pi / 180.0);
+  const double fs = sim.sample_rate_hz;
+  for (const Onset& o : sim.onsets) {
+    const double t = o.sample / fs;
+    const RobotPose pose = RobotPoseAt(scenario, t);
+    const auto paths = finder.Find(scenario.source.track.At(t), pose.position);
+    for (const ObservedDirection& a : o.arrivals) {
+      const Vec3 world = pose.orientation * a.direction;
+      const PropagationPath* best = nullptr;
+      double c = cos_tol;
+      for (const PropagationPath& p : paths)
+        if (p.arrival_dir.dot(world) >= c) {
+          c = p.arrival_dir.dot(world);
+          best = &p;
+        }
+      Series& s = !best ? none : best->diffractions > 0 ? edge : surface;
+      s.x.push_back(t);
+      s.y.push_back(a.delay_ms.value_or(0.0));
+    }
+  }
+  spec.series = {edge, surface, none};
+  spec.x_range = std::pair{0.0, scenario.duration_s};
+  return render::RenderPlot(spec, r.width, r.height, render::Font());
+}
+
+}  // namespace
+
+const std::vector<std::string>& FigureKinds() {
+  static const std::vector<std::string> kKinds = {"scene-top", "scene-perspective", "error-time",
+                                                  "nd-sweep", "suite", "onsets"};
+  return kKinds;
+}
+
+bool FigureNeedsScenario(const std::string& kind) { return kind != "nd-sweep" && kind != "suite"; }
+
+Image RenderFigure(const FigureRequest& r) {
+  if (std::find(FigureKinds().begin(), FigureKinds().end(), r.kind) == FigureKinds().end()) {
+    std::string all;
+    for (const std::string& k : FigureKinds()) all += (all.empty() ? "" : ", ") + k;
+    throw InputError("render: '" + r.kind + "' is not a figure (one of " + all + ")");
+  }
+  if (FigureNeedsScenario(r.kind) && r.scenario.empty())
+    throw InputError("render " + r.kind + ": needs --scenario");
+  if (!FigureNeedsScenario(r.kind) && r.results.empty())
+    throw InputError("render " + r.kind + ": needs --results DIR (a `diffloc bench` output)");
+  if (r.kind == "scene-top") return SceneFigure(r, true);
+  if (r.kind == "scene-perspective") return SceneFigure(r, false);
+  if (r.kind == "error-time") return ErrorTimeFigure(r);
+  if (r.kind == "nd-sweep") return NdSweepFigure(r);
+  if (r.kind == "suite") return SuiteFigure(r);
+  return OnsetFigure(r);
+}
+
+}  // namespace diffloc

@@ -1,0 +1,56 @@
+// diffloc::render — a room and what the localizer made of it, drawn offscreen: the mesh cut open
+// (faces whose air side looks away from the camera — the ceiling, the near walls — left out),
+// obstacles shaded, wedges highlighted, one window's ray-path trees by kind, the particle cloud,
+// the array, the true source and its track, the estimates (DESIGN §13).
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/backward_tracer.h"
+#include "core/mesh.h"
+#include "render/image.h"
+#include "render/text.h"
+
+namespace diffloc::render {
+
+// A camera: world points to clip space (projection × view) and on to pixels of a width × height
+// image (x right, y down).
+struct Camera {
+  Eigen::Matrix4d clip_from_world = Eigen::Matrix4d::Identity();
+  Vec3 eye = Vec3::Zero();  // for perspective cameras; orthographic ones look along `forward`
+  Vec3 forward = -Vec3::UnitZ();
+  bool orthographic = true;
+  int width = 0, height = 0;
+
+  // The pixel a point lands on, or nullopt behind the camera.
+  std::optional<Eigen::Vector2d> Project(const Vec3& p) const;
+  // Whether a face with air-side normal n at point p faces the camera.
+  bool Faces(const Vec3& p, const Vec3& n) const;
+
+  // Looking straight down on `bounds`, x right and y up on the image, the box fitted with a margin
+  // and room for the title and legend.
+  static Camera TopView(const Box3& bounds, int width, int height);
+  // From above a corner of `bounds` (the one at min x, min y), looking at its centre.
+  static Camera Perspective(const Box3& bounds, int width, int height);
+};
+
+struct SceneContent {
+  const Mesh* mesh = nullptr;          // normals into the air
+  std::vector<Wedge> wedges;
+  std::vector<RayPathTree> trees;      // one window's, coloured by ray kind
+  std::vector<Vec3> particles;
+  std::vector<Vec3> source_track;      // the source's path (a moving source), may be empty
+  std::optional<Vec3> source, array;
+  std::vector<Vec3> estimates;
+  std::string title;
+};
+
+// Colours by ray kind: direct (primary), reflection, diffraction.
+Rgb RayColour(RayKind kind);
+
+Image RenderScene(const SceneContent& content, const Camera& camera, const Font& font);
+
+}  // namespace diffloc::render
