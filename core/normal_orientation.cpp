@@ -166,8 +166,13 @@ NormalOrientationSummary OrientNormalsIntoAir(Mesh* mesh, const NormalOrientatio
   }
 
   std::vector<Box3> bounds(topo.num_components);
-  for (std::size_t t = 0; t < mesh->NumTriangles(); ++t)
+  // Each component's triangles, once: a scan has thousands of small components, and a pass over
+  // every triangle per component was quadratic (79 s for 2 M triangles).
+  std::vector<std::vector<int>> members(topo.num_components);
+  for (std::size_t t = 0; t < mesh->NumTriangles(); ++t) {
+    members[topo.component[t]].push_back(static_cast<int>(t));
     for (int k = 0; k < 3; ++k) bounds[topo.component[t]].extend(mesh->Vertex(t, k));
+  }
   int largest_closed = -1;
   for (int c = 0; c < topo.num_components; ++c)
     if (topo.component_closed[c] &&
@@ -189,18 +194,15 @@ NormalOrientationSummary OrientNormalsIntoAir(Mesh* mesh, const NormalOrientatio
       flip = vote[c] < 0;
     } else {
       double facing = 0;
-      for (std::size_t t = 0; t < mesh->NumTriangles(); ++t)
-        if (topo.component[t] == c)
-          facing +=
-              mesh->Area(t) * mesh->normals[t].dot((interior - mesh->Centroid(t)).normalized());
+      for (int t : members[c])
+        facing += mesh->Area(t) * mesh->normals[t].dot((interior - mesh->Centroid(t)).normalized());
       flip = facing < 0;
     }
     if (flip)
-      for (std::size_t t = 0; t < mesh->NumTriangles(); ++t)
-        if (topo.component[t] == c) {
-          mesh->Flip(t);
-          flipped[t] ^= 1;
-        }
+      for (int t : members[c]) {
+        mesh->Flip(t);
+        flipped[t] ^= 1;
+      }
   }
   for (char f : flipped) summary.flipped_triangles += f;
   return summary;
