@@ -9,6 +9,7 @@
 #include "bench/arrival_classification.h"
 #include "bench/experiment.h"
 #include "bench/suite.h"
+#include "core/csv.h"
 #include "core/error.h"
 #include "core/localizer_preset.h"
 #include "core/text_file.h"
@@ -25,33 +26,13 @@ using render::Series;
 using render::SeriesStyle;
 namespace palette = render::palette;
 
-// A CSV file with a header: rows as maps from column name to text.
+// A results table as rows of column name → text.
 std::vector<std::map<std::string, std::string>> ReadCsv(const std::filesystem::path& path) {
-  std::istringstream in(ReadTextFile(path));
-  std::string line;
-  std::vector<std::string> header;
+  const CsvTable table = ReadCsvFile(path);
   std::vector<std::map<std::string, std::string>> rows;
-  auto split = [](const std::string& s) {
-    std::vector<std::string> out;
-    std::stringstream ss(s);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) out.push_back(cell);
-    if (!s.empty() && s.back() == ',') out.push_back("");
-    return out;
-  };
-  if (!std::getline(in, line)) throw InputError(path.string() + ": empty file");
-  header = split(line);
-  int number = 1;
-  while (std::getline(in, line)) {
-    ++number;
-    if (line.empty()) continue;
-    const std::vector<std::string> cells = split(line);
-    if (cells.size() != header.size())
-      throw InputError(path.string() + ":" + std::to_string(number) + ": " +
-                       std::to_string(cells.size()) + " columns, the header has " +
-                       std::to_string(header.size()));
+  for (const std::vector<std::string>& cells : table.rows) {
     std::map<std::string, std::string> row;
-    for (std::size_t i = 0; i < cells.size(); ++i) row[header[i]] = cells[i];
+    for (std::size_t i = 0; i < cells.size(); ++i) row[table.header[i]] = cells[i];
     rows.push_back(std::move(row));
   }
   return rows;
@@ -61,12 +42,7 @@ double Number(const std::map<std::string, std::string>& row, const std::string& 
               const std::filesystem::path& file) {
   const auto it = row.find(key);
   if (it == row.end()) throw InputError(file.string() + ": no column '" + key + "'");
-  if (it->second.empty() || it->second == "nan") return NAN;
-  try {
-    return std::stod(it->second);
-  } catch (const std::exception&) {
-    throw InputError(file.string() + ": column '" + key + "': '" + it->second + "' is not a number");
-  }
+  return CsvNumber(it->second, file.string() + ": column ", key, true);
 }
 
 std::string Title(const std::string& what, const Scenario& s, std::uint64_t seed) {

@@ -30,8 +30,7 @@ Score ScoreEstimates(const std::vector<WindowEstimate>& estimates,
 // The improvement of DA-SSL over RA-SSL as the paper defines it: e_RA / e_DA − 1.
 double Improvement(double error_ra, double error_da);
 
-// Readers for the `score` command; throw InputError "FILE:LINE: …".
-std::vector<WindowEstimate> ReadEstimatesCsv(const std::filesystem::path& path);
-std::vector<TruthSample> ReadTruthCsv(const std::filesystem::path& path);
+// The files `score` reads have their readers beside their writers: ReadEstimatesCsv in
+// core/localizer.h, ReadTruthCsv in scenarios/simulation.h.
 
 }  // namespace diffloc

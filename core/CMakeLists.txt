@@ -1,6 +1,7 @@
 add_library(diffloc_core STATIC
   atomic_file.cpp
   text_file.cpp
+  csv.cpp
   mesh.cpp
   mesh_export.cpp
   mesh_loader.cpp

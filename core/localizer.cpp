@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "core/csv.h"
 #include "core/error.h"
 
 namespace diffloc {
@@ -133,6 +134,32 @@ std::string EstimatesToCsv(const std::vector<WindowEstimate>& estimates) {
     csv += line;
   }
   return csv;
+}
+
+namespace {
+// The layout before axis_m, ess and rays_cut were added.
+const char* const kEstimatesHeaderV1 =
+    "t,x,y,z,converged,gv,n_direct,n_reflection,n_diffraction,trace_ms,filter_ms";
+}  // namespace
+
+std::vector<WindowEstimate> ReadEstimatesCsv(const std::filesystem::path& path) {
+  const CsvTable table = ReadCsvFile(path, {kEstimatesCsvHeader, kEstimatesHeaderV1});
+  std::vector<WindowEstimate> out;
+  for (std::size_t i = 0; i < table.rows.size(); ++i) {
+    const std::vector<std::string>& f = table.rows[i];
+    const std::string where = path.string() + ":" + std::to_string(table.lines[i]) + ": ";
+    // Columns t, x, y, z, converged come first in both layouts.
+    WindowEstimate e;
+    e.t = CsvNumber(f[0], where, "t");
+    e.converged = CsvNumber(f[4], where, "converged") != 0;
+    if (e.converged)
+      e.position =
+          Vec3(CsvNumber(f[1], where, "x"), CsvNumber(f[2], where, "y"), CsvNumber(f[3], where, "z"));
+    e.has_observations = true;
+    if (!out.empty() && !(e.t > out.back().t)) throw InputError(where + "t must increase");
+    out.push_back(e);
+  }
+  return out;
 }
 
 }  // namespace diffloc

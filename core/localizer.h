@@ -2,6 +2,7 @@
 // (DESIGN §5). It sees only what a real robot has: a mesh, poses and ODAS output.
 #pragma once
 
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -67,5 +68,9 @@ inline constexpr const char* kEstimatesCsvHeader =
     "t,x,y,z,converged,gv,axis_m,ess,n_direct,n_reflection,n_diffraction,trace_ms,filter_ms,"
     "rays_cut";
 std::string EstimatesToCsv(const std::vector<WindowEstimate>& estimates);
+// Reads estimates.csv in this layout or the one before axis_m, ess and rays_cut were added;
+// only t, x, y, z and converged are read back. Throws InputError "FILE:LINE: …" for another
+// header, a malformed row or times that do not increase.
+std::vector<WindowEstimate> ReadEstimatesCsv(const std::filesystem::path& path);
 
 }  // namespace diffloc

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "core/atomic_file.h"
+#include "core/csv.h"
 #include "core/error.h"
 #include "core/mesh_export.h"
 #include "core/ray_caster.h"
@@ -237,6 +238,23 @@ std::string TruthToCsv(const std::vector<TruthSample>& truth) {
     csv += line;
   }
   return csv;
+}
+
+std::vector<TruthSample> ReadTruthCsv(const std::filesystem::path& path) {
+  const CsvTable table = ReadCsvFile(path, {"t,x,y,z,active,los"});
+  std::vector<TruthSample> out;
+  for (std::size_t i = 0; i < table.rows.size(); ++i) {
+    const std::vector<std::string>& f = table.rows[i];
+    const std::string where = path.string() + ":" + std::to_string(table.lines[i]) + ": ";
+    TruthSample s;
+    s.t = CsvNumber(f[0], where, "t");
+    s.source = Vec3(CsvNumber(f[1], where, "x"), CsvNumber(f[2], where, "y"), CsvNumber(f[3], where, "z"));
+    s.active = CsvNumber(f[4], where, "active") != 0;
+    s.los = CsvNumber(f[5], where, "los") != 0;
+    if (!out.empty() && !(s.t > out.back().t)) throw InputError(where + "t must increase");
+    out.push_back(s);
+  }
+  return out;
 }
 
 void WriteSimulation(const SimulationResult& result, const Scenario& scenario,

@@ -74,8 +74,11 @@ SimulationResult Simulate(const Scenario& scenario, const Mesh& true_mesh);
 // scenario's seed. Throws InputError.
 ArrayRecording SynthesizeRecording(const Scenario& scenario, const Mesh& true_mesh);
 
-// truth.csv (DESIGN §8): t,x,y,z,active,los; read back by ReadTruthCsv (bench/scoring.h).
+// truth.csv (DESIGN §8): t,x,y,z,active,los; read back by ReadTruthCsv below.
 std::string TruthToCsv(const std::vector<TruthSample>& truth);
+// Reads truth.csv. Throws InputError "FILE:LINE: …" for another header, a malformed row or times
+// that do not increase.
+std::vector<TruthSample> ReadTruthCsv(const std::filesystem::path& path);
 
 // Writes observations.json (ODAS SSL), poses.txt (TUM), truth.csv, localizer_mesh.ply, the
 // resolved scenario.yaml and, for the signal-level front end, audio.wav (one float channel per

@@ -1,0 +1,72 @@
+#include "core/csv.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "core/error.h"
+#include "core/text_file.h"
+
+namespace diffloc {
+namespace {
+
+std::vector<std::string> Fields(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream in(line);
+  std::string field;
+  while (std::getline(in, field, ',')) out.push_back(field);
+  if (!line.empty() && line.back() == ',') out.emplace_back();
+  return out;
+}
+
+}  // namespace
+
+std::size_t CsvTable::Column(const std::string& name) const {
+  const auto it = std::find(header.begin(), header.end(), name);
+  if (it == header.end()) throw InputError(origin + ": no column '" + name + "'");
+  return static_cast<std::size_t>(it - header.begin());
+}
+
+CsvTable ReadCsvFile(const std::filesystem::path& path, const std::vector<std::string>& headers) {
+  std::istringstream in(ReadTextFile(path));
+  CsvTable table;
+  table.origin = path.string();
+  std::string line;
+  if (!std::getline(in, line)) throw InputError(path.string() + ": empty file");
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  if (!headers.empty() && std::find(headers.begin(), headers.end(), line) == headers.end())
+    throw InputError(path.string() + ":1: expected the header '" + headers.front() + "'");
+  table.header = Fields(line);
+  int number = 1;
+  while (std::getline(in, line)) {
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    std::vector<std::string> fields = Fields(line);
+    if (fields.size() != table.header.size())
+      throw InputError(path.string() + ":" + std::to_string(number) + ": expected " +
+                       std::to_string(table.header.size()) + " fields, found " +
+                       std::to_string(fields.size()));
+    table.rows.push_back(std::move(fields));
+    table.lines.push_back(number);
+  }
+  return table;
+}
+
+double CsvNumber(const std::string& text, const std::string& where, const std::string& name,
+                 bool allow_missing) {
+  if (allow_missing && (text.empty() || text == "nan")) return NAN;
+  try {
+    std::size_t used = 0;
+    const double v = std::stod(text, &used);
+    if (used != text.size()) throw std::invalid_argument(text);
+    if (!std::isfinite(v)) throw InputError(where + name + " is not finite");
+    return v;
+  } catch (const std::invalid_argument&) {
+    throw InputError(where + name + ": '" + text + "' is not a number");
+  } catch (const std::out_of_range&) {
+    throw InputError(where + name + ": '" + text + "' is out of range");
+  }
+}
+
+}  // namespace diffloc

@@ -1,0 +1,32 @@
+// diffloc: strict reading of the comma-separated files diffloc writes (estimates.csv, truth.csv,
+// the suite's tables): a header line, then rows of as many fields; errors name file and line.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace diffloc {
+
+struct CsvTable {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  std::vector<int> lines;  // each row's line number in the file (1 = the header)
+
+  // The index of a column; throws InputError naming the file when there is none.
+  std::size_t Column(const std::string& name) const;
+  std::string origin;
+};
+
+// Reads `path`. When `headers` is not empty the header line must equal one of them. Blank lines
+// are skipped, a trailing '\r' dropped. Throws InputError "FILE:LINE: …" for a missing or empty
+// file, another header, or a row with another number of fields.
+CsvTable ReadCsvFile(const std::filesystem::path& path,
+                     const std::vector<std::string>& headers = {});
+
+// A field as a finite number; an empty field or "nan" is NaN when `allow_missing`. Throws
+// InputError "WHERE NAME: 'text' is not a number".
+double CsvNumber(const std::string& text, const std::string& where, const std::string& name,
+                 bool allow_missing = false);
+
+}  // namespace diffloc
