@@ -79,7 +79,7 @@ std::vector<WorldDirection> BackwardTracer::MergeArrivals(
   std::vector<WorldDirection> out;
   for (std::size_t c : by_energy) {
     if (static_cast<int>(out.size()) >= options_.max_arrivals) break;
-    if (clusters[c].sum.norm() < 1e-12) continue;  // opposite directions cancelled out
+    if (clusters[c].sum.norm() < 1e-12) continue;  // opposite directions cancelled out (a sum)
     rank[c] = static_cast<int>(out.size());
     out.push_back({clusters[c].sum.normalized(), clusters[c].energy, std::nullopt, -1});
   }
@@ -93,23 +93,33 @@ std::vector<WorldDirection> BackwardTracer::MergeArrivals(
 
 namespace {
 
+// Named tolerances (metres unless said otherwise).
+constexpr double kDegenerate = 1e-18;          // squared lengths below this are zero
+constexpr double kEdgeEndFraction = 1e-6;      // m_d strictly inside the edge: u in (ε, 1 − ε)
+constexpr double kMinPassDistance = 1e-6;      // a ray through the edge line sees no shadow side
+constexpr double kVisibilityEpsilon = 1e-5;    // the occlusion test's end offset
+constexpr double kSurfaceOffset = 1e-4;        // reflected rays start this far off the surface,
+                                               // and other rays ignore hits nearer than this
+constexpr double kDiffractionStart = 1e-3;     // diffraction rays start this far off the edge
+constexpr double kUnitTolerance = 1e-9;        // |d|² − 1 for a unit direction; length budget
+
 // Closest points of the segments p0 + s (p1 − p0) and q0 + u (q1 − q0), s, u ∈ [0, 1].
 void ClosestPoints(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1, double* s_out,
                    double* u_out) {
   const Vec3 d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
   const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
   double s = 0, u = 0;
-  if (a <= 1e-18 && e <= 1e-18) {
+  if (a <= kDegenerate && e <= kDegenerate) {
     s = u = 0;
-  } else if (a <= 1e-18) {
+  } else if (a <= kDegenerate) {
     u = std::clamp(f / e, 0.0, 1.0);
   } else {
     const double c = d1.dot(r);
-    if (e <= 1e-18) {
+    if (e <= kDegenerate) {
       s = std::clamp(-c / a, 0.0, 1.0);
     } else {
       const double b = d1.dot(d2), denom = a * e - b * b;
-      s = denom > 1e-18 ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
+      s = denom > kDegenerate ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
       u = (b * s + f) / e;
       if (u < 0) {
         u = 0;
@@ -136,6 +146,7 @@ constexpr double kBehindTolerance = 0.1;
 // (measured on partition-clap). 5 cm is five jitter widths.
 constexpr double kEdgeClearance = 0.05;
 
+
 }  // namespace
 
 std::vector<DiffractionPoint> BackwardTracer::Diffractions(const Vec3& q, const Vec3& d, double t,
@@ -156,16 +167,16 @@ std::vector<DiffractionPoint> BackwardTracer::Diffractions(const Vec3& q, const 
     if ((wedge.ClosestPoint(q) - q).norm() < kEdgeClearance) continue;  // starts at this edge
     double s = 0, u = 0;
     ClosestPoints(q, end + kBehindTolerance * d, wedge.a, wedge.b, &s, &u);
-    if (!(u > 1e-6 && u < 1 - 1e-6)) continue;  // m_d must lie inside the edge
+    if (!(u > kEdgeEndFraction && u < 1 - kEdgeEndFraction)) continue;  // m_d inside the edge
     const Vec3 m_d = wedge.a + u * (wedge.b - wedge.a);
     const Vec3 to_edge = m_d - q;
     const double dist = to_edge.norm();
-    if (dist < 1e-6) continue;
+    if (dist < kMinPassDistance) continue;
     const double v_d = d.dot(to_edge) / dist;  // cos θ_D
     if (v_d < options_.v_th) continue;
     if (d.dot(to_edge) > t + kBehindTolerance) continue;  // behind the surface the ray hits
     // Hidden from q: tested just beyond the edge, off the faces' jitter.
-    if (caster_->Occluded(q, m_d + kEdgeClearance * wedge.Bisector(), 1e-5)) continue;
+    if (caster_->Occluded(q, m_d + kEdgeClearance * wedge.Bisector(), kVisibilityEpsilon)) continue;
     out.push_back({w, m_d, v_d});
   }
   return out;
@@ -201,7 +212,7 @@ std::vector<Vec3> BackwardTracer::ConeDirections(const Wedge& wedge, const Vec3&
 void BackwardTracer::TraceRay(const Vec3& origin, const Vec3& direction, double start_length,
                               int order, int diffractions, RayKind kind, int parent, int wedge,
                               int ray_limit, RayPathTree* tree, TraceCounts* counts) const {
-  DIFFLOC_ASSERT(std::abs(direction.squaredNorm() - 1.0) < 1e-9, "ray directions are unit");
+  DIFFLOC_ASSERT(std::abs(direction.squaredNorm() - 1.0) < kUnitTolerance, "ray directions are unit");
   DIFFLOC_ASSERT(origin.allFinite() && std::isfinite(start_length), "rays start somewhere finite");
   const double remaining = options_.max_length_m - start_length;
   if (!(remaining > 0)) return;
@@ -210,10 +221,10 @@ void BackwardTracer::TraceRay(const Vec3& origin, const Vec3& direction, double 
     return;
   }
   // A diffraction ray skips the surfaces right at its edge (kEdgeClearance).
-  const double t_min = kind == RayKind::kDiffraction ? kEdgeClearance : 1e-4;
+  const double t_min = kind == RayKind::kDiffraction ? kEdgeClearance : kSurfaceOffset;
   const std::optional<Hit> hit = caster_->ClosestHit({origin, direction, t_min, remaining});
   const double t = hit ? hit->distance : remaining;
-  DIFFLOC_ASSERT(t >= 0 && t <= remaining + 1e-9, "a segment stays within the length budget");
+  DIFFLOC_ASSERT(t >= 0 && t <= remaining + kUnitTolerance, "a segment stays within the length budget");
   const int index = static_cast<int>(tree->segments.size());
   tree->segments.push_back({origin, origin + t * direction, start_length, kind, parent, wedge});
   if (kind == RayKind::kPrimary) ++counts->direct;
@@ -225,7 +236,7 @@ void BackwardTracer::TraceRay(const Vec3& origin, const Vec3& direction, double 
       const Wedge& w = wedges_[dp.wedge];
       const double length = start_length + (dp.m_d - origin).norm();
       // Children start 1 mm off the edge, into the air, so they do not hit its own faces.
-      const Vec3 start = dp.m_d + 1e-3 * w.Bisector();
+      const Vec3 start = dp.m_d + kDiffractionStart * w.Bisector();
       for (const Vec3& d_out : ConeDirections(w, origin, dp.m_d))
         TraceRay(start, d_out, length, order + 1, diffractions + 1, RayKind::kDiffraction, index,
                  dp.wedge, ray_limit, tree, counts);
@@ -233,7 +244,7 @@ void BackwardTracer::TraceRay(const Vec3& origin, const Vec3& direction, double 
   }
   if (hit) {
     const Vec3 reflected = direction - 2.0 * direction.dot(hit->normal) * hit->normal;
-    TraceRay(hit->point + 1e-4 * hit->normal, reflected, start_length + t, order + 1, diffractions,
+    TraceRay(hit->point + kSurfaceOffset * hit->normal, reflected, start_length + t, order + 1, diffractions,
              RayKind::kReflection, index, -1, ray_limit, tree, counts);
   }
 }
