@@ -5,26 +5,20 @@
 #include <numbers>
 
 #include "core/check.h"
+#include "core/option_check.h"
 #include "core/error.h"
 
 namespace diffloc {
 
 bool TracerOptions::IsValid(std::string* error) const {
-  auto fail = [&](const std::string& why) { return InvalidBecause(error, why); };
-  if (!std::isfinite(theta_merge_deg) || theta_merge_deg < 0 || theta_merge_deg >= 90)
-    return fail("theta_merge must be in [0, 90) degrees");
-  if (!std::isfinite(delay_merge_ms) || delay_merge_ms < 0 || delay_merge_ms > 1000)
-    return fail("delay_merge_ms must be in [0, 1000]");
-  if (max_arrivals < 1) return fail("max_arrivals must be at least 1");
-  if (N_d < 0 || N_d > 100) return fail("N_d must be in [0, 100]");
-  if (!std::isfinite(v_th) || v_th <= 0 || v_th > 1) return fail("v_th must be in (0, 1]");
-  if (max_order < 0 || max_order > 8) return fail("max_order must be in [0, 8]");
-  if (max_diffractions < 0 || max_diffractions > 4)
-    return fail("max_diffractions must be in [0, 4]");
-  if (!std::isfinite(max_length_m) || !(max_length_m > 0))
-    return fail("max_length must be positive");
-  if (max_rays < 1) return fail("max_rays must be at least 1");
-  return wedges.IsValid(error);
+  const OptionCheck c(error);
+  return c.InRange("theta_merge_deg", theta_merge_deg, 0, 90, false, true) &&
+         c.InRange("delay_merge_ms", delay_merge_ms, 0, 1000) &&
+         c.AtLeast("max_arrivals", max_arrivals, 1) && c.InRange("N_d", N_d, 0, 100) &&
+         c.InRange("v_th", v_th, 0, 1, true) && c.InRange("max_order", max_order, 0, 8) &&
+         c.InRange("max_diffractions", max_diffractions, 0, 4) &&
+         c.Positive("max_length_m", max_length_m) && c.AtLeast("max_rays", max_rays, 1) &&
+         wedges.IsValid(error);
 }
 
 BackwardTracer::BackwardTracer(const Mesh& mesh, const TracerOptions& options) : options_(options) {

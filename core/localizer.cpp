@@ -7,15 +7,13 @@
 
 #include "core/csv.h"
 #include "core/error.h"
+#include "core/option_check.h"
 
 namespace diffloc {
 
 bool LocalizerOptions::IsValid(std::string* error) const {
-  if (!std::isfinite(window_s) || !(window_s > 0)) {
-    if (error) *error = "window must be positive";
-    return false;
-  }
-  return tracer.IsValid(error) && filter.IsValid(error);
+  return OptionCheck(error).Positive("window_s", window_s) && tracer.IsValid(error) &&
+         filter.IsValid(error);
 }
 
 namespace {

@@ -12,34 +12,24 @@
 
 #include "core/check.h"
 #include "core/error.h"
+#include "core/option_check.h"
 #include "core/free_space.h"
 
 namespace diffloc {
 
 bool ParticleFilterOptions::IsValid(std::string* error) const {
-  auto fail = [&](const std::string& why) { return InvalidBecause(error, why); };
-  if (N_p < 1 || N_p > 1000000) return fail("N_p must be in [1, 1e6]");
-  for (double v : {sigma_m, sigma_w, sigma_c, sigma_axis})
-    if (!std::isfinite(v) || !(v > 0))
-      return fail("sigma_m, sigma_w, sigma_c and sigma_axis must be positive");
-  if (!std::isfinite(sigma_theta_deg) || sigma_theta_deg < 0 || sigma_theta_deg >= 90)
-    return fail("sigma_theta must be in [0, 90) degrees");
-  if (!std::isfinite(epsilon) || epsilon < 0 || epsilon > 10)
-    return fail("epsilon must be in [0, 10]");
-  if (!std::isfinite(r_0) || r_0 < 0) return fail("r_0 must be non-negative");
-  if (!std::isfinite(recovery_fraction) || recovery_fraction < 0 || recovery_fraction > 1)
-    return fail("recovery_fraction must be in [0, 1]");
-  if (!std::isfinite(box_margin) || box_margin < 0) return fail("box_margin must be non-negative");
-  if (motion_tries < 1 || motion_tries > 1000) return fail("motion_tries must be in [1, 1000]");
-  if (uniform_tries < 1 || uniform_tries > 100000000)
-    return fail("uniform_tries must be in [1, 1e8]");
-  if (!std::isfinite(sigma_tau_ms) || !(sigma_tau_ms > 0) || sigma_tau_ms > 100)
-    return fail("sigma_tau_ms must be in (0, 100]");
-  if (!std::isfinite(epsilon_tau) || epsilon_tau < 0 || epsilon_tau > 10)
-    return fail("epsilon_tau must be in [0, 10]");
-  if (!std::isfinite(speed_of_sound) || speed_of_sound < 100 || speed_of_sound > 2000)
-    return fail("speed_of_sound must be in [100, 2000] m/s");
-  return true;
+  const OptionCheck c(error);
+  return c.InRange("N_p", N_p, 1, 1e6) && c.Positive("sigma_m", sigma_m) &&
+         c.Positive("sigma_w", sigma_w) && c.Positive("sigma_c", sigma_c) &&
+         c.Positive("sigma_axis", sigma_axis) &&
+         c.InRange("sigma_theta_deg", sigma_theta_deg, 0, 90, false, true) &&
+         c.InRange("epsilon", epsilon, 0, 10) && c.NonNegative("r_0", r_0) &&
+         c.InRange("recovery_fraction", recovery_fraction, 0, 1) &&
+         c.NonNegative("box_margin", box_margin) && c.InRange("motion_tries", motion_tries, 1, 1000) &&
+         c.InRange("uniform_tries", uniform_tries, 1, 1e8) &&
+         c.InRange("sigma_tau_ms", sigma_tau_ms, 0, 100, true) &&
+         c.InRange("epsilon_tau", epsilon_tau, 0, 10) &&
+         c.InRange("speed_of_sound", speed_of_sound, 100, 2000);
 }
 
 ParticleFilter::ParticleFilter(const Box3& bounds, std::shared_ptr<const RayCaster> caster,

@@ -7,6 +7,7 @@
 #include <unordered_map>
 
 #include "core/error.h"
+#include "core/option_check.h"
 #include "core/mesh_topology.h"
 
 namespace diffloc {
@@ -31,19 +32,14 @@ Vec3 Wedge::Bisector() const {
 }
 
 bool WedgeOptions::IsValid(std::string* error) const {
-  auto fail = [&](const std::string& why) { return InvalidBecause(error, why); };
-  if (!std::isfinite(theta_W_deg) || theta_W_deg < 0 || theta_W_deg >= 180)
-    return fail("theta_W must be in [0, 180) degrees");
-  if (!std::isfinite(merge_direction_deg) || merge_direction_deg < 0 || merge_direction_deg >= 90)
-    return fail("merge direction tolerance must be in [0, 90) degrees");
-  if (!std::isfinite(merge_normal_deg) || merge_normal_deg < 0 || merge_normal_deg >= 90)
-    return fail("merge normal tolerance must be in [0, 90) degrees");
-  if (!std::isfinite(min_length_m) || min_length_m < 0)
-    return fail("min_length_m must be non-negative");
-  if (!std::isfinite(straightness_m) || straightness_m < 0 ||
-      !std::isfinite(straightness_fraction) || straightness_fraction < 0)
-    return fail("straightness tolerances must be non-negative");
-  return true;
+  // Named as in a localizer parameter file (min_length_m is min_wedge_length_m there).
+  const OptionCheck c(error);
+  return c.InRange("theta_W_deg", theta_W_deg, 0, 180, false, true) &&
+         c.InRange("merge_direction_deg", merge_direction_deg, 0, 90, false, true) &&
+         c.InRange("merge_normal_deg", merge_normal_deg, 0, 90, false, true) &&
+         c.NonNegative("min_wedge_length_m", min_length_m) &&
+         c.NonNegative("straightness_m", straightness_m) &&
+         c.NonNegative("straightness_fraction", straightness_fraction);
 }
 
 namespace {

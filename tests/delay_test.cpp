@@ -5,6 +5,11 @@
 #include <cmath>
 
 #include "core/backward_tracer.h"
+#include "core/localizer.h"
+#include "scenarios/localizer_params.h"
+#include "sim/geometric_front_end.h"
+#include "sim/onset_front_end.h"
+#include "sim/srp_phat.h"
 #include "core/error.h"
 #include "core/odas_reader.h"
 #include "core/particle_filter.h"
@@ -132,6 +137,42 @@ TEST(ParticleFilter, DelayFactorIsFullAtTheSourceAndLowerElsewhere) {
   // The weight multiplies in the factor.
   EXPECT_NEAR(std::log(filter.Weight(b.S, b.trees, {b.burst}) / filter.Weight(b.S, b.trees)),
               filter.DelayLogFactor(b.S, b.trees, {b.burst}), 1e-9);
+}
+
+}  // namespace
+}  // namespace diffloc
+
+namespace diffloc {
+namespace {
+
+// Every options struct is valid as constructed, and a bad value in a parameter file is named as
+// it is written there, with its value (issue 14, item 3).
+TEST(Options, DefaultsAreValidAndMessagesNameTheKeyAndValue) {
+  std::string why;
+  EXPECT_TRUE(TracerOptions{}.IsValid(&why)) << why;
+  EXPECT_TRUE(ParticleFilterOptions{}.IsValid(&why)) << why;
+  EXPECT_TRUE(WedgeOptions{}.IsValid(&why)) << why;
+  EXPECT_TRUE(LocalizerOptions{}.IsValid(&why)) << why;
+  EXPECT_TRUE(OdasReadOptions{}.IsValid(&why)) << why;
+  EXPECT_TRUE(OnsetOptions{}.IsValid(&why)) << why;
+  EXPECT_TRUE(SrpPhatOptions{}.IsValid(&why)) << why;
+  EXPECT_TRUE(GeometricFrontEndOptions{}.IsValid(&why)) << why;
+  for (const auto& [text, message] : std::vector<std::pair<std::string, std::string>>{
+           {"theta_merge_deg: 120", "theta_merge_deg = 120: must be in [0, 90)"},
+           {"sigma_axis: -1", "sigma_axis = -1: must be positive"},
+           {"min_wedge_length_m: -0.1", "min_wedge_length_m = -0.1: must be non-negative"},
+           {"v_th: 0", "v_th = 0: must be in (0, 1]"},
+           {"window_s: 0", "window_s = 0: must be positive"},
+           {"sigma_tau_ms: 0", "sigma_tau_ms = 0: must be in (0, 100]"}}) {
+    LocalizerOptions o;
+    OdasReadOptions odas;
+    try {
+      ParseLocalizerParams(text, "p.yaml", &o, &odas);
+      FAIL() << "accepted " << text;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("p.yaml: " + message), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace
