@@ -1,27 +1,30 @@
+# cli/: the `diffloc` command line (one file per subcommand); eval/: the evaluation
+# (experiments, scoring, arrival classification, suite, sweeps, statistics, figures);
+# micro/: Google Benchmark.
 add_library(diffloc_bench STATIC
-  cli.cpp
-  command_mesh_info.cpp
-  command_paths.cpp
-  command_simulate.cpp
-  command_wedges.cpp
-  command_localize.cpp
-  command_score.cpp
-  command_bench.cpp
-  command_run.cpp
-  command_sweep.cpp
-  command_doa.cpp
-  command_odas_config.cpp
-  command_render.cpp
-  figures.cpp
-  array_spec.cpp
-  arrival_classification.cpp
-  experiment.cpp
-  parallel.cpp
-  statistics.cpp
-  suite.cpp
-  sweep.cpp
-  scoring.cpp
-  mesh_source.cpp
+  cli/cli.cpp
+  cli/command_mesh_info.cpp
+  cli/command_paths.cpp
+  cli/command_simulate.cpp
+  cli/command_wedges.cpp
+  cli/command_localize.cpp
+  cli/command_score.cpp
+  cli/command_bench.cpp
+  cli/command_run.cpp
+  cli/command_sweep.cpp
+  cli/command_doa.cpp
+  cli/command_odas_config.cpp
+  cli/command_render.cpp
+  cli/array_spec.cpp
+  cli/mesh_source.cpp
+  eval/figures.cpp
+  eval/arrival_classification.cpp
+  eval/experiment.cpp
+  eval/parallel.cpp
+  eval/statistics.cpp
+  eval/suite.cpp
+  eval/sweep.cpp
+  eval/scoring.cpp
 )
 add_library(diffloc::bench ALIAS diffloc_bench)
 find_package(Threads REQUIRED)
@@ -29,7 +32,7 @@ target_link_libraries(diffloc_bench
   PUBLIC diffloc::core diffloc::sim diffloc::scenarios diffloc::render Threads::Threads
   PRIVATE CLI11::CLI11 yaml-cpp diffloc::warnings)
 
-add_executable(diffloc main.cpp)
+add_executable(diffloc cli/main.cpp)
 target_link_libraries(diffloc PRIVATE diffloc::bench diffloc::warnings)
 
 if(DIFFLOC_BUILD_BENCHMARKS)

@@ -10,8 +10,8 @@
 #include <array>
 #include <cmath>
 
-#include "bench/experiment.h"
-#include "bench/statistics.h"
+#include "bench/eval/experiment.h"
+#include "bench/eval/statistics.h"
 
 namespace diffloc {
 namespace {

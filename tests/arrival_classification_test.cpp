@@ -1,6 +1,6 @@
 // The bench's measure of what a front end reports during a burst (issue 5), on a hand-made
 // stream whose answer is known.
-#include "bench/arrival_classification.h"
+#include "bench/eval/arrival_classification.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "bench/cli.h"
+#include "bench/cli/cli.h"
 
 #include <gtest/gtest.h>
 

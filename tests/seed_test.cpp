@@ -6,7 +6,7 @@
 
 #include <set>
 
-#include "bench/experiment.h"
+#include "bench/eval/experiment.h"
 
 namespace diffloc {
 namespace {

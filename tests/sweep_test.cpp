@@ -1,6 +1,6 @@
 // The harness's sweeps: the same numbers whatever --jobs, shards that merge into the unsharded
 // table byte for byte, a killed sweep that resumes with every cell once, and clear errors.
-#include "bench/sweep.h"
+#include "bench/eval/sweep.h"
 
 #include <gtest/gtest.h>
 

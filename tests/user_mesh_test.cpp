@@ -5,7 +5,7 @@
 #include <cstring>
 #include <sstream>
 
-#include "bench/cli.h"
+#include "bench/cli/cli.h"
 #include "core/error.h"
 #include "core/mesh_loader.h"
 #include "core/ray_caster.h"

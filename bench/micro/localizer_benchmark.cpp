@@ -1,7 +1,7 @@
 // Google Benchmark: the localizer per 200 ms window of static-clap-nlos (reported, not asserted).
 #include <benchmark/benchmark.h>
 
-#include "bench/experiment.h"
+#include "bench/eval/experiment.h"
 #include "core/localizer.h"
 #include "core/localizer_preset.h"
 #include "core/mesh_loader.h"

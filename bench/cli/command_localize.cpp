@@ -2,7 +2,7 @@
 #include <memory>
 #include <optional>
 
-#include "bench/command.h"
+#include "bench/cli/command.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/localizer.h"

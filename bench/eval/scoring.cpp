@@ -1,4 +1,4 @@
-#include "bench/scoring.h"
+#include "bench/eval/scoring.h"
 
 #include <algorithm>
 #include <cmath>

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "bench/arrival_classification.h"
-#include "bench/experiment.h"
+#include "bench/eval/arrival_classification.h"
+#include "bench/eval/experiment.h"
 
 namespace diffloc {
 

@@ -1,7 +1,7 @@
-#include "bench/cli.h"
+#include "bench/cli/cli.h"
 
-#include "bench/command.h"
-#include "bench/parallel.h"
+#include "bench/cli/command.h"
+#include "bench/eval/parallel.h"
 #include "core/error.h"
 
 namespace diffloc {

@@ -1,4 +1,4 @@
-#include "bench/statistics.h"
+#include "bench/eval/statistics.h"
 
 #include <algorithm>
 #include <cmath>

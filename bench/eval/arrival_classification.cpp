@@ -1,4 +1,4 @@
-#include "bench/arrival_classification.h"
+#include "bench/eval/arrival_classification.h"
 
 #include <algorithm>
 #include <cmath>

@@ -4,10 +4,10 @@
 #include <memory>
 #include <optional>
 
-#include "bench/command.h"
-#include "bench/experiment.h"
-#include "bench/parallel.h"
-#include "bench/statistics.h"
+#include "bench/cli/command.h"
+#include "bench/eval/experiment.h"
+#include "bench/eval/parallel.h"
+#include "bench/eval/statistics.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "scenarios/localizer_params.h"

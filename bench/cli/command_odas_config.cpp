@@ -6,8 +6,8 @@
 #include <memory>
 #include <sstream>
 
-#include "bench/array_spec.h"
-#include "bench/command.h"
+#include "bench/cli/array_spec.h"
+#include "bench/cli/command.h"
 #include "core/atomic_file.h"
 
 namespace diffloc {

@@ -1,4 +1,4 @@
-#include "bench/mesh_source.h"
+#include "bench/cli/mesh_source.h"
 
 #include <cmath>
 #include <cstdio>

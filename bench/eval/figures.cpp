@@ -1,4 +1,4 @@
-#include "bench/figures.h"
+#include "bench/eval/figures.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,9 +6,9 @@
 #include <numbers>
 #include <sstream>
 
-#include "bench/arrival_classification.h"
-#include "bench/experiment.h"
-#include "bench/suite.h"
+#include "bench/eval/arrival_classification.h"
+#include "bench/eval/experiment.h"
+#include "bench/eval/suite.h"
 #include "core/csv.h"
 #include "core/error.h"
 #include "core/localizer_preset.h"

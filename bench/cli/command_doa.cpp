@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <memory>
 
-#include "bench/array_spec.h"
-#include "bench/command.h"
+#include "bench/cli/array_spec.h"
+#include "bench/cli/command.h"
 #include "core/atomic_file.h"
 #include "sim/array_recording.h"
 #include "sim/onset_front_end.h"

@@ -3,10 +3,10 @@
 #include <cstdio>
 #include <memory>
 
-#include "bench/command.h"
-#include "bench/parallel.h"
-#include "bench/statistics.h"
-#include "bench/suite.h"
+#include "bench/cli/command.h"
+#include "bench/eval/parallel.h"
+#include "bench/eval/statistics.h"
+#include "bench/eval/suite.h"
 
 namespace diffloc {
 namespace {

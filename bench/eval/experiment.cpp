@@ -1,10 +1,10 @@
-#include "bench/experiment.h"
+#include "bench/eval/experiment.h"
 
 #include <algorithm>
 #include <chrono>
 #include <map>
 
-#include "bench/statistics.h"
+#include "bench/eval/statistics.h"
 #include "core/mesh_loader.h"
 #include "core/seed.h"
 #include "sim/odas_writer.h"

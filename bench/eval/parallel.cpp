@@ -1,4 +1,4 @@
-#include "bench/parallel.h"
+#include "bench/eval/parallel.h"
 
 #include <unistd.h>
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "bench/scoring.h"
+#include "bench/eval/scoring.h"
 #include "core/localizer.h"
 #include "core/localizer_preset.h"
 #include "core/odas_reader.h"

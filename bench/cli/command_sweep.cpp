@@ -2,9 +2,9 @@
 // (DESIGN §9; bench/sweep.h).
 #include <memory>
 
-#include "bench/command.h"
-#include "bench/parallel.h"
-#include "bench/sweep.h"
+#include "bench/cli/command.h"
+#include "bench/eval/parallel.h"
+#include "bench/eval/sweep.h"
 #include "core/error.h"
 
 namespace diffloc {

@@ -2,8 +2,8 @@
 #include <cstdio>
 #include <memory>
 
-#include "bench/command.h"
-#include "bench/mesh_source.h"
+#include "bench/cli/command.h"
+#include "bench/cli/mesh_source.h"
 #include "core/wedge.h"
 
 namespace diffloc {

@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <memory>
 
-#include "bench/command.h"
-#include "bench/figures.h"
+#include "bench/cli/command.h"
+#include "bench/eval/figures.h"
 #include "core/error.h"
 
 namespace diffloc {

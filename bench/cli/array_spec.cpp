@@ -1,4 +1,4 @@
-#include "bench/array_spec.h"
+#include "bench/cli/array_spec.h"
 
 #include <yaml-cpp/yaml.h>
 

@@ -3,8 +3,8 @@
 #include <memory>
 #include <numbers>
 
-#include "bench/command.h"
-#include "bench/mesh_source.h"
+#include "bench/cli/command.h"
+#include "bench/cli/mesh_source.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/wedge.h"

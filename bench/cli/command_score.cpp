@@ -2,8 +2,8 @@
 #include <cstdio>
 #include <memory>
 
-#include "bench/command.h"
-#include "bench/scoring.h"
+#include "bench/cli/command.h"
+#include "bench/eval/scoring.h"
 
 namespace diffloc {
 namespace {

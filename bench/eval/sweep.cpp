@@ -1,4 +1,4 @@
-#include "bench/sweep.h"
+#include "bench/eval/sweep.h"
 #include "core/text_file.h"
 
 #include <yaml-cpp/yaml.h>
@@ -10,9 +10,9 @@
 #include <set>
 #include <sstream>
 
-#include "bench/experiment.h"
-#include "bench/parallel.h"
-#include "bench/statistics.h"
+#include "bench/eval/experiment.h"
+#include "bench/eval/parallel.h"
+#include "bench/eval/statistics.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "scenarios/localizer_params.h"

@@ -1,4 +1,4 @@
-#include "bench/suite.h"
+#include "bench/eval/suite.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,8 +9,8 @@
 #include <sstream>
 #include <tuple>
 
-#include "bench/parallel.h"
-#include "bench/statistics.h"
+#include "bench/eval/parallel.h"
+#include "bench/eval/statistics.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/odas_reader.h"
