@@ -10,27 +10,37 @@
 
 namespace diffloc {
 
-MonoAudio ReadMonoAudio(const std::filesystem::path& path) {
+SoundFile ReadSoundFile(const std::filesystem::path& path) {
   const std::string name = path.string();
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw InputError(name + ": no such file");
   SF_INFO info{};
   SNDFILE* file = sf_open(name.c_str(), SFM_READ, &info);
   if (!file) throw InputError(name + ": cannot read audio: " + sf_strerror(nullptr));
-  std::vector<double> interleaved(static_cast<std::size_t>(info.frames) *
-                                  std::max(1, info.channels));
-  const sf_count_t read = sf_readf_double(file, interleaved.data(), info.frames);
+  SoundFile out;
+  out.interleaved.resize(static_cast<std::size_t>(info.frames) * std::max(1, info.channels));
+  const sf_count_t read = sf_readf_double(file, out.interleaved.data(), info.frames);
   sf_close(file);
   if (read <= 0 || info.channels < 1 || info.samplerate <= 0)
     throw InputError(name + ": no audio samples");
+  out.channels = info.channels;
+  out.sample_rate = info.samplerate;
+  out.frames = read;
+  out.interleaved.resize(static_cast<std::size_t>(read) * info.channels);
+  return out;
+}
+
+MonoAudio ReadMonoAudio(const std::filesystem::path& path) {
+  const std::string name = path.string();
+  const SoundFile file = ReadSoundFile(path);
   MonoAudio audio;
-  audio.sample_rate = info.samplerate;
-  audio.samples.resize(static_cast<std::size_t>(read));
-  for (sf_count_t i = 0; i < read; ++i) {
+  audio.sample_rate = file.sample_rate;
+  audio.samples.resize(static_cast<std::size_t>(file.frames));
+  for (long long i = 0; i < file.frames; ++i) {
     double sum = 0;
-    for (int c = 0; c < info.channels; ++c)
-      sum += interleaved[static_cast<std::size_t>(i) * info.channels + c];
-    const double v = sum / info.channels;
+    for (int c = 0; c < file.channels; ++c)
+      sum += file.interleaved[static_cast<std::size_t>(i) * file.channels + c];
+    const double v = sum / file.channels;
     if (!std::isfinite(v)) throw InputError(name + ": non-finite sample");
     audio.samples[static_cast<std::size_t>(i)] = v;
   }

@@ -17,6 +17,18 @@ struct MonoAudio {
   int sample_rate = 0;
 };
 
+// Every channel of a sound file as libsndfile reads it: frames of `channels` interleaved samples.
+struct SoundFile {
+  std::vector<double> interleaved;
+  int channels = 0;
+  int sample_rate = 0;
+  long long frames = 0;
+};
+
+// Reads any format libsndfile reads. Throws InputError naming the file for a missing, unreadable
+// or empty file.
+SoundFile ReadSoundFile(const std::filesystem::path& path);
+
 // Reads any format libsndfile reads. Throws InputError naming the file for a missing,
 // unreadable or empty file, or a non-finite sample.
 MonoAudio ReadMonoAudio(const std::filesystem::path& path);

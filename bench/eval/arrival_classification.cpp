@@ -10,32 +10,9 @@ namespace {
 
 enum class Class { kEdge, kSurface, kUnexplained };
 
-// The path nearest to `world_dir` within the tolerance, or null.
-const PropagationPath* Nearest(const Vec3& world_dir, const std::vector<PropagationPath>& paths,
-                               double cos_tolerance) {
-  double best = cos_tolerance;
-  const PropagationPath* nearest = nullptr;
-  for (const PropagationPath& p : paths) {
-    const double c = p.arrival_dir.dot(world_dir);
-    if (c >= best) {
-      best = c;
-      nearest = &p;
-    }
-  }
-  return nearest;
-}
-
 Class Classify(const Vec3& world_dir, const std::vector<PropagationPath>& paths,
                double cos_tolerance) {
-  double best = cos_tolerance;
-  const PropagationPath* nearest = nullptr;
-  for (const PropagationPath& p : paths) {
-    const double c = p.arrival_dir.dot(world_dir);
-    if (c >= best) {
-      best = c;
-      nearest = &p;
-    }
-  }
+  const PropagationPath* nearest = NearestPath(world_dir, paths, cos_tolerance);
   if (!nearest) return Class::kUnexplained;
   return nearest->diffractions > 0 ? Class::kEdge : Class::kSurface;
 }
@@ -47,6 +24,20 @@ double Quantile(std::vector<double> v, double q) {
 }
 
 }  // namespace
+
+const PropagationPath* NearestPath(const Vec3& world_dir, const std::vector<PropagationPath>& paths,
+                                   double cos_tolerance) {
+  double best = cos_tolerance;
+  const PropagationPath* nearest = nullptr;
+  for (const PropagationPath& p : paths) {
+    const double c = p.arrival_dir.dot(world_dir);
+    if (c >= best) {
+      best = c;
+      nearest = &p;
+    }
+  }
+  return nearest;
+}
 
 OnsetClasses ClassifyOnsets(const SimulationResult& simulation,
                             const std::vector<PropagationPath>& paths, double tolerance_deg) {
@@ -70,7 +61,7 @@ OnsetClasses ClassifyOnsets(const SimulationResult& simulation,
       }
     std::vector<const PropagationPath*> matched;
     for (const ObservedDirection& a : onset.arrivals)
-      matched.push_back(Nearest(q * a.direction, paths, cos_tolerance));
+      matched.push_back(NearestPath(q * a.direction, paths, cos_tolerance));
     const PropagationPath* first = matched.front();
     if (!first)
       ++out.first_unexplained;

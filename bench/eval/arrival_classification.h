@@ -45,6 +45,11 @@ struct OnsetClasses {
   double delay_error_median_ms = NAN;
 };
 
+// The path whose arrival direction is nearest to `world_dir` with cosine at least
+// `cos_tolerance`, or null.
+const PropagationPath* NearestPath(const Vec3& world_dir, const std::vector<PropagationPath>& paths,
+                                   double cos_tolerance);
+
 OnsetClasses ClassifyOnsets(const SimulationResult& simulation,
                             const std::vector<PropagationPath>& paths, double tolerance_deg = 10.0);
 

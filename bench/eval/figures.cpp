@@ -298,13 +298,7 @@ Image OnsetFigure(const FigureRequest& r) {
     const auto paths = finder.Find(scenario.source.track.At(t), pose.position);
     for (const ObservedDirection& a : o.arrivals) {
       const Vec3 world = pose.orientation * a.direction;
-      const PropagationPath* best = nullptr;
-      double c = cos_tol;
-      for (const PropagationPath& p : paths)
-        if (p.arrival_dir.dot(world) >= c) {
-          c = p.arrival_dir.dot(world);
-          best = &p;
-        }
+      const PropagationPath* best = NearestPath(world, paths, cos_tol);
       Series& s = !best ? none : best->diffractions > 0 ? edge : surface;
       s.x.push_back(t);
       s.y.push_back(a.delay_ms.value_or(0.0));
