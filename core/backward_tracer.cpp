@@ -26,6 +26,7 @@ BackwardTracer::BackwardTracer(const Mesh& mesh, const TracerOptions& options) :
   if (!options.IsValid(&why)) throw InputError("tracer options: " + why);
   wedges_ = ExtractWedges(mesh, options.wedges);
   index_ = std::make_unique<WedgeIndex>(wedges_);
+  for (const Wedge& w : wedges_) wedge_spheres_.push_back({0.5 * (w.a + w.b), 0.5 * w.Length()});
   caster_ = std::make_shared<const RayCaster>(mesh);
 }
 
@@ -140,6 +141,10 @@ constexpr double kBehindTolerance = 0.1;
 // (measured on partition-clap). 5 cm is five jitter widths.
 constexpr double kEdgeClearance = 0.05;
 
+// Rounding margin of the bounding-sphere pre-test in Diffractions (m): it may only reject what
+// the exact test would.
+constexpr double kSphereSlack = 1e-9;
+
 
 }  // namespace
 
@@ -157,6 +162,14 @@ std::vector<DiffractionPoint> BackwardTracer::Diffractions(const Vec3& q, const 
   box.extend(box.min() - Vec3::Constant(pad)).extend(box.max() + Vec3::Constant(pad));
   for (int w : index_->Query(box)) {
     if (w == exclude) continue;
+    // Necessary conditions on every point of the edge, from its bounding sphere (centre c,
+    // radius h): in front of q, not beyond the segment's end, inside the cone. Rejecting here
+    // changes nothing but the cost (most wedges of a scan fail it).
+    const auto& [c, h] = wedge_spheres_[w];
+    const Vec3 r = c - q;
+    const double along = d.dot(r);
+    if (along + h <= 0 || along - h > t + kBehindTolerance + kSphereSlack) continue;
+    if ((r - along * d).norm() - h > (along + h) * tan_max + kSphereSlack) continue;
     const Wedge& wedge = wedges_[w];
     if ((wedge.ClosestPoint(q) - q).norm() < kEdgeClearance) continue;  // starts at this edge
     double s = 0, u = 0;

@@ -137,6 +137,8 @@ class BackwardTracer {
 
   TracerOptions options_;
   std::vector<Wedge> wedges_;
+  // Each wedge's midpoint and half length: a bounding sphere for the cheap cone test.
+  std::vector<std::pair<Vec3, double>> wedge_spheres_;
   std::unique_ptr<WedgeIndex> index_;
   std::shared_ptr<const RayCaster> caster_;
 };

@@ -32,14 +32,17 @@ Vec3 Wedge::Bisector() const {
 }
 
 bool WedgeOptions::IsValid(std::string* error) const {
-  // Named as in a localizer parameter file (min_length_m is min_wedge_length_m there).
+  // Named as in a localizer parameter file (min_length_m is min_wedge_length_m there, merge_gap_m
+  // wedge_merge_gap_m, merge_collinear_deg wedge_merge_collinear_deg).
   const OptionCheck c(error);
   return c.InRange("theta_W_deg", theta_W_deg, 0, 180, false, true) &&
          c.InRange("merge_direction_deg", merge_direction_deg, 0, 90, false, true) &&
          c.InRange("merge_normal_deg", merge_normal_deg, 0, 90, false, true) &&
          c.NonNegative("min_wedge_length_m", min_length_m) &&
          c.NonNegative("straightness_m", straightness_m) &&
-         c.NonNegative("straightness_fraction", straightness_fraction);
+         c.NonNegative("straightness_fraction", straightness_fraction) &&
+         c.NonNegative("wedge_merge_gap_m", merge_gap_m) &&
+         c.InRange("wedge_merge_collinear_deg", merge_collinear_deg, 0, 90, false, true);
 }
 
 namespace {
@@ -80,6 +83,136 @@ void SetFrame(Wedge* w, const Vec3& e_z, const Vec3& n1_raw, const Vec3& n2_raw)
 
 // Relabel a piece so that its faces are swapped (which reverses e).
 Piece Swapped(const Piece& p) { return {p.v1, p.v0, p.face2, p.face1, -p.e, p.n2, p.n1, p.length}; }
+
+// The least-squares line through a chain's vertices: its mean, unit axis (along the first
+// piece's e), extent [s_min, s_max] along the axis from the mean and the mesh vertices there,
+// the largest distance of a vertex from the line, and the area-weighted face normals (sums, not
+// unit).
+struct ChainLine {
+  Vec3 mean = Vec3::Zero(), axis = Vec3::UnitZ(), n1 = Vec3::Zero(), n2 = Vec3::Zero();
+  double s_min = 0, s_max = 0, max_off = 0;
+  int end_a = -1, end_b = -1;
+
+  Vec3 End(int k) const { return mean + (k == 0 ? s_min : s_max) * axis; }
+  // Every vertex within straightness_m + straightness_fraction × length of the line.
+  bool IsStraight(const WedgeOptions& o) const {
+    return max_off <= o.straightness_m + o.straightness_fraction * (s_max - s_min);
+  }
+};
+
+ChainLine FitChainLine(const Mesh& mesh, const std::vector<Piece>& chain) {
+  ChainLine line;
+  for (const Piece& p : chain)
+    for (int v : {p.v0, p.v1}) line.mean += mesh.vertices[v];
+  line.mean /= static_cast<double>(2 * chain.size());
+  line.axis = chain.front().e;
+  if (chain.size() > 1) {
+    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+    for (const Piece& p : chain)
+      for (int v : {p.v0, p.v1})
+        cov += (mesh.vertices[v] - line.mean) * (mesh.vertices[v] - line.mean).transpose();
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(cov);
+    line.axis = solver.eigenvectors().col(2);
+    if (line.axis.dot(chain.front().e) < 0) line.axis = -line.axis;
+  }
+  line.end_a = line.end_b = chain.front().v0;
+  for (const Piece& p : chain) {
+    for (int v : {p.v0, p.v1}) {
+      const Vec3 r = mesh.vertices[v] - line.mean;
+      const double s = r.dot(line.axis);
+      line.max_off = std::max(line.max_off, (r - s * line.axis).norm());
+      if (s <= line.s_min) line.s_min = s, line.end_a = v;
+      if (s >= line.s_max) line.s_max = s, line.end_b = v;
+    }
+    line.n1 += mesh.Area(p.face1) * p.n1;
+    line.n2 += mesh.Area(p.face2) * p.n2;
+  }
+  return line;
+}
+
+// Joins chains that continue one another across the triangulation without sharing a vertex (a
+// scan's edge broken by a hole, a non-manifold or a flat piece): lines within
+// merge_collinear_deg, each one's ends within straightness_m of the other's line, a gap along
+// the line of at most merge_gap_m, face normals within merge_normal_deg. A joined group that is
+// not straight keeps its chains apart. Chains keep their order of first appearance.
+std::vector<std::vector<Piece>> MergeCollinearChains(const Mesh& mesh,
+                                                     std::vector<std::vector<Piece>> chains,
+                                                     const WedgeOptions& options) {
+  std::vector<ChainLine> lines;
+  for (const auto& chain : chains) lines.push_back(FitChainLine(mesh, chain));
+  const double cos_line = std::cos(options.merge_collinear_deg * kDeg);
+  const double cos_normal = std::cos(options.merge_normal_deg * kDeg);
+  auto end = [&](int i, int k) { return lines[i].End(k); };
+  auto off_line = [&](int i, const Vec3& p) {
+    const Vec3 r = p - lines[i].mean;
+    return (r - r.dot(lines[i].axis) * lines[i].axis).norm();
+  };
+  // Sweep over the chains' x extents so that only chains within the gap of each other are
+  // compared.
+  std::vector<int> order(chains.size());
+  std::vector<std::pair<double, double>> x_range(chains.size());
+  for (std::size_t i = 0; i < chains.size(); ++i) {
+    order[i] = static_cast<int>(i);
+    const double x0 = end(i, 0).x(), x1 = end(i, 1).x();
+    x_range[i] = {std::min(x0, x1), std::max(x0, x1)};
+  }
+  std::sort(order.begin(), order.end(),
+            [&](int a, int b) { return x_range[a].first < x_range[b].first; });
+  std::vector<int> parent(chains.size());
+  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = static_cast<int>(i);
+  auto find = [&](int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  for (std::size_t oi = 0; oi < order.size(); ++oi) {
+    const int i = order[oi];
+    for (std::size_t oj = oi + 1; oj < order.size(); ++oj) {
+      const int j = order[oj];
+      if (x_range[j].first > x_range[i].second + options.merge_gap_m) break;
+      const ChainLine& a = lines[i];
+      const ChainLine& b = lines[j];
+      const double along = a.axis.dot(b.axis);
+      if (std::abs(along) < cos_line) continue;
+      // b's normals in a's labelling (a reversed line swaps its faces).
+      const Vec3 b1 = (along > 0 ? b.n1 : b.n2).normalized();
+      const Vec3 b2 = (along > 0 ? b.n2 : b.n1).normalized();
+      if (a.n1.normalized().dot(b1) < cos_normal || a.n2.normalized().dot(b2) < cos_normal)
+        continue;
+      const double tol = options.straightness_m;
+      if (off_line(i, end(j, 0)) > tol || off_line(i, end(j, 1)) > tol ||
+          off_line(j, end(i, 0)) > tol || off_line(j, end(i, 1)) > tol)
+        continue;
+      const double s0 = (end(j, 0) - a.mean).dot(a.axis), s1 = (end(j, 1) - a.mean).dot(a.axis);
+      const double gap =
+          std::max({0.0, std::min(s0, s1) - a.s_max, a.s_min - std::max(s0, s1)});
+      if (gap > options.merge_gap_m) continue;
+      const int ra = find(i), rb = find(j);
+      if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb);
+    }
+  }
+  std::vector<std::vector<int>> groups(chains.size());
+  for (std::size_t i = 0; i < chains.size(); ++i)
+    groups[find(static_cast<int>(i))].push_back(static_cast<int>(i));
+  std::vector<std::vector<Piece>> out;
+  for (std::size_t i = 0; i < chains.size(); ++i) {
+    const std::vector<int>& group = groups[i];
+    if (group.empty()) continue;
+    if (group.size() == 1) {
+      out.push_back(std::move(chains[i]));
+      continue;
+    }
+    std::vector<Piece> joined;
+    for (int k : group)
+      for (const Piece& p : chains[k])
+        joined.push_back(p.e.dot(chains[i].front().e) < 0 ? Swapped(p) : p);
+    if (FitChainLine(mesh, joined).IsStraight(options)) {
+      out.push_back(std::move(joined));
+    } else {
+      for (int k : group) out.push_back(std::move(chains[k]));
+    }
+  }
+  return out;
+}
 
 }  // namespace
 
@@ -166,76 +299,28 @@ std::vector<Wedge> ExtractWedges(const Mesh& mesh, const WedgeOptions& options) 
   // A chain that is not straight (a gradually turning rim) falls back to its single pieces.
   std::vector<std::vector<Piece>> straight;
   for (std::vector<Piece>& chain : chains) {
-    if (chain.size() > 1) {
-      Vec3 mean = Vec3::Zero();
-      for (const Piece& p : chain) mean += mesh.vertices[p.v0] + mesh.vertices[p.v1];
-      mean /= 2.0 * chain.size();
-      Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-      for (const Piece& p : chain)
-        for (int v : {p.v0, p.v1})
-          cov += (mesh.vertices[v] - mean) * (mesh.vertices[v] - mean).transpose();
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(cov);
-      const Vec3 axis = solver.eigenvectors().col(2);
-      double max_off = 0, s_min = 0, s_max = 0;
-      for (const Piece& p : chain)
-        for (int v : {p.v0, p.v1}) {
-          const Vec3 r = mesh.vertices[v] - mean;
-          max_off = std::max(max_off, (r - r.dot(axis) * axis).norm());
-          s_min = std::min(s_min, r.dot(axis));
-          s_max = std::max(s_max, r.dot(axis));
-        }
-      if (max_off > options.straightness_m + options.straightness_fraction * (s_max - s_min)) {
-        for (const Piece& p : chain) straight.push_back({p});
-        continue;
-      }
+    if (chain.size() > 1 && !FitChainLine(mesh, chain).IsStraight(options)) {
+      for (const Piece& p : chain) straight.push_back({p});
+      continue;
     }
     straight.push_back(std::move(chain));
   }
+
+  if (options.merge_gap_m > 0) straight = MergeCollinearChains(mesh, straight, options);
 
   std::vector<Wedge> wedges;
   std::vector<std::array<int, 2>> end_vertices;   // mesh vertex at each wedge's a and b
   std::vector<std::array<Vec3, 2>> face_normals;  // area-weighted n1, n2 before orthogonalising
   for (const std::vector<Piece>& chain : straight) {
-    const Piece& first = chain.front();
     // 3. One wedge per chain: least-squares line through the chain's vertices, area-weighted
     // face normals.
-    std::vector<Vec3> points;
-    std::vector<int> point_ids;
-    for (const Piece& p : chain) {
-      for (int v : {p.v0, p.v1}) {
-        points.push_back(mesh.vertices[v]);
-        point_ids.push_back(v);
-      }
-    }
-    Vec3 mean = Vec3::Zero();
-    for (const Vec3& p : points) mean += p;
-    mean /= static_cast<double>(points.size());
-    Vec3 e_z = first.e;
-    if (chain.size() > 1) {
-      Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-      for (const Vec3& p : points) cov += (p - mean) * (p - mean).transpose();
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(cov);
-      e_z = solver.eigenvectors().col(2);
-      if (e_z.dot(first.e) < 0) e_z = -e_z;
-    }
-    Vec3 n1 = Vec3::Zero(), n2 = Vec3::Zero();
-    for (const Piece& p : chain) {
-      n1 += mesh.Area(p.face1) * p.n1;
-      n2 += mesh.Area(p.face2) * p.n2;
-    }
+    const ChainLine line = FitChainLine(mesh, chain);
     Wedge w;
-    double s_min = 0, s_max = 0;
-    int end_a = point_ids[0], end_b = point_ids[0];
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      const double s = (points[i] - mean).dot(e_z);
-      if (s <= s_min) s_min = s, end_a = point_ids[i];
-      if (s >= s_max) s_max = s, end_b = point_ids[i];
-    }
-    end_vertices.push_back({end_a, end_b});
-    w.a = mean + s_min * e_z;
-    w.b = mean + s_max * e_z;
-    SetFrame(&w, e_z, n1, n2);
-    face_normals.push_back({n1, n2});
+    end_vertices.push_back({line.end_a, line.end_b});
+    w.a = line.End(0);
+    w.b = line.End(1);
+    SetFrame(&w, line.axis, line.n1, line.n2);
+    face_normals.push_back({line.n1, line.n2});
     w.num_pieces = static_cast<int>(chain.size());
     wedges.push_back(w);
   }

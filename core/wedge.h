@@ -58,6 +58,12 @@ struct WedgeOptions {
   // makes thousands of them: on the copyroom scan 6,189 wedges become 698, and a window of
   // static-clap-nlos traces in 2.7 ms instead of 36 ms. No built-in room has a shorter wedge.
   double min_length_m = 0.1;
+  // Chains that continue one another without sharing a vertex (a scan's edge broken by holes,
+  // non-manifold or flat pieces) join when their lines agree within merge_collinear_deg, each
+  // one's ends lie within straightness_m of the other's line, the gap between them along the line
+  // is at most merge_gap_m and their face normals agree within merge_normal_deg. 0 turns it off.
+  double merge_gap_m = 0.1;
+  double merge_collinear_deg = 10.0;
 
   bool IsValid(std::string* error) const;
 };

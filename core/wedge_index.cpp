@@ -39,12 +39,17 @@ std::vector<int> WedgeIndex::Query(const Box3& box) const {
   // Boxes that miss the wedges' bounds entirely find nothing.
   const Box3 grown(bounds_.min() - Vec3::Constant(1e-9), bounds_.max() + Vec3::Constant(1e-9));
   if (!grown.intersects(box)) return out;
-  if (num_wedges_ <= kDirectScanMax) {
+  const Eigen::Vector3i lo = Cell(box.min()), hi = Cell(box.max());
+  // A box over many cells lists most wedges several times: scanning every wedge's box once is
+  // cheaper than gathering, sorting and de-duplicating the cells' lists (a room-sized box of a
+  // ray crossing a scan), and gives the same answer.
+  const long long cells = static_cast<long long>(hi.x() - lo.x() + 1) * (hi.y() - lo.y() + 1) *
+                          (hi.z() - lo.z() + 1);
+  if (num_wedges_ <= kDirectScanMax || cells * kDirectScanCellFraction >= dims_.prod()) {
     for (std::size_t i = 0; i < num_wedges_; ++i)
       if (wedge_boxes_[i].intersects(box)) out.push_back(static_cast<int>(i));
     return out;
   }
-  const Eigen::Vector3i lo = Cell(box.min()), hi = Cell(box.max());
   for (int x = lo.x(); x <= hi.x(); ++x)
     for (int y = lo.y(); y <= hi.y(); ++y)
       for (int z = lo.z(); z <= hi.z(); ++z) {

@@ -15,10 +15,13 @@ class WedgeIndex {
   explicit WedgeIndex(const std::vector<Wedge>& wedges, double cell_m = 0.5);
 
   // Indices of the wedges whose own bounding boxes meet the box, each once, in increasing order.
-  // Meshes with few wedges (a box room has 8) are scanned directly; larger ones through the grid.
+  // Meshes with few wedges (a box room has 8) and boxes over much of the grid are scanned
+  // directly; the rest through the grid.
   std::vector<int> Query(const Box3& box) const;
 
   static constexpr std::size_t kDirectScanMax = 64;
+  // Boxes over at least 1/kDirectScanCellFraction of the grid's cells are scanned directly too.
+  static constexpr long long kDirectScanCellFraction = 8;
   std::size_t size() const { return num_wedges_; }
 
  private:

@@ -72,6 +72,8 @@ const std::vector<std::pair<std::string, Reader>>& KeyTable() {
       {"max_rays", DIFFLOC_FIELD(int, o->tracer.max_rays)},
       {"theta_W_deg", DIFFLOC_FIELD(double, o->tracer.wedges.theta_W_deg)},
       {"min_wedge_length_m", DIFFLOC_FIELD(double, o->tracer.wedges.min_length_m)},
+      {"wedge_merge_gap_m", DIFFLOC_FIELD(double, o->tracer.wedges.merge_gap_m)},
+      {"wedge_merge_collinear_deg", DIFFLOC_FIELD(double, o->tracer.wedges.merge_collinear_deg)},
       {"keller_cone",
        [](YamlMap& m, const std::string& key, LocalizerOptions* o, OdasReadOptions*) {
          o->tracer.keller_cone = m.Boolean(key, o->tracer.keller_cone);

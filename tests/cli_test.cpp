@@ -421,12 +421,25 @@ TEST(Cli, RenderChecksItsInputAndWritesThePng) {
 
 // The configuration for the 0.3 m cube equals the committed reference, regenerated with
 // `build/release/bench/diffloc odas-config --array cube > tests/data/odas_cube_0.3.cfg`; a mics file
-// gives its positions in channel order.
+// gives its positions in channel order. The reference is one the real odaslive runs
+// (scripts/odas_check.sh: introlab/odas bcb8454 on static-clap-nlos-srp's audio). odaslive refuses
+// a sink whose interface is a blackhole unless its format is "undefined" (src/sink/snk_*.c) — the
+// first version of this file said "json" there and odaslive exited at once.
 TEST(Cli, OdasConfigMatchesTheReference) {
   const CliResult r = RunDiffloc({"odas-config", "--array", "cube"});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.out, ReadTextFile(std::filesystem::path(DIFFLOC_SOURCE_DIR) / "tests" / "data" /
                                 "odas_cube_0.3.cfg"));
+  for (std::size_t at = r.out.find("type = \"blackhole\""); at != std::string::npos;
+       at = r.out.find("type = \"blackhole\"", at + 1)) {
+    const std::size_t line = r.out.rfind('\n', at) + 1;
+    const std::string sink = r.out.substr(line, r.out.find('\n', at) - line);
+    const bool hops_sink = sink.find("nBits") != std::string::npos;  // sss: format implied
+    EXPECT_TRUE(hops_sink || sink.find("format = \"undefined\"") != std::string::npos) << sink;
+  }
+  EXPECT_NE(r.out.find("potential: { format = \"json\"; interface: { type = \"file\"; path = "
+                       "\"ssl.json\"; }; };"),
+            std::string::npos);
   const testing::TempDir dir;
   testing::WriteText(dir / "mics.yaml", "microphones: [[0.1, 0, 0], [-0.1, 0, 0], [0, 0.1, 0.05]]\n");
   const CliResult m = RunDiffloc({"odas-config", "--mics", (dir / "mics.yaml").string()});

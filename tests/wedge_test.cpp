@@ -135,6 +135,34 @@ TEST(Wedges, RidgeAngleGivesThetaWAndN) {
   EXPECT_TRUE(ExtractWedges(inverted).empty());
 }
 
+// Two boxes end to end with a 4 cm gap: their top edges along x are one line broken across the
+// triangulation (no shared vertex) and join into one 2.04 m wedge each side; the vertical edges
+// facing each other across the gap are parallel and 4 cm apart but their faces look opposite
+// ways, so they stay apart. With the join off, or a gap wider than merge_gap_m, all 16 remain.
+TEST(Wedges, CollinearEdgesJoinAcrossASmallGap) {
+  auto room_with_gap = [](double gap) {
+    BoxRoom room = PaperRoom();
+    room.obstacles = {{{2.0, 3.5}, {1.0, 0.8, 1.0}, "furniture"},
+                      {{3.0 + gap, 3.5}, {1.0, 0.8, 1.0}, "furniture"}};
+    return BuildRoomMesh(room);
+  };
+  const std::vector<Wedge> joined = ExtractWedges(room_with_gap(0.04));
+  ASSERT_EQ(joined.size(), 14u);
+  int long_top = 0;
+  for (const Wedge& w : joined)
+    if (std::abs(w.Length() - 2.04) < 1e-9) {
+      ++long_top;
+      EXPECT_NEAR(std::abs(w.e_z.x()), 1.0, 1e-12);
+      EXPECT_NEAR(w.a.z(), 1.0, 1e-12);
+      EXPECT_NEAR(w.n, 1.5, 1e-12);
+    }
+  EXPECT_EQ(long_top, 2);
+  WedgeOptions off;
+  off.merge_gap_m = 0;
+  EXPECT_EQ(ExtractWedges(room_with_gap(0.04), off).size(), 16u);
+  EXPECT_EQ(ExtractWedges(room_with_gap(0.3)).size(), 16u);
+}
+
 TEST(Wedges, InvalidOptionsThrow) {
   WedgeOptions options;
   options.theta_W_deg = -1;

@@ -65,7 +65,7 @@ std::string OdasConfig(const MicArray& array, const OdasConfigArgs& args) {
     << "  particle: { nParticles = 1000; st_alpha = 2.0; st_beta = 0.04; st_ratio = 0.5;"
     << " ve_alpha = 0.05; ve_beta = 0.2; ve_ratio = 0.3; ac_alpha = 0.5; ac_beta = 0.2;"
     << " ac_ratio = 0.2; Nmin = 0.7; };\n  target: ();\n"
-    << "  tracked: { format = \"json\"; interface: { type = \"blackhole\"; }; };\n};\n\n"
+    << "  tracked: { format = \"undefined\"; interface: { type = \"blackhole\"; }; };\n};\n\n"
     << "sss: {\n  mode_sep = \"dds\";\n  mode_pf = \"ss\";\n  gain_sep = 1.0;\n  gain_pf = 10.0;\n"
     << "  dds: {};\n  dgss: { mu = 0.01; lambda = 0.5; };\n  dmvdr: {};\n"
     << "  ms: { alphaPmin = 0.07; eta = 0.5; alphaZ = 0.8; thetaWin = 0.3; alphaWin = 0.3;"
@@ -76,7 +76,7 @@ std::string OdasConfig(const MicArray& array, const OdasConfigArgs& args) {
     << " interface: { type = \"blackhole\"; }; };\n};\n\n"
     << "classify: {\n  frameSize = 1024;\n  winSize = 3;\n  tauMin = 32;\n  tauMax = 200;\n"
     << "  deltaTauMax = 7;\n  alpha = 0.3;\n  gamma = 0.05;\n  phiMin = 0.15;\n  r0 = 0.2;\n"
-    << "  category: { format = \"json\"; interface: { type = \"blackhole\"; }; };\n};\n";
+    << "  category: { format = \"undefined\"; interface: { type = \"blackhole\"; }; };\n};\n";
   return c.str();
 }
 

@@ -1,6 +1,8 @@
 // Google Benchmark: the localizer per 200 ms window of static-clap-nlos (reported, not asserted).
 #include <benchmark/benchmark.h>
 
+#include <filesystem>
+
 #include "bench/eval/experiment.h"
 #include "core/localizer.h"
 #include "core/localizer_preset.h"
@@ -58,6 +60,31 @@ void BM_TracePerWindow(benchmark::State& state) {
   state.counters["diffraction"] = static_cast<double>(counts.diffraction) / traced;
 }
 BENCHMARK(BM_TracePerWindow)->Arg(0)->Arg(5)->Unit(benchmark::kMicrosecond);
+
+// The same windows traced (N_d = 5) in the real copyroom scan from (0.5, 0.2, 0.3) — the cost of
+// a noisy scan's wedges (issue 13, item 8) beside BM_TracePerWindow/5 in the paper room.
+void BM_TracePerWindow_CopyroomScan(benchmark::State& state) {
+  const auto path = std::filesystem::path(DIFFLOC_SHARED_DATA) / "copyroom_c2000_opt.ply";
+  if (!std::filesystem::exists(path)) {
+    state.SkipWithError(("missing " + path.string()).c_str());
+    return;
+  }
+  const Windows& w = ClapWindows();
+  const Vec3 array(0.5, 0.2, 0.3);
+  MeshLoadOptions load;
+  load.orientation.interior_point = array;
+  const Mesh mesh = LoadMesh(path, load);
+  const BackwardTracer tracer(mesh, {});
+  TraceCounts counts;
+  std::size_t i = 0, traced = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(tracer.Trace(array, w.windows[i++ % w.windows.size()], &counts));
+    ++traced;
+  }
+  state.counters["wedges"] = static_cast<double>(tracer.wedges().size());
+  state.counters["diffraction"] = static_cast<double>(counts.diffraction) / traced;
+}
+BENCHMARK(BM_TracePerWindow_CopyroomScan)->Unit(benchmark::kMicrosecond);
 
 void BM_FilterPerWindow(benchmark::State& state) {
   const Windows& w = ClapWindows();
