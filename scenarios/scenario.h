@@ -62,6 +62,13 @@ struct SignalFrontEndSpec {
   std::optional<double> snr_db;
 };
 
+// Which front end turns the sound field into directions (DESIGN §6): the geometric one (paths
+// to directions with a DoA error model) or the signal-level one (audio and SRP-PHAT).
+enum class FrontEndKind { kGeometric, kSrpPhat };
+
+// "geometric" or "srp-phat", as the scenario YAML's frontend.kind says it.
+const char* FrontEndName(FrontEndKind kind);
+
 struct Scenario {
   std::string name;
   std::string description;
@@ -79,7 +86,7 @@ struct Scenario {
   SourceSpec source;
   RobotSpec robot;
   SimulationSpec simulation;
-  std::string frontend = "geometric";  // or "srp-phat"
+  FrontEndKind frontend = FrontEndKind::kGeometric;
   GeometricFrontEndOptions geometric;
   SignalFrontEndSpec signal;
 

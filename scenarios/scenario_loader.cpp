@@ -18,6 +18,10 @@ namespace diffloc {
 // Defined in the generated builtin_scenarios.cpp (scenarios/builtin/*.yaml).
 const std::vector<std::pair<std::string, std::string>>& BuiltinScenarioFiles();
 
+const char* FrontEndName(FrontEndKind kind) {
+  return kind == FrontEndKind::kSrpPhat ? "srp-phat" : "geometric";
+}
+
 double Scenario::SpeedOfSound() const { return diffloc::SpeedOfSound(simulation.temperature_c); }
 
 PathOptions Scenario::MakePathOptions() const {
@@ -210,12 +214,20 @@ Scenario ParseScenario(const std::string& text, const std::string& origin,
     sim.Require(spec.path_update_s > 0, "path_update_s", "must be positive");
     sim.Finish();
   }
+  // The front end's kind by its YAML name (the choices are checked by the reader).
+  auto read_kind = [&](YamlMap& map, const std::string& key) {
+    const std::string name = map.String(key, FrontEndName(s.frontend),
+                                        {FrontEndName(FrontEndKind::kGeometric),
+                                         FrontEndName(FrontEndKind::kSrpPhat)});
+    return name == FrontEndName(FrontEndKind::kSrpPhat) ? FrontEndKind::kSrpPhat
+                                                        : FrontEndKind::kGeometric;
+  };
   if (top.IsScalar("frontend")) {
-    s.frontend = top.String("frontend", s.frontend, {"geometric", "srp-phat"});
+    s.frontend = read_kind(top, "frontend");
   } else {
     YamlMap fe = top.Map("frontend");
-    s.frontend = fe.String("kind", s.frontend, {"geometric", "srp-phat"});
-    const bool geometric = s.frontend == "geometric";
+    s.frontend = read_kind(fe, "kind");
+    const bool geometric = s.frontend == FrontEndKind::kGeometric;
     GeometricFrontEndOptions& g = s.geometric;
     g.hop_s = fe.Number("hop_s", g.hop_s);
     g.max_directions = fe.Integer("max_directions", g.max_directions);
@@ -332,7 +344,7 @@ Scenario ParseScenario(const std::string& text, const std::string& origin,
     sig.srp.max_directions = s.geometric.max_directions;
     sig.audio.speed_of_sound = sig.srp.speed_of_sound = s.SpeedOfSound();
     std::string why;
-    if (s.frontend == "srp-phat" && !sig.srp.IsValid(&why))
+    if (s.frontend == FrontEndKind::kSrpPhat && !sig.srp.IsValid(&why))
       throw InputError(s.file.string() + ": frontend.srp: " + why);
   }
   top.Finish();
@@ -479,10 +491,10 @@ std::string ScenarioToYaml(const Scenario& s) {
       << YAML::Key << "path_update_s" << YAML::Value << sim.path_update_s << YAML::EndMap;
   const GeometricFrontEndOptions& g = s.geometric;
   out << YAML::Key << "frontend" << YAML::Value << YAML::BeginMap << YAML::Key << "kind"
-      << YAML::Value << s.frontend << YAML::Key << "hop_s" << YAML::Value << g.hop_s << YAML::Key
+      << YAML::Value << FrontEndName(s.frontend) << YAML::Key << "hop_s" << YAML::Value << g.hop_s << YAML::Key
       << "max_directions" << YAML::Value << g.max_directions << YAML::Key << "noise_level_db"
       << YAML::Value << g.noise_level_db;
-  if (s.frontend == "geometric") {
+  if (s.frontend == FrontEndKind::kGeometric) {
     out << YAML::Key << "snr_threshold_db" << YAML::Value << g.snr_threshold_db << YAML::Key
         << "array_aperture_m" << YAML::Value << g.array_aperture_m << YAML::Key << "spread_fraction"
         << YAML::Value << g.spread_fraction << YAML::Key << "max_spread_deg" << YAML::Value

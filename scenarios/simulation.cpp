@@ -20,15 +20,15 @@
 
 namespace diffloc {
 
-RobotPose RobotPoseAt(const Scenario& scenario, double t) {
-  RobotPose pose;
-  pose.t = t;
-  pose.position = scenario.robot.track.At(t);
+TimedPose RobotPoseAt(const Scenario& scenario, double t) {
+  TimedPose timed;
+  timed.t = t;
+  timed.pose.position = scenario.robot.track.At(t);
   if (!scenario.robot.track.IsStatic()) {
     const Vec3 h = scenario.robot.track.Heading(t);
-    pose.orientation = Eigen::AngleAxisd(std::atan2(h.y(), h.x()), Vec3::UnitZ());
+    timed.pose.orientation = Eigen::AngleAxisd(std::atan2(h.y(), h.x()), Vec3::UnitZ());
   }
-  return pose;
+  return timed;
 }
 
 namespace {
@@ -45,13 +45,13 @@ SourceModel MakeSource(const Scenario& scenario, bool need_waveform) {
   if (scenario.source.signal == "wav") {
     MonoAudio audio = ReadMonoAudio(scenario.source.wav);  // read once, for both uses
     const WavAnalysis wav = AnalyzeAudio(audio, scenario.source.wav.string());
-    m.signal = {"wav", wav.profile_db, 0.0};
+    m.signal = {"wav", wav.profile_db, 0.0, SignalKind::kRecording};
     m.activity.emplace(wav.active, wav.duration_s, scenario.duration_s);
     if (need_waveform) m.recording = std::move(audio);
   } else {
     if (!FindSignalClass(scenario.source.signal, &m.signal))
       throw InputError(scenario.file.string() + ": source.signal: unknown signal class");
-    m.activity.emplace(scenario.source.signal, scenario.duration_s, scenario.source.activity,
+    m.activity.emplace(m.signal.kind, scenario.duration_s, scenario.source.activity,
                        DeriveSeed(scenario.seed, SeedStream::kActivity));
   }
   if (scenario.source.level_db) m.signal.level_db = *scenario.source.level_db;
@@ -79,7 +79,7 @@ void SimulateGeometric(const Scenario& scenario, const SourceModel& source,
     const double t = h * hop;
     const bool active = source.activity->Active(t);
     const Vec3 position = scenario.source.track.At(t);
-    const RobotPose pose = RobotPoseAt(scenario, t);
+    const Pose pose = RobotPoseAt(scenario, t).pose;
     if (active &&
         (!have_paths || (moving && t - paths_time >= scenario.simulation.path_update_s))) {
       paths = finder.Find(position, pose.position);
@@ -105,11 +105,16 @@ std::vector<double> SourceWaveform(const Scenario& scenario, const SourceModel& 
       throw InputError(scenario.source.wav.string() + ": the recording is silent");
     return x;
   }
-  if (source.signal.name == "clap")
-    return ClapWaveform(activity, source.signal, scenario.duration_s, fs,
-                        DeriveSeed(scenario.seed, SeedStream::kWaveform));
-  return SpeechWaveform(activity, source.signal, scenario.duration_s, fs,
-                        DeriveSeed(scenario.seed, SeedStream::kWaveform));
+  const std::uint64_t seed = DeriveSeed(scenario.seed, SeedStream::kWaveform);
+  switch (source.signal.kind) {
+    case SignalKind::kClap:
+      return ClapWaveform(activity, source.signal, scenario.duration_s, fs, seed);
+    case SignalKind::kSpeechMale:
+      return SpeechWaveform(activity, source.signal, scenario.duration_s, fs, seed);
+    case SignalKind::kRecording:
+      break;
+  }
+  throw InputError(scenario.file.string() + ": source.signal: a recording without its audio");
 }
 
 ArrayRecording Synthesize(const Scenario& scenario, const Mesh& true_mesh,
@@ -129,7 +134,7 @@ ArrayRecording Synthesize(const Scenario& scenario, const Mesh& true_mesh,
   const double update = scenario.simulation.path_update_s;
   const ImpulseResponseAt ir_at = [&](double t) {
     if (!ir || (moving && t - ir_time >= update - 1e-9)) {
-      const RobotPose pose = RobotPoseAt(scenario, t);
+      const Pose pose = RobotPoseAt(scenario, t).pose;
       const std::vector<PropagationPath> paths =
           finder.Find(scenario.source.track.At(t), pose.position);
       ir = std::make_shared<const ArrayImpulseResponse>(responder(paths, pose.orientation));
@@ -200,7 +205,7 @@ ArrayRecording SynthesizeRecording(const Scenario& scenario, const Mesh& true_me
 
 SimulationResult Simulate(const Scenario& scenario, const Mesh& true_mesh) {
   ValidateScenarioGeometry(scenario, true_mesh);
-  const bool signal_level = scenario.frontend == "srp-phat";
+  const bool signal_level = scenario.frontend == FrontEndKind::kSrpPhat;
   const SourceModel source = MakeSource(scenario, signal_level);
   const PathFinder finder(true_mesh, scenario.MakePathOptions());
   SimulationResult result;
@@ -215,7 +220,7 @@ SimulationResult Simulate(const Scenario& scenario, const Mesh& true_mesh) {
   double los_time = -1e9;
   for (TruthSample& s : result.truth) {
     if (s.t - los_time >= 0.1 - 1e-12) {
-      los = !caster.Occluded(s.source, RobotPoseAt(scenario, s.t).position);
+      los = !caster.Occluded(s.source, RobotPoseAt(scenario, s.t).pose.position);
       los_time = s.t;
     }
     s.los = los;
@@ -267,9 +272,9 @@ void WriteSimulation(const SimulationResult& result, const Scenario& scenario,
   std::string poses =
       "# diffloc robot (array) poses, TUM RGB-D format: timestamp tx ty tz qx qy qz qw\n";
   char line[256];
-  for (const RobotPose& p : result.poses) {
+  for (const auto& [t, p] : result.poses) {
     const Eigen::Quaterniond& q = p.orientation;
-    std::snprintf(line, sizeof line, "%.6f %.6f %.6f %.6f %.9f %.9f %.9f %.9f\n", p.t,
+    std::snprintf(line, sizeof line, "%.6f %.6f %.6f %.6f %.9f %.9f %.9f %.9f\n", t,
                   p.position.x(), p.position.y(), p.position.z(), q.x(), q.y(), q.z(), q.w());
     poses += line;
   }

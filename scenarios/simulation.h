@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "core/trajectory.h"
 #include "scenarios/scenario.h"
 #include "sim/onset_front_end.h"
 #include "sim/array_signal.h"
@@ -12,12 +13,6 @@
 #include "sim/room_acoustics.h"
 
 namespace diffloc {
-
-struct RobotPose {
-  double t = 0;
-  Vec3 position = Vec3::Zero();
-  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  // array → world
-};
 
 struct TruthSample {
   double t = 0;
@@ -32,7 +27,7 @@ struct SimulationResult {
   // object per onset with arrivals (OdasFrame::onset), at the hop holding the onset.
   std::vector<Onset> onsets;
   std::vector<OdasFrame> onset_frames;
-  std::vector<RobotPose> poses;    // every 0.1 s
+  std::vector<TimedPose> poses;    // the array's, every 0.1 s
   std::vector<TruthSample> truth;  // one per hop
   std::size_t path_computations = 0;
   std::size_t paths_last = 0;  // paths found at the last computation
@@ -61,7 +56,7 @@ struct ArrayRecording {
 };
 
 // The robot's pose at t: position from its track, yaw along its direction of travel.
-RobotPose RobotPoseAt(const Scenario& scenario, double t);
+TimedPose RobotPoseAt(const Scenario& scenario, double t);
 
 // Simulates the whole scenario on its true mesh with its front end: the geometric one draws
 // directions from the paths; the signal-level one (srp-phat) renders the array's audio and runs

@@ -18,11 +18,11 @@ BandArray SignalClass::Weights() const {
 bool FindSignalClass(const std::string& name, SignalClass* out) {
   //                                      63    125   250   500   1k    2k    4k    8k
   if (name == "clap") {
-    *out = {"clap", {-30, -24, -17, -10, -4, 0, -3, -10}, 95.0};
+    *out = {"clap", {-30, -24, -17, -10, -4, 0, -3, -10}, 95.0, SignalKind::kClap};
     return true;
   }
   if (name == "speech_male") {
-    *out = {"speech_male", {-12, -4, 0, -3, -9, -15, -21, -28}, 62.0};
+    *out = {"speech_male", {-12, -4, 0, -3, -9, -15, -21, -28}, 62.0, SignalKind::kSpeechMale};
     return true;
   }
   return false;
@@ -44,16 +44,16 @@ bool ActivityOptions::IsValid(std::string* error) const {
   return true;
 }
 
-Activity::Activity(const std::string& signal, double duration_s, const ActivityOptions& options,
+Activity::Activity(SignalKind kind, double duration_s, const ActivityOptions& options,
                    std::uint64_t seed) {
-  if (signal == "clap") {
+  if (kind == SignalKind::kClap) {
     std::mt19937_64 rng(seed);
     std::uniform_real_distribution<double> jitter(-options.clap_jitter_s, options.clap_jitter_s);
     for (double beat = options.start_s; beat < duration_s; beat += options.clap_period_s) {
       const double t = std::max(0.0, beat + (options.clap_jitter_s > 0 ? jitter(rng) : 0.0));
       if (t < duration_s) intervals_.push_back({t, std::min(duration_s, t + options.clap_burst_s)});
     }
-  } else if (signal == "speech_male") {
+  } else if (kind == SignalKind::kSpeechMale) {
     std::mt19937_64 rng(seed);
     std::uniform_real_distribution<double> talk(options.talk_min_s, options.talk_max_s);
     std::uniform_real_distribution<double> pause(options.pause_min_s, options.pause_max_s);

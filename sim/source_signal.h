@@ -10,6 +10,10 @@
 
 namespace diffloc {
 
+// Which waveform and activity a source has: a clap (bursts), male speech (talk spurts), or a
+// recording (its own waveform and active intervals).
+enum class SignalKind { kClap, kSpeechMale, kRecording };
+
 // What a source emits, as the geometric front end needs it.
 struct SignalClass {
   std::string name;
@@ -17,6 +21,7 @@ struct SignalClass {
   BandArray profile_db{};
   // Equivalent sound pressure level at 1 m while active (dB SPL, all bands).
   double level_db = 0;
+  SignalKind kind = SignalKind::kClap;
 
   // Band weights w_b = 10^(profile_db/10), normalised to sum 1.
   BandArray Weights() const;
@@ -49,9 +54,9 @@ struct ActivityOptions {
 
 class Activity {
  public:
-  // `clap` bursts, or speech spurts drawn from `seed`; `always` for a continuous source.
-  Activity(const std::string& signal, double duration_s, const ActivityOptions& options,
-           std::uint64_t seed);
+  // Clap bursts, or speech spurts drawn from `seed`; a recording's kind sounds throughout (its
+  // own intervals come from the other constructor).
+  Activity(SignalKind kind, double duration_s, const ActivityOptions& options, std::uint64_t seed);
   // A recording's active intervals over `period_s` seconds, repeated to fill `duration_s`.
   Activity(const std::vector<std::pair<double, double>>& recording, double period_s,
            double duration_s);

@@ -115,13 +115,13 @@ TEST(Track, WalksWaypointsAtItsSpeed) {
 
 TEST(Activity, ClapsAndSpeech) {
   const ActivityOptions options;
-  const Activity claps("clap", 30.0, options, 1);
+  const Activity claps(SignalKind::kClap, 30.0, options, 1);
   EXPECT_EQ(claps.intervals().size(), 30u);
   EXPECT_TRUE(claps.Active(0.52));
   EXPECT_FALSE(claps.Active(0.7));
-  const Activity speech("speech_male", 30.0, options, 4);
-  const Activity same("speech_male", 30.0, options, 4);
-  const Activity other("speech_male", 30.0, options, 5);
+  const Activity speech(SignalKind::kSpeechMale, 30.0, options, 4);
+  const Activity same(SignalKind::kSpeechMale, 30.0, options, 4);
+  const Activity other(SignalKind::kSpeechMale, 30.0, options, 5);
   EXPECT_EQ(speech.intervals(), same.intervals());
   EXPECT_NE(speech.intervals(), other.intervals());
   double talking = 0;

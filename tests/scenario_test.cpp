@@ -145,14 +145,15 @@ TEST(Simulation, AMovingRobotFacesItsDirectionOfTravel) {
       "room:\n  builtin: paper\nduration_s: 4\nsource:\n  position: [1.0, 5.4, 1.2]\nrobot:\n"
       "  waypoints: [[1.0, 1.0, 0.6], [1.0, 2.0, 0.6]]\n  speed_mps: 0.5\n",
       "moving-robot.yaml", ".");
-  const RobotPose start = RobotPoseAt(s, 0.0), mid = RobotPoseAt(s, 1.0), end = RobotPoseAt(s, 3.0);
+  const Pose start = RobotPoseAt(s, 0.0).pose, mid = RobotPoseAt(s, 1.0).pose,
+             end = RobotPoseAt(s, 3.0).pose;
   EXPECT_TRUE(mid.position.isApprox(Vec3(1.0, 1.5, 0.6)));
   EXPECT_TRUE(end.position.isApprox(Vec3(1.0, 2.0, 0.6)));
   // Walking along +y: the array's x axis points along +y.
   EXPECT_TRUE((start.orientation * Vec3::UnitX()).isApprox(Vec3::UnitY(), 1e-12));
   const SimulationResult r = Simulate(s, TrueMesh(s));
   ASSERT_GE(r.poses.size(), 40u);
-  EXPECT_TRUE(r.poses[10].position.isApprox(Vec3(1.0, 1.5, 0.6), 1e-9));
+  EXPECT_TRUE(r.poses[10].pose.position.isApprox(Vec3(1.0, 1.5, 0.6), 1e-9));
   // The source is straight ahead along x = 1, past the box: in sight all the time.
   for (const TruthSample& t : r.truth) ASSERT_TRUE(t.los) << t.t;
 }

@@ -270,7 +270,7 @@ TEST(ArraySignals, StaticSceneIsAnExactConvolution) {
 TEST(SourceWaveform, ClapIsCalibratedSilentBetweenBurstsAndPeaksAt2kHz) {
   SignalClass clap;
   ASSERT_TRUE(FindSignalClass("clap", &clap));
-  const Activity activity("clap", 3.0, ActivityOptions{}, 1);
+  const Activity activity(SignalKind::kClap, 3.0, ActivityOptions{}, 1);
   const std::vector<double> x = ClapWaveform(activity, clap, 3.0, kFs, 5);
   double active = 0, quiet = 0;
   std::size_t n_active = 0;
@@ -296,7 +296,7 @@ TEST(SourceWaveform, ClapIsCalibratedSilentBetweenBurstsAndPeaksAt2kHz) {
 TEST(SourceWaveform, SpeechHasAMalePitchAndPauses) {
   SignalClass speech;
   ASSERT_TRUE(FindSignalClass("speech_male", &speech));
-  const Activity activity("speech_male", 6.0, ActivityOptions{}, 2);
+  const Activity activity(SignalKind::kSpeechMale, 6.0, ActivityOptions{}, 2);
   const std::vector<double> x = SpeechWaveform(activity, speech, 6.0, kFs, 2);
   // Pitch from the autocorrelation of 100 ms in the middle of the first spurt.
   const auto [a, b] = activity.intervals().front();
@@ -340,7 +340,7 @@ TEST(SrpPhat, FreeFieldStrongestDirectionWithinThreeDegrees) {
   SignalClass clap;
   ASSERT_TRUE(FindSignalClass("clap", &clap));
   const double duration = 2.0;
-  const Activity activity("clap", duration, ActivityOptions{}, 1);
+  const Activity activity(SignalKind::kClap, duration, ActivityOptions{}, 1);
   const std::vector<double> x = ClapWaveform(activity, clap, duration, kFs, 3);
   std::vector<double> errors;
   for (double elevation : {-30.0, 0.0, 20.0, 50.0})

@@ -32,7 +32,7 @@ void ExpectBad(const std::string& yaml, const std::string& where, const std::str
 
 TEST(SignalScenario, FrontendSwitchAndItsKeys) {
   const std::string base = kBase;
-  EXPECT_EQ(ParseScenario(base + "frontend: srp-phat\n", "a.yaml", ".").frontend, "srp-phat");
+  EXPECT_EQ(ParseScenario(base + "frontend: srp-phat\n", "a.yaml", ".").frontend, FrontEndKind::kSrpPhat);
   const Scenario s = ParseScenario(
       base +
           "frontend:\n  kind: srp-phat\n  array:\n    microphones: [[0, 0, 0], [0.2, 0, 0], "

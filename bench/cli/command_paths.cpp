@@ -46,7 +46,7 @@ int RunPaths(const PathsArgs& args, CommandIo io) {
     ValidateScenarioGeometry(scenario, mesh);
     options = scenario.MakePathOptions();
     source = scenario.source.track.At(args.time_s);
-    receiver = RobotPoseAt(scenario, args.time_s).position;
+    receiver = RobotPoseAt(scenario, args.time_s).pose.position;
   } else {
     if (args.source.empty() || args.receiver.empty())
       throw InputError("--source x,y,z and --receiver x,y,z are required without --scenario");

@@ -54,10 +54,10 @@ OnsetClasses ClassifyOnsets(const SimulationResult& simulation,
     const double t = onset.sample / fs;
     Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
     double best_dt = 1e300;
-    for (const RobotPose& p : simulation.poses)
+    for (const TimedPose& p : simulation.poses)
       if (std::abs(p.t - t) < best_dt) {
         best_dt = std::abs(p.t - t);
-        q = p.orientation;
+        q = p.pose.orientation;
       }
     std::vector<const PropagationPath*> matched;
     for (const ObservedDirection& a : onset.arrivals)
@@ -128,9 +128,9 @@ ArrivalClasses ClassifyArrivals(const SimulationResult& simulation,
   // when there is none.
   auto orientation = [&](double t) {
     const auto after = std::upper_bound(simulation.poses.begin(), simulation.poses.end(), t + 1e-9,
-                                        [](double time, const RobotPose& p) { return time < p.t; });
+                                        [](double time, const TimedPose& p) { return time < p.t; });
     return after == simulation.poses.begin() ? Eigen::Quaterniond::Identity()
-                                             : std::prev(after)->orientation;
+                                             : std::prev(after)->pose.orientation;
   };
   for (const auto& [first, last] : bursts) {
     ++out.claps;

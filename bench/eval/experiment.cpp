@@ -18,9 +18,7 @@ Method MakeMethod(const std::string& preset, const LocalizerOptions& base, int N
 }
 
 Trajectory TrajectoryOf(const SimulationResult& simulation) {
-  std::vector<TimedPose> poses;
-  for (const RobotPose& p : simulation.poses) poses.push_back({p.t, {p.position, p.orientation}});
-  return Trajectory(std::move(poses));
+  return Trajectory(simulation.poses);
 }
 
 MethodRun Localize(const Mesh& mesh, const std::vector<OdasHop>& hops, const Trajectory& poses,
@@ -56,7 +54,7 @@ PreparedScenario PrepareScenario(const Scenario& scenario) {
   // The localizer gets what a robot would have: its own mesh, normals oriented from its first
   // position.
   NormalOrientationOptions orientation;
-  orientation.interior_point = RobotPoseAt(scenario, 0.0).position;
+  orientation.interior_point = RobotPoseAt(scenario, 0.0).pose.position;
   OrientNormalsIntoAir(&p.localizer_mesh, orientation);
   return p;
 }

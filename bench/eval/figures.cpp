@@ -85,7 +85,7 @@ Image SceneFigure(const FigureRequest& r, bool top) {
     if (e.converged) content.estimates.push_back(e.position);
   const double t = end - 0.5 * W;
   content.source = scenario.source.track.At(t);
-  content.array = RobotPoseAt(scenario, t).position;
+  content.array = RobotPoseAt(scenario, t).pose.position;
   if (!scenario.source.track.IsStatic())
     for (double s = 0; s <= std::min(t, scenario.duration_s); s += 0.2)
       content.source_track.push_back(scenario.source.track.At(s));
@@ -294,7 +294,7 @@ Image OnsetFigure(const FigureRequest& r) {
   const double fs = sim.sample_rate_hz;
   for (const Onset& o : sim.onsets) {
     const double t = o.sample / fs;
-    const RobotPose pose = RobotPoseAt(scenario, t);
+    const Pose pose = RobotPoseAt(scenario, t).pose;
     const auto paths = finder.Find(scenario.source.track.At(t), pose.position);
     for (const ObservedDirection& a : o.arrivals) {
       const Vec3 world = pose.orientation * a.direction;

@@ -182,7 +182,7 @@ SuiteResults RunSuite(const SuiteOptions& options, std::ostream& progress_out) {
         const ExperimentResult r = RunSeed(p, seed, methods);
         for (std::size_t m = 0; m < r.runs.size(); ++m) {
           const MethodRun& run = r.runs[m];
-          slots[task].push_back({p.scenario.name, p.scenario.frontend, run.preset, run.method,
+          slots[task].push_back({p.scenario.name, FrontEndName(p.scenario.frontend), run.preset, run.method,
                                  run.N_d, seed, is_sweep[m], run.score, run.mean_direct,
                                  run.mean_reflection, run.mean_diffraction, run.rays_cut,
                                  run.trace_ms_median, run.filter_ms_median});
@@ -243,7 +243,7 @@ std::string WriteSuite(const SuiteResults& results, const SuiteOptions& options,
     return FormatNumber(100 * (ra->Of(L2).median / da->Of(L2).median - 1), "%.0f %%");
   };
   for (const Scenario& s : results.scenarios) {
-    md << "| " << s.name << " | " << s.frontend;
+    md << "| " << s.name << " | " << FrontEndName(s.frontend);
     for (const std::string& preset : PresetNames())
       for (const auto& [method, nd] : {std::pair{"RA-SSL", 0}, std::pair{"DA-SSL", N_d}}) {
         const Group* g = group(s.name, preset, method, nd);
@@ -318,7 +318,7 @@ std::string WriteSuite(const SuiteResults& results, const SuiteOptions& options,
       for (const auto& [e, a] :
            {std::pair{threshold, it->second.first}, {0.0, it->second.second}}) {
         auto pct = [](int k, int n) { return n > 0 ? Pct(static_cast<double>(k) / n) : "–"; };
-        md << "| " << s.name << " | " << s.frontend << " | " << FormatNumber(e) << " | " << a.claps
+        md << "| " << s.name << " | " << FrontEndName(s.frontend) << " | " << FormatNumber(e) << " | " << a.claps
            << " | " << pct(a.first_edge, a.claps) << " / " << pct(a.first_surface, a.claps) << " / "
            << pct(a.first_unexplained, a.claps) << " | " << pct(a.any_edge, a.claps) << " | "
            << pct(a.edge, a.directions) << " / " << pct(a.surface, a.directions) << " / "
@@ -366,7 +366,7 @@ std::string WriteSuite(const SuiteResults& results, const SuiteOptions& options,
         char line[640];
         std::snprintf(line, sizeof line,
                       "%s,%s,%s,%s,%d,%zu,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.2f,%.2f,%.2f\n",
-                      s.name.c_str(), s.frontend.c_str(), preset.c_str(), method, nd,
+                      s.name.c_str(), FrontEndName(s.frontend), preset.c_str(), method, nd,
                       g->rows.size(), l2.n, l2.median, l2.q25, l2.q75, nlos.median, nlos.q25,
                       nlos.q75, g->Of(Fraction).median, g->Of(Direct).median,
                       g->Of(Reflection).median, g->Of(Diffraction).median);
@@ -418,7 +418,7 @@ std::string WriteSuite(const SuiteResults& results, const SuiteOptions& options,
         const Group* da = group(s.name, preset, "DA-SSL", N_d);
         if (!ra || !da) continue;
         const Spread sra = ra->Of(c.nlos ? L2Nlos : L2), sda = da->Of(c.nlos ? L2Nlos : L2);
-        table << "| | " << s.name << " (" << s.frontend << "), " << preset << " | "
+        table << "| | " << s.name << " (" << FrontEndName(s.frontend) << "), " << preset << " | "
               << ErrorCell(sra, seeds) << " | " << ErrorCell(sda, seeds) << " | "
               << FormatNumber(100 * (sra.median / sda.median - 1), "%.0f %%") << " |\n";
       }

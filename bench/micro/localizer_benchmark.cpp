@@ -26,7 +26,7 @@ const Windows& ClapWindows() {
     const SimulationResult sim = Simulate(s, TrueMesh(s));
     const auto hops = ParseOdasSsl(WriteOdasSsl(sim.frames, 4), "bench", {});
     out.mesh = LocalizerMesh(s);
-    out.array = sim.poses.front().position;
+    out.array = sim.poses.front().pose.position;
     std::vector<WorldDirection> current;
     long long window = 0;
     for (const OdasHop& h : hops) {
