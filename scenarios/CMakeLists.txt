@@ -10,7 +10,9 @@ add_custom_command(
 add_library(diffloc_scenarios STATIC
   localizer_params.cpp
   room_builder.cpp
-  scenario_loader.cpp
+  scenario.cpp
+  scenario_keys.cpp
+  scenario_yaml.cpp
   simulation.cpp
   yaml_reader.cpp
   "${builtin_cpp}"

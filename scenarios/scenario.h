@@ -1,5 +1,6 @@
 // diffloc: a scenario — the room, the source, the robot and the simulator's settings
-// (DESIGN §7). Parsed from YAML in exactly one place (scenario_loader.cpp) into these structs.
+// (DESIGN §7). Parsed from YAML and written back in exactly one place
+// (scenario_yaml.cpp, the plain keys from the tables of scenario_keys.h).
 #pragma once
 
 #include <cstdint>

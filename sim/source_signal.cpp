@@ -1,5 +1,6 @@
 #include "sim/source_signal.h"
 #include "core/error.h"
+#include "core/option_check.h"
 
 #include <algorithm>
 #include <cmath>
@@ -31,17 +32,15 @@ bool FindSignalClass(const std::string& name, SignalClass* out) {
 std::vector<std::string> SignalClassNames() { return {"clap", "speech_male"}; }
 
 bool ActivityOptions::IsValid(std::string* error) const {
-  auto fail = [&](const std::string& why) { return InvalidBecause(error, why); };
-  for (double v : {clap_period_s, clap_burst_s, talk_min_s, talk_max_s, pause_min_s, pause_max_s})
-    if (!std::isfinite(v) || !(v > 0)) return fail("activity durations must be positive");
-  if (!std::isfinite(start_s) || start_s < 0) return fail("activity start must be non-negative");
-  if (clap_burst_s > clap_period_s) return fail("a clap burst cannot outlast its period");
-  if (!std::isfinite(clap_jitter_s) || clap_jitter_s < 0 ||
-      clap_jitter_s > 0.25 * (clap_period_s - clap_burst_s))
-    return fail("clap jitter must be in [0, (period - burst) / 4]");
-  if (talk_min_s > talk_max_s || pause_min_s > pause_max_s)
-    return fail("activity ranges need min <= max");
-  return true;
+  // Named as in a scenario's source.activity.
+  const OptionCheck c(error);
+  return c.Positive("clap_period_s", clap_period_s) &&
+         c.InRange("clap_burst_s", clap_burst_s, 0, clap_period_s, true) &&
+         c.InRange("clap_jitter_s", clap_jitter_s, 0, 0.25 * (clap_period_s - clap_burst_s)) &&
+         c.NonNegative("start_s", start_s) && c.Positive("talk_min_s", talk_min_s) &&
+         c.InRange("talk_max_s", talk_max_s, talk_min_s, 1e9) &&
+         c.Positive("pause_min_s", pause_min_s) &&
+         c.InRange("pause_max_s", pause_max_s, pause_min_s, 1e9);
 }
 
 Activity::Activity(SignalKind kind, double duration_s, const ActivityOptions& options,

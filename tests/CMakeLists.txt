@@ -10,6 +10,7 @@ add_executable(diffloc_tests
   utd_test.cpp
   propagation_paths_test.cpp
   scenario_test.cpp
+  scenario_yaml_test.cpp
   front_end_test.cpp
   backward_tracer_test.cpp
   localizer_test.cpp

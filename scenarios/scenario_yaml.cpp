@@ -1,4 +1,5 @@
-// The one place where scenario YAML becomes structs (DESIGN §7).
+// The one place where scenario YAML becomes structs and structs become YAML (DESIGN §7). The
+// plain keys of each struct come from one table (scenario_keys.cpp) for both directions.
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -6,43 +7,12 @@
 #include <sstream>
 
 #include "core/error.h"
-#include "core/free_space.h"
-#include "core/ray_caster.h"
 #include "core/text_file.h"
 #include "scenarios/scenario.h"
+#include "scenarios/scenario_keys.h"
 #include "scenarios/yaml_reader.h"
-#include "sim/bands.h"
 
 namespace diffloc {
-
-// Defined in the generated builtin_scenarios.cpp (scenarios/builtin/*.yaml).
-const std::vector<std::pair<std::string, std::string>>& BuiltinScenarioFiles();
-
-const char* FrontEndName(FrontEndKind kind) {
-  return kind == FrontEndKind::kSrpPhat ? "srp-phat" : "geometric";
-}
-
-double Scenario::SpeedOfSound() const { return diffloc::SpeedOfSound(simulation.temperature_c); }
-
-PathOptions Scenario::MakePathOptions() const {
-  PathOptions options;
-  options.max_order = simulation.max_order;
-  options.max_diffractions = simulation.max_diffractions;
-  options.speed_of_sound = SpeedOfSound();
-  return options;
-}
-
-std::optional<std::string> BuiltinScenarioText(const std::string& name) {
-  for (const auto& [n, text] : BuiltinScenarioFiles())
-    if (n == name) return text;
-  return std::nullopt;
-}
-
-std::vector<std::string> BuiltinScenarioNames() {
-  std::vector<std::string> names;
-  for (const auto& [n, text] : BuiltinScenarioFiles()) names.push_back(n);
-  return names;
-}
 
 namespace {
 
@@ -65,14 +35,7 @@ Track ReadTrack(YamlMap& m, const std::string& what) {
 
 ActivityOptions ReadActivity(YamlMap m) {
   ActivityOptions a;
-  a.clap_period_s = m.Number("clap_period_s", a.clap_period_s);
-  a.clap_burst_s = m.Number("clap_burst_s", a.clap_burst_s);
-  a.clap_jitter_s = m.Number("clap_jitter_s", a.clap_jitter_s);
-  a.start_s = m.Number("start_s", a.start_s);
-  a.talk_min_s = m.Number("talk_min_s", a.talk_min_s);
-  a.talk_max_s = m.Number("talk_max_s", a.talk_max_s);
-  a.pause_min_s = m.Number("pause_min_s", a.pause_min_s);
-  a.pause_max_s = m.Number("pause_max_s", a.pause_max_s);
+  ReadKeys(m, ActivityKeys(), &a);
   std::string why;
   m.Require(a.IsValid(&why), "", why);
   m.Finish();
@@ -159,10 +122,7 @@ Scenario ParseScenario(const std::string& text, const std::string& origin,
     lm.Require(!(s.localizer_mesh.reconstructed && !s.room), "reconstructed",
                "a reconstruction is made from a room description, not from a mesh file");
     ReconstructionOptions& r = s.localizer_mesh.reconstruction;
-    r.grid_m = lm.Number("grid_m", r.grid_m);
-    r.jitter_sigma_m = lm.Number("jitter_m", r.jitter_sigma_m);
-    r.holes = lm.Integer("holes", r.holes);
-    r.hole_radius_m = lm.Number("hole_radius_m", r.hole_radius_m);
+    ReadKeys(lm, ReconstructionKeys(), &r);
     r.seed = lm.Unsigned("seed", s.seed);
     std::string why;
     lm.Require(r.IsValid(&why), "", why);
@@ -202,15 +162,12 @@ Scenario ParseScenario(const std::string& text, const std::string& origin,
   {
     YamlMap sim = top.Map("simulation");
     SimulationSpec& spec = s.simulation;
-    spec.max_order = sim.Integer("max_order", spec.max_order);
+    ReadKeys(sim, SimulationKeys(), &spec);
     sim.Require(spec.max_order >= 0 && spec.max_order <= 6, "max_order", "must be in [0, 6]");
-    spec.max_diffractions = sim.Integer("max_diffractions", spec.max_diffractions);
     sim.Require(spec.max_diffractions >= 0 && spec.max_diffractions <= 2, "max_diffractions",
                 "must be 0, 1 or 2");
-    spec.temperature_c = sim.Number("temperature_c", spec.temperature_c);
     sim.Require(spec.temperature_c > -50 && spec.temperature_c < 60, "temperature_c",
                 "must be in (-50, 60) °C");
-    spec.path_update_s = sim.Number("path_update_s", spec.path_update_s);
     sim.Require(spec.path_update_s > 0, "path_update_s", "must be positive");
     sim.Finish();
   }
@@ -229,28 +186,13 @@ Scenario ParseScenario(const std::string& text, const std::string& origin,
     s.frontend = read_kind(fe, "kind");
     const bool geometric = s.frontend == FrontEndKind::kGeometric;
     GeometricFrontEndOptions& g = s.geometric;
-    g.hop_s = fe.Number("hop_s", g.hop_s);
-    g.max_directions = fe.Integer("max_directions", g.max_directions);
-    g.noise_level_db = fe.Number("noise_level_db", g.noise_level_db);
+    ReadKeys(fe, SharedFrontEndKeys(), &g);
     // Keys of one kind only: given for the other, they would be silently ignored.
-    for (const char* key : {"snr_threshold_db", "array_aperture_m", "spread_fraction",
-                            "max_spread_deg", "max_frequency_hz", "level_fluctuation_db",
-                            "max_suppression_deg", "spurious_rate", "spurious_max_energy",
-                            "delays", "delay_noise_ms"})
-      fe.Require(geometric || !fe.Has(key), key, "only for kind: geometric");
+    for (const auto& field : GeometricFrontEndKeys())
+      fe.Require(geometric || !fe.Has(field.key), field.key, "only for kind: geometric");
     for (const char* key : {"array", "audio", "srp"})
       fe.Require(!geometric || !fe.Has(key), key, "only for kind: srp-phat");
-    g.snr_threshold_db = fe.Number("snr_threshold_db", g.snr_threshold_db);
-    g.array_aperture_m = fe.Number("array_aperture_m", g.array_aperture_m);
-    g.spread_fraction = fe.Number("spread_fraction", g.spread_fraction);
-    g.max_spread_deg = fe.Number("max_spread_deg", g.max_spread_deg);
-    g.max_frequency_hz = fe.Number("max_frequency_hz", g.max_frequency_hz);
-    g.level_fluctuation_db = fe.Number("level_fluctuation_db", g.level_fluctuation_db);
-    g.max_suppression_deg = fe.Number("max_suppression_deg", g.max_suppression_deg);
-    g.spurious_rate = fe.Number("spurious_rate", g.spurious_rate);
-    g.spurious_max_energy = fe.Number("spurious_max_energy", g.spurious_max_energy);
-    g.delays = fe.Boolean("delays", g.delays);
-    g.delay_noise_ms = fe.Number("delay_noise_ms", g.delay_noise_ms);
+    ReadKeys(fe, GeometricFrontEndKeys(), &g);
     std::string why;
     fe.Require(g.IsValid(&why), "", why);
 
@@ -272,10 +214,7 @@ Scenario ParseScenario(const std::string& text, const std::string& origin,
     {
       YamlMap audio = fe.Map("audio");
       ImpulseResponseOptions& a = sig.audio;
-      a.sample_rate_hz = audio.Number("sample_rate_hz", a.sample_rate_hz);
-      a.filter_taps = audio.Integer("filter_taps", a.filter_taps);
-      a.diffuse_tail = audio.Boolean("diffuse_tail", a.diffuse_tail);
-      a.max_length_s = audio.Number("max_ir_length_s", a.max_length_s);
+      ReadKeys(audio, AudioKeys(), &a);
       if (audio.Has("snr_db")) {
         sig.snr_db = audio.Number("snr_db", 0);
         audio.Require(*sig.snr_db > -30 && *sig.snr_db < 120, "snr_db", "must be in (-30, 120) dB");
@@ -286,14 +225,7 @@ Scenario ParseScenario(const std::string& text, const std::string& origin,
     {
       YamlMap srp = fe.Map("srp");
       SrpPhatOptions& o = sig.srp;
-      o.frame = srp.Integer("frame", o.frame);
-      o.grid_level = srp.Integer("grid_level", o.grid_level);
-      o.min_frequency_hz = srp.Number("min_frequency_hz", o.min_frequency_hz);
-      o.max_frequency_hz = srp.Number("max_frequency_hz", o.max_frequency_hz);
-      o.interpolation = srp.Integer("interpolation", o.interpolation);
-      o.suppression_samples = srp.Number("suppression_samples", o.suppression_samples);
-      o.refine_radius_deg = srp.Number("refine_radius_deg", o.refine_radius_deg);
-      o.refine_step_deg = srp.Number("refine_step_deg", o.refine_step_deg);
+      ReadKeys(srp, SrpKeys(), &o);
       srp.Require(o.max_frequency_hz <= 0.5 * sig.audio.sample_rate_hz, "max_frequency_hz",
                   "must not exceed half the sample rate");
       // onset: true | false, or a map of the onset front end's settings (given: on).
@@ -303,26 +235,7 @@ Scenario ParseScenario(const std::string& text, const std::string& origin,
       } else if (srp.Has("onset")) {
         YamlMap m = srp.Map("onset");
         on.enabled = m.Boolean("enabled", true);
-        on.energy_window_ms = m.Number("energy_window_ms", on.energy_window_ms);
-        on.energy_step_ms = m.Number("energy_step_ms", on.energy_step_ms);
-        on.rise_db = m.Number("rise_db", on.rise_db);
-        on.history_ms = m.Number("history_ms", on.history_ms);
-        on.floor_margin_db = m.Number("floor_margin_db", on.floor_margin_db);
-        on.min_gap_ms = m.Number("min_gap_ms", on.min_gap_ms);
-        on.backtrack_db = m.Number("backtrack_db", on.backtrack_db);
-        on.backtrack_ms = m.Number("backtrack_ms", on.backtrack_ms);
-        on.frame = m.Integer("frame", on.frame);
-        on.step = m.Integer("step", on.step);
-        on.before_ms = m.Number("before_ms", on.before_ms);
-        on.after_ms = m.Number("after_ms", on.after_ms);
-        on.tukey_alpha = m.Number("tukey_alpha", on.tukey_alpha);
-        on.min_frequency_hz = m.Number("min_frequency_hz", on.min_frequency_hz);
-        on.max_frequency_hz = m.Number("max_frequency_hz", on.max_frequency_hz);
-        on.threshold_factor = m.Number("threshold_factor", on.threshold_factor);
-        on.noise_frames = m.Integer("noise_frames", on.noise_frames);
-        on.rise_fraction = m.Number("rise_fraction", on.rise_fraction);
-        on.max_arrivals = m.Integer("max_arrivals", on.max_arrivals);
-        on.theta_merge_deg = m.Number("theta_merge_deg", on.theta_merge_deg);
+        ReadKeys(m, OnsetKeys(), &on);
         std::string onset_why;
         m.Require(on.IsValid(&onset_why), "", onset_why);
         m.Require(on.max_frequency_hz <= 0.5 * sig.audio.sample_rate_hz, "max_frequency_hz",
@@ -363,51 +276,6 @@ Scenario LoadScenario(const std::string& name_or_path) {
                      ": no such scenario file or built-in scenario (built-in: " + names + ")");
   }
   return ParseScenario(ReadTextFile(path), path.string(), path.parent_path());
-}
-
-Mesh TrueMesh(const Scenario& s) {
-  if (s.room) return BuildRoomMesh(*s.room);
-  Mesh mesh = LoadMesh(s.mesh_file, s.mesh_options);
-  ReplaceUnknownMaterials(&mesh.material_names, s.mesh_default_material);
-  return mesh;
-}
-
-Mesh LocalizerMesh(const Scenario& s) {
-  if (s.room && s.localizer_mesh.reconstructed)
-    return BuildReconstructedRoomMesh(*s.room, s.localizer_mesh.reconstruction);
-  return TrueMesh(s);
-}
-
-namespace {}  // namespace
-
-void ValidateScenarioGeometry(const Scenario& s, const Mesh& true_mesh) {
-  std::unique_ptr<RayCaster> caster;
-  if (!s.room) caster = std::make_unique<RayCaster>(true_mesh);
-  auto in_air = [&](const Vec3& p, double margin) {
-    for (const Vec3& d : {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(-1, 0, 0), Vec3(0, 1, 0),
-                          Vec3(0, -1, 0), Vec3(0, 0, 1), Vec3(0, 0, -1)}) {
-      const Vec3 q = p + margin * d;
-      if (s.room ? !s.room->InAir(q) : !InFreeSpace(*caster, q)) return false;
-    }
-    return true;
-  };
-  auto check = [&](const Track& track, const std::string& key, double margin) {
-    const double end = std::max(track.Duration(), 0.0);
-    for (double t = 0;; t += 0.05) {
-      const double tt = std::min(t, end);
-      const Vec3 p = track.At(tt);
-      if (!in_air(p, margin)) {
-        std::ostringstream msg;
-        msg << s.file.string() << ": " << key << ": (" << p.x() << ", " << p.y() << ", " << p.z()
-            << ") at t = " << tt << " s is not in the room's air (outside the room, inside an "
-            << "obstacle, or closer than " << margin << " m to a surface)";
-        throw InputError(msg.str());
-      }
-      if (tt >= end) break;
-    }
-  };
-  check(s.source.track, s.source.track.IsStatic() ? "source.position" : "source.waypoints", 0.1);
-  check(s.robot.track, s.robot.track.IsStatic() ? "robot.position" : "robot.waypoints", 0.05);
 }
 
 std::string ScenarioToYaml(const Scenario& s) {
@@ -463,47 +331,29 @@ std::string ScenarioToYaml(const Scenario& s) {
   }
   const ReconstructionOptions& rc = s.localizer_mesh.reconstruction;
   out << YAML::Key << "localizer_mesh" << YAML::Value << YAML::BeginMap << YAML::Key
-      << "reconstructed" << YAML::Value << s.localizer_mesh.reconstructed << YAML::Key << "grid_m"
-      << YAML::Value << rc.grid_m << YAML::Key << "jitter_m" << YAML::Value << rc.jitter_sigma_m
-      << YAML::Key << "holes" << YAML::Value << rc.holes << YAML::Key << "hole_radius_m"
-      << YAML::Value << rc.hole_radius_m << YAML::Key << "seed" << YAML::Value << rc.seed
-      << YAML::EndMap;
-  const ActivityOptions& a = s.source.activity;
+      << "reconstructed" << YAML::Value << s.localizer_mesh.reconstructed;
+  WriteKeys(out, ReconstructionKeys(), rc);
+  out << YAML::Key << "seed" << YAML::Value << rc.seed << YAML::EndMap;
   out << YAML::Key << "source" << YAML::Value << YAML::BeginMap << YAML::Key << "signal"
       << YAML::Value << s.source.signal;
   if (!s.source.wav.empty()) out << YAML::Key << "wav" << YAML::Value << s.source.wav.string();
   if (s.source.level_db) out << YAML::Key << "level_db" << YAML::Value << *s.source.level_db;
   track(s.source.track);
-  out << YAML::Key << "activity" << YAML::Value << YAML::BeginMap << YAML::Key << "clap_period_s"
-      << YAML::Value << a.clap_period_s << YAML::Key << "clap_burst_s" << YAML::Value
-      << a.clap_burst_s << YAML::Key << "clap_jitter_s" << YAML::Value << a.clap_jitter_s
-      << YAML::Key << "start_s" << YAML::Value << a.start_s << YAML::Key << "talk_min_s"
-      << YAML::Value << a.talk_min_s << YAML::Key << "talk_max_s" << YAML::Value << a.talk_max_s
-      << YAML::Key << "pause_min_s" << YAML::Value << a.pause_min_s << YAML::Key << "pause_max_s"
-      << YAML::Value << a.pause_max_s << YAML::EndMap << YAML::EndMap;
+  out << YAML::Key << "activity" << YAML::Value << YAML::BeginMap;
+  WriteKeys(out, ActivityKeys(), s.source.activity);
+  out << YAML::EndMap << YAML::EndMap;
   out << YAML::Key << "robot" << YAML::Value << YAML::BeginMap;
   track(s.robot.track);
   out << YAML::EndMap;
-  const SimulationSpec& sim = s.simulation;
-  out << YAML::Key << "simulation" << YAML::Value << YAML::BeginMap << YAML::Key << "max_order"
-      << YAML::Value << sim.max_order << YAML::Key << "max_diffractions" << YAML::Value
-      << sim.max_diffractions << YAML::Key << "temperature_c" << YAML::Value << sim.temperature_c
-      << YAML::Key << "path_update_s" << YAML::Value << sim.path_update_s << YAML::EndMap;
+  out << YAML::Key << "simulation" << YAML::Value << YAML::BeginMap;
+  WriteKeys(out, SimulationKeys(), s.simulation);
+  out << YAML::EndMap;
   const GeometricFrontEndOptions& g = s.geometric;
   out << YAML::Key << "frontend" << YAML::Value << YAML::BeginMap << YAML::Key << "kind"
-      << YAML::Value << FrontEndName(s.frontend) << YAML::Key << "hop_s" << YAML::Value << g.hop_s << YAML::Key
-      << "max_directions" << YAML::Value << g.max_directions << YAML::Key << "noise_level_db"
-      << YAML::Value << g.noise_level_db;
+      << YAML::Value << FrontEndName(s.frontend);
+  WriteKeys(out, SharedFrontEndKeys(), g);
   if (s.frontend == FrontEndKind::kGeometric) {
-    out << YAML::Key << "snr_threshold_db" << YAML::Value << g.snr_threshold_db << YAML::Key
-        << "array_aperture_m" << YAML::Value << g.array_aperture_m << YAML::Key << "spread_fraction"
-        << YAML::Value << g.spread_fraction << YAML::Key << "max_spread_deg" << YAML::Value
-        << g.max_spread_deg << YAML::Key << "max_frequency_hz" << YAML::Value << g.max_frequency_hz
-        << YAML::Key << "level_fluctuation_db" << YAML::Value << g.level_fluctuation_db << YAML::Key
-        << "max_suppression_deg" << YAML::Value << g.max_suppression_deg << YAML::Key
-        << "spurious_rate" << YAML::Value << g.spurious_rate << YAML::Key << "spurious_max_energy"
-        << YAML::Value << g.spurious_max_energy << YAML::Key << "delays" << YAML::Value
-        << g.delays << YAML::Key << "delay_noise_ms" << YAML::Value << g.delay_noise_ms;
+    WriteKeys(out, GeometricFrontEndKeys(), g);
   } else {
     const SignalFrontEndSpec& sig = s.signal;
     out << YAML::Key << "array" << YAML::Value << YAML::BeginMap << YAML::Key << "microphones"
@@ -511,37 +361,17 @@ std::string ScenarioToYaml(const Scenario& s) {
     for (const Vec3& p : sig.array.positions)
       out << YAML::Flow << YAML::BeginSeq << p.x() << p.y() << p.z() << YAML::EndSeq;
     out << YAML::EndSeq << YAML::EndMap;
-    const ImpulseResponseOptions& a = sig.audio;
-    out << YAML::Key << "audio" << YAML::Value << YAML::BeginMap << YAML::Key << "sample_rate_hz"
-        << YAML::Value << a.sample_rate_hz << YAML::Key << "filter_taps" << YAML::Value
-        << a.filter_taps << YAML::Key << "diffuse_tail" << YAML::Value << a.diffuse_tail
-        << YAML::Key << "max_ir_length_s" << YAML::Value << a.max_length_s;
+    out << YAML::Key << "audio" << YAML::Value << YAML::BeginMap;
+    WriteKeys(out, AudioKeys(), sig.audio);
     if (sig.snr_db) out << YAML::Key << "snr_db" << YAML::Value << *sig.snr_db;
     out << YAML::EndMap;
-    const SrpPhatOptions& o = sig.srp;
-    out << YAML::Key << "srp" << YAML::Value << YAML::BeginMap << YAML::Key << "frame"
-        << YAML::Value << o.frame << YAML::Key << "grid_level" << YAML::Value << o.grid_level
-        << YAML::Key << "min_frequency_hz" << YAML::Value << o.min_frequency_hz << YAML::Key
-        << "max_frequency_hz" << YAML::Value << o.max_frequency_hz << YAML::Key << "interpolation"
-        << YAML::Value << o.interpolation << YAML::Key << "suppression_samples" << YAML::Value
-        << o.suppression_samples << YAML::Key << "refine_radius_deg" << YAML::Value
-        << o.refine_radius_deg << YAML::Key << "refine_step_deg" << YAML::Value << o.refine_step_deg;
+    out << YAML::Key << "srp" << YAML::Value << YAML::BeginMap;
+    WriteKeys(out, SrpKeys(), sig.srp);
     const OnsetOptions& on = sig.onset;
     if (on.enabled) {
       out << YAML::Key << "onset" << YAML::Value << YAML::BeginMap;
-      const std::pair<const char*, double> numbers[] = {
-          {"energy_window_ms", on.energy_window_ms}, {"energy_step_ms", on.energy_step_ms},
-          {"rise_db", on.rise_db},                   {"history_ms", on.history_ms},
-          {"floor_margin_db", on.floor_margin_db},   {"min_gap_ms", on.min_gap_ms},
-          {"backtrack_db", on.backtrack_db},         {"backtrack_ms", on.backtrack_ms},
-          {"before_ms", on.before_ms},               {"after_ms", on.after_ms},
-          {"tukey_alpha", on.tukey_alpha},           {"min_frequency_hz", on.min_frequency_hz},
-          {"max_frequency_hz", on.max_frequency_hz}, {"threshold_factor", on.threshold_factor},
-          {"theta_merge_deg", on.theta_merge_deg},   {"rise_fraction", on.rise_fraction}};
-      for (const auto& [key, value] : numbers) out << YAML::Key << key << YAML::Value << value;
-      out << YAML::Key << "frame" << YAML::Value << on.frame << YAML::Key << "step" << YAML::Value
-          << on.step << YAML::Key << "noise_frames" << YAML::Value << on.noise_frames << YAML::Key
-          << "max_arrivals" << YAML::Value << on.max_arrivals << YAML::EndMap;
+      WriteKeys(out, OnsetKeys(), on);
+      out << YAML::EndMap;
     }
     out << YAML::EndMap;
   }

@@ -1,0 +1,86 @@
+// The scenario's model: built-in lookup, its meshes, the geometric checks (DESIGN §7). Reading
+// and writing its YAML is scenario_yaml.cpp's.
+#include <memory>
+#include <sstream>
+
+#include "core/error.h"
+#include "core/free_space.h"
+#include "core/ray_caster.h"
+#include "scenarios/scenario.h"
+#include "sim/bands.h"
+
+namespace diffloc {
+
+// Defined in the generated builtin_scenarios.cpp (scenarios/builtin/*.yaml).
+const std::vector<std::pair<std::string, std::string>>& BuiltinScenarioFiles();
+
+const char* FrontEndName(FrontEndKind kind) {
+  return kind == FrontEndKind::kSrpPhat ? "srp-phat" : "geometric";
+}
+
+double Scenario::SpeedOfSound() const { return diffloc::SpeedOfSound(simulation.temperature_c); }
+
+PathOptions Scenario::MakePathOptions() const {
+  PathOptions options;
+  options.max_order = simulation.max_order;
+  options.max_diffractions = simulation.max_diffractions;
+  options.speed_of_sound = SpeedOfSound();
+  return options;
+}
+
+std::optional<std::string> BuiltinScenarioText(const std::string& name) {
+  for (const auto& [n, text] : BuiltinScenarioFiles())
+    if (n == name) return text;
+  return std::nullopt;
+}
+
+std::vector<std::string> BuiltinScenarioNames() {
+  std::vector<std::string> names;
+  for (const auto& [n, text] : BuiltinScenarioFiles()) names.push_back(n);
+  return names;
+}
+
+Mesh TrueMesh(const Scenario& s) {
+  if (s.room) return BuildRoomMesh(*s.room);
+  Mesh mesh = LoadMesh(s.mesh_file, s.mesh_options);
+  ReplaceUnknownMaterials(&mesh.material_names, s.mesh_default_material);
+  return mesh;
+}
+
+Mesh LocalizerMesh(const Scenario& s) {
+  if (s.room && s.localizer_mesh.reconstructed)
+    return BuildReconstructedRoomMesh(*s.room, s.localizer_mesh.reconstruction);
+  return TrueMesh(s);
+}
+
+void ValidateScenarioGeometry(const Scenario& s, const Mesh& true_mesh) {
+  std::unique_ptr<RayCaster> caster;
+  if (!s.room) caster = std::make_unique<RayCaster>(true_mesh);
+  auto in_air = [&](const Vec3& p, double margin) {
+    for (const Vec3& d : {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(-1, 0, 0), Vec3(0, 1, 0),
+                          Vec3(0, -1, 0), Vec3(0, 0, 1), Vec3(0, 0, -1)}) {
+      const Vec3 q = p + margin * d;
+      if (s.room ? !s.room->InAir(q) : !InFreeSpace(*caster, q)) return false;
+    }
+    return true;
+  };
+  auto check = [&](const Track& track, const std::string& key, double margin) {
+    const double end = std::max(track.Duration(), 0.0);
+    for (double t = 0;; t += 0.05) {
+      const double tt = std::min(t, end);
+      const Vec3 p = track.At(tt);
+      if (!in_air(p, margin)) {
+        std::ostringstream msg;
+        msg << s.file.string() << ": " << key << ": (" << p.x() << ", " << p.y() << ", " << p.z()
+            << ") at t = " << tt << " s is not in the room's air (outside the room, inside an "
+            << "obstacle, or closer than " << margin << " m to a surface)";
+        throw InputError(msg.str());
+      }
+      if (tt >= end) break;
+    }
+  };
+  check(s.source.track, s.source.track.IsStatic() ? "source.position" : "source.waypoints", 0.1);
+  check(s.robot.track, s.robot.track.IsStatic() ? "robot.position" : "robot.waypoints", 0.05);
+}
+
+}  // namespace diffloc
