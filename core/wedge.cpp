@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
+#include <set>
+#include <tuple>
 #include <unordered_map>
 
 #include "core/error.h"
@@ -33,7 +36,7 @@ Vec3 Wedge::Bisector() const {
 
 bool WedgeOptions::IsValid(std::string* error) const {
   // Named as in a localizer parameter file (min_length_m is min_wedge_length_m there, merge_gap_m
-  // wedge_merge_gap_m, merge_collinear_deg wedge_merge_collinear_deg).
+  // wedge_merge_gap_m, merge_collinear_deg wedge_merge_collinear_deg, bevel_max_m wedge_bevel_max_m).
   const OptionCheck c(error);
   return c.InRange("theta_W_deg", theta_W_deg, 0, 180, false, true) &&
          c.InRange("merge_direction_deg", merge_direction_deg, 0, 90, false, true) &&
@@ -42,7 +45,8 @@ bool WedgeOptions::IsValid(std::string* error) const {
          c.NonNegative("straightness_m", straightness_m) &&
          c.NonNegative("straightness_fraction", straightness_fraction) &&
          c.NonNegative("wedge_merge_gap_m", merge_gap_m) &&
-         c.InRange("wedge_merge_collinear_deg", merge_collinear_deg, 0, 90, false, true);
+         c.InRange("wedge_merge_collinear_deg", merge_collinear_deg, 0, 90, false, true) &&
+         c.NonNegative("wedge_bevel_max_m", bevel_max_m);
 }
 
 namespace {
@@ -214,6 +218,120 @@ std::vector<std::vector<Piece>> MergeCollinearChains(const Mesh& mesh,
   return out;
 }
 
+// A bevel: a real edge that a scan's simplification cut into two parallel convex edges a few
+// centimetres apart with a narrow strip of triangles between them. Two chains are one bevel when
+// they are parallel (within 15°), overlap along the line by half the shorter one, lie within
+// bevel_max_m of each other, and the strip is one surface: a triangle of one chain's side is a
+// triangle of, or shares a mesh edge with a triangle of, the other chain's side, the two sides'
+// normals within 20°. The pair becomes one chain whose faces are the two outer faces, when the
+// two bends add up to the outer faces' angle (within 10°) and stay under 175°. Each chain joins
+// at most one other, the nearest first. `normals[k]` is set for each joined chain k (area-
+// weighted outer face normals, in the chain's labelling).
+std::vector<std::vector<Piece>> CollapseBevels(const Mesh& mesh, const MeshTopology& topo,
+                                               std::vector<std::vector<Piece>> chains,
+                                               const WedgeOptions& options,
+                                               std::vector<std::optional<std::array<Vec3, 2>>>* normals) {
+  std::vector<ChainLine> lines;
+  for (const auto& chain : chains) lines.push_back(FitChainLine(mesh, chain));
+  // Which chains' sides each triangle is on: (chain, side 0 = face1 / 1 = face2).
+  std::unordered_map<int, std::vector<std::pair<int, int>>> sides_of;
+  for (std::size_t c = 0; c < chains.size(); ++c)
+    for (const Piece& p : chains[c]) {
+      sides_of[p.face1].push_back({static_cast<int>(c), 0});
+      sides_of[p.face2].push_back({static_cast<int>(c), 1});
+    }
+  std::unordered_map<int, std::vector<int>> neighbours;
+  for (const MeshEdge& e : topo.edges)
+    if (e.IsManifold() && (sides_of.count(e.triangles[0]) || sides_of.count(e.triangles[1]))) {
+      neighbours[e.triangles[0]].push_back(e.triangles[1]);
+      neighbours[e.triangles[1]].push_back(e.triangles[0]);
+    }
+  const double cos_parallel = std::cos(15.0 * kDeg), cos_strip = std::cos(20.0 * kDeg);
+  auto normal = [&](int c, int side) { return (side == 0 ? lines[c].n1 : lines[c].n2).normalized(); };
+  auto bend = [&](int c) { return std::acos(std::clamp(normal(c, 0).dot(normal(c, 1)), -1.0, 1.0)); };
+  struct Candidate {
+    double distance;
+    int i, j, side_i, side_j;  // the strip's side of each (in its own labelling)
+  };
+  std::vector<Candidate> candidates;
+  for (std::size_t ci = 0; ci < chains.size(); ++ci) {
+    const int i = static_cast<int>(ci);
+    std::set<std::tuple<int, int, int>> seen;  // (j, side_i, side_j)
+    for (const Piece& p : chains[i])
+      for (int side_i : {0, 1}) {
+        const int t = side_i == 0 ? p.face1 : p.face2;
+        std::vector<int> near = {t};
+        if (auto it = neighbours.find(t); it != neighbours.end())
+          near.insert(near.end(), it->second.begin(), it->second.end());
+        for (int u : near) {
+          auto it = sides_of.find(u);
+          if (it == sides_of.end()) continue;
+          for (const auto& [j, side_j] : it->second)
+            if (j > i) seen.insert({j, side_i, side_j});
+        }
+      }
+    for (const auto& [j, side_i, side_j] : seen) {
+      const ChainLine& a = lines[i];
+      const ChainLine& b = lines[j];
+      const double along = a.axis.dot(b.axis);
+      if (std::abs(along) < cos_parallel) continue;
+      // In i's labelling the strip must be i's face2 and j's face1, or the other way round.
+      const int side_j_in_i = along > 0 ? side_j : 1 - side_j;
+      if (side_j_in_i == side_i) continue;
+      if (normal(i, side_i).dot(normal(j, side_j)) < cos_strip) continue;
+      const Vec3 r = b.mean - a.mean;
+      const double distance = (r - r.dot(a.axis) * a.axis).norm();
+      if (distance > options.bevel_max_m) continue;
+      const double s0 = (b.End(0) - a.mean).dot(a.axis), s1 = (b.End(1) - a.mean).dot(a.axis);
+      const double overlap = std::min(a.s_max, std::max(s0, s1)) - std::max(a.s_min, std::min(s0, s1));
+      if (overlap < 0.5 * std::min(a.s_max - a.s_min, std::abs(s1 - s0))) continue;
+      const double outer = std::acos(
+          std::clamp(normal(i, 1 - side_i).dot(normal(j, 1 - side_j)), -1.0, 1.0));
+      const double bends = bend(i) + bend(j);
+      if (bends > 175.0 * kDeg || std::abs(outer - bends) > 10.0 * kDeg) continue;
+      candidates.push_back({distance, i, j, side_i, side_j});
+    }
+  }
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const Candidate& x, const Candidate& y) { return x.distance < y.distance; });
+  std::vector<int> partner(chains.size(), -1);
+  std::vector<const Candidate*> chosen;
+  for (const Candidate& c : candidates)
+    if (partner[c.i] < 0 && partner[c.j] < 0) {
+      partner[c.i] = c.j;
+      partner[c.j] = c.i;
+      chosen.push_back(&c);
+    }
+  std::vector<std::vector<Piece>> out;
+  normals->clear();
+  std::vector<char> done(chains.size(), 0);
+  for (std::size_t k = 0; k < chains.size(); ++k) {
+    if (done[k]) continue;
+    done[k] = 1;
+    if (partner[k] < 0) {
+      out.push_back(std::move(chains[k]));
+      normals->push_back(std::nullopt);
+      continue;
+    }
+    const Candidate* c = nullptr;
+    for (const Candidate* x : chosen)
+      if (x->i == static_cast<int>(k) || x->j == static_cast<int>(k)) c = x;
+    const int i = c->i, j = c->j;
+    done[j] = 1;
+    const bool same_way = lines[i].axis.dot(lines[j].axis) > 0;
+    // Outer faces in i's labelling: i's non-strip side and j's (relabelled to i's direction).
+    const Vec3 outer_i = c->side_i == 0 ? lines[i].n2 : lines[i].n1;
+    const Vec3 outer_j = c->side_j == 0 ? lines[j].n2 : lines[j].n1;
+    std::array<Vec3, 2> n = c->side_i == 1 ? std::array<Vec3, 2>{outer_i, outer_j}
+                                           : std::array<Vec3, 2>{outer_j, outer_i};
+    std::vector<Piece> joined = std::move(chains[i]);
+    for (const Piece& p : chains[j]) joined.push_back(same_way ? p : Swapped(p));
+    out.push_back(std::move(joined));
+    normals->push_back(n);
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<Wedge> ExtractWedges(const Mesh& mesh, const WedgeOptions& options) {
@@ -307,11 +425,15 @@ std::vector<Wedge> ExtractWedges(const Mesh& mesh, const WedgeOptions& options) 
   }
 
   if (options.merge_gap_m > 0) straight = MergeCollinearChains(mesh, straight, options);
+  std::vector<std::optional<std::array<Vec3, 2>>> bevel_normals(straight.size());
+  if (options.bevel_max_m > 0)
+    straight = CollapseBevels(mesh, topo, std::move(straight), options, &bevel_normals);
 
   std::vector<Wedge> wedges;
   std::vector<std::array<int, 2>> end_vertices;   // mesh vertex at each wedge's a and b
   std::vector<std::array<Vec3, 2>> face_normals;  // area-weighted n1, n2 before orthogonalising
-  for (const std::vector<Piece>& chain : straight) {
+  for (std::size_t k = 0; k < straight.size(); ++k) {
+    const std::vector<Piece>& chain = straight[k];
     // 3. One wedge per chain: least-squares line through the chain's vertices, area-weighted
     // face normals.
     const ChainLine line = FitChainLine(mesh, chain);
@@ -319,8 +441,10 @@ std::vector<Wedge> ExtractWedges(const Mesh& mesh, const WedgeOptions& options) 
     end_vertices.push_back({line.end_a, line.end_b});
     w.a = line.End(0);
     w.b = line.End(1);
-    SetFrame(&w, line.axis, line.n1, line.n2);
-    face_normals.push_back({line.n1, line.n2});
+    const std::array<Vec3, 2> n =
+        bevel_normals[k] ? *bevel_normals[k] : std::array<Vec3, 2>{line.n1, line.n2};
+    SetFrame(&w, line.axis, n[0], n[1]);
+    face_normals.push_back({n[0], n[1]});
     w.num_pieces = static_cast<int>(chain.size());
     wedges.push_back(w);
   }

@@ -64,6 +64,10 @@ struct WedgeOptions {
   // is at most merge_gap_m and their face normals agree within merge_normal_deg. 0 turns it off.
   double merge_gap_m = 0.1;
   double merge_collinear_deg = 10.0;
+  // A real edge cut into two parallel convex edges at most bevel_max_m apart by a narrow strip of
+  // triangles (a scan's simplification bevels edges) becomes one wedge between the two outer
+  // faces; 0 turns it off. See CollapseBevels in wedge.cpp for the tests.
+  double bevel_max_m = 0.05;
 
   bool IsValid(std::string* error) const;
 };

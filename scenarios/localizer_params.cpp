@@ -74,6 +74,7 @@ const std::vector<std::pair<std::string, Reader>>& KeyTable() {
       {"min_wedge_length_m", DIFFLOC_FIELD(double, o->tracer.wedges.min_length_m)},
       {"wedge_merge_gap_m", DIFFLOC_FIELD(double, o->tracer.wedges.merge_gap_m)},
       {"wedge_merge_collinear_deg", DIFFLOC_FIELD(double, o->tracer.wedges.merge_collinear_deg)},
+      {"wedge_bevel_max_m", DIFFLOC_FIELD(double, o->tracer.wedges.bevel_max_m)},
       {"keller_cone",
        [](YamlMap& m, const std::string& key, LocalizerOptions* o, OdasReadOptions*) {
          o->tracer.keller_cone = m.Boolean(key, o->tracer.keller_cone);

@@ -290,6 +290,7 @@ TEST(Cli, BenchWritesTheSuiteResults) {
   ASSERT_EQ(json.size(), 4u);  // both presets × RA-SSL, DA-SSL
   EXPECT_EQ(json[0]["preset"], "paper");
   EXPECT_EQ(json[0]["method"], "RA-SSL");
+  EXPECT_EQ(json[0]["frontend"], "geometric");  // the kind by name, not the enum's number
   EXPECT_EQ(json[3]["preset"], "diffloc");
   EXPECT_EQ(json[3]["method"], "DA-SSL");
   EXPECT_EQ(json[0]["seeds"], 3);

@@ -135,6 +135,39 @@ TEST(Wedges, RidgeAngleGivesThetaWAndN) {
   EXPECT_TRUE(ExtractWedges(inverted).empty());
 }
 
+// A 90° ridge along z whose edge is cut off by a bevel strip of width w·√2 (from (w, 0) to
+// (0, w)), as a scan's plane simplification leaves edges: faces −y, the strip (−1, −1)/√2, −x.
+Mesh BevelledRidge(double w) {
+  Mesh mesh;
+  mesh.vertices = {{1, 0, 0}, {1, 0, 1}, {w, 0, 0}, {w, 0, 1},
+                   {0, w, 0}, {0, w, 1}, {0, 1, 0}, {0, 1, 1}};
+  mesh.triangles = {{2, 0, 1}, {2, 1, 3}, {2, 3, 5}, {2, 5, 4}, {4, 5, 7}, {4, 7, 6}};
+  CleanMesh(&mesh);
+  return mesh;
+}
+
+// A 2 cm bevel is one 90° edge between the outer faces, on the strip's midline; with the
+// collapse off it is two 135° edges; a bevel 14 cm wide stays two edges.
+TEST(Wedges, ANarrowBevelIsOneEdgeBetweenTheOuterFaces) {
+  const std::vector<Wedge> one = ExtractWedges(BevelledRidge(0.02));
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_NEAR(one[0].theta_w, 90 * kDeg, 1e-9);
+  EXPECT_NEAR(one[0].n, 1.5, 1e-9);
+  EXPECT_NEAR(one[0].Length(), 1.0, 1e-9);
+  EXPECT_NEAR(std::abs(one[0].e_z.z()), 1.0, 1e-12);
+  EXPECT_NEAR(one[0].a.x(), 0.01, 1e-9);
+  EXPECT_NEAR(one[0].a.y(), 0.01, 1e-9);
+  // The frame's faces are the outer ones: the air side spans the 270° outside the solid.
+  EXPECT_NEAR(std::abs(one[0].n1.dot(Vec3(0, 1, 0))) + std::abs(one[0].n2.dot(Vec3(0, 1, 0))), 1.0,
+              1e-9);
+  WedgeOptions off;
+  off.bevel_max_m = 0;
+  const std::vector<Wedge> two = ExtractWedges(BevelledRidge(0.02), off);
+  ASSERT_EQ(two.size(), 2u);
+  for (const Wedge& w : two) EXPECT_NEAR(w.theta_w, 135 * kDeg, 1e-9);
+  EXPECT_EQ(ExtractWedges(BevelledRidge(0.1)).size(), 2u);
+}
+
 // Two boxes end to end with a 4 cm gap: their top edges along x are one line broken across the
 // triangulation (no shared vertex) and join into one 2.04 m wedge each side; the vertical edges
 // facing each other across the gap are parallel and 4 cm apart but their faces look opposite

@@ -373,7 +373,7 @@ std::string WriteSuite(const SuiteResults& results, const SuiteOptions& options,
         csv << line;
         json.push_back(
             {{"scenario", s.name},
-             {"frontend", s.frontend},
+             {"frontend", FrontEndName(s.frontend)},
              {"preset", preset},
              {"method", method},
              {"N_d", nd},
