@@ -12,6 +12,7 @@
 #include "core/mesh.h"
 #include "core/mesh_loader.h"
 #include "scenarios/room_builder.h"
+#include "sim/front_end_common.h"
 #include "sim/geometric_front_end.h"
 #include "sim/impulse_response.h"
 #include "sim/mic_array.h"
@@ -51,8 +52,7 @@ struct SimulationSpec {
 };
 
 // The signal-level front end (DESIGN §6.4): the array, the audio synthesis and SRP-PHAT. Its hop,
-// number of directions and background noise level are the front end's shared keys
-// (GeometricFrontEndOptions::hop_s, max_directions, noise_level_db).
+// number of directions and background noise level are Scenario::frontend_common's.
 struct SignalFrontEndSpec {
   MicArray array = MicArray::Cube(0.3);
   ImpulseResponseOptions audio;  // speed_of_sound is set from the scenario's temperature
@@ -88,6 +88,7 @@ struct Scenario {
   RobotSpec robot;
   SimulationSpec simulation;
   FrontEndKind frontend = FrontEndKind::kGeometric;
+  FrontEndCommon frontend_common;  // hop, directions per hop, noise level: both kinds
   GeometricFrontEndOptions geometric;
   SignalFrontEndSpec signal;
 

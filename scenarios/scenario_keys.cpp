@@ -30,11 +30,11 @@ const KeyTable<SimulationSpec>& SimulationKeys() {
   return t;
 }
 
-const KeyTable<GeometricFrontEndOptions>& SharedFrontEndKeys() {
-  using G = GeometricFrontEndOptions;
-  static const KeyTable<G> t = {{"hop_s", &G::hop_s},
-                                {"max_directions", &G::max_directions},
-                                {"noise_level_db", &G::noise_level_db}};
+const KeyTable<FrontEndCommon>& SharedFrontEndKeys() {
+  using C = FrontEndCommon;
+  static const KeyTable<C> t = {{"hop_s", &C::hop_s},
+                                {"max_directions", &C::max_directions},
+                                {"noise_level_db", &C::noise_level_db}};
   return t;
 }
 

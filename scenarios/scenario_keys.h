@@ -56,7 +56,7 @@ const KeyTable<ReconstructionOptions>& ReconstructionKeys();
 // simulation
 const KeyTable<SimulationSpec>& SimulationKeys();
 // frontend: the keys both kinds share, and those of kind: geometric only
-const KeyTable<GeometricFrontEndOptions>& SharedFrontEndKeys();
+const KeyTable<FrontEndCommon>& SharedFrontEndKeys();
 const KeyTable<GeometricFrontEndOptions>& GeometricFrontEndKeys();
 // frontend.audio (besides snr_db), frontend.srp (besides onset), frontend.srp.onset
 const KeyTable<ImpulseResponseOptions>& AudioKeys();

@@ -186,7 +186,7 @@ Scenario ParseScenario(const std::string& text, const std::string& origin,
     s.frontend = read_kind(fe, "kind");
     const bool geometric = s.frontend == FrontEndKind::kGeometric;
     GeometricFrontEndOptions& g = s.geometric;
-    ReadKeys(fe, SharedFrontEndKeys(), &g);
+    ReadKeys(fe, SharedFrontEndKeys(), &s.frontend_common);
     // Keys of one kind only: given for the other, they would be silently ignored.
     for (const auto& field : GeometricFrontEndKeys())
       fe.Require(geometric || !fe.Has(field.key), field.key, "only for kind: geometric");
@@ -194,6 +194,7 @@ Scenario ParseScenario(const std::string& text, const std::string& origin,
       fe.Require(!geometric || !fe.Has(key), key, "only for kind: srp-phat");
     ReadKeys(fe, GeometricFrontEndKeys(), &g);
     std::string why;
+    fe.Require(s.frontend_common.IsValid(&why), "", why);
     fe.Require(g.IsValid(&why), "", why);
 
     SignalFrontEndSpec& sig = s.signal;
@@ -244,7 +245,7 @@ Scenario ParseScenario(const std::string& text, const std::string& origin,
       }
       srp.Finish();
     }
-    const double hop = g.hop_s * sig.audio.sample_rate_hz;
+    const double hop = s.frontend_common.hop_s * sig.audio.sample_rate_hz;
     fe.Require(geometric || std::abs(hop - std::round(hop)) < 1e-6, "hop_s",
                "must be a whole number of samples at the sample rate");
     fe.Finish();
@@ -253,8 +254,8 @@ Scenario ParseScenario(const std::string& text, const std::string& origin,
     // The signal front end's hop is the shared hop in samples.
     SignalFrontEndSpec& sig = s.signal;
     sig.srp.hop =
-        std::max(1, static_cast<int>(std::lround(s.geometric.hop_s * sig.audio.sample_rate_hz)));
-    sig.srp.max_directions = s.geometric.max_directions;
+        std::max(1, static_cast<int>(std::lround(s.frontend_common.hop_s * sig.audio.sample_rate_hz)));
+    sig.srp.max_directions = s.frontend_common.max_directions;
     sig.audio.speed_of_sound = sig.srp.speed_of_sound = s.SpeedOfSound();
     std::string why;
     if (s.frontend == FrontEndKind::kSrpPhat && !sig.srp.IsValid(&why))
@@ -351,7 +352,7 @@ std::string ScenarioToYaml(const Scenario& s) {
   const GeometricFrontEndOptions& g = s.geometric;
   out << YAML::Key << "frontend" << YAML::Value << YAML::BeginMap << YAML::Key << "kind"
       << YAML::Value << FrontEndName(s.frontend);
-  WriteKeys(out, SharedFrontEndKeys(), g);
+  WriteKeys(out, SharedFrontEndKeys(), s.frontend_common);
   if (s.frontend == FrontEndKind::kGeometric) {
     WriteKeys(out, GeometricFrontEndKeys(), g);
   } else {

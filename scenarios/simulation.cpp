@@ -63,14 +63,15 @@ bool IsMoving(const Scenario& scenario) {
 }
 
 long long HopCount(const Scenario& scenario) {
-  return static_cast<long long>(std::floor(scenario.duration_s / scenario.geometric.hop_s));
+  return static_cast<long long>(std::floor(scenario.duration_s / scenario.frontend_common.hop_s));
 }
 
 void SimulateGeometric(const Scenario& scenario, const SourceModel& source,
                        const PathFinder& finder, SimulationResult* result) {
-  const GeometricFrontEnd front_end(scenario.geometric, source.signal, scenario.SpeedOfSound());
+  const GeometricFrontEnd front_end(scenario.geometric, source.signal, scenario.SpeedOfSound(),
+                                    scenario.frontend_common);
   std::mt19937_64 rng(DeriveSeed(scenario.seed, SeedStream::kFrontEnd));
-  const double hop = scenario.geometric.hop_s;
+  const double hop = scenario.frontend_common.hop_s;
   const bool moving = IsMoving(scenario);
   std::vector<PropagationPath> paths;
   double paths_time = -1e9;
@@ -150,7 +151,7 @@ ArrayRecording Synthesize(const Scenario& scenario, const Mesh& true_mesh,
   Channels noise(clean.size(), std::vector<double>(x.size(), 0.0));
   std::vector<bool> active(x.size());
   for (std::size_t i = 0; i < x.size(); ++i) active[i] = activity.Active(i / fs);
-  AddSensorNoise(scenario.geometric.noise_level_db, fs,
+  AddSensorNoise(scenario.frontend_common.noise_level_db, fs,
                  DeriveSeed(scenario.seed, SeedStream::kSensorNoise), &noise);
   if (sig.snr_db) {
     // Scale the noise to the requested SNR over the active samples.
@@ -182,7 +183,7 @@ void SimulateSignal(const Scenario& scenario, const Mesh& true_mesh, const Sourc
   SrpPhat srp(scenario.signal.array, result->sample_rate_hz, scenario.signal.srp);
   for (long long h = 0; h < HopCount(scenario); ++h) {
     result->frames.push_back({h, srp.Hop(result->audio, h)});
-    const double t = h * scenario.geometric.hop_s;
+    const double t = h * scenario.frontend_common.hop_s;
     result->truth.push_back({t, scenario.source.track.At(t), source.activity->Active(t), false});
   }
   if (scenario.signal.onset.enabled) {
@@ -268,7 +269,7 @@ void WriteSimulation(const SimulationResult& result, const Scenario& scenario,
   std::filesystem::create_directories(dir, ec);
   if (ec) throw InputError(dir.string() + ": cannot create folder: " + ec.message());
   WriteFileAtomically(dir / "observations.json",
-                      WriteOdasSsl(ObservationFrames(result), scenario.geometric.max_directions));
+                      WriteOdasSsl(ObservationFrames(result), scenario.frontend_common.max_directions));
   std::string poses =
       "# diffloc robot (array) poses, TUM RGB-D format: timestamp tx ty tz qx qy qz qw\n";
   char line[256];

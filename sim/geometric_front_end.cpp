@@ -1,5 +1,6 @@
 #include "sim/geometric_front_end.h"
 #include "core/error.h"
+#include "core/option_check.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,11 +9,14 @@
 
 namespace diffloc {
 
+bool FrontEndCommon::IsValid(std::string* error) const {
+  const OptionCheck c(error);
+  return c.Positive("hop_s", hop_s) && c.InRange("max_directions", max_directions, 1, 32) &&
+         c.InRange("noise_level_db", noise_level_db, -50, 150);
+}
+
 bool GeometricFrontEndOptions::IsValid(std::string* error) const {
   auto fail = [&](const std::string& why) { return InvalidBecause(error, why); };
-  if (!std::isfinite(hop_s) || !(hop_s > 0)) return fail("hop_s must be positive");
-  if (max_directions < 1 || max_directions > 32) return fail("max_directions must be in [1, 32]");
-  if (!std::isfinite(noise_level_db)) return fail("noise_level_db must be a number");
   if (!std::isfinite(snr_threshold_db)) return fail("snr_threshold_db must be a number");
   if (!std::isfinite(array_aperture_m) || !(array_aperture_m > 0))
     return fail("array_aperture_m must be positive");
@@ -36,8 +40,10 @@ bool GeometricFrontEndOptions::IsValid(std::string* error) const {
 }
 
 GeometricFrontEnd::GeometricFrontEnd(const GeometricFrontEndOptions& options,
-                                     const SignalClass& signal, double speed_of_sound)
+                                     const SignalClass& signal, double speed_of_sound,
+                                     const FrontEndCommon& common)
     : options_(options),
+      common_(common),
       speed_of_sound_(speed_of_sound),
       signal_(signal),
       weights_(signal.Weights()) {}
@@ -49,7 +55,7 @@ double GeometricFrontEnd::PathLevelDb(const PropagationPath& path) const {
 }
 
 double GeometricFrontEnd::PathWavelengthM(const PropagationPath& path) const {
-  const double noise_per_band_db = options_.noise_level_db - 10.0 * std::log10(kNumBands);
+  const double noise_per_band_db = common_.noise_level_db - 10.0 * std::log10(kNumBands);
   double inverse_square = 0;
   for (int b = 0; b < kNumBands; ++b) {
     if (kBandCentresHz[b] > options_.max_frequency_hz || weights_[b] <= 0) continue;
@@ -101,7 +107,7 @@ std::vector<ObservedDirection> GeometricFrontEnd::Hop(const std::vector<Propagat
     std::vector<double> snr;
     std::vector<int> audible;
     for (std::size_t i = 0; i < paths.size(); ++i) {
-      const double s = PathLevelDb(paths[i]) - options_.noise_level_db;
+      const double s = PathLevelDb(paths[i]) - common_.noise_level_db;
       if (s > options_.snr_threshold_db) {
         audible.push_back(static_cast<int>(i));
         snr.push_back(s);
@@ -128,7 +134,7 @@ std::vector<ObservedDirection> GeometricFrontEnd::Hop(const std::vector<Propagat
                 [](const auto& a, const auto& b) { return a.first > b.first; });
       std::vector<Vec3> picked;
       for (const auto& [score, i] : ranked) {
-        if (static_cast<int>(out.size()) >= options_.max_directions) break;
+        if (static_cast<int>(out.size()) >= common_.max_directions) break;
         const PropagationPath& path = paths[audible[i]];
         const double suppression =
             std::min(0.5 * PathWavelengthM(path) / options_.array_aperture_m,
@@ -148,7 +154,7 @@ std::vector<ObservedDirection> GeometricFrontEnd::Hop(const std::vector<Propagat
   if (uniform(rng) < options_.spurious_rate) {
     ObservedDirection spurious{RandomUnit(rng), uniform(rng) * options_.spurious_max_energy,
                                 std::nullopt};
-    if (static_cast<int>(out.size()) < options_.max_directions) {
+    if (static_cast<int>(out.size()) < common_.max_directions) {
       out.push_back(spurious);
     } else {
       out.back() = spurious;

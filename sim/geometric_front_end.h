@@ -10,6 +10,7 @@
 
 #include "core/odas_reader.h"
 #include "sim/bands.h"
+#include "sim/front_end_common.h"
 #include "sim/propagation_paths.h"
 #include "sim/source_signal.h"
 
@@ -17,11 +18,8 @@ namespace diffloc {
 
 // Every default comes from the physics of the array and the room, not from the localizer's
 // results:
+// (the hop, the direction count and the noise level are FrontEndCommon's)
 struct GeometricFrontEndOptions {
-  double hop_s = 0.008;    // ODAS: 128 samples at 16 kHz
-  int max_directions = 4;  // ODAS tracks up to 4 potential sources per hop
-  // Background noise of a quiet lab or office with ventilation (about NC-30).
-  double noise_level_db = 35.0;
   // A path is audible when its level exceeds the noise by this much (an SRP-PHAT peak stands
   // out of the noise at a few dB of SNR).
   double snr_threshold_db = 3.0;
@@ -71,8 +69,10 @@ using ObservedDirection = ArrayDirection;
 class GeometricFrontEnd {
  public:
   // `speed_of_sound` (m/s, from the scenario's temperature) turns band centres into wavelengths.
+  // `common` gives the noise level and the direction count.
   GeometricFrontEnd(const GeometricFrontEndOptions& options, const SignalClass& signal,
-                    double speed_of_sound = kDefaultSpeedOfSound);
+                    double speed_of_sound = kDefaultSpeedOfSound,
+                    const FrontEndCommon& common = {});
 
   // Directions for one hop. `paths` are the current source→array paths (ignored when
   // !active); `world_to_array` rotates world vectors into the array's frame.
@@ -90,6 +90,7 @@ class GeometricFrontEnd {
 
  private:
   GeometricFrontEndOptions options_;
+  FrontEndCommon common_;
   double speed_of_sound_;
   SignalClass signal_;
   BandArray weights_;

@@ -47,7 +47,7 @@ TEST(Scenarios, MovingClapIsOutOfSightForAboutTwentySeconds) {
   double nlos_s = 0, first_nlos = -1;
   for (const TruthSample& t : r.truth)
     if (!t.los) {
-      nlos_s += s.geometric.hop_s;
+      nlos_s += s.frontend_common.hop_s;
       if (first_nlos < 0) first_nlos = t.t;
     }
   EXPECT_GT(nlos_s, 17.0);

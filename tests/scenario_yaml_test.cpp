@@ -70,7 +70,7 @@ TEST(ScenarioYaml, EveryGeometricKeySurvivesReadWriteRead) {
                      NonDefaultKeys(SimulationKeys(), defaults.simulation, 2,
                                     {{"max_diffractions", "1"}}) +
                      "frontend:\n  kind: geometric\n" +
-                     NonDefaultKeys(SharedFrontEndKeys(), defaults.geometric, 2) +
+                     NonDefaultKeys(SharedFrontEndKeys(), defaults.frontend_common, 2) +
                      NonDefaultKeys(GeometricFrontEndKeys(), defaults.geometric, 2);
   const Scenario a = ParseScenario(yaml, "every-key.yaml", ".");
   const Scenario b = ParseScenario(ScenarioToYaml(a), "resolved.yaml", ".");
@@ -81,8 +81,8 @@ TEST(ScenarioYaml, EveryGeometricKeySurvivesReadWriteRead) {
                        "localizer_mesh");
   ExpectSameNonDefault(SimulationKeys(), a.simulation, b.simulation, defaults.simulation,
                        "simulation");
-  ExpectSameNonDefault(SharedFrontEndKeys(), a.geometric, b.geometric, defaults.geometric,
-                       "frontend");
+  ExpectSameNonDefault(SharedFrontEndKeys(), a.frontend_common, b.frontend_common,
+                       defaults.frontend_common, "frontend");
   ExpectSameNonDefault(GeometricFrontEndKeys(), a.geometric, b.geometric, defaults.geometric,
                        "frontend");
   // The keys written by hand.
@@ -102,7 +102,7 @@ TEST(ScenarioYaml, EverySignalLevelKeySurvivesReadWriteRead) {
   std::string yaml =
       std::string(kBase) + "source:\n  position: [3.5, 5.4, 1.2]\n  signal: speech_male\n" +
       "frontend:\n  kind: srp-phat\n" +
-      NonDefaultKeys(SharedFrontEndKeys(), defaults.geometric, 2, {{"hop_s", "0.016"}}) +
+      NonDefaultKeys(SharedFrontEndKeys(), defaults.frontend_common, 2, {{"hop_s", "0.016"}}) +
       "  array:\n    side_m: 0.25\n  audio:\n    snr_db: 40\n" +
       NonDefaultKeys(AudioKeys(), defaults.signal.audio, 4,
                      {{"sample_rate_hz", "32000"}, {"filter_taps", "2048"}}) +
@@ -113,8 +113,8 @@ TEST(ScenarioYaml, EverySignalLevelKeySurvivesReadWriteRead) {
       NonDefaultKeys(OnsetKeys(), defaults.signal.onset, 6, {{"frame", "128"}, {"step", "32"}});
   const Scenario a = ParseScenario(yaml, "every-signal-key.yaml", ".");
   const Scenario b = ParseScenario(ScenarioToYaml(a), "resolved.yaml", ".");
-  ExpectSameNonDefault(SharedFrontEndKeys(), a.geometric, b.geometric, defaults.geometric,
-                       "frontend");
+  ExpectSameNonDefault(SharedFrontEndKeys(), a.frontend_common, b.frontend_common,
+                       defaults.frontend_common, "frontend");
   ExpectSameNonDefault(AudioKeys(), a.signal.audio, b.signal.audio, defaults.signal.audio,
                        "frontend.audio");
   ExpectSameNonDefault(SrpKeys(), a.signal.srp, b.signal.srp, defaults.signal.srp,

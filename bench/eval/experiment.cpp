@@ -73,14 +73,14 @@ ExperimentResult RunSeed(const PreparedScenario& prepared, std::uint64_t seed,
   if (!keep_audio) Channels().swap(result.simulation.audio);
   // The localizer reads the ODAS text, as it would a real robot's.
   const std::string text =
-      WriteOdasSsl(ObservationFrames(result.simulation), scenario.geometric.max_directions);
+      WriteOdasSsl(ObservationFrames(result.simulation), scenario.frontend_common.max_directions);
   std::map<double, std::vector<OdasHop>> hops_by_threshold;
   const Trajectory poses = TrajectoryOf(result.simulation);
   for (const Method& method : methods) {
     std::vector<OdasHop>& hops = hops_by_threshold[method.energy_threshold];
     if (hops.empty()) {
       OdasReadOptions odas;
-      odas.hop_s = scenario.geometric.hop_s;
+      odas.hop_s = scenario.frontend_common.hop_s;
       odas.energy_threshold = method.energy_threshold;
       hops = ParseOdasSsl(text, scenario.name + "/observations.json", odas);
     }

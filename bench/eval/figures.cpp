@@ -57,9 +57,9 @@ Image SceneFigure(const FigureRequest& r, bool top) {
   const PreparedScenario prepared = PrepareScenario(scenario);
   const SimulationResult sim = Simulate(scenario, prepared.true_mesh);
   OdasReadOptions odas;
-  odas.hop_s = scenario.geometric.hop_s;
+  odas.hop_s = scenario.frontend_common.hop_s;
   std::vector<OdasHop> hops =
-      ParseOdasSsl(WriteOdasSsl(ObservationFrames(sim), scenario.geometric.max_directions),
+      ParseOdasSsl(WriteOdasSsl(ObservationFrames(sim), scenario.frontend_common.max_directions),
                    scenario.name, odas);
   const Trajectory poses = TrajectoryOf(sim);
   LocalizerOptions options = PresetOptions(Preset::kDiffloc);
