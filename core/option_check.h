@@ -23,6 +23,9 @@ class OptionCheck {
                       std::string("must be in ") + (lo_open ? "(" : "[") + Number(lo) + ", " +
                           Number(hi) + (hi_open ? ")" : "]"));
   }
+  bool Finite(const char* key, double v) const {
+    return std::isfinite(v) || Fail(key, v, "must be a finite number");
+  }
   bool Positive(const char* key, double v) const {
     return (std::isfinite(v) && v > 0) || Fail(key, v, "must be positive");
   }
@@ -31,6 +34,10 @@ class OptionCheck {
   }
   bool AtLeast(const char* key, double v, double lo) const {
     return (std::isfinite(v) && v >= lo) || Fail(key, v, "must be at least " + Number(lo));
+  }
+  // Any other condition, with its own wording ("must be a power of two in [64, 8192]").
+  bool That(bool ok, const char* key, double v, const std::string& what) const {
+    return ok || Fail(key, v, what);
   }
 
  private:

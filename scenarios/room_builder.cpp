@@ -6,6 +6,7 @@
 #include <set>
 
 #include "core/error.h"
+#include "core/option_check.h"
 
 namespace diffloc {
 
@@ -113,14 +114,10 @@ std::vector<std::string> BuiltinRoomNames() {
 }
 
 bool ReconstructionOptions::IsValid(std::string* error) const {
-  auto fail = [&](const std::string& why) { return InvalidBecause(error, why); };
-  if (!std::isfinite(grid_m) || !(grid_m > 0)) return fail("reconstruction grid must be positive");
-  if (!std::isfinite(jitter_sigma_m) || jitter_sigma_m < 0)
-    return fail("reconstruction jitter must be non-negative");
-  if (holes < 0) return fail("reconstruction holes must be non-negative");
-  if (!std::isfinite(hole_radius_m) || hole_radius_m < 0)
-    return fail("reconstruction hole radius must be non-negative");
-  return true;
+  // Named as in a scenario's localizer_mesh (jitter_sigma_m is jitter_m there).
+  const OptionCheck c(error);
+  return c.Positive("grid_m", grid_m) && c.NonNegative("jitter_m", jitter_sigma_m) &&
+         c.NonNegative("holes", holes) && c.NonNegative("hole_radius_m", hole_radius_m);
 }
 
 namespace {

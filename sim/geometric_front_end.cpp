@@ -16,27 +16,18 @@ bool FrontEndCommon::IsValid(std::string* error) const {
 }
 
 bool GeometricFrontEndOptions::IsValid(std::string* error) const {
-  auto fail = [&](const std::string& why) { return InvalidBecause(error, why); };
-  if (!std::isfinite(snr_threshold_db)) return fail("snr_threshold_db must be a number");
-  if (!std::isfinite(array_aperture_m) || !(array_aperture_m > 0))
-    return fail("array_aperture_m must be positive");
-  if (!std::isfinite(spread_fraction) || spread_fraction < 0)
-    return fail("spread_fraction must be non-negative");
-  if (!std::isfinite(max_spread_deg) || max_spread_deg < 0 || max_spread_deg > 90)
-    return fail("max_spread_deg must be in [0, 90]");
-  if (!std::isfinite(max_frequency_hz) || !(max_frequency_hz > 0))
-    return fail("max_frequency_hz must be positive");
-  if (!std::isfinite(level_fluctuation_db) || level_fluctuation_db < 0)
-    return fail("level_fluctuation_db must be non-negative");
-  if (!std::isfinite(max_suppression_deg) || max_suppression_deg < 0 || max_suppression_deg > 180)
-    return fail("max_suppression_deg must be in [0, 180]");
-  if (!std::isfinite(spurious_rate) || spurious_rate < 0 || spurious_rate > 1)
-    return fail("spurious_rate must be in [0, 1]");
-  if (!std::isfinite(spurious_max_energy) || spurious_max_energy < 0 || spurious_max_energy > 1)
-    return fail("spurious_max_energy must be in [0, 1]");
-  if (!std::isfinite(delay_noise_ms) || delay_noise_ms < 0 || delay_noise_ms > 100)
-    return fail("delay_noise_ms must be in [0, 100]");
-  return true;
+  // Named as in a scenario's frontend map.
+  const OptionCheck c(error);
+  return c.Finite("snr_threshold_db", snr_threshold_db) &&
+         c.Positive("array_aperture_m", array_aperture_m) &&
+         c.NonNegative("spread_fraction", spread_fraction) &&
+         c.InRange("max_spread_deg", max_spread_deg, 0, 90) &&
+         c.Positive("max_frequency_hz", max_frequency_hz) &&
+         c.NonNegative("level_fluctuation_db", level_fluctuation_db) &&
+         c.InRange("max_suppression_deg", max_suppression_deg, 0, 180) &&
+         c.InRange("spurious_rate", spurious_rate, 0, 1) &&
+         c.InRange("spurious_max_energy", spurious_max_energy, 0, 1) &&
+         c.InRange("delay_noise_ms", delay_noise_ms, 0, 100);
 }
 
 GeometricFrontEnd::GeometricFrontEnd(const GeometricFrontEndOptions& options,

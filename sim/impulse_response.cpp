@@ -7,6 +7,7 @@
 #include <random>
 
 #include "core/error.h"
+#include "core/option_check.h"
 #include "core/seed.h"
 #include "sim/band_spectrum.h"
 #include "sim/fft.h"
@@ -31,14 +32,13 @@ void BandResponse(const PropagationPath& path, double speed_of_sound, BandArray*
 }  // namespace
 
 bool ImpulseResponseOptions::IsValid(std::string* error) const {
-  if (!(sample_rate_hz >= 8000 && sample_rate_hz <= 192000))
-    return InvalidBecause(error, "sample rate must be in [8000, 192000] Hz");
-  if (filter_taps < 16 || filter_taps > 8192 || filter_taps % 2 != 0)
-    return InvalidBecause(error, "filter taps must be even and in [16, 8192]");
-  if (!(max_length_s > 0 && max_length_s <= 20))
-    return InvalidBecause(error, "max length must be in (0, 20] s");
-  if (!(speed_of_sound > 0)) return InvalidBecause(error, "speed of sound must be positive");
-  return true;
+  // Named as in a scenario's frontend.audio (max_length_s is max_ir_length_s there).
+  const OptionCheck c(error);
+  return c.InRange("sample_rate_hz", sample_rate_hz, 8000, 192000) &&
+         c.That(filter_taps >= 16 && filter_taps <= 8192 && filter_taps % 2 == 0, "filter_taps",
+                filter_taps, "must be even and in [16, 8192]") &&
+         c.InRange("max_ir_length_s", max_length_s, 0, 20, true) &&
+         c.Positive("speed_of_sound", speed_of_sound);
 }
 
 double MicrophoneDelay(const PropagationPath& path, const Vec3& mic_offset_world,

@@ -5,45 +5,34 @@
 #include <numbers>
 
 #include "core/error.h"
+#include "core/option_check.h"
 
 namespace diffloc {
 
 bool OnsetOptions::IsValid(std::string* error) const {
-  auto fail = [&](const std::string& why) { return InvalidBecause(error, why); };
-  auto positive = [](double v) { return std::isfinite(v) && v > 0; };
-  if (!positive(energy_window_ms) || energy_window_ms > 100)
-    return fail("onset.energy_window_ms must be in (0, 100]");
-  if (!positive(energy_step_ms) || energy_step_ms > energy_window_ms)
-    return fail("onset.energy_step_ms must be in (0, energy_window_ms]");
-  if (!positive(rise_db) || rise_db > 60) return fail("onset.rise_db must be in (0, 60]");
-  if (!positive(history_ms) || history_ms > 2000)
-    return fail("onset.history_ms must be in (0, 2000]");
-  if (!std::isfinite(floor_margin_db) || floor_margin_db < 0 || floor_margin_db > 80)
-    return fail("onset.floor_margin_db must be in [0, 80]");
-  if (!std::isfinite(min_gap_ms) || min_gap_ms < 0 || min_gap_ms > 60000)
-    return fail("onset.min_gap_ms must be in [0, 60000]");
-  if (!std::isfinite(backtrack_db) || backtrack_db < 0 || backtrack_db > rise_db)
-    return fail("onset.backtrack_db must be in [0, rise_db]");
-  if (!std::isfinite(backtrack_ms) || backtrack_ms < 0 || backtrack_ms > 100)
-    return fail("onset.backtrack_ms must be in [0, 100]");
-  if (frame < 16 || frame > 4096 || (frame & (frame - 1)) != 0)
-    return fail("onset.frame must be a power of two in [16, 4096]");
-  if (step < 1 || step > frame) return fail("onset.step must be in [1, frame]");
-  if (!std::isfinite(before_ms) || before_ms < 0 || before_ms > 100)
-    return fail("onset.before_ms must be in [0, 100]");
-  if (!positive(after_ms) || after_ms > 1000) return fail("onset.after_ms must be in (0, 1000]");
-  if (!(tukey_alpha > 0 && tukey_alpha <= 1)) return fail("onset.tukey_alpha must be in (0, 1]");
-  if (!(min_frequency_hz >= 0 && max_frequency_hz > min_frequency_hz))
-    return fail("onset: need 0 <= min_frequency_hz < max_frequency_hz");
-  if (!std::isfinite(threshold_factor) || threshold_factor < 1 || threshold_factor > 100)
-    return fail("onset.threshold_factor must be in [1, 100]");
-  if (noise_frames < 1 || noise_frames > 1000) return fail("onset.noise_frames must be in [1, 1000]");
-  if (!std::isfinite(rise_fraction) || rise_fraction < 0 || rise_fraction > 1)
-    return fail("onset.rise_fraction must be in [0, 1]");
-  if (max_arrivals < 1 || max_arrivals > 64) return fail("onset.max_arrivals must be in [1, 64]");
-  if (!std::isfinite(theta_merge_deg) || theta_merge_deg < 0 || theta_merge_deg >= 90)
-    return fail("onset.theta_merge_deg must be in [0, 90)");
-  return true;
+  // Named as in a scenario's frontend.srp.onset.
+  const OptionCheck c(error);
+  const bool power_of_two = frame >= 16 && frame <= 4096 && (frame & (frame - 1)) == 0;
+  return c.InRange("energy_window_ms", energy_window_ms, 0, 100, true) &&
+         c.InRange("energy_step_ms", energy_step_ms, 0, energy_window_ms, true) &&
+         c.InRange("rise_db", rise_db, 0, 60, true) &&
+         c.InRange("history_ms", history_ms, 0, 2000, true) &&
+         c.InRange("floor_margin_db", floor_margin_db, 0, 80) &&
+         c.InRange("min_gap_ms", min_gap_ms, 0, 60000) &&
+         c.InRange("backtrack_db", backtrack_db, 0, rise_db) &&
+         c.InRange("backtrack_ms", backtrack_ms, 0, 100) &&
+         c.That(power_of_two, "frame", frame, "must be a power of two in [16, 4096]") &&
+         c.InRange("step", step, 1, frame) && c.InRange("before_ms", before_ms, 0, 100) &&
+         c.InRange("after_ms", after_ms, 0, 1000, true) &&
+         c.InRange("tukey_alpha", tukey_alpha, 0, 1, true) &&
+         c.NonNegative("min_frequency_hz", min_frequency_hz) &&
+         c.That(max_frequency_hz > min_frequency_hz, "max_frequency_hz", max_frequency_hz,
+                "must exceed min_frequency_hz") &&
+         c.InRange("threshold_factor", threshold_factor, 1, 100) &&
+         c.InRange("noise_frames", noise_frames, 1, 1000) &&
+         c.InRange("rise_fraction", rise_fraction, 0, 1) &&
+         c.InRange("max_arrivals", max_arrivals, 1, 64) &&
+         c.InRange("theta_merge_deg", theta_merge_deg, 0, 90, false, true);
 }
 
 namespace {
@@ -60,7 +49,7 @@ SrpPhatOptions ShortFrameOptions(const OnsetOptions& o, SrpPhatOptions base) {
 const OnsetOptions& Checked(const OnsetOptions& o, const MicArray& array, double fs,
                             const SrpPhatOptions& base) {
   std::string why;
-  if (!o.IsValid(&why)) throw InputError("frontend.srp." + why);
+  if (!o.IsValid(&why)) throw InputError("frontend.srp.onset: " + why);
   double largest = 0;
   for (const Vec3& p : array.positions)
     for (const Vec3& q : array.positions) largest = std::max(largest, (p - q).norm());

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "core/error.h"
+#include "core/option_check.h"
 
 namespace diffloc {
 namespace {
@@ -14,22 +15,22 @@ constexpr double kPi = std::numbers::pi;
 }  // namespace
 
 bool SrpPhatOptions::IsValid(std::string* error) const {
-  auto fail = [&](const std::string& why) { return InvalidBecause(error, why); };
-  if (frame < 64 || frame > 8192 || (frame & (frame - 1)) != 0)
-    return fail("frame must be a power of two in [64, 8192]");
-  if (hop < 1 || hop > frame) return fail("hop must be in [1, frame]");
-  if (max_directions < 1 || max_directions > 16) return fail("max_directions must be in [1, 16]");
-  if (grid_level < 1 || grid_level > 6) return fail("grid_level must be in [1, 6]");
-  if (!(min_frequency_hz >= 0 && max_frequency_hz > min_frequency_hz))
-    return fail("need 0 <= min_frequency_hz < max_frequency_hz");
-  if (interpolation < 1 || interpolation > 16) return fail("interpolation must be in [1, 16]");
-  if (!(suppression_samples >= 0 && suppression_samples <= 64))
-    return fail("suppression_samples must be in [0, 64]");
-  if (!(refine_radius_deg >= 0 && refine_radius_deg <= 20 && refine_step_deg > 0))
-    return fail("refine_radius_deg must be in [0, 20] and refine_step_deg positive");
-  if (!(speed_of_sound > 0)) return fail("speed_of_sound must be positive");
-  if (!(tukey_alpha > 0 && tukey_alpha <= 1)) return fail("tukey_alpha must be in (0, 1]");
-  return true;
+  // Named as in a scenario's frontend.srp (hop and max_directions come from frontend's hop_s and
+  // max_directions).
+  const OptionCheck c(error);
+  return c.That(frame >= 64 && frame <= 8192 && (frame & (frame - 1)) == 0, "frame", frame,
+                "must be a power of two in [64, 8192]") &&
+         c.InRange("hop", hop, 1, frame) && c.InRange("max_directions", max_directions, 1, 16) &&
+         c.InRange("grid_level", grid_level, 1, 6) &&
+         c.NonNegative("min_frequency_hz", min_frequency_hz) &&
+         c.That(max_frequency_hz > min_frequency_hz, "max_frequency_hz", max_frequency_hz,
+                "must exceed min_frequency_hz") &&
+         c.InRange("interpolation", interpolation, 1, 16) &&
+         c.InRange("suppression_samples", suppression_samples, 0, 64) &&
+         c.InRange("refine_radius_deg", refine_radius_deg, 0, 20) &&
+         c.Positive("refine_step_deg", refine_step_deg) &&
+         c.Positive("speed_of_sound", speed_of_sound) &&
+         c.InRange("tukey_alpha", tukey_alpha, 0, 1, true);
 }
 
 SrpPhat::SrpPhat(const MicArray& array, double sample_rate_hz, const SrpPhatOptions& options)

@@ -8,6 +8,8 @@
 #include "core/localizer.h"
 #include "scenarios/localizer_params.h"
 #include "sim/geometric_front_end.h"
+#include "sim/impulse_response.h"
+#include "sim/source_signal.h"
 #include "sim/onset_front_end.h"
 #include "sim/srp_phat.h"
 #include "core/error.h"
@@ -157,6 +159,23 @@ TEST(Options, DefaultsAreValidAndMessagesNameTheKeyAndValue) {
   EXPECT_TRUE(OnsetOptions{}.IsValid(&why)) << why;
   EXPECT_TRUE(SrpPhatOptions{}.IsValid(&why)) << why;
   EXPECT_TRUE(GeometricFrontEndOptions{}.IsValid(&why)) << why;
+  EXPECT_TRUE(FrontEndCommon{}.IsValid(&why)) << why;
+  EXPECT_TRUE(ImpulseResponseOptions{}.IsValid(&why)) << why;
+  EXPECT_TRUE(ActivityOptions{}.IsValid(&why)) << why;
+  EXPECT_TRUE(ReconstructionOptions{}.IsValid(&why)) << why;
+  // The scenario structs name their YAML keys too.
+  OnsetOptions onset;
+  onset.backtrack_db = 20;
+  EXPECT_FALSE(onset.IsValid(&why));
+  EXPECT_EQ(why, "backtrack_db = 20: must be in [0, 10]");
+  SrpPhatOptions srp;
+  srp.frame = 500;
+  EXPECT_FALSE(srp.IsValid(&why));
+  EXPECT_EQ(why, "frame = 500: must be a power of two in [64, 8192]");
+  GeometricFrontEndOptions geometric;
+  geometric.spurious_rate = 2;
+  EXPECT_FALSE(geometric.IsValid(&why));
+  EXPECT_EQ(why, "spurious_rate = 2: must be in [0, 1]");
   for (const auto& [text, message] : std::vector<std::pair<std::string, std::string>>{
            {"theta_merge_deg: 120", "theta_merge_deg = 120: must be in [0, 90)"},
            {"sigma_axis: -1", "sigma_axis = -1: must be positive"},

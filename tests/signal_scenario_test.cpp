@@ -63,7 +63,7 @@ TEST(SignalScenario, FrontendSwitchAndItsKeys) {
   ExpectBad(base + "frontend:\n  kind: srp-phat\n  srp:\n    max_frequency_hz: 9000\n",
             "frontend.srp.max_frequency_hz", "half the sample rate");
   ExpectBad(base + "frontend:\n  kind: srp-phat\n  audio:\n    filter_taps: 7\n", "frontend.audio",
-            "filter taps");
+            "filter_taps = 7: must be even and in [16, 8192]");
   ExpectBad(base + "frontend:\n  kind: srp-phat\n  srp:\n    frames: 512\n", "frontend.srp.frames",
             "unknown key");
 }
