@@ -35,19 +35,19 @@ bool BoxRoom::InAir(const Vec3& p) const {
 
 bool BoxRoom::IsValid(std::string* error) const {
   auto fail = [&](const std::string& why) { return InvalidBecause(error, why); };
-  if (!std::isfinite(size.z()) || !(size.z() > 0)) return fail("room height must be positive");
+  if (!std::isfinite(size.z()) || !(size.z() > 0)) return fail("size: the height (z) must be positive");
   if (footprint.empty() && (!size.allFinite() || !(size.minCoeff() > 0)))
-    return fail("room size must be positive");
+    return fail("size: every extent must be positive");
   for (std::size_t i = 0; i < footprint.size(); ++i) {
     const FloorRect& r = footprint[i];
     if (!std::isfinite(r.x0) || !std::isfinite(r.x1) || !std::isfinite(r.y0) ||
         !std::isfinite(r.y1) || !(r.x1 > r.x0) || !(r.y1 > r.y0))
-      return fail("footprint rectangle " + std::to_string(i) + " must have x1 > x0 and y1 > y0");
+      return fail("footprint[" + std::to_string(i) + "]: must have x1 > x0 and y1 > y0");
   }
   const std::vector<FloorRect> plan = Plan();
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
     const BoxObstacle& o = obstacles[i];
-    const std::string name = "obstacle " + std::to_string(i);
+    const std::string name = "obstacles[" + std::to_string(i) + "]";
     if (!o.size.allFinite() || !o.center_xy.allFinite() || !(o.size.minCoeff() >= 0) ||
         !(o.size.z() > 0) || !(o.size.x() > 0 || o.size.y() > 0))
       return fail(name +
@@ -64,7 +64,7 @@ bool BoxRoom::IsValid(std::string* error) const {
       const Box3 c = obstacles[j].Bounds();
       const bool apart = b.min().x() > c.max().x() || c.min().x() > b.max().x() ||
                          b.min().y() > c.max().y() || c.min().y() > b.max().y();
-      if (!apart) return fail(name + ": overlaps or touches obstacle " + std::to_string(j));
+      if (!apart) return fail(name + ": overlaps or touches obstacles[" + std::to_string(j) + "]");
     }
   }
   return true;

@@ -22,14 +22,15 @@ double MicArray::Aperture() const {
 }
 
 bool MicArray::IsValid(std::string* error) const {
-  if (positions.size() < 2) return InvalidBecause(error, "the array needs at least 2 microphones");
-  for (const Vec3& p : positions)
-    if (!p.allFinite()) return InvalidBecause(error, "microphone positions must be finite");
+  if (positions.size() < 2) return InvalidBecause(error, "an array needs at least 2 microphones");
+  for (std::size_t i = 0; i < positions.size(); ++i)
+    if (!positions[i].allFinite())
+      return InvalidBecause(error, "microphones[" + std::to_string(i) + "]: must be finite");
   for (std::size_t i = 0; i < positions.size(); ++i)
     for (std::size_t j = i + 1; j < positions.size(); ++j)
       if ((positions[i] - positions[j]).norm() < 0.01)
-        return InvalidBecause(error, "microphones " + std::to_string(i) + " and " +
-                                         std::to_string(j) + " are closer than 1 cm");
+        return InvalidBecause(error, "microphones[" + std::to_string(i) + "] and [" +
+                                         std::to_string(j) + "] are closer than 1 cm");
   return true;
 }
 

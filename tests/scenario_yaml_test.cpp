@@ -162,5 +162,21 @@ TEST(ScenarioYaml, ABadActivityNamesItsKeyAndValue) {
   }
 }
 
+// The room's checks name the element as the YAML writes it.
+TEST(ScenarioYaml, OverlappingObstaclesAreNamedByIndex) {
+  const std::string yaml =
+      "room:\n  size: [7, 7, 3]\n  obstacles:\n    - {center: [3, 3], size: [1, 1, 1]}\n"
+      "    - {center: [3.5, 3], size: [1, 1, 1]}\nsource:\n  position: [1, 1, 1]\n"
+      "robot:\n  position: [6, 6, 0.6]\n";
+  try {
+    ParseScenario(yaml, "overlap.yaml", ".");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("room: obstacles[1]: overlaps or touches obstacles[0]"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace diffloc
