@@ -35,6 +35,11 @@ class OptionCheck {
   bool AtLeast(const char* key, double v, double lo) const {
     return (std::isfinite(v) && v >= lo) || Fail(key, v, "must be at least " + Number(lo));
   }
+  // A power of two in [lo, hi] (FFT and frame sizes).
+  bool PowerOfTwo(const char* key, int v, int lo, int hi) const {
+    return (v >= lo && v <= hi && (v & (v - 1)) == 0) ||
+           Fail(key, v, "must be a power of two in [" + Number(lo) + ", " + Number(hi) + "]");
+  }
   // Any other condition, with its own wording ("must be a power of two in [64, 8192]").
   bool That(bool ok, const char* key, double v, const std::string& what) const {
     return ok || Fail(key, v, what);

@@ -88,6 +88,26 @@ void SetFrame(Wedge* w, const Vec3& e_z, const Vec3& n1_raw, const Vec3& n2_raw)
 // Relabel a piece so that its faces are swapped (which reverses e).
 Piece Swapped(const Piece& p) { return {p.v1, p.v0, p.face2, p.face1, -p.e, p.n2, p.n1, p.length}; }
 
+// Disjoint sets over 0..n-1 whose root is always the smallest member (so groups keep the order of
+// their first element).
+class DisjointSets {
+ public:
+  explicit DisjointSets(std::size_t n) : parent_(n) {
+    for (std::size_t i = 0; i < n; ++i) parent_[i] = static_cast<int>(i);
+  }
+  int Find(int x) {
+    while (parent_[x] != x) x = parent_[x] = parent_[parent_[x]];
+    return x;
+  }
+  void Join(int a, int b) {
+    const int ra = Find(a), rb = Find(b);
+    if (ra != rb) parent_[std::max(ra, rb)] = std::min(ra, rb);
+  }
+
+ private:
+  std::vector<int> parent_;
+};
+
 // The least-squares line through a chain's vertices: its mean, unit axis (along the first
 // piece's e), extent [s_min, s_max] along the axis from the mean and the mesh vertices there,
 // the largest distance of a vertex from the line, and the area-weighted face normals (sums, not
@@ -162,12 +182,7 @@ std::vector<std::vector<Piece>> MergeCollinearChains(const Mesh& mesh,
   }
   std::sort(order.begin(), order.end(),
             [&](int a, int b) { return x_range[a].first < x_range[b].first; });
-  std::vector<int> parent(chains.size());
-  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = static_cast<int>(i);
-  auto find = [&](int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
+  DisjointSets sets(chains.size());
   for (std::size_t oi = 0; oi < order.size(); ++oi) {
     const int i = order[oi];
     for (std::size_t oj = oi + 1; oj < order.size(); ++oj) {
@@ -190,13 +205,12 @@ std::vector<std::vector<Piece>> MergeCollinearChains(const Mesh& mesh,
       const double gap =
           std::max({0.0, std::min(s0, s1) - a.s_max, a.s_min - std::max(s0, s1)});
       if (gap > options.merge_gap_m) continue;
-      const int ra = find(i), rb = find(j);
-      if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb);
+      sets.Join(i, j);
     }
   }
   std::vector<std::vector<int>> groups(chains.size());
   for (std::size_t i = 0; i < chains.size(); ++i)
-    groups[find(static_cast<int>(i))].push_back(static_cast<int>(i));
+    groups[sets.Find(static_cast<int>(i))].push_back(static_cast<int>(i));
   std::vector<std::vector<Piece>> out;
   for (std::size_t i = 0; i < chains.size(); ++i) {
     const std::vector<int>& group = groups[i];
@@ -294,29 +308,25 @@ std::vector<std::vector<Piece>> CollapseBevels(const Mesh& mesh, const MeshTopol
   }
   std::stable_sort(candidates.begin(), candidates.end(),
                    [](const Candidate& x, const Candidate& y) { return x.distance < y.distance; });
-  std::vector<int> partner(chains.size(), -1);
-  std::vector<const Candidate*> chosen;
-  for (const Candidate& c : candidates)
-    if (partner[c.i] < 0 && partner[c.j] < 0) {
-      partner[c.i] = c.j;
-      partner[c.j] = c.i;
-      chosen.push_back(&c);
-    }
+  // The chosen pair of each chain (an index into candidates), nearest first.
+  std::vector<int> pair_of(chains.size(), -1);
+  for (std::size_t k = 0; k < candidates.size(); ++k) {
+    const Candidate& c = candidates[k];
+    if (pair_of[c.i] < 0 && pair_of[c.j] < 0) pair_of[c.i] = pair_of[c.j] = static_cast<int>(k);
+  }
   std::vector<std::vector<Piece>> out;
   normals->clear();
   std::vector<char> done(chains.size(), 0);
   for (std::size_t k = 0; k < chains.size(); ++k) {
     if (done[k]) continue;
     done[k] = 1;
-    if (partner[k] < 0) {
+    if (pair_of[k] < 0) {
       out.push_back(std::move(chains[k]));
       normals->push_back(std::nullopt);
       continue;
     }
-    const Candidate* c = nullptr;
-    for (const Candidate* x : chosen)
-      if (x->i == static_cast<int>(k) || x->j == static_cast<int>(k)) c = x;
-    const int i = c->i, j = c->j;
+    const Candidate* c = &candidates[pair_of[k]];
+    const int i = c->i, j = c->j;  // i == k: the lower index comes first
     done[j] = 1;
     const bool same_way = lines[i].axis.dot(lines[j].axis) > 0;
     // Outer faces in i's labelling: i's non-strip side and j's (relabelled to i's direction).
@@ -382,12 +392,7 @@ std::vector<Wedge> ExtractWedges(const Mesh& mesh, const WedgeOptions& options) 
   }
   const double cos_dir = std::cos(options.merge_direction_deg * kDeg);
   const double cos_normal = std::cos(options.merge_normal_deg * kDeg);
-  std::vector<int> parent(pieces.size());
-  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = static_cast<int>(i);
-  auto find = [&](int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
+  DisjointSets sets(pieces.size());
   for (const auto& [vertex, incident] : at_vertex) {
     for (std::size_t i = 0; i < incident.size(); ++i)
       for (std::size_t j = i + 1; j < incident.size(); ++j) {
@@ -397,15 +402,14 @@ std::vector<Wedge> ExtractWedges(const Mesh& mesh, const WedgeOptions& options) 
         const bool continues = p.v1 == q.v0 || q.v1 == p.v0;
         if (continues && p.e.dot(q.e) >= cos_dir && p.n1.dot(q.n1) >= cos_normal &&
             p.n2.dot(q.n2) >= cos_normal) {
-          const int ra = find(incident[i]), rb = find(incident[j]);
-          if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb);
+          sets.Join(incident[i], incident[j]);
         }
       }
   }
   std::vector<std::vector<Piece>> chains;
   std::unordered_map<int, std::size_t> chain_of_root;
   for (std::size_t i = 0; i < pieces.size(); ++i) {
-    const int r = find(static_cast<int>(i));
+    const int r = sets.Find(static_cast<int>(i));
     auto [it, inserted] = chain_of_root.try_emplace(r, chains.size());
     if (inserted) chains.emplace_back();
     Piece p = pieces[i];

@@ -12,7 +12,6 @@ namespace diffloc {
 bool OnsetOptions::IsValid(std::string* error) const {
   // Named as in a scenario's frontend.srp.onset.
   const OptionCheck c(error);
-  const bool power_of_two = frame >= 16 && frame <= 4096 && (frame & (frame - 1)) == 0;
   return c.InRange("energy_window_ms", energy_window_ms, 0, 100, true) &&
          c.InRange("energy_step_ms", energy_step_ms, 0, energy_window_ms, true) &&
          c.InRange("rise_db", rise_db, 0, 60, true) &&
@@ -21,7 +20,7 @@ bool OnsetOptions::IsValid(std::string* error) const {
          c.InRange("min_gap_ms", min_gap_ms, 0, 60000) &&
          c.InRange("backtrack_db", backtrack_db, 0, rise_db) &&
          c.InRange("backtrack_ms", backtrack_ms, 0, 100) &&
-         c.That(power_of_two, "frame", frame, "must be a power of two in [16, 4096]") &&
+         c.PowerOfTwo("frame", frame, 16, 4096) &&
          c.InRange("step", step, 1, frame) && c.InRange("before_ms", before_ms, 0, 100) &&
          c.InRange("after_ms", after_ms, 0, 1000, true) &&
          c.InRange("tukey_alpha", tukey_alpha, 0, 1, true) &&

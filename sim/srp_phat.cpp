@@ -18,8 +18,7 @@ bool SrpPhatOptions::IsValid(std::string* error) const {
   // Named as in a scenario's frontend.srp (hop and max_directions come from frontend's hop_s and
   // max_directions).
   const OptionCheck c(error);
-  return c.That(frame >= 64 && frame <= 8192 && (frame & (frame - 1)) == 0, "frame", frame,
-                "must be a power of two in [64, 8192]") &&
+  return c.PowerOfTwo("frame", frame, 64, 8192) &&
          c.InRange("hop", hop, 1, frame) && c.InRange("max_directions", max_directions, 1, 16) &&
          c.InRange("grid_level", grid_level, 1, 6) &&
          c.NonNegative("min_frequency_hz", min_frequency_hz) &&

@@ -4,6 +4,9 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <ostream>
+#include <string>
+
+#include "core/atomic_file.h"
 
 namespace diffloc {
 
@@ -15,6 +18,17 @@ struct CommandIo {
 // The action of the subcommand that was selected; returns the exit code. It may throw
 // InputError (exit 2) or any other exception (exit 1).
 using CommandAction = std::function<int()>;
+
+// A command's main output: to standard output when `path` is empty, else written atomically to
+// the file. True when a file was written (the caller then says so).
+inline bool WriteOutput(CommandIo io, const std::string& path, const std::string& text) {
+  if (path.empty()) {
+    io.out << text;
+    return false;
+  }
+  WriteFileAtomically(path, text);
+  return true;
+}
 
 // Each adds its subcommand to `app`; when the subcommand is parsed, it stores its action in
 // *action.

@@ -41,11 +41,7 @@ int RunDoa(const DoaArgs& args, CommandIo io) {
     frames = hops;
   }
   const std::string text = WriteOdasSsl(frames, srp_options.max_directions);
-  if (args.out.empty()) {
-    io.out << text;
-  } else {
-    WriteFileAtomically(args.out, text);
-  }
+  WriteOutput(io, args.out, text);
   char line[320];
   std::snprintf(line, sizeof line,
                 "doa: %zu channels, %.0f Hz%s, %zu hops of %d samples%s", rec.channels.size(),

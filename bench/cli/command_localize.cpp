@@ -68,12 +68,7 @@ int RunLocalize(const LocalizeArgs& args, CommandIo io) {
          << " with sound, " << converged << " estimates (N_d = " << options.tracer.N_d << ", "
          << localizer.tracer().wedges().size() << " wedges)\n";
   const std::string csv = EstimatesToCsv(estimates);
-  if (args.out.empty()) {
-    io.out << csv;
-  } else {
-    WriteFileAtomically(args.out, csv);
-    io.out << "wrote " << args.out << "\n";
-  }
+  if (WriteOutput(io, args.out, csv)) io.out << "wrote " << args.out << "\n";
   return 0;
 }
 

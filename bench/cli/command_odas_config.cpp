@@ -83,12 +83,8 @@ std::string OdasConfig(const MicArray& array, const OdasConfigArgs& args) {
 int RunOdasConfig(const OdasConfigArgs& args, CommandIo io) {
   const MicArray array = ArrayFromCommandLine(args.array, args.mics);
   const std::string text = OdasConfig(array, args);
-  if (args.out.empty()) {
-    io.out << text;
-  } else {
-    WriteFileAtomically(args.out, text);
+  if (WriteOutput(io, args.out, text))
     io.err << "wrote " << args.out << " (" << array.size() << " microphones)\n";
-  }
   return 0;
 }
 
