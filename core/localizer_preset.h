@@ -6,8 +6,8 @@
 //            (√λ_max < σ_axis), new particles drawn near the window's rays, delays used when
 //            the observations carry them (DESIGN §5.5)
 //
-// A preset sets only these keys (likelihood, epsilon, convergence, draw, delays); everything else keeps
-// its value, and a key given beside a preset (in a parameter file or on the command line)
+// A preset sets only these keys (likelihood, epsilon, convergence, draw, delays); everything else
+// keeps its value, and a key given beside a preset (in a parameter file or on the command line)
 // overrides it.
 #pragma once
 
@@ -27,7 +27,7 @@ std::string PresetName(Preset preset);
 // The names ParsePreset accepts, in the order the suite reports them.
 const std::vector<std::string>& PresetNames();
 
-// Sets the preset's keys (likelihood, epsilon, convergence, draw) in *options.
+// Sets the preset's keys (likelihood, epsilon, convergence, draw, delays) in *options.
 void ApplyPreset(Preset preset, LocalizerOptions* options);
 
 // The defaults with the preset applied.

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <complex>
+#include <numeric>
 #include <string>
 
 #include "core/error.h"
@@ -11,10 +12,16 @@
 namespace diffloc {
 namespace {
 
-// x resampled by the ratio to/from: its spectrum, cut or zero-padded, transformed back.
-std::vector<double> Resample(const std::vector<double>& x, double from, double to) {
-  const int n = RealFft::NextPowerOfTwo(static_cast<int>(x.size()));
-  const int m = std::max(2, static_cast<int>(std::lround(n * to / from)) & ~1);
+// x resampled by the ratio to/from (whole hertz): its spectrum, cut or zero-padded, transformed
+// back. Both transform lengths must be exact and even — n for the input, m = n · to/from for the
+// output — or the output's rate is off by the rounding of m and the signal drifts along its time
+// axis (a 0.5 s file at 48 kHz padded to 2^15 drifted 1.5 samples by its end). So n is a multiple
+// of 2 · from/g, g = gcd(from, to), with x zero-padded to it.
+std::vector<double> Resample(const std::vector<double>& x, int from, int to) {
+  const int g = std::gcd(from, to);
+  const int q = from / g, p = to / g;
+  const int blocks = RealFft::NextPowerOfTwo(static_cast<int>((x.size() + 2 * q - 1) / (2 * q)));
+  const int n = 2 * q * blocks, m = 2 * p * blocks;
   RealFft forward(n), inverse(m);
   std::vector<std::complex<double>> X, Y(inverse.bins(), {0.0, 0.0});
   forward.Forward(x, &X);
@@ -23,7 +30,7 @@ std::vector<double> Resample(const std::vector<double>& x, double from, double t
   if (keep == inverse.bins()) Y[keep - 1] = {Y[keep - 1].real(), 0.0};  // a real Nyquist bin
   std::vector<double> y;
   inverse.Inverse(Y, &y);
-  y.resize(static_cast<std::size_t>(std::floor(x.size() * to / from)));
+  y.resize(x.size() * static_cast<std::size_t>(p) / static_cast<std::size_t>(q));
   return y;
 }
 
@@ -53,9 +60,10 @@ RecordedChannels ReadArrayRecording(const std::filesystem::path& path, int expec
       out.channels[c][static_cast<std::size_t>(i)] = v;
     }
   if (!sound) throw InputError(name + ": the recording is silent (every sample is zero)");
-  if (file.sample_rate != static_cast<int>(std::lround(sample_rate_hz)))
+  const int rate = static_cast<int>(std::lround(sample_rate_hz));
+  if (file.sample_rate != rate)
     for (std::vector<double>& channel : out.channels)
-      channel = Resample(channel, file.sample_rate, sample_rate_hz);
+      channel = Resample(channel, file.sample_rate, rate);
   return out;
 }
 

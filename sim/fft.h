@@ -11,9 +11,9 @@
 
 namespace diffloc {
 
-// One transform length n. Forward: n real samples → n/2 + 1 bins, X_k = Σ_t x_t e^{−2πikt/n}.
-// Inverse: n/2 + 1 bins → n real samples, scaled by 1/n so Inverse(Forward(x)) = x.
-// Not thread-safe (plans share FFTW's planner); one object per thread.
+// One transform length n (even, ≥ 2; std::invalid_argument otherwise). Forward: n real samples →
+// n/2 + 1 bins, X_k = Σ_t x_t e^{−2πikt/n}. Inverse: n/2 + 1 bins → n real samples, scaled by 1/n
+// so Inverse(Forward(x)) = x. Not thread-safe (plans share FFTW's planner); one object per thread.
 class RealFft {
  public:
   explicit RealFft(int n);

@@ -16,7 +16,8 @@ struct Material {
   BandArray ReflectionFactor() const;
 };
 
-// The built-in table: concrete, plaster, wood, carpet, glass, furniture, and "rigid" (α = 0).
+// The built-in table: concrete, plaster, wood, carpet, glass, furniture, ceiling_tile, and
+// "rigid" (α = 0).
 const std::vector<Material>& MaterialTable();
 
 // The material of that name, or nullptr. Lookup ignores case.

@@ -1,35 +1,68 @@
 include(GoogleTest)
 
 add_executable(diffloc_tests
-  cli_test.cpp
-  mesh_test.cpp
-  normal_orientation_test.cpp
-  ray_caster_test.cpp
-  room_builder_test.cpp
-  shared_data_test.cpp
-  utd_test.cpp
-  propagation_paths_test.cpp
-  scenario_test.cpp
-  scenario_yaml_test.cpp
-  front_end_test.cpp
-  backward_tracer_test.cpp
-  localizer_test.cpp
-  readers_test.cpp
-  accuracy_gate_test.cpp
-  arrival_classification_test.cpp
-  signal_front_end_test.cpp
-  signal_scenario_test.cpp
-  wav_source_test.cpp
-  wedge_test.cpp
-  sweep_test.cpp
-  seed_test.cpp
-  user_mesh_test.cpp
-  onset_front_end_test.cpp
-  delay_test.cpp
-  render_test.cpp
+  bench/cli/cli_test.cpp
+  bench/eval/arrival_classification_test.cpp
+  bench/eval/experiment_test.cpp
+  bench/eval/parallel_test.cpp
+  bench/eval/scoring_test.cpp
+  bench/eval/statistics_test.cpp
+  bench/eval/sweep_test.cpp
+  core/atomic_file_test.cpp
+  core/backward_tracer_test.cpp
+  core/csv_test.cpp
+  core/free_space_test.cpp
+  core/localizer_preset_test.cpp
+  core/localizer_test.cpp
+  core/mesh_loader_test.cpp
+  core/mesh_test.cpp
+  core/mesh_topology_test.cpp
+  core/normal_orientation_test.cpp
+  core/odas_reader_test.cpp
+  core/option_check_test.cpp
+  core/particle_filter_test.cpp
+  core/ray_caster_test.cpp
+  core/seed_test.cpp
+  core/trajectory_test.cpp
+  core/wedge_index_test.cpp
+  core/wedge_test.cpp
+  integration/accuracy_gate_test.cpp
+  integration/shared_data_test.cpp
+  integration/user_mesh_test.cpp
+  render/image_test.cpp
+  render/plot_test.cpp
+  render/scene_test.cpp
+  scenarios/localizer_params_test.cpp
+  scenarios/room_builder_test.cpp
+  scenarios/scenario_test.cpp
+  scenarios/scenario_yaml_test.cpp
+  scenarios/simulation_test.cpp
+  sim/array_recording_test.cpp
+  sim/array_signal_test.cpp
+  sim/band_spectrum_test.cpp
+  sim/fft_test.cpp
+  sim/geometric_front_end_test.cpp
+  sim/impulse_response_test.cpp
+  sim/materials_test.cpp
+  sim/mic_array_test.cpp
+  sim/odas_writer_test.cpp
+  sim/onset_front_end_test.cpp
+  sim/planar_polygons_test.cpp
+  sim/propagation_paths_test.cpp
+  sim/room_acoustics_test.cpp
+  sim/source_signal_test.cpp
+  sim/source_waveform_test.cpp
+  sim/sphere_grid_test.cpp
+  sim/srp_phat_test.cpp
+  sim/track_test.cpp
+  sim/utd_test.cpp
+  sim/wav_source_test.cpp
+  sim/wav_writer_test.cpp
 )
 target_link_libraries(diffloc_tests PRIVATE diffloc::bench diffloc::render diffloc::core diffloc::scenarios diffloc::sim
                       GTest::gtest_main PkgConfig::SNDFILE diffloc::warnings)
+# Test helpers are included as "tests/…" from the project root.
+target_include_directories(diffloc_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(diffloc_tests PRIVATE
   DIFFLOC_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"
   DIFFLOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -1,0 +1,62 @@
+// Strict CSV reading (core/csv.cpp): the header, blank lines and '\r', and errors that name the
+// file and the line.
+#include "core/csv.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "core/error.h"
+#include "tests/test_util.h"
+
+namespace diffloc {
+namespace {
+
+using testing::TempDir;
+using testing::WriteText;
+
+// `read` must throw InputError whose message contains `what`.
+template <class F>
+void ExpectInputError(F read, const std::string& what) {
+  try {
+    read();
+    ADD_FAILURE() << "no error; expected " << what;
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+  }
+}
+
+TEST(Csv, ReadsRowsSkippingBlankLinesAndCarriageReturns) {
+  const TempDir dir;
+  WriteText(dir / "a.csv", "t,x\r\n0.2,1.5\r\n\r\n0.4,nan\n");
+  const CsvTable table = ReadCsvFile(dir / "a.csv", {"t,y", "t,x"});
+  EXPECT_EQ(table.header, (std::vector<std::string>{"t", "x"}));
+  ASSERT_EQ(table.rows.size(), 2u);
+  EXPECT_EQ(table.rows[1], (std::vector<std::string>{"0.4", "nan"}));
+  EXPECT_EQ(table.lines, (std::vector<int>{2, 4}));  // the blank line 3 is skipped
+  EXPECT_EQ(table.Column("x"), 1u);
+  EXPECT_EQ(CsvNumber(table.rows[0][1], "a.csv:2:", "x"), 1.5);
+  EXPECT_TRUE(std::isnan(CsvNumber(table.rows[1][1], "a.csv:4:", "x", true)));
+  EXPECT_TRUE(std::isnan(CsvNumber("", "a.csv:4:", "x", true)));
+}
+
+TEST(Csv, ErrorsNameTheFileTheLineAndTheProblem) {
+  const TempDir dir;
+  const auto path = dir / "b.csv";
+  WriteText(path, "t,x\n0.2,1.5\n0.4\n");
+  ExpectInputError([&] { ReadCsvFile(path); }, path.string() + ":3: expected 2 fields, found 1");
+  WriteText(path, "t,z\n0.2,1.5\n");
+  ExpectInputError([&] { ReadCsvFile(path, {"t,x"}); },
+                   path.string() + ":1: expected the header 't,x'");
+  ExpectInputError([&] { ReadCsvFile(path).Column("x"); }, "no column 'x'");
+  ExpectInputError([&] { ReadCsvFile(dir / "missing.csv"); }, "missing.csv");
+  WriteText(path, "");
+  ExpectInputError([&] { ReadCsvFile(path); }, path.string() + ": empty file");
+  ExpectInputError([&] { CsvNumber("1.5m", "b.csv:2:", "x"); }, "'1.5m' is not a number");
+  ExpectInputError([&] { CsvNumber("nan", "b.csv:2: ", "x"); }, "b.csv:2: x is not finite");
+  ExpectInputError([&] { CsvNumber("inf", "b.csv:2: ", "x"); }, "b.csv:2: x is not finite");
+}
+
+}  // namespace
+}  // namespace diffloc

@@ -1,0 +1,46 @@
+// The localizer's presets (core/localizer_preset.cpp, DESIGN §5.2): each sets its documented keys
+// and nothing else, and the names round-trip.
+#include "core/localizer_preset.h"
+
+#include <gtest/gtest.h>
+
+namespace diffloc {
+namespace {
+
+TEST(LocalizerPreset, PaperAndDifflocSetTheirKeysAndOnlyThose) {
+  const LocalizerOptions paper = PresetOptions(Preset::kPaper);
+  EXPECT_EQ(paper.filter.likelihood, Likelihood::kSum);
+  EXPECT_EQ(paper.filter.convergence, Convergence::kDet);
+  EXPECT_EQ(paper.filter.draw, ParticleDraw::kUniform);
+  EXPECT_EQ(paper.filter.delays, DelayUse::kOff);
+  const LocalizerOptions ours = PresetOptions(Preset::kDiffloc);
+  EXPECT_EQ(ours.filter.likelihood, Likelihood::kProduct);
+  EXPECT_EQ(ours.filter.convergence, Convergence::kAxis);
+  EXPECT_EQ(ours.filter.draw, ParticleDraw::kRays);
+  EXPECT_EQ(ours.filter.delays, DelayUse::kAuto);
+  // A key outside the preset keeps the caller's value.
+  LocalizerOptions custom;
+  custom.filter.N_p = 123;
+  custom.tracer.N_d = 2;
+  ApplyPreset(Preset::kPaper, &custom);
+  EXPECT_EQ(custom.filter.N_p, 123);
+  EXPECT_EQ(custom.tracer.N_d, 2);
+  EXPECT_EQ(custom.filter.likelihood, Likelihood::kSum);
+  std::string why;
+  EXPECT_TRUE(paper.IsValid(&why)) << why;
+  EXPECT_TRUE(ours.IsValid(&why)) << why;
+}
+
+TEST(LocalizerPreset, NamesRoundTripAndOthersAreRefused) {
+  ASSERT_EQ(PresetNames().size(), 2u);
+  for (const std::string& name : PresetNames()) {
+    const auto preset = ParsePreset(name);
+    ASSERT_TRUE(preset.has_value()) << name;
+    EXPECT_EQ(PresetName(*preset), name);
+  }
+  EXPECT_FALSE(ParsePreset("Paper").has_value());
+  EXPECT_FALSE(ParsePreset("").has_value());
+}
+
+}  // namespace
+}  // namespace diffloc

@@ -1,0 +1,168 @@
+// The localizer (DESIGN §5): noise-free line of sight under both likelihoods, a spurious
+// arrival, silence, and what it rejects.
+#include "core/localizer.h"
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "core/localizer_preset.h"
+#include "scenarios/room_builder.h"
+#include "sim/propagation_paths.h"
+
+namespace diffloc {
+namespace {
+
+// Noise-free line of sight in a shoebox: the direct and the six first-order directions, every
+// window (issue 4's test as first specified).
+struct LosRun {
+  double error_at_10 = 0;   // window 10
+  double late_mean = 0;     // mean over windows 10–30
+  int converged_from = -1;  // first window of an unbroken run of estimates to window 30
+};
+
+LosRun RunShoeboxLos(Preset preset, std::uint64_t seed,
+                     const std::vector<WorldDirection>& extra = {}) {
+  BoxRoom room;
+  room.size = Vec3(6, 5, 3);
+  const Mesh mesh = BuildRoomMesh(room);
+  const Vec3 S(4.5, 3.5, 1.2), R(1.5, 1.5, 0.8);
+  PathOptions paths_options;
+  paths_options.max_order = 1;
+  const auto paths = PathFinder(mesh, paths_options).Find(S, R);
+  EXPECT_EQ(paths.size(), 7u);  // direct + 6 first-order reflections
+  std::vector<WorldDirection> directions = extra;
+  for (const PropagationPath& p : paths) directions.push_back({p.arrival_dir, 1.0});
+  LocalizerOptions options = PresetOptions(preset);
+  options.seed = seed;
+  Localizer localizer(mesh, options);
+  LosRun run;
+  for (int window = 1; window <= 30; ++window) {
+    const WindowEstimate e = localizer.Step(0.2 * window, R, directions);
+    EXPECT_TRUE(e.has_observations);
+    const double error = (e.position - S).norm();
+    if (!e.converged) run.converged_from = -1;
+    if (e.converged && run.converged_from < 0) run.converged_from = window;
+    if (window == 10) run.error_at_10 = error;
+    if (window >= 10) run.late_mean += error / 21;
+  }
+  return run;
+}
+
+// The default preset settles: < 0.1 m at window 10 on at least 9 of seeds 1–10, and a mean under
+// 0.1 m over windows 10–30 on every seed (measured: 0.015–0.117 m at window 10, 9 of 10 below
+// 0.1 m; 0.035–0.084 m over windows 10–30). With the particles drawn uniformly instead of near the
+// rays (draw: uniform) the product alone reaches 0.1 m by window 10 on 5 of the 10 seeds: the
+// cloud needs 10–17 windows to walk in from the uniform draw at σ_m = 0.15 m a window.
+TEST(Localizer, NoiseFreeLineOfSightConvergesWithTheProductLikelihood) {
+  int within = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    const LosRun run = RunShoeboxLos(Preset::kDiffloc, seed);
+    std::printf("diffloc seed %2d: window 10 %.3f m, windows 10-30 %.3f m, converged from %d\n",
+                static_cast<int>(seed), run.error_at_10, run.late_mean, run.converged_from);
+    within += run.error_at_10 < 0.1;
+    EXPECT_LT(run.late_mean, 0.1) << "seed " << seed;
+    EXPECT_GT(run.converged_from, 0) << "seed " << seed;
+    EXPECT_LE(run.converged_from, 10) << "seed " << seed;
+  }
+  EXPECT_GE(within, 9);
+}
+
+// The paper's sum of per-tree Gaussians wanders on the same input: a point on one ray scores 1
+// against the source's 7, and 100 particles' weighted mean drifts along the rays. Measured on
+// seeds 1–10: mean error over windows 10–30 of 0.10–0.37 m. Asserted so that nobody mistakes the
+// sum for the fix: it stays above 0.1 m on most seeds.
+TEST(Localizer, NoiseFreeLineOfSightWandersWithThePaperSum) {
+  int wandering = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    const LosRun run = RunShoeboxLos(Preset::kPaper, seed);
+    std::printf("paper seed %2d: window 10 %.3f m, windows 10-30 %.3f m\n", static_cast<int>(seed),
+                run.error_at_10, run.late_mean);
+    wandering += run.late_mean > 0.1;
+    EXPECT_LT(run.late_mean, 0.6) << "seed " << seed;  // it wanders, but near the source
+  }
+  EXPECT_GE(wandering, 7);
+}
+
+// One spurious direction (a noise peak towards the floor) beside the seven true ones: under the
+// product it costs a bounded factor ε + g everywhere, and the estimate stays on the source.
+TEST(Localizer, ProductLikelihoodToleratesASpuriousArrival) {
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    const LosRun run =
+        RunShoeboxLos(Preset::kDiffloc, seed, {{Vec3(-0.3, 0.2, -1).normalized(), 1.0}});
+    EXPECT_LT(run.late_mean, 0.15) << "seed " << seed;
+  }
+}
+
+// One bearing, again and again, from a static array has no range: the cloud is a line along it.
+// `det` (the paper) calls that line converged because det Σ → 0 for it; `axis` does not. This
+// asserts the paper's flaw, so that nobody "fixes" axis back to det.
+TEST(Localizer, OneRepeatedBearingIsNoEstimateUnderAxisButIsUnderDet) {
+  const Mesh mesh = BuildRoomMesh(PaperRoom());
+  const Vec3 R(3.5, 1.4, 0.6);
+  const std::vector<WorldDirection> one{{Vec3(0.1, 1, 0.5).normalized(), 1.0}};
+  for (const Preset preset : {Preset::kDiffloc, Preset::kPaper}) {
+    LocalizerOptions options = PresetOptions(preset);
+    options.tracer.N_d = 0;
+    Localizer localizer(mesh, options);
+    int converged = 0;
+    double axis = 0;
+    for (int window = 1; window <= 40; ++window) {
+      const WindowEstimate e = localizer.Step(0.2 * window, R, one);
+      if (window > 10) {
+        converged += e.converged;
+        axis = std::max(axis, e.axis_m);
+      }
+    }
+    if (preset == Preset::kDiffloc) {
+      EXPECT_EQ(converged, 0);
+      EXPECT_GT(axis, 0.5);  // the line is long
+    } else {
+      EXPECT_GE(converged, 25);  // det Σ is small for the line: reported as a position
+    }
+  }
+}
+
+TEST(Localizer, SilenceReportsNothingAndLeavesParticlesAlone) {
+  const Mesh mesh = BuildRoomMesh(PaperRoom());
+  Localizer localizer(mesh, {});
+  const WindowEstimate silent = localizer.Step(0.1, Vec3(3.5, 1.4, 0.6), {});
+  EXPECT_FALSE(silent.has_observations);
+  EXPECT_FALSE(silent.converged);
+  EXPECT_FALSE(localizer.filter().initialised());
+  localizer.Step(0.3, Vec3(3.5, 1.4, 0.6), {{Vec3(0, 1, 0), 1.0}});
+  const auto particles = localizer.filter().particles();
+  localizer.Step(0.5, Vec3(3.5, 1.4, 0.6), {});
+  EXPECT_EQ(localizer.filter().particles(), particles);
+}
+
+TEST(Localizer, OptionsAreValidated) {
+  LocalizerOptions options;
+  options.filter.N_p = 0;
+  std::string why;
+  EXPECT_FALSE(options.IsValid(&why));
+  EXPECT_NE(why.find("N_p"), std::string::npos);
+  EXPECT_THROW(Localizer(BuildRoomMesh(PaperRoom()), options), InputError);
+  options = {};
+  options.tracer.N_d = -1;
+  EXPECT_FALSE(options.IsValid(&why));
+  EXPECT_NE(why.find("N_d"), std::string::npos);
+}
+
+TEST(Localizer, RunRejectsPosesThatDoNotCoverTheObservations) {
+  const Mesh mesh = BuildRoomMesh(PaperRoom());
+  Localizer localizer(mesh, {});
+  std::vector<OdasHop> hops(2);
+  hops[0].time_s = 0.0;
+  hops[1].time_s = 5.0;
+  hops[1].time_stamp = 625;
+  const Trajectory poses({{0.0, {}}, {1.0, {}}});
+  EXPECT_THROW(localizer.Run(hops, poses), InputError);
+}
+
+TEST(Localizer, DefaultOptionsAreValid) {
+  std::string why;
+  EXPECT_TRUE(LocalizerOptions{}.IsValid(&why)) << why;
+}
+
+}  // namespace
+}  // namespace diffloc

@@ -1,0 +1,110 @@
+// Real meshes that nobody on this project made (../shared/data; skipped when absent).
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "core/localizer.h"
+#include "core/mesh_loader.h"
+#include "core/ray_caster.h"
+#include "core/wedge.h"
+#include "sim/propagation_paths.h"
+#include "tests/test_util.h"
+
+namespace diffloc {
+namespace {
+
+#define REQUIRE_SHARED_DATA()                               \
+  const std::filesystem::path data = testing::SharedData(); \
+  if (data.empty()) GTEST_SKIP() << "no ../shared/data folder: " DIFFLOC_SHARED_DATA
+
+TEST(SharedData, InriaMusisIsAClosedTenByTwelveMetreRoom) {
+  REQUIRE_SHARED_DATA();
+  MeshLoadOptions options;
+  options.scale = 1.0 / 500.0;
+  MeshLoadSummary summary;
+  const Mesh mesh = LoadMesh(data / "INRIA_MUSIS.stl", options, &summary);
+  const Vec3 size = mesh.Bounds().sizes();
+  EXPECT_NEAR(size.x(), 10.4, 0.05);
+  EXPECT_NEAR(size.y(), 12.1, 0.05);
+  EXPECT_NEAR(size.z(), 5.0, 0.05);
+  EXPECT_TRUE(summary.closed);
+  EXPECT_EQ(summary.boundary_edges, 0u);
+  EXPECT_EQ(mesh.NumTriangles(), 24u);
+  // Normals into the air: from the room's centre every hit surface faces the ray.
+  const RayCaster caster(mesh);
+  const Vec3 centre = mesh.Bounds().center();
+  int facing = 0, hits = 0;
+  for (const Vec3& d : {Vec3(1, 0, 0), Vec3(-1, 0, 0), Vec3(0, 1, 0), Vec3(0, -1, 0), Vec3(0, 0, 1),
+                        Vec3(0, 0, -1), Vec3(1, 1, 1)}) {
+    if (auto hit = caster.ClosestHit({centre, d})) {
+      ++hits;
+      facing += hit->normal.dot(d) < 0;
+    }
+  }
+  EXPECT_EQ(hits, 7);
+  EXPECT_EQ(facing, hits);
+}
+
+TEST(SharedData, CopyroomScanLoadsWithOpenEdgesAndWedges) {
+  REQUIRE_SHARED_DATA();
+  MeshLoadSummary summary;
+  const Mesh mesh = LoadMesh(data / "copyroom_c2000_opt.ply", {}, &summary);
+  EXPECT_GT(mesh.NumTriangles(), 25000u);
+  EXPECT_GT(summary.boundary_edges, 1000u);     // README: about 2,700
+  EXPECT_GT(summary.non_manifold_edges, 100u);  // README: about 460
+  EXPECT_FALSE(summary.closed);
+  const Vec3 size = mesh.Bounds().sizes();
+  EXPECT_GT(size.maxCoeff(), 3.0);
+  EXPECT_LT(size.maxCoeff(), 6.0);
+  const auto wedges = ExtractWedges(mesh);
+  EXPECT_GT(wedges.size(), 0u);
+  for (const Wedge& w : wedges) {
+    EXPECT_GT(w.n, 1.0);
+    EXPECT_LE(w.n, 2.0);
+    EXPECT_TRUE(w.a.allFinite() && w.b.allFinite());
+  }
+}
+
+TEST(SharedData, CopyroomScanRefusesAnOverlongPathSearchButLocalizes) {
+  REQUIRE_SHARED_DATA();
+  Mesh mesh = LoadMesh(data / "copyroom_c2000_opt.ply");
+  for (std::string& name : mesh.material_names) name = "plaster";  // a scan names none
+  // Thousands of wedges at order 3: a clear error instead of a search that would not finish.
+  try {
+    PathFinder finder(mesh, {});
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("sequences"), std::string::npos) << e.what();
+  }
+  PathOptions first_order;
+  first_order.max_order = 1;
+  first_order.max_diffractions = 0;
+  const auto paths = PathFinder(mesh, first_order).Find(Vec3(0.5, 1.0, 0.0), Vec3(0.5, -0.5, 0.0));
+  ASSERT_FALSE(paths.empty());
+  EXPECT_EQ(paths.front().kind, "direct");
+  // The localizer traces on the scan with its hundreds of wedges: scan noise makes 6,189 edges
+  // sharper than θ_W, of which about 700 are 0.1 m long or more (min_length_m).
+  Localizer localizer(mesh, {});
+  std::vector<WorldDirection> directions;
+  for (const PropagationPath& p : paths) directions.push_back({p.arrival_dir, 1.0});
+  for (int w = 0; w < 20; ++w) localizer.Step(0.2 * w, Vec3(0.5, -0.5, 0.0), directions);
+  EXPECT_GT(localizer.tracer().wedges().size(), 500u);
+  EXPECT_LT(localizer.tracer().wedges().size(), 1000u);
+  for (const Wedge& w : localizer.tracer().wedges()) EXPECT_GE(w.Length(), 0.1);
+  WedgeOptions every;
+  every.min_length_m = 0;
+  EXPECT_GT(ExtractWedges(mesh, every).size(), 5000u);
+}
+
+TEST(SharedData, SimpleRoomGlbLoads) {
+  REQUIRE_SHARED_DATA();
+  MeshLoadOptions options;
+  options.up_axis = UpAxis::kY;  // glTF is y-up
+  MeshLoadSummary summary;
+  const Mesh mesh = LoadMesh(data / "simple_room.glb", options, &summary);
+  EXPECT_GT(mesh.NumTriangles(), 12u * 7 - 1);
+  EXPECT_GE(summary.components, 7);
+  EXPECT_GT(mesh.Bounds().sizes().minCoeff(), 0.5);
+}
+
+}  // namespace
+}  // namespace diffloc

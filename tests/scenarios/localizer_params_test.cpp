@@ -1,0 +1,55 @@
+// The localizer's parameter file (scenarios/localizer_params.cpp): a bad value is named as it is
+// written there, with its value (issue 14, item 3).
+#include "scenarios/localizer_params.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/error.h"
+
+namespace diffloc {
+namespace {
+
+TEST(LocalizerParams, BadValuesNameTheKeyAndValue) {
+  for (const auto& [text, message] : std::vector<std::pair<std::string, std::string>>{
+           {"theta_merge_deg: 120", "theta_merge_deg = 120: must be in [0, 90)"},
+           {"sigma_axis: -1", "sigma_axis = -1: must be positive"},
+           {"min_wedge_length_m: -0.1", "min_wedge_length_m = -0.1: must be non-negative"},
+           {"v_th: 0", "v_th = 0: must be in (0, 1]"},
+           {"window_s: 0", "window_s = 0: must be positive"},
+           {"sigma_tau_ms: 0", "sigma_tau_ms = 0: must be in (0, 100]"}}) {
+    LocalizerOptions o;
+    OdasReadOptions odas;
+    try {
+      ParseLocalizerParams(text, "p.yaml", &o, &odas);
+      FAIL() << "accepted " << text;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("p.yaml: " + message), std::string::npos) << e.what();
+    }
+  }
+}
+
+// A file's keys override its preset; the preset given by the caller overrides the file's.
+TEST(LocalizerParams, KeysOverrideThePresetAndUnknownKeysNameTheirLine) {
+  LocalizerOptions o;
+  OdasReadOptions odas;
+  ParseLocalizerParams("preset: paper\nN_d: 7\n", "p.yaml", &o, &odas);
+  EXPECT_EQ(o.tracer.N_d, 7);
+  EXPECT_EQ(o.filter.likelihood, PresetOptions(Preset::kPaper).filter.likelihood);
+  ParseLocalizerParams("preset: paper\n", "p.yaml", &o, &odas, Preset::kDiffloc);
+  EXPECT_EQ(o.filter.likelihood, PresetOptions(Preset::kDiffloc).filter.likelihood);
+  EXPECT_NE(PresetOptions(Preset::kPaper).filter.likelihood,
+            PresetOptions(Preset::kDiffloc).filter.likelihood);
+  try {
+    ParseLocalizerParams("N_d: 3\nfrobnicate: 1\n", "p.yaml", &o, &odas);
+    FAIL() << "accepted an unknown key";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("p.yaml:2: frobnicate"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace diffloc

@@ -1,0 +1,153 @@
+// Known answers of the onset front end (DESIGN §6.5, issue 11): a weak arrival followed 4 ms later
+// by a 16 dB stronger one is heard first in short frames and lost in an ordinary 32 ms frame.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <numbers>
+#include <random>
+
+#include "core/error.h"
+#include "sim/fft.h"
+#include "sim/mic_array.h"
+#include "sim/onset_front_end.h"
+#include "sim/srp_phat.h"
+#include "tests/sim/signal_test_util.h"
+
+namespace diffloc {
+namespace {
+
+using testing::AngleDeg;
+using testing::kFs;
+
+// Adds `pulse` as a plane wave from direction `from` (array frame), its centre reaching the
+// array's centre at sample `at`: each microphone gets it delayed by −p·u/c (fractional delays
+// as phase shifts in one long transform, band-limited below 7 kHz).
+void AddPlaneWave(const std::vector<double>& pulse, const Vec3& from, double at, double gain,
+                  const MicArray& array, Channels* channels) {
+  const int n = static_cast<int>(channels->front().size());
+  RealFft fft(RealFft::NextPowerOfTwo(2 * n));
+  std::vector<std::complex<double>> X;
+  fft.Forward(pulse, &X);
+  for (int m = 0; m < array.size(); ++m) {
+    const double delay = at - array.positions[m].dot(from.normalized()) / 343.0 * kFs;
+    std::vector<std::complex<double>> Y(X.size());
+    for (int k = 0; k < fft.bins(); ++k) {
+      // Band-limited below 7 kHz with a cosine taper from 6 kHz, as a microphone's anti-aliasing
+      // filter would: a fractional delay of a full-band pulse rings for milliseconds before it.
+      const double f = k * kFs / fft.size();
+      const double taper =
+          f < 6000 ? 1.0
+                   : (f > 7000 ? 0.0 : 0.5 + 0.5 * std::cos(std::numbers::pi * (f - 6000) / 1000));
+      Y[k] = X[k] * std::polar(gain * taper, -2 * std::numbers::pi * k * delay / fft.size());
+    }
+    std::vector<double> y;
+    fft.Inverse(Y, &y);
+    for (int i = 0; i < n; ++i) (*channels)[m][i] += y[i];
+  }
+}
+
+struct TwoArrivals {
+  MicArray array = MicArray::Cube(0.3);
+  Vec3 a = Vec3(0.3, 0.9, 0.2).normalized();   // the weak, first sound (round an edge)
+  Vec3 b = Vec3(-0.2, 0.5, 0.8).normalized();  // 4 ms later, 16 dB stronger (the ceiling)
+  Channels channels;
+  double onset = 8000;  // samples: A arrives at 0.5 s
+};
+
+// A clap (20 ms of white noise, 1 ms cosine ramps) from A, the same clap 4 ms later and 16 dB
+// stronger from B, in light independent noise 40 dB below A.
+TwoArrivals MakeTwoArrivals(std::uint64_t seed) {
+  TwoArrivals t;
+  const int n = 16000;
+  t.channels.assign(t.array.size(), std::vector<double>(n, 0.0));
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::vector<double> clap(320);
+  for (std::size_t i = 0; i < clap.size(); ++i) {
+    const double ramp = std::min({1.0, i / 16.0, (clap.size() - i) / 16.0});
+    clap[i] = ramp * g(rng);
+  }
+  AddPlaneWave(clap, t.a, t.onset, 1.0, t.array, &t.channels);
+  AddPlaneWave(clap, t.b, t.onset + 0.004 * kFs, std::pow(10.0, 16.0 / 20), t.array, &t.channels);
+  for (auto& c : t.channels)
+    for (double& v : c) v += 0.01 * g(rng);
+  return t;
+}
+
+TEST(OnsetFrontEnd, WeakFirstArrivalLeadsAndTheDelayIsMeasured) {
+  for (std::uint64_t seed : {1, 2, 3}) {
+    const TwoArrivals t = MakeTwoArrivals(seed);
+    OnsetOptions options;
+    options.enabled = true;
+    OnsetFrontEnd front_end(t.array, kFs, options, SrpPhatOptions{});
+    const std::vector<Onset> onsets = front_end.Process(t.channels);
+    ASSERT_EQ(onsets.size(), 1u) << "seed " << seed;
+    const Onset& o = onsets.front();
+    std::printf("seed %d: onset %lld detected %lld floor %.3f threshold %.3f:",
+                static_cast<int>(seed), o.sample, o.detected, o.noise_floor, o.threshold);
+    for (const ObservedDirection& a : o.arrivals)
+      std::printf(" [%.1f ms E %.2f A %.0f° B %.0f°]", *a.delay_ms, a.energy,
+                  AngleDeg(a.direction, t.a), AngleDeg(a.direction, t.b));
+    std::printf("\n");
+    EXPECT_NEAR(o.sample, t.onset, 0.002 * kFs) << "seed " << seed;
+    ASSERT_GE(o.arrivals.size(), 2u) << "seed " << seed;
+    EXPECT_LT(AngleDeg(o.arrivals[0].direction, t.a), 3.0) << "seed " << seed;
+    EXPECT_LT(AngleDeg(o.arrivals[1].direction, t.b), 3.0) << "seed " << seed;
+    ASSERT_TRUE(o.arrivals[0].delay_ms && o.arrivals[1].delay_ms);
+    EXPECT_EQ(*o.arrivals[0].delay_ms, 0.0);
+    EXPECT_NEAR(*o.arrivals[1].delay_ms, 4.0, 0.5) << "seed " << seed;
+    // As an ODAS object: one, at the onset's hop, flagged, with both arrivals.
+    const std::vector<OdasFrame> frames = OnsetFrontEnd::ToFrames(onsets, 128);
+    ASSERT_EQ(frames.size(), 1u);
+    EXPECT_TRUE(frames[0].onset);
+    EXPECT_EQ(frames[0].time_stamp, o.sample / 128);
+  }
+}
+
+TEST(OnsetFrontEnd, AnOrdinaryFrameHearsTheStrongSecondArrivalFirst) {
+  const TwoArrivals t = MakeTwoArrivals(1);
+  SrpPhat srp(t.array, kFs, SrpPhatOptions{});
+  // The first 512-sample hop frame that holds both claps whole.
+  const long long h = static_cast<long long>((t.onset + 0.004 * kFs + 320) / 128) + 1;
+  const std::vector<ObservedDirection> d = srp.Hop(t.channels, h);
+  ASSERT_FALSE(d.empty());
+  EXPECT_LT(AngleDeg(d.front().direction, t.b), 3.0);
+  EXPECT_GT(AngleDeg(d.front().direction, t.a), 20.0);
+}
+
+TEST(OnsetFrontEnd, SilenceHasNoOnsetAndBadOptionsNameTheKey) {
+  MicArray array = MicArray::Cube(0.3);
+  Channels silence(array.size(), std::vector<double>(16000, 0.0));
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> g(0.0, 0.01);
+  for (auto& c : silence)
+    for (double& v : c) v = g(rng);
+  OnsetOptions options;
+  options.enabled = true;
+  OnsetFrontEnd front_end(array, kFs, options, SrpPhatOptions{});
+  EXPECT_TRUE(front_end.Process(silence).empty());
+  options.frame = 32;  // shorter than twice the cube's 24-sample diagonal delay
+  try {
+    OnsetFrontEnd bad(array, kFs, options, SrpPhatOptions{});
+    FAIL() << "a too short frame was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("onset.frame"), std::string::npos) << e.what();
+  }
+  options.frame = 64;
+  options.rise_db = -1;
+  EXPECT_THROW(OnsetFrontEnd(array, kFs, options, SrpPhatOptions{}), InputError);
+}
+
+TEST(OnsetFrontEnd, DefaultOptionsAreValidAndMessagesNameTheKeyAndValue) {
+  std::string why;
+  EXPECT_TRUE(OnsetOptions{}.IsValid(&why)) << why;
+  OnsetOptions onset;
+  onset.backtrack_db = 20;
+  EXPECT_FALSE(onset.IsValid(&why));
+  EXPECT_EQ(why, "backtrack_db = 20: must be in [0, 10]");
+}
+
+}  // namespace
+}  // namespace diffloc

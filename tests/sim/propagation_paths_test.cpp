@@ -1,0 +1,184 @@
+#include "sim/propagation_paths.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <numbers>
+
+#include "scenarios/room_builder.h"
+
+namespace diffloc {
+namespace {
+
+// The analytic image sources of a shoebox [0, L]^3 up to `order`: index (i, j, k) mirrors
+// |i| times in x, etc.; x_i = i Lx + (i even ? sx : Lx − sx).
+struct LatticeImage {
+  Vec3 position;
+  std::array<int, 3> index;
+};
+std::vector<LatticeImage> ShoeboxImages(const Vec3& L, const Vec3& s, int order) {
+  std::vector<LatticeImage> images;
+  for (int i = -order; i <= order; ++i)
+    for (int j = -order; j <= order; ++j)
+      for (int k = -order; k <= order; ++k) {
+        if (std::abs(i) + std::abs(j) + std::abs(k) > order) continue;
+        Vec3 p;
+        const int idx[3] = {i, j, k};
+        for (int a = 0; a < 3; ++a) p[a] = idx[a] * L[a] + (idx[a] % 2 == 0 ? s[a] : L[a] - s[a]);
+        images.push_back({p, {i, j, k}});
+      }
+  return images;
+}
+
+TEST(ImageSources, ShoeboxHasExactlyTheAnalyticImagesWithExactDelaysAndGains) {
+  BoxRoom room;
+  room.size = Vec3(6, 5, 3);
+  const Vec3 S(1.3, 3.7, 1.1), R(4.2, 1.6, 1.9);
+  PathOptions options;
+  options.max_diffractions = 0;
+  const PathFinder finder(BuildRoomMesh(room), options);
+  const auto paths = finder.Find(S, R);
+  const auto images = ShoeboxImages(room.size, S, 3);
+  ASSERT_EQ(images.size(), 63u);  // 1 + 6 + 18 + 38
+  ASSERT_EQ(paths.size(), 63u);
+  std::map<int, int> per_order;
+  std::vector<char> matched(images.size(), 0);
+  const BandArray wall = FindMaterial("plaster")->ReflectionFactor();
+  const BandArray floor = FindMaterial("concrete")->ReflectionFactor();
+  for (const PropagationPath& p : paths) {
+    ++per_order[p.order];
+    const Vec3 image = R + p.arrival_dir * p.length_m;
+    int found = -1;
+    for (std::size_t i = 0; i < images.size(); ++i)
+      if (!matched[i] && (images[i].position - image).norm() < 1e-7) found = static_cast<int>(i);
+    ASSERT_GE(found, 0) << p.kind << " order " << p.order << " image " << image.transpose();
+    matched[found] = 1;
+    const double L = (images[found].position - R).norm();
+    EXPECT_NEAR(p.delay_s, L / kDefaultSpeedOfSound, 1e-9 * p.delay_s);
+    EXPECT_EQ(p.order, std::abs(images[found].index[0]) + std::abs(images[found].index[1]) +
+                           std::abs(images[found].index[2]));
+    // Gain 1/L · Π √(1 − α): the floor (z = 0) is concrete, the rest plaster.
+    for (int b = 0; b < kNumBands; ++b) {
+      double expected = 1.0 / L;
+      for (std::size_t e = 0; e < p.elements.size(); ++e) {
+        const Vec3& q = p.points[e + 1];
+        expected *= std::abs(q.z()) < 1e-9 ? floor[b] : wall[b];
+      }
+      EXPECT_NEAR(std::abs(p.gain[b]), expected, 1e-9 * expected);
+      const double k = Wavenumber(b, kDefaultSpeedOfSound);
+      EXPECT_NEAR(std::remainder(std::arg(p.gain[b]) + k * L, 2 * std::numbers::pi), 0.0, 1e-6);
+    }
+  }
+  EXPECT_EQ(per_order[0], 1);
+  EXPECT_EQ(per_order[1], 6);
+  EXPECT_EQ(per_order[2], 18);
+  EXPECT_EQ(per_order[3], 38);
+}
+
+// Every diffraction point sits on its edge with equal angles to the edge on both legs.
+void ExpectEqualAngles(const PathFinder& finder, const PropagationPath& p) {
+  for (std::size_t e = 0; e < p.elements.size(); ++e) {
+    if (!p.is_diffraction[e]) continue;
+    const Wedge& w = finder.wedges()[p.elements[e]];
+    const Vec3& q = p.points[e + 1];
+    EXPECT_LT((w.ClosestPoint(q) - q).norm(), 1e-9);
+    const double in = std::acos((q - p.points[e]).normalized().dot(w.e_z));
+    const double out = std::acos((p.points[e + 2] - q).normalized().dot(w.e_z));
+    EXPECT_NEAR(in, out, 1e-6) << p.kind;
+  }
+}
+
+TEST(Paths, PaperRoomSourceBehindTheBoxIsReachedOverTwoEdgesAndViaWallOrCeiling) {
+  const PathFinder finder(BuildRoomMesh(PaperRoom()));
+  const Vec3 S(3.5, 5.4, 1.2), R(3.5, 1.4, 0.6);
+  const auto paths = finder.Find(S, R);
+  int two_edge_left = 0, two_edge_right = 0, two_edge_top = 0, ceiling_edge = 0, edge_ceiling = 0;
+  for (const PropagationPath& p : paths) {
+    EXPECT_NE(p.kind, "direct");
+    // No single-edge path without reflections: the box's depth blocks a leg of each.
+    EXPECT_FALSE(p.diffractions == 1 && p.reflections == 0) << "single-edge path found";
+    ExpectEqualAngles(finder, p);
+    if (p.kind == "diffraction" && p.diffractions == 2) {
+      const Vec3& q1 = p.points[1];
+      const Vec3& q2 = p.points[2];
+      if (std::abs(q1.x() - 2.7) < 1e-6 && std::abs(q2.x() - 2.7) < 1e-6) ++two_edge_left;
+      if (std::abs(q1.x() - 4.3) < 1e-6 && std::abs(q2.x() - 4.3) < 1e-6) ++two_edge_right;
+      if (std::abs(q1.z() - 2.0) < 1e-6 && std::abs(q2.z() - 2.0) < 1e-6) ++two_edge_top;
+    }
+    if (p.order == 2 && p.reflections == 1 && p.diffractions == 1) {
+      const bool ceiling_first = std::abs(p.points[1].z() - 3.0) < 1e-9;
+      const bool ceiling_last = std::abs(p.points[2].z() - 3.0) < 1e-9;
+      ceiling_edge += ceiling_first && std::abs(p.points[2].z() - 2.0) < 1e-6;
+      edge_ceiling += ceiling_last && std::abs(p.points[1].z() - 2.0) < 1e-6;
+    }
+    EXPECT_TRUE(p.arrival_dir.allFinite());
+    EXPECT_NEAR(p.arrival_dir.norm(), 1.0, 1e-12);
+  }
+  EXPECT_EQ(two_edge_left, 1);
+  EXPECT_EQ(two_edge_right, 1);
+  EXPECT_EQ(two_edge_top, 1);
+  EXPECT_GE(ceiling_edge, 1);
+  EXPECT_GE(edge_ceiling, 1);
+}
+
+TEST(Paths, ThinScreenHasSingleEdgePathsAroundBothSidesAndOverTheTop) {
+  const PathFinder finder(BuildRoomMesh(*BuiltinRoom("paper-screen")));
+  const auto paths = finder.Find(Vec3(3.5, 5.4, 1.2), Vec3(3.5, 1.4, 0.6));
+  int left = 0, right = 0, top = 0;
+  for (const PropagationPath& p : paths) {
+    EXPECT_NE(p.kind, "direct");
+    ExpectEqualAngles(finder, p);
+    if (p.kind != "diffraction" || p.diffractions != 1) continue;
+    const Vec3& q = p.points[1];
+    left += std::abs(q.x() - 2.7) < 1e-6;
+    right += std::abs(q.x() - 4.3) < 1e-6;
+    top += std::abs(q.z() - 2.0) < 1e-6;
+  }
+  EXPECT_EQ(left, 1);
+  EXPECT_EQ(right, 1);
+  EXPECT_EQ(top, 1);
+}
+
+TEST(Paths, LowerBandsDiffractMoreBehindTheObstacle) {
+  const PathFinder finder(BuildRoomMesh(PaperRoom()));
+  const auto paths = finder.Find(Vec3(3.5, 5.4, 1.2), Vec3(3.5, 1.4, 0.6));
+  int checked = 0;
+  for (const PropagationPath& p : paths) {
+    if (p.kind != "diffraction") continue;
+    // Relative to the free field over the same length, 125 Hz loses less than 4 kHz.
+    const BandArray db = p.GainDb();
+    EXPECT_GT(db[1], db[6]) << p.kind;
+    ++checked;
+  }
+  EXPECT_GE(checked, 3);
+}
+
+TEST(Paths, ReciprocityOfEveryPath) {
+  const PathFinder finder(BuildRoomMesh(PaperRoom()));
+  const Vec3 A(3.5, 5.4, 1.2), B(3.5, 1.4, 0.6);
+  const auto ab = finder.Find(A, B);
+  const auto ba = finder.Find(B, A);
+  ASSERT_EQ(ab.size(), ba.size());
+  int diffracted = 0;
+  for (const PropagationPath& p : ab) {
+    // The reverse path: the same points in reverse order.
+    const PropagationPath* q = nullptr;
+    for (const PropagationPath& r : ba) {
+      if (r.points.size() != p.points.size()) continue;
+      bool same = true;
+      for (std::size_t k = 0; k < p.points.size() && same; ++k)
+        same = (r.points[p.points.size() - 1 - k] - p.points[k]).norm() < 1e-7;
+      if (same) q = &r;
+    }
+    ASSERT_NE(q, nullptr) << p.kind << " has no reverse";
+    diffracted += p.diffractions > 0;
+    EXPECT_NEAR(p.delay_s, q->delay_s, 1e-12);
+    for (int b = 0; b < kNumBands; ++b)
+      EXPECT_NEAR(std::abs(p.gain[b] - q->gain[b]), 0.0, 1e-9 * std::abs(p.gain[b])) << p.kind;
+  }
+  EXPECT_GT(diffracted, 10);
+}
+
+}  // namespace
+}  // namespace diffloc
