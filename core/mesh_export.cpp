@@ -88,7 +88,11 @@ void ExportMesh(const Mesh& mesh, const std::filesystem::path& path) {
   const std::filesystem::path tmp_dir =
       folder / (".diffloc-export-" + std::to_string(device() % 1000000u));
   std::error_code ec;
-  std::filesystem::create_directories(tmp_dir, ec);
+  // Like every other writer, into an existing folder only: a mistyped path is an error, not a
+  // new tree of folders.
+  if (!std::filesystem::is_directory(folder, ec))
+    throw InputError(path.string() + ": cannot write to " + folder.string() + ": no such folder");
+  std::filesystem::create_directory(tmp_dir, ec);
   if (ec)
     throw InputError(path.string() + ": cannot write to " + folder.string() + ": " + ec.message());
   try {
@@ -97,8 +101,12 @@ void ExportMesh(const Mesh& mesh, const std::filesystem::path& path) {
     const std::filesystem::path tmp_file = tmp_dir / path.filename();
     if (exporter.Export(scene.get(), format, tmp_file.string()) != AI_SUCCESS)
       throw InputError(path.string() + ": export failed: " + exporter.GetErrorString());
-    for (const auto& entry : std::filesystem::directory_iterator(tmp_dir))
-      std::filesystem::rename(entry.path(), folder / entry.path().filename());
+    for (const auto& entry : std::filesystem::directory_iterator(tmp_dir)) {
+      std::filesystem::rename(entry.path(), folder / entry.path().filename(), ec);
+      if (ec)
+        throw InputError(path.string() + ": cannot move " + entry.path().filename().string() +
+                         " into " + folder.string() + ": " + ec.message());
+    }
     std::filesystem::remove_all(tmp_dir, ec);
   } catch (...) {
     std::filesystem::remove_all(tmp_dir, ec);

@@ -29,8 +29,10 @@ std::string YamlMap::Qualified(const std::string& key) const {
 }
 
 void YamlMap::Fail(const std::string& key, const std::string& what) const {
-  YAML::Node at = node_;
-  if (!key.empty() && node_ && node_.IsMap() && node_[key]) at = node_[key];
+  // Chosen by construction, never by assignment: assigning to a YAML::Node that refers to the
+  // map would overwrite the map itself with the key's value.
+  const bool at_key = !key.empty() && node_ && node_.IsMap() && node_[key];
+  const YAML::Node at = at_key ? node_[key] : node_;
   throw InputError(Where(at) + Qualified(key) + ": " + what);
 }
 

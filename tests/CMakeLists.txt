@@ -1,7 +1,9 @@
 include(GoogleTest)
 
 add_executable(diffloc_tests
+  bench/cli/array_spec_test.cpp
   bench/cli/cli_test.cpp
+  bench/cli/mesh_source_test.cpp
   bench/eval/arrival_classification_test.cpp
   bench/eval/experiment_test.cpp
   bench/eval/parallel_test.cpp
@@ -10,10 +12,12 @@ add_executable(diffloc_tests
   bench/eval/sweep_test.cpp
   core/atomic_file_test.cpp
   core/backward_tracer_test.cpp
+  core/check_test.cpp
   core/csv_test.cpp
   core/free_space_test.cpp
   core/localizer_preset_test.cpp
   core/localizer_test.cpp
+  core/mesh_export_test.cpp
   core/mesh_loader_test.cpp
   core/mesh_test.cpp
   core/mesh_topology_test.cpp
@@ -23,23 +27,29 @@ add_executable(diffloc_tests
   core/particle_filter_test.cpp
   core/ray_caster_test.cpp
   core/seed_test.cpp
+  core/text_file_test.cpp
   core/trajectory_test.cpp
   core/wedge_index_test.cpp
+  core/wedge_json_test.cpp
   core/wedge_test.cpp
   integration/accuracy_gate_test.cpp
   integration/shared_data_test.cpp
   integration/user_mesh_test.cpp
+  render/canvas_test.cpp
   render/image_test.cpp
   render/plot_test.cpp
   render/scene_test.cpp
+  render/text_test.cpp
   scenarios/localizer_params_test.cpp
   scenarios/room_builder_test.cpp
   scenarios/scenario_test.cpp
   scenarios/scenario_yaml_test.cpp
   scenarios/simulation_test.cpp
+  scenarios/yaml_reader_test.cpp
   sim/array_recording_test.cpp
   sim/array_signal_test.cpp
   sim/band_spectrum_test.cpp
+  sim/bands_test.cpp
   sim/fft_test.cpp
   sim/geometric_front_end_test.cpp
   sim/impulse_response_test.cpp
@@ -47,6 +57,7 @@ add_executable(diffloc_tests
   sim/mic_array_test.cpp
   sim/odas_writer_test.cpp
   sim/onset_front_end_test.cpp
+  sim/paths_json_test.cpp
   sim/planar_polygons_test.cpp
   sim/propagation_paths_test.cpp
   sim/room_acoustics_test.cpp

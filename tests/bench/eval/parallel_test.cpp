@@ -37,14 +37,18 @@ TEST(Parallel, TheFirstFailureIsRethrownAndStopsTheRest) {
                            }),
                std::runtime_error);
   EXPECT_EQ(started, 4);  // one thread: tasks 0–3, none after the failure
+  // Two threads: whichever tasks started, every one of them has finished when the error
+  // arrives (how many started depends on the scheduler).
   started = 0;
+  std::atomic<int> finished{0};
   EXPECT_THROW(ParallelFor(1000, 2,
                            [&](std::size_t i) {
                              ++started;
                              if (i == 0) throw std::invalid_argument("task 0");
+                             ++finished;
                            }),
                std::invalid_argument);
-  EXPECT_LT(started, 1000);
+  EXPECT_EQ(finished + 1, started);
 }
 
 }  // namespace
