@@ -13,6 +13,7 @@ add_library(diffloc_sim STATIC
   materials.cpp
   planar_polygons.cpp
   propagation_paths.cpp
+  front_end_common.cpp
   geometric_front_end.cpp
   odas_writer.cpp
   paths_json.cpp

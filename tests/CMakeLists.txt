@@ -6,6 +6,7 @@ add_executable(diffloc_tests
   bench/cli/mesh_source_test.cpp
   bench/eval/arrival_classification_test.cpp
   bench/eval/experiment_test.cpp
+  bench/eval/figures_test.cpp
   bench/eval/parallel_test.cpp
   bench/eval/scoring_test.cpp
   bench/eval/statistics_test.cpp
@@ -42,6 +43,7 @@ add_executable(diffloc_tests
   render/text_test.cpp
   scenarios/localizer_params_test.cpp
   scenarios/room_builder_test.cpp
+  scenarios/scenario_keys_test.cpp
   scenarios/scenario_test.cpp
   scenarios/scenario_yaml_test.cpp
   scenarios/simulation_test.cpp
@@ -51,6 +53,7 @@ add_executable(diffloc_tests
   sim/band_spectrum_test.cpp
   sim/bands_test.cpp
   sim/fft_test.cpp
+  sim/front_end_common_test.cpp
   sim/geometric_front_end_test.cpp
   sim/impulse_response_test.cpp
   sim/materials_test.cpp

@@ -95,7 +95,6 @@ TEST(GeometricFrontEnd, SpuriousDirectionsAppearAtTheirRate) {
 TEST(GeometricFrontEnd, DefaultOptionsAreValidAndMessagesNameTheKeyAndValue) {
   std::string why;
   EXPECT_TRUE(GeometricFrontEndOptions{}.IsValid(&why)) << why;
-  EXPECT_TRUE(FrontEndCommon{}.IsValid(&why)) << why;
   GeometricFrontEndOptions geometric;
   geometric.spurious_rate = 2;
   EXPECT_FALSE(geometric.IsValid(&why));
