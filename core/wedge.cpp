@@ -10,8 +10,8 @@
 #include <unordered_map>
 
 #include "core/error.h"
-#include "core/option_check.h"
 #include "core/mesh_topology.h"
+#include "core/option_check.h"
 
 namespace diffloc {
 
@@ -36,7 +36,8 @@ Vec3 Wedge::Bisector() const {
 
 bool WedgeOptions::IsValid(std::string* error) const {
   // Named as in a localizer parameter file (min_length_m is min_wedge_length_m there, merge_gap_m
-  // wedge_merge_gap_m, merge_collinear_deg wedge_merge_collinear_deg, bevel_max_m wedge_bevel_max_m).
+  // wedge_merge_gap_m, merge_collinear_deg wedge_merge_collinear_deg, bevel_max_m
+  // wedge_bevel_max_m).
   const OptionCheck c(error);
   return c.InRange("theta_W_deg", theta_W_deg, 0, 180, false, true) &&
          c.InRange("merge_direction_deg", merge_direction_deg, 0, 90, false, true) &&
@@ -46,12 +47,17 @@ bool WedgeOptions::IsValid(std::string* error) const {
          c.NonNegative("straightness_fraction", straightness_fraction) &&
          c.NonNegative("wedge_merge_gap_m", merge_gap_m) &&
          c.InRange("wedge_merge_collinear_deg", merge_collinear_deg, 0, 90, false, true) &&
-         c.NonNegative("wedge_bevel_max_m", bevel_max_m);
+         c.NonNegative("wedge_bevel_max_m", bevel_max_m) &&
+         c.NonNegative("wedge_min_face_depth_m", min_face_depth_m) &&
+         c.InRange("wedge_face_normal_deg", face_normal_deg, 0, 90, false, true);
 }
 
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
+// Lengths compared with an option (bevel_max_m, min_face_depth_m) get this much slack, so that a
+// 5 cm board is a 5 cm board whatever the rounding of its vertices.
+constexpr double kLengthSlack = 1e-6;
 
 // One convex mesh edge, oriented so that e = t1 × n1.
 struct Piece {
@@ -202,8 +208,7 @@ std::vector<std::vector<Piece>> MergeCollinearChains(const Mesh& mesh,
           off_line(j, end(i, 0)) > tol || off_line(j, end(i, 1)) > tol)
         continue;
       const double s0 = (end(j, 0) - a.mean).dot(a.axis), s1 = (end(j, 1) - a.mean).dot(a.axis);
-      const double gap =
-          std::max({0.0, std::min(s0, s1) - a.s_max, a.s_min - std::max(s0, s1)});
+      const double gap = std::max({0.0, std::min(s0, s1) - a.s_max, a.s_min - std::max(s0, s1)});
       if (gap > options.merge_gap_m) continue;
       sets.Join(i, j);
     }
@@ -238,13 +243,13 @@ std::vector<std::vector<Piece>> MergeCollinearChains(const Mesh& mesh,
 // bevel_max_m of each other, and the strip is one surface: a triangle of one chain's side is a
 // triangle of, or shares a mesh edge with a triangle of, the other chain's side, the two sides'
 // normals within 20°. The pair becomes one chain whose faces are the two outer faces, when the
-// two bends add up to the outer faces' angle (within 10°) and stay under 175°. Each chain joins
-// at most one other, the nearest first. `normals[k]` is set for each joined chain k (area-
-// weighted outer face normals, in the chain's labelling).
-std::vector<std::vector<Piece>> CollapseBevels(const Mesh& mesh, const MeshTopology& topo,
-                                               std::vector<std::vector<Piece>> chains,
-                                               const WedgeOptions& options,
-                                               std::vector<std::optional<std::array<Vec3, 2>>>* normals) {
+// two bends add up to the outer faces' angle (within 10°). A thin board's end (two 90° bends,
+// outer faces opposite) so becomes one knife edge (θ_w = 0, n = 2) on the board's midline, as
+// a thin screen's edge is. Each chain joins at most one other, the nearest first. `normals[k]` is
+// set for each joined chain k (area- weighted outer face normals, in the chain's labelling).
+std::vector<std::vector<Piece>> CollapseBevels(
+    const Mesh& mesh, const MeshTopology& topo, std::vector<std::vector<Piece>> chains,
+    const WedgeOptions& options, std::vector<std::optional<std::array<Vec3, 2>>>* normals) {
   std::vector<ChainLine> lines;
   for (const auto& chain : chains) lines.push_back(FitChainLine(mesh, chain));
   // Which chains' sides each triangle is on: (chain, side 0 = face1 / 1 = face2).
@@ -261,8 +266,12 @@ std::vector<std::vector<Piece>> CollapseBevels(const Mesh& mesh, const MeshTopol
       neighbours[e.triangles[1]].push_back(e.triangles[0]);
     }
   const double cos_parallel = std::cos(15.0 * kDeg), cos_strip = std::cos(20.0 * kDeg);
-  auto normal = [&](int c, int side) { return (side == 0 ? lines[c].n1 : lines[c].n2).normalized(); };
-  auto bend = [&](int c) { return std::acos(std::clamp(normal(c, 0).dot(normal(c, 1)), -1.0, 1.0)); };
+  auto normal = [&](int c, int side) {
+    return (side == 0 ? lines[c].n1 : lines[c].n2).normalized();
+  };
+  auto bend = [&](int c) {
+    return std::acos(std::clamp(normal(c, 0).dot(normal(c, 1)), -1.0, 1.0));
+  };
   struct Candidate {
     double distance;
     int i, j, side_i, side_j;  // the strip's side of each (in its own labelling)
@@ -295,14 +304,15 @@ std::vector<std::vector<Piece>> CollapseBevels(const Mesh& mesh, const MeshTopol
       if (normal(i, side_i).dot(normal(j, side_j)) < cos_strip) continue;
       const Vec3 r = b.mean - a.mean;
       const double distance = (r - r.dot(a.axis) * a.axis).norm();
-      if (distance > options.bevel_max_m) continue;
+      if (distance > options.bevel_max_m + kLengthSlack) continue;
       const double s0 = (b.End(0) - a.mean).dot(a.axis), s1 = (b.End(1) - a.mean).dot(a.axis);
-      const double overlap = std::min(a.s_max, std::max(s0, s1)) - std::max(a.s_min, std::min(s0, s1));
+      const double overlap =
+          std::min(a.s_max, std::max(s0, s1)) - std::max(a.s_min, std::min(s0, s1));
       if (overlap < 0.5 * std::min(a.s_max - a.s_min, std::abs(s1 - s0))) continue;
-      const double outer = std::acos(
-          std::clamp(normal(i, 1 - side_i).dot(normal(j, 1 - side_j)), -1.0, 1.0));
+      const double outer =
+          std::acos(std::clamp(normal(i, 1 - side_i).dot(normal(j, 1 - side_j)), -1.0, 1.0));
       const double bends = bend(i) + bend(j);
-      if (bends > 175.0 * kDeg || std::abs(outer - bends) > 10.0 * kDeg) continue;
+      if (std::abs(outer - bends) > 10.0 * kDeg) continue;
       candidates.push_back({distance, i, j, side_i, side_j});
     }
   }
@@ -343,6 +353,60 @@ std::vector<std::vector<Piece>> CollapseBevels(const Mesh& mesh, const MeshTopol
 }
 
 }  // namespace
+
+// Each triangle's neighbours across its manifold edges (-1 where there is none).
+std::vector<std::array<int, 3>> ManifoldNeighbours(const Mesh& mesh, const MeshTopology& topo) {
+  std::vector<std::array<int, 3>> nbr(mesh.NumTriangles(), {-1, -1, -1});
+  auto add = [&](int t, int u) {
+    for (int& slot : nbr[t])
+      if (slot < 0) {
+        slot = u;
+        return;
+      }
+  };
+  for (const MeshEdge& e : topo.edges)
+    if (e.IsManifold()) add(e.triangles[0], e.triangles[1]), add(e.triangles[1], e.triangles[0]);
+  return nbr;
+}
+
+// How deep each of a wedge's two faces is: how far the face's planar region reaches from the
+// edge, measured in the face perpendicular to the edge (along t). The region grows from the
+// chain's triangles whose normal is within face_normal_deg of the face's normal n[s], across
+// manifold edges, to triangles within the same tolerance of n[s] and alongside the edge; the
+// search stops once `enough` is reached. `stamp` marks visited triangles (one mark per call).
+std::array<double, 2> FaceDepths(const Mesh& mesh, const std::vector<std::array<int, 3>>& nbr,
+                                 const std::vector<Piece>& chain, const ChainLine& line,
+                                 const std::array<Vec3, 2>& n_raw, double enough, double cos_face,
+                                 int mark, std::vector<int>* stamp) {
+  std::array<double, 2> depth{0, 0};
+  for (int s : {0, 1}) {
+    const Vec3 n = (n_raw[s] - n_raw[s].dot(line.axis) * line.axis).normalized();
+    std::vector<int> queue;
+    Vec3 t = n.cross(line.axis);
+    double side = 0;
+    for (const Piece& p : chain)
+      for (int f : {p.face1, p.face2})
+        if (mesh.normals[f].dot(n) >= cos_face && (*stamp)[f] != 2 * mark + s) {
+          (*stamp)[f] = 2 * mark + s;
+          queue.push_back(f);
+          side += (mesh.Centroid(f) - line.mean).dot(t);
+        }
+    if (side < 0) t = -t;
+    for (std::size_t q = 0; q < queue.size() && depth[s] < enough; ++q) {
+      const int f = queue[q];
+      for (int k = 0; k < 3; ++k)
+        depth[s] = std::max(depth[s], (mesh.Vertex(f, k) - line.mean).dot(t));
+      for (int u : nbr[f]) {
+        if (u < 0 || (*stamp)[u] == 2 * mark + s || mesh.normals[u].dot(n) < cos_face) continue;
+        const double along = (mesh.Centroid(u) - line.mean).dot(line.axis);
+        if (along < line.s_min - enough || along > line.s_max + enough) continue;
+        (*stamp)[u] = 2 * mark + s;
+        queue.push_back(u);
+      }
+    }
+  }
+  return depth;
+}
 
 std::vector<Wedge> ExtractWedges(const Mesh& mesh, const WedgeOptions& options) {
   std::string why;
@@ -434,6 +498,14 @@ std::vector<Wedge> ExtractWedges(const Mesh& mesh, const WedgeOptions& options) 
     straight = CollapseBevels(mesh, topo, std::move(straight), options, &bevel_normals);
 
   std::vector<Wedge> wedges;
+  std::vector<double> shallow_face;  // the shallower face's depth (when checked)
+  std::vector<std::array<int, 3>> nbr;
+  std::vector<int> stamp;
+  if (options.min_face_depth_m > 0) {
+    nbr = ManifoldNeighbours(mesh, topo);
+    stamp.assign(mesh.NumTriangles(), -1);
+  }
+  const double cos_face = std::cos(options.face_normal_deg * kDeg);
   std::vector<std::array<int, 2>> end_vertices;   // mesh vertex at each wedge's a and b
   std::vector<std::array<Vec3, 2>> face_normals;  // area-weighted n1, n2 before orthogonalising
   for (std::size_t k = 0; k < straight.size(); ++k) {
@@ -449,6 +521,12 @@ std::vector<Wedge> ExtractWedges(const Mesh& mesh, const WedgeOptions& options) 
         bevel_normals[k] ? *bevel_normals[k] : std::array<Vec3, 2>{line.n1, line.n2};
     SetFrame(&w, line.axis, n[0], n[1]);
     face_normals.push_back({n[0], n[1]});
+    if (options.min_face_depth_m > 0) {
+      const std::array<double, 2> d =
+          FaceDepths(mesh, nbr, chain, line, n, options.min_face_depth_m, cos_face,
+                     static_cast<int>(k), &stamp);
+      shallow_face.push_back(std::min(d[0], d[1]));
+    }
     w.num_pieces = static_cast<int>(chain.size());
     wedges.push_back(w);
   }
@@ -485,11 +563,14 @@ std::vector<Wedge> ExtractWedges(const Mesh& mesh, const WedgeOptions& options) 
     if (snapped[i] && wedges[i].Length() > 0)
       SetFrame(&wedges[i], (wedges[i].b - wedges[i].a).normalized(), face_normals[i][0],
                face_normals[i][1]);
-  if (options.min_length_m > 0)
-    wedges.erase(std::remove_if(wedges.begin(), wedges.end(),
-                                [&](const Wedge& w) { return w.Length() < options.min_length_m; }),
-                 wedges.end());
-  return wedges;
+  std::vector<Wedge> kept;
+  for (std::size_t i = 0; i < wedges.size(); ++i) {
+    if (wedges[i].Length() < options.min_length_m) continue;
+    if (options.min_face_depth_m > 0 && shallow_face[i] < options.min_face_depth_m - kLengthSlack)
+      continue;
+    kept.push_back(wedges[i]);
+  }
+  return kept;
 }
 
 }  // namespace diffloc

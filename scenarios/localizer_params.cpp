@@ -75,6 +75,8 @@ const std::vector<std::pair<std::string, Reader>>& KeyTable() {
       {"wedge_merge_gap_m", DIFFLOC_FIELD(double, o->tracer.wedges.merge_gap_m)},
       {"wedge_merge_collinear_deg", DIFFLOC_FIELD(double, o->tracer.wedges.merge_collinear_deg)},
       {"wedge_bevel_max_m", DIFFLOC_FIELD(double, o->tracer.wedges.bevel_max_m)},
+      {"wedge_min_face_depth_m", DIFFLOC_FIELD(double, o->tracer.wedges.min_face_depth_m)},
+      {"wedge_face_normal_deg", DIFFLOC_FIELD(double, o->tracer.wedges.face_normal_deg)},
       {"keller_cone",
        [](YamlMap& m, const std::string& key, LocalizerOptions* o, OdasReadOptions*) {
          o->tracer.keller_cone = m.Boolean(key, o->tracer.keller_cone);

@@ -74,7 +74,9 @@ void BM_TracePerWindow_CopyroomScan(benchmark::State& state) {
   MeshLoadOptions load;
   load.orientation.interior_point = array;
   const Mesh mesh = LoadMesh(path, load);
-  const BackwardTracer tracer(mesh, {});
+  TracerOptions options;  // Arg 1: the defaults; 0: without the face-depth check
+  if (state.range(0) == 0) options.wedges.min_face_depth_m = 0;
+  const BackwardTracer tracer(mesh, options);
   TraceCounts counts;
   std::size_t i = 0, traced = 0;
   for (auto _ : state) {
@@ -84,7 +86,7 @@ void BM_TracePerWindow_CopyroomScan(benchmark::State& state) {
   state.counters["wedges"] = static_cast<double>(tracer.wedges().size());
   state.counters["diffraction"] = static_cast<double>(counts.diffraction) / traced;
 }
-BENCHMARK(BM_TracePerWindow_CopyroomScan)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_TracePerWindow_CopyroomScan)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 void BM_FilterPerWindow(benchmark::State& state) {
   const Windows& w = ClapWindows();

@@ -159,10 +159,15 @@ TEST(Wedges, ANarrowBevelIsOneEdgeBetweenTheOuterFaces) {
               1e-9);
   WedgeOptions off;
   off.bevel_max_m = 0;
+  off.min_face_depth_m = 0;
   const std::vector<Wedge> two = ExtractWedges(BevelledRidge(0.02), off);
   ASSERT_EQ(two.size(), 2u);
   for (const Wedge& w : two) EXPECT_NEAR(w.theta_w, 135 * kDeg, 1e-9);
-  EXPECT_EQ(ExtractWedges(BevelledRidge(0.1)).size(), 2u);
+  // Without the collapse but with the face-depth check the 2.8 cm strip is too shallow a face
+  // for either edge.
+  off.min_face_depth_m = WedgeOptions{}.min_face_depth_m;
+  EXPECT_TRUE(ExtractWedges(BevelledRidge(0.02), off).empty());
+  EXPECT_EQ(ExtractWedges(BevelledRidge(0.1)).size(), 2u);  // a 14 cm strip is a face
 }
 
 // Two boxes end to end with a 4 cm gap: their top edges along x are one line broken across the
@@ -191,6 +196,55 @@ TEST(Wedges, CollinearEdgesJoinAcrossASmallGap) {
   off.merge_gap_m = 0;
   EXPECT_EQ(ExtractWedges(room_with_gap(0.04), off).size(), 16u);
   EXPECT_EQ(ExtractWedges(room_with_gap(0.3)).size(), 16u);
+}
+
+// A 90° edge along z: the first face 1 m deep, the second `depth` deep and cut into `strips`
+// equal strips along the edge.
+Mesh Step(double depth, int strips = 1) {
+  Mesh mesh;
+  mesh.vertices = {{0, 0, 0}, {0, 0, 1}, {1, 0, 0}, {1, 0, 1}};
+  mesh.triangles = {{0, 2, 3}, {0, 3, 1}};
+  for (int k = 1; k <= strips; ++k) {
+    const int v = static_cast<int>(mesh.vertices.size());
+    mesh.vertices.push_back({0, depth * k / strips, 0});
+    mesh.vertices.push_back({0, depth * k / strips, 1});
+    const int p0 = k == 1 ? 0 : v - 2, p1 = k == 1 ? 1 : v - 1;  // the previous strip's far side
+    mesh.triangles.push_back({p0, p1, v + 1});
+    mesh.triangles.push_back({p0, v + 1, v});
+  }
+  CleanMesh(&mesh);
+  return mesh;
+}
+
+// A face shallower than min_face_depth_m (5 cm) makes no wedge; the depth is the planar
+// region's, however finely it is triangulated.
+TEST(Wedges, AShallowFaceIsNoWedge) {
+  EXPECT_TRUE(ExtractWedges(Step(0.03)).empty());
+  EXPECT_EQ(ExtractWedges(Step(0.07)).size(), 1u);
+  WedgeOptions off;
+  off.min_face_depth_m = 0;
+  EXPECT_EQ(ExtractWedges(Step(0.03), off).size(), 1u);
+  EXPECT_EQ(ExtractWedges(Step(0.07, 7)).size(), 1u);  // seven 1 cm strips: still 7 cm deep
+  EXPECT_TRUE(ExtractWedges(Step(0.03, 3)).empty());
+}
+
+// A 3 cm board standing on edge: its top end (two 90° edges 3 cm apart) is one knife edge on
+// the board's midline, θ_w = 0 and n = 2, like a thin screen's.
+TEST(Wedges, AThinBoardsEndIsAKnifeEdge) {
+  Mesh board;
+  const double t = 0.03;
+  board.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 0, 1}, {1, 0, 1},   // side y = 0
+                    {0, t, 0}, {1, t, 0}, {0, t, 1}, {1, t, 1}};  // side y = t
+  // The two sides and the top end, normals out of the board (−y, +y, +z).
+  board.triangles = {{0, 1, 3}, {0, 3, 2}, {4, 6, 7}, {4, 7, 5}, {2, 3, 7}, {2, 7, 6}};
+  CleanMesh(&board);
+  const std::vector<Wedge> wedges = ExtractWedges(board);
+  ASSERT_EQ(wedges.size(), 1u);
+  EXPECT_NEAR(wedges[0].theta_w, 0.0, 1e-9);
+  EXPECT_NEAR(wedges[0].n, 2.0, 1e-9);
+  EXPECT_NEAR(wedges[0].a.y(), t / 2, 1e-9);
+  EXPECT_NEAR(wedges[0].a.z(), 1.0, 1e-9);
+  EXPECT_NEAR(wedges[0].Length(), 1.0, 1e-9);
 }
 
 TEST(Wedges, InvalidOptionsThrow) {

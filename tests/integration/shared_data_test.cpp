@@ -81,17 +81,22 @@ TEST(SharedData, CopyroomScanRefusesAnOverlongPathSearchButLocalizes) {
   const auto paths = PathFinder(mesh, first_order).Find(Vec3(0.5, 1.0, 0.0), Vec3(0.5, -0.5, 0.0));
   ASSERT_FALSE(paths.empty());
   EXPECT_EQ(paths.front().kind, "direct");
-  // The localizer traces on the scan with its hundreds of wedges: scan noise makes 6,189 edges
-  // sharper than θ_W, of which about 700 are 0.1 m long or more (min_length_m).
+  // The localizer traces on the scan with its real edges: scan noise makes 6,189 edges sharper
+  // than θ_W, of which about 700 are 0.1 m long or more (min_length_m) and fewer than 100 also
+  // have both faces at least 5 cm deep (min_face_depth_m).
   Localizer localizer(mesh, {});
   std::vector<WorldDirection> directions;
   for (const PropagationPath& p : paths) directions.push_back({p.arrival_dir, 1.0});
   for (int w = 0; w < 20; ++w) localizer.Step(0.2 * w, Vec3(0.5, -0.5, 0.0), directions);
-  EXPECT_GT(localizer.tracer().wedges().size(), 500u);
-  EXPECT_LT(localizer.tracer().wedges().size(), 1000u);
+  EXPECT_GT(localizer.tracer().wedges().size(), 30u);
+  EXPECT_LT(localizer.tracer().wedges().size(), 100u);
   for (const Wedge& w : localizer.tracer().wedges()) EXPECT_GE(w.Length(), 0.1);
+  WedgeOptions long_ones;
+  long_ones.min_face_depth_m = 0;
+  EXPECT_GT(ExtractWedges(mesh, long_ones).size(), 500u);
+  EXPECT_LT(ExtractWedges(mesh, long_ones).size(), 1000u);
   WedgeOptions every;
-  every.min_length_m = 0;
+  every.min_length_m = every.min_face_depth_m = 0;
   EXPECT_GT(ExtractWedges(mesh, every).size(), 5000u);
 }
 

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/error.h"
 #include "core/mesh_export.h"
 #include "core/mesh_loader.h"
@@ -107,12 +109,27 @@ TEST(RoomBuilder, SeveralObstaclesStayWatertightWithEightWedgesEach) {
   for (const Mesh& mesh : {BuildRoomMesh(room), BuildReconstructedRoomMesh(room)}) {
     EXPECT_TRUE(BuildTopology(mesh).IsClosed());
   }
+  // Every convex edge as one wedge: 8 per box, 8 for the 5 cm screen.
+  WedgeOptions edges;
+  edges.min_length_m = edges.min_face_depth_m = edges.bevel_max_m = 0;
+  EXPECT_EQ(ExtractWedges(BuildRoomMesh(room), edges).size(), 24u);
+  // By default the screen's two vertical ends and its top are knife edges on its midline (each a
+  // pair of 90° edges 5 cm apart with the 5 cm end face between them), as a thin screen's are.
   WedgeOptions every;
   every.min_length_m = 0;
-  EXPECT_EQ(ExtractWedges(BuildRoomMesh(room), every).size(), 24u);
-  // The 5 cm screen's two top edges across its thickness are shorter than the 0.1 m a wedge
-  // needs by default (min_length_m).
-  EXPECT_EQ(ExtractWedges(BuildRoomMesh(room)).size(), 22u);
+  const std::vector<Wedge> wedges = ExtractWedges(BuildRoomMesh(room), every);
+  EXPECT_EQ(wedges.size(), 21u);
+  int knives = 0;
+  for (const Wedge& w : wedges)
+    if (std::abs(w.n - 2.0) < 1e-6) {
+      ++knives;
+      EXPECT_NEAR(w.a.x(), 6.0, 1e-9);
+      EXPECT_NEAR(w.b.x(), 6.0, 1e-9);
+    }
+  EXPECT_EQ(knives, 3);
+  // The screen's two top edges across its thickness are shorter than the 0.1 m a wedge needs by
+  // default (min_length_m).
+  EXPECT_EQ(ExtractWedges(BuildRoomMesh(room)).size(), 19u);
 }
 
 TEST(RoomBuilder, FloorPlansMakeCornerAndDoorwayWedges) {
