@@ -237,6 +237,21 @@ std::vector<std::vector<Piece>> MergeCollinearChains(const Mesh& mesh,
   return out;
 }
 
+// Each triangle's neighbours across its manifold edges (-1 where there is none).
+std::vector<std::array<int, 3>> ManifoldNeighbours(const Mesh& mesh, const MeshTopology& topo) {
+  std::vector<std::array<int, 3>> nbr(mesh.NumTriangles(), {-1, -1, -1});
+  auto add = [&](int t, int u) {
+    for (int& slot : nbr[t])
+      if (slot < 0) {
+        slot = u;
+        return;
+      }
+  };
+  for (const MeshEdge& e : topo.edges)
+    if (e.IsManifold()) add(e.triangles[0], e.triangles[1]), add(e.triangles[1], e.triangles[0]);
+  return nbr;
+}
+
 // A bevel: a real edge that a scan's simplification cut into two parallel convex edges a few
 // centimetres apart with a narrow strip of triangles between them. Two chains are one bevel when
 // they are parallel (within 15°), overlap along the line by half the shorter one, lie within
@@ -248,8 +263,9 @@ std::vector<std::vector<Piece>> MergeCollinearChains(const Mesh& mesh,
 // a thin screen's edge is. Each chain joins at most one other, the nearest first. `normals[k]` is
 // set for each joined chain k (area- weighted outer face normals, in the chain's labelling).
 std::vector<std::vector<Piece>> CollapseBevels(
-    const Mesh& mesh, const MeshTopology& topo, std::vector<std::vector<Piece>> chains,
-    const WedgeOptions& options, std::vector<std::optional<std::array<Vec3, 2>>>* normals) {
+    const Mesh& mesh, const std::vector<std::array<int, 3>>& nbr,
+    std::vector<std::vector<Piece>> chains, const WedgeOptions& options,
+    std::vector<std::optional<std::array<Vec3, 2>>>* normals) {
   std::vector<ChainLine> lines;
   for (const auto& chain : chains) lines.push_back(FitChainLine(mesh, chain));
   // Which chains' sides each triangle is on: (chain, side 0 = face1 / 1 = face2).
@@ -258,12 +274,6 @@ std::vector<std::vector<Piece>> CollapseBevels(
     for (const Piece& p : chains[c]) {
       sides_of[p.face1].push_back({static_cast<int>(c), 0});
       sides_of[p.face2].push_back({static_cast<int>(c), 1});
-    }
-  std::unordered_map<int, std::vector<int>> neighbours;
-  for (const MeshEdge& e : topo.edges)
-    if (e.IsManifold() && (sides_of.count(e.triangles[0]) || sides_of.count(e.triangles[1]))) {
-      neighbours[e.triangles[0]].push_back(e.triangles[1]);
-      neighbours[e.triangles[1]].push_back(e.triangles[0]);
     }
   const double cos_parallel = std::cos(15.0 * kDeg), cos_strip = std::cos(20.0 * kDeg);
   auto normal = [&](int c, int side) {
@@ -283,11 +293,8 @@ std::vector<std::vector<Piece>> CollapseBevels(
     for (const Piece& p : chains[i])
       for (int side_i : {0, 1}) {
         const int t = side_i == 0 ? p.face1 : p.face2;
-        std::vector<int> near = {t};
-        if (auto it = neighbours.find(t); it != neighbours.end())
-          near.insert(near.end(), it->second.begin(), it->second.end());
-        for (int u : near) {
-          auto it = sides_of.find(u);
+        for (int u : {t, nbr[t][0], nbr[t][1], nbr[t][2]}) {
+          auto it = sides_of.find(u);  // -1 (no neighbour) is never found
           if (it == sides_of.end()) continue;
           for (const auto& [j, side_j] : it->second)
             if (j > i) seen.insert({j, side_i, side_j});
@@ -353,21 +360,6 @@ std::vector<std::vector<Piece>> CollapseBevels(
 }
 
 }  // namespace
-
-// Each triangle's neighbours across its manifold edges (-1 where there is none).
-std::vector<std::array<int, 3>> ManifoldNeighbours(const Mesh& mesh, const MeshTopology& topo) {
-  std::vector<std::array<int, 3>> nbr(mesh.NumTriangles(), {-1, -1, -1});
-  auto add = [&](int t, int u) {
-    for (int& slot : nbr[t])
-      if (slot < 0) {
-        slot = u;
-        return;
-      }
-  };
-  for (const MeshEdge& e : topo.edges)
-    if (e.IsManifold()) add(e.triangles[0], e.triangles[1]), add(e.triangles[1], e.triangles[0]);
-  return nbr;
-}
 
 // How deep each of a wedge's two faces is: how far the face's planar region reaches from the
 // edge, measured in the face perpendicular to the edge (along t). The region grows from the
@@ -493,18 +485,17 @@ std::vector<Wedge> ExtractWedges(const Mesh& mesh, const WedgeOptions& options) 
   }
 
   if (options.merge_gap_m > 0) straight = MergeCollinearChains(mesh, straight, options);
+  // Both the bevel collapse and the face depths walk the triangles' manifold neighbours.
+  std::vector<std::array<int, 3>> nbr;
+  if (options.bevel_max_m > 0 || options.min_face_depth_m > 0) nbr = ManifoldNeighbours(mesh, topo);
   std::vector<std::optional<std::array<Vec3, 2>>> bevel_normals(straight.size());
   if (options.bevel_max_m > 0)
-    straight = CollapseBevels(mesh, topo, std::move(straight), options, &bevel_normals);
+    straight = CollapseBevels(mesh, nbr, std::move(straight), options, &bevel_normals);
 
   std::vector<Wedge> wedges;
   std::vector<double> shallow_face;  // the shallower face's depth (when checked)
-  std::vector<std::array<int, 3>> nbr;
   std::vector<int> stamp;
-  if (options.min_face_depth_m > 0) {
-    nbr = ManifoldNeighbours(mesh, topo);
-    stamp.assign(mesh.NumTriangles(), -1);
-  }
+  if (options.min_face_depth_m > 0) stamp.assign(mesh.NumTriangles(), -1);
   const double cos_face = std::cos(options.face_normal_deg * kDeg);
   std::vector<std::array<int, 2>> end_vertices;   // mesh vertex at each wedge's a and b
   std::vector<std::array<Vec3, 2>> face_normals;  // area-weighted n1, n2 before orthogonalising

@@ -73,9 +73,9 @@ struct WedgeOptions {
   // manifold edges whose normals stay within face_normal_deg of the face's normal. UTD's wedge
   // has faces much larger than the wavelength; a face 5 cm deep is a quarter of the clap's 2 kHz
   // wavelength and a tenth of speech's 700 Hz one. A scan's simplification leaves thousands of
-  // such faces (1–3 cm bevels and ridges of noise): on the copyroom scan 634 wedges become 55
-  // and a window's tracing 1.6 ms becomes 84 µs (the paper room's: 50 µs). Every built-in room's
-  // faces are at least 0.2 m deep, so none loses a wedge. See FaceDepths in wedge.cpp.
+  // such faces (1–3 cm bevels and ridges of noise): on the copyroom scan 634 wedges become 56
+  // (BM_TracePerWindow_CopyroomScan; the README has the timings). Every built-in room's faces
+  // are at least 0.2 m deep, so none loses a wedge. See FaceDepths in wedge.cpp.
   double min_face_depth_m = 0.05;
   double face_normal_deg = 20.0;
 

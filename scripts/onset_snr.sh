@@ -9,6 +9,10 @@ seeds=${2:-10}
 work=${3:-/tmp/diffloc-onset-snr}
 diffloc=$root/build/release/bench/diffloc
 [ -x "$diffloc" ] || { echo "build diffloc first: bash scripts/diffloc.sh main" >&2; exit 2; }
+if ! command -v python3 >/dev/null; then  # the probe is Python, standard library only
+  SUDO=$([ "$(id -u)" = 0 ] && echo "" || echo sudo)
+  $SUDO apt-get install -y python3
+fi
 mkdir -p "$work"
 "$diffloc" paths --scenario "$scenario" --out "$work/paths.json" >/dev/null
 "$diffloc" simulate "$scenario" --out "$work/resolved" >/dev/null
