@@ -117,6 +117,29 @@ std::string RowsCsv(const std::vector<SuiteRow>& rows, bool nd_sweep) {
   return csv.str();
 }
 
+// paper_suite_onsets_seeds.csv: each onset scenario's classes per seed (the onset table's rows).
+std::string OnsetsCsv(const SuiteResults& results) {
+  std::ostringstream csv;
+  csv << "scenario,seed,onsets,with_arrivals,first_edge,first_surface,first_unexplained,"
+         "arrivals_mean,distinct_paths_mean,delay_error_median_ms\n";
+  for (const Scenario& s : results.scenarios) {
+    const auto it = results.onsets.find(s.name);
+    if (it == results.onsets.end()) continue;
+    for (std::size_t k = 0; k < it->second.size(); ++k) {
+      const OnsetClasses& c = it->second[k];
+      char line[512];
+      std::snprintf(line, sizeof line, "%s,%llu,%d,%d,%d,%d,%d,%.4f,%.4f,%s\n", s.name.c_str(),
+                    static_cast<unsigned long long>(s.seed + k), c.onsets, c.with_arrivals,
+                    c.first_edge, c.first_surface, c.first_unexplained, c.arrivals_mean,
+                    c.distinct_paths_mean, std::isfinite(c.delay_error_median_ms)
+                        ? FormatNumber(c.delay_error_median_ms, "%.4f").c_str()
+                        : "");
+      csv << line;
+    }
+  }
+  return csv.str();
+}
+
 }  // namespace
 
 std::optional<std::pair<double, double>> PaperErrors(const std::string& scenario) {
@@ -187,16 +210,18 @@ SuiteResults RunSuite(const SuiteOptions& options, std::ostream& progress_out) {
                                  run.mean_reflection, run.mean_diffraction, run.rays_cut,
                                  run.trace_ms_median, run.filter_ms_median});
         }
-        // What the front end reports out of sight (issue 5's measure), on the first seed.
-        if (k == 0 && IsStaticOutOfSight(p.scenario, r.simulation)) {
+        // What the front end reports out of sight: every hop's directions (issue 5's measure)
+        // on the first seed, the onsets' arrivals (issue 11's) on every seed.
+        const bool onsets = p.scenario.signal.onset.enabled;
+        if ((k == 0 || onsets) && IsStaticOutOfSight(p.scenario, r.simulation)) {
           const PathFinder finder(p.true_mesh, p.scenario.MakePathOptions());
           const auto paths =
               finder.Find(p.scenario.source.track.At(0), p.scenario.robot.track.At(0));
           const double threshold = OdasReadOptions{}.energy_threshold;
-          arrivals[task] = {ClassifyArrivals(r.simulation, paths, threshold),
-                            ClassifyArrivals(r.simulation, paths, 0.0)};
-          if (p.scenario.signal.onset.enabled)
-            onset_classes[task] = ClassifyOnsets(r.simulation, paths);
+          if (k == 0)
+            arrivals[task] = {ClassifyArrivals(r.simulation, paths, threshold),
+                              ClassifyArrivals(r.simulation, paths, 0.0)};
+          if (onsets) onset_classes[task] = ClassifyOnsets(r.simulation, paths);
         }
       },
       [&](std::size_t done, std::size_t total) { progress.Update(done, total); });
@@ -204,7 +229,8 @@ SuiteResults RunSuite(const SuiteOptions& options, std::ostream& progress_out) {
   for (std::size_t t = 0; t < tasks; ++t) {
     out.rows.insert(out.rows.end(), slots[t].begin(), slots[t].end());
     if (arrivals[t]) out.arrivals[prepared[t / options.seeds].scenario.name] = *arrivals[t];
-    if (onset_classes[t]) out.onsets[prepared[t / options.seeds].scenario.name] = *onset_classes[t];
+    if (onset_classes[t])
+      out.onsets[prepared[t / options.seeds].scenario.name].push_back(*onset_classes[t]);
   }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
@@ -328,20 +354,39 @@ std::string WriteSuite(const SuiteResults& results, const SuiteOptions& options,
     }
   }
   if (!results.onsets.empty()) {
-    md << "\nThe onset front end (DESIGN §6.5), out of line of sight (static scenes, first seed): "
+    md << "\nThe onset front end (DESIGN §6.5), out of line of sight (static scenes, every seed): "
           "per onset, where its first\narrival points (the nearest path within 10°: via an edge, "
-          "off a surface, neither), how many arrivals\nand distinct true paths it yields, and the "
-          "median error of the delays after a first arrival that matched\na path.\n\n"
-       << "| scenario | onsets | with arrivals | first: edge / surface / none | arrivals per "
-          "onset | distinct paths | delay error median (ms) |\n|---|---|---|---|---|---|---|\n";
-    for (const auto& [name, c] : results.onsets) {
-      auto pct = [](int k, int n) { return n > 0 ? Pct(static_cast<double>(k) / n) : "–"; };
-      md << "| " << name << " | " << c.onsets << " | " << c.with_arrivals << " | "
-         << pct(c.first_edge, c.with_arrivals) << " / " << pct(c.first_surface, c.with_arrivals)
-         << " / " << pct(c.first_unexplained, c.with_arrivals) << " | "
-         << FormatNumber(c.arrivals_mean, "%.1f") << " | "
-         << FormatNumber(c.distinct_paths_mean, "%.1f") << " | "
-         << FormatNumber(c.delay_error_median_ms, "%.2f") << " |\n";
+          "off a surface, neither; % of the onsets with\narrivals), how many arrivals and "
+          "distinct true paths it yields, and the median error of the delays after\na first "
+          "arrival that matched a path. Each cell: the median over seeds [interquartile range]; "
+          "per seed:\npaper_suite_onsets_seeds.csv.\n\n"
+       << "| scenario | seeds | onsets | with arrivals | first via an edge (%) | first off a "
+          "surface (%) | first neither (%) | arrivals per onset | distinct paths | delay error "
+          "median (ms) |\n|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const Scenario& sc : results.scenarios) {
+      const auto it = results.onsets.find(sc.name);
+      if (it == results.onsets.end()) continue;
+      auto over_seeds = [&](auto get, const char* format = "%.0f") {
+        std::vector<double> v;
+        for (const OnsetClasses& c : it->second) v.push_back(get(c));
+        return FormatSpread(SpreadOf(v), format);
+      };
+      auto share = [](int k, int n) { return n > 0 ? 100.0 * k / n : NAN; };
+      md << "| " << sc.name << " | " << it->second.size() << " | "
+         << over_seeds([](const OnsetClasses& c) { return c.onsets; }) << " | "
+         << over_seeds([](const OnsetClasses& c) { return c.with_arrivals; }) << " | "
+         << over_seeds([&](const OnsetClasses& c) { return share(c.first_edge, c.with_arrivals); })
+         << " | "
+         << over_seeds(
+                [&](const OnsetClasses& c) { return share(c.first_surface, c.with_arrivals); })
+         << " | "
+         << over_seeds(
+                [&](const OnsetClasses& c) { return share(c.first_unexplained, c.with_arrivals); })
+         << " | " << over_seeds([](const OnsetClasses& c) { return c.arrivals_mean; }, "%.1f")
+         << " | " << over_seeds([](const OnsetClasses& c) { return c.distinct_paths_mean; }, "%.1f")
+         << " | "
+         << over_seeds([](const OnsetClasses& c) { return c.delay_error_median_ms; }, "%.2f")
+         << " |\n";
     }
   }
   md << "\nPer-seed rows: paper_suite_seeds.csv. Timings are measured by Google Benchmark "
@@ -481,6 +526,7 @@ std::string WriteSuite(const SuiteResults& results, const SuiteOptions& options,
   WriteFileAtomically(dir / "paper_suite.csv", csv.str());
   WriteFileAtomically(dir / "paper_suite.json", json.dump(2) + "\n");
   WriteFileAtomically(dir / "paper_suite_seeds.csv", RowsCsv(results.rows, false));
+  WriteFileAtomically(dir / "paper_suite_onsets_seeds.csv", OnsetsCsv(results));
   WriteFileAtomically(dir / "paper_table.md", table.str());
   if (!swept.empty()) {
     WriteFileAtomically(dir / "nd_sweep.md", nd_md.str());

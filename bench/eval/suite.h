@@ -44,7 +44,9 @@ struct SuiteResults {
   // Per static out-of-sight scenario, its first seed's arrival classes at E ≥ the reader's
   // threshold and at any E.
   std::map<std::string, std::pair<ArrivalClasses, ArrivalClasses>> arrivals;
-  std::map<std::string, OnsetClasses> onsets;  // onset front-end scenarios among those
+  // Per static out-of-sight scenario with the onset front end, every seed's onset classes in
+  // seed order.
+  std::map<std::string, std::vector<OnsetClasses>> onsets;
   double seconds = 0;
 };
 
@@ -58,9 +60,9 @@ std::optional<std::pair<double, double>> PaperErrors(const std::string& scenario
 // Runs every (scenario, seed) on `jobs` threads. Throws InputError for a bad scenario.
 SuiteResults RunSuite(const SuiteOptions& options, std::ostream& progress_out);
 
-// Writes paper_suite.{md,csv,json}, paper_suite_seeds.csv, paper_table.md, nd_sweep.{md,csv},
-// nd_sweep_seeds.csv and nd_sweep_timing.csv into `dir`, each atomically; returns the Markdown
-// of paper_suite.md. Everything but the *_timing file is identical between runs.
+// Writes paper_suite.{md,csv,json}, paper_suite_seeds.csv, paper_suite_onsets_seeds.csv (its
+// header alone when no onset scenario ran), paper_table.md, nd_sweep.{md,csv}, nd_sweep_seeds.csv
+// and nd_sweep_timing.csv into `dir`, each atomically; returns the Markdown of paper_suite.md. Everything but the *_timing file is identical between runs.
 std::string WriteSuite(const SuiteResults& results, const SuiteOptions& options,
                        const std::filesystem::path& dir);
 

@@ -4,8 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "core/error.h"
 #include "scenarios/simulation.h"
+#include "sim/propagation_paths.h"
 #include "tests/test_util.h"
 
 namespace diffloc {
@@ -41,6 +44,36 @@ TEST(Scenarios, PaperScenariosArePlacedAsTheDesignSays) {
   const Scenario moving = LoadScenario("moving-clap");
   EXPECT_NEAR(moving.source.track.Duration(), 69.0, 3.0);
   EXPECT_NEAR(moving.source.track.speed_mps, 0.3, 0.05);
+}
+
+// The off-plane onset scenes keep the paper scene's occlusion (no direct and no single-edge path:
+// the box's depth blocks a leg of each) but break its symmetry: the first sound is one path,
+// around the box's x = 2.7 side, 0.9 ms (31 cm) ahead of the next (on the
+// plane the two arrive together and one short frame merges them; README, Known gaps).
+TEST(Scenarios, OffPlaneOnsetScenesHaveOneFirstArrivalAroundAnEdge) {
+  for (const char* name :
+       {"static-clap-nlos-offplane-onset", "static-clap-nlos-offplane-onset-furnished"}) {
+    SCOPED_TRACE(name);
+    const Scenario s = LoadScenario(name);
+    EXPECT_TRUE(s.source.track.At(0).isApprox(Vec3(3.1, 5.4, 1.2)));
+    EXPECT_TRUE(s.robot.track.At(0).isApprox(Vec3(3.5, 1.4, 0.6)));
+    EXPECT_TRUE(s.signal.onset.enabled);
+    const PathFinder finder(TrueMesh(s), s.MakePathOptions());
+    std::vector<PropagationPath> paths = finder.Find(s.source.track.At(0), s.robot.track.At(0));
+    ASSERT_GE(paths.size(), 2u);
+    for (const PropagationPath& p : paths) {
+      EXPECT_NE(p.kind, "direct");
+      EXPECT_FALSE(p.diffractions == 1 && p.reflections == 0) << "single-edge path found";
+    }
+    std::sort(paths.begin(), paths.end(),
+              [](const auto& a, const auto& b) { return a.delay_s < b.delay_s; });
+    const PropagationPath& first = paths[0];
+    EXPECT_EQ(first.kind, "diffraction");
+    ASSERT_EQ(first.diffractions, 2);
+    EXPECT_NEAR(first.points[1].x(), 2.7, 1e-6);
+    EXPECT_NEAR(first.points[2].x(), 2.7, 1e-6);
+    EXPECT_GT(paths[1].delay_s - first.delay_s, 0.9e-3);
+  }
 }
 
 TEST(Scenarios, MovingClapIsOutOfSightForAboutTwentySeconds) {

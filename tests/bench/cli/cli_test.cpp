@@ -280,7 +280,8 @@ TEST(Cli, BenchWritesTheSuiteResults) {
   ASSERT_EQ(r.code, 0) << r.err;
   const char* files[] = {"paper_suite.md",        "paper_suite.csv",    "paper_suite.json",
                          "paper_suite_seeds.csv", "paper_table.md",     "nd_sweep.md",
-                         "nd_sweep.csv",          "nd_sweep_seeds.csv", "nd_sweep_timing.csv"};
+                         "nd_sweep.csv",          "nd_sweep_seeds.csv", "nd_sweep_timing.csv",
+                         "paper_suite_onsets_seeds.csv"};
   std::map<std::string, std::string> first;
   for (const char* f : files) {
     EXPECT_TRUE(std::filesystem::exists(dir / "results" / f)) << f;
@@ -298,6 +299,10 @@ TEST(Cli, BenchWritesTheSuiteResults) {
   // Per-seed rows: 3 seeds × 4 methods; the N_d sweep: 3 seeds × 2 presets × N_d 0..2.
   const std::string& seeds = first["paper_suite_seeds.csv"];
   EXPECT_EQ(std::count(seeds.begin(), seeds.end(), '\n'), 1 + 12);
+  // No onset front end here: the onsets' per-seed file is its header alone.
+  const std::string& onsets = first["paper_suite_onsets_seeds.csv"];
+  EXPECT_EQ(onsets.rfind("scenario,seed,onsets,", 0), 0u) << onsets;
+  EXPECT_EQ(std::count(onsets.begin(), onsets.end(), '\n'), 1);
   const std::string& sweep = first["nd_sweep_seeds.csv"];
   EXPECT_EQ(std::count(sweep.begin(), sweep.end(), '\n'), 1 + 18);
   // Rerun, on two threads: identical numbers (the timing file aside).
