@@ -96,6 +96,8 @@ const KeyTable<OnsetOptions>& OnsetKeys() {
                                 {"threshold_factor", &O::threshold_factor},
                                 {"noise_frames", &O::noise_frames},
                                 {"rise_fraction", &O::rise_fraction},
+                                {"beam_timing", &O::beam_timing},
+                                {"edge_smooth_ms", &O::edge_smooth_ms},
                                 {"max_arrivals", &O::max_arrivals},
                                 {"theta_merge_deg", &O::theta_merge_deg}};
   return t;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "core/error.h"
 #include "core/option_check.h"
@@ -20,8 +21,8 @@ bool OnsetOptions::IsValid(std::string* error) const {
          c.InRange("min_gap_ms", min_gap_ms, 0, 60000) &&
          c.InRange("backtrack_db", backtrack_db, 0, rise_db) &&
          c.InRange("backtrack_ms", backtrack_ms, 0, 100) &&
-         c.PowerOfTwo("frame", frame, 16, 4096) &&
-         c.InRange("step", step, 1, frame) && c.InRange("before_ms", before_ms, 0, 100) &&
+         c.PowerOfTwo("frame", frame, 16, 4096) && c.InRange("step", step, 1, frame) &&
+         c.InRange("before_ms", before_ms, 0, 100) &&
          c.InRange("after_ms", after_ms, 0, 1000, true) &&
          c.InRange("tukey_alpha", tukey_alpha, 0, 1, true) &&
          c.NonNegative("min_frequency_hz", min_frequency_hz) &&
@@ -30,6 +31,7 @@ bool OnsetOptions::IsValid(std::string* error) const {
          c.InRange("threshold_factor", threshold_factor, 1, 100) &&
          c.InRange("noise_frames", noise_frames, 1, 1000) &&
          c.InRange("rise_fraction", rise_fraction, 0, 1) &&
+         c.InRange("edge_smooth_ms", edge_smooth_ms, 0, 10, true) &&
          c.InRange("max_arrivals", max_arrivals, 1, 64) &&
          c.InRange("theta_merge_deg", theta_merge_deg, 0, 90, false, true);
 }
@@ -73,7 +75,9 @@ OnsetFrontEnd::OnsetFrontEnd(const MicArray& array, double sample_rate_hz,
                              const OnsetOptions& options, const SrpPhatOptions& base)
     : options_(Checked(options, array, sample_rate_hz, base)),
       fs_(sample_rate_hz),
-      srp_(array, sample_rate_hz, ShortFrameOptions(options, base)) {}
+      srp_(array, sample_rate_hz, ShortFrameOptions(options, base)),
+      timer_(array, sample_rate_hz, options.min_frequency_hz, options.max_frequency_hz,
+             base.speed_of_sound, options.edge_smooth_ms) {}
 
 // E(k): the mean over microphones of Σ x² over the energy window ending at k·step.
 std::vector<double> OnsetFrontEnd::ShortTimeEnergy(const Channels& channels) const {
@@ -108,7 +112,8 @@ std::vector<Onset> OnsetFrontEnd::DetectOnsets(const Channels& channels) const {
     const long long sample = window + static_cast<long long>(k) * step;  // window's end
     if (last >= 0 && 1e3 * (sample - last) / fs_ < options_.min_gap_ms) continue;
     if (energy[k] < floor) continue;
-    past.assign(energy.begin() + static_cast<long>(k) - history, energy.begin() + static_cast<long>(k));
+    past.assign(energy.begin() + static_cast<long>(k) - history,
+                energy.begin() + static_cast<long>(k));
     const double background = Percentile(past, 0.5);
     if (energy[k] < rise * background) continue;
     // Back to where the rise began: the earliest window, within backtrack_ms and after the
@@ -143,15 +148,15 @@ std::vector<Onset> OnsetFrontEnd::Process(const Channels& channels) {
     const long long q_end = onset.sample - before - quiet_end_gap;
     const long long q_begin = std::max<long long>(N, q_end - history);
     for (int f = 0; f < options_.noise_frames && q_end > q_begin; ++f) {
-      const long long end =
-          q_begin + (q_end - q_begin) * (f + 1) / options_.noise_frames;
+      const long long end = q_begin + (q_end - q_begin) * (f + 1) / options_.noise_frames;
       const std::vector<ObservedDirection> peaks = srp_.FrameEndingAt(channels, end);
       if (!peaks.empty()) quiet.push_back(peaks.front().energy);
     }
     onset.noise_floor = Percentile(quiet, 0.9);
     onset.threshold = options_.threshold_factor * onset.noise_floor;
     const long long first_start = onset.sample - before;
-    std::vector<long long> found_at;  // each arrival's frame start, samples
+    std::vector<long long> found_at;    // each arrival's time: its backtracked frame's start
+    std::vector<long long> first_peak;  // the start of the frame where it first peaked
     for (long long start = first_start; start <= onset.sample + after; start += options_.step) {
       if (static_cast<int>(onset.arrivals.size()) >= options_.max_arrivals) break;
       for (const ObservedDirection& peak : srp_.FrameEndingAt(channels, start + N)) {
@@ -176,7 +181,20 @@ std::vector<Onset> OnsetFrontEnd::Process(const Channels& channels) {
         while (at - fine > coarse - options_.step && holds(at - fine)) at -= fine;
         onset.arrivals.push_back(peak);
         found_at.push_back(at);
+        first_peak.push_back(start);
         if (static_cast<int>(onset.arrivals.size()) >= options_.max_arrivals) break;
+      }
+    }
+    if (options_.beam_timing && !onset.arrivals.empty()) {
+      // Search from half a frame before each arrival's backtracked frame to the end of the frame
+      // where it first peaked; the segment covers every range.
+      const long long seg_begin = first_start - N;
+      const long long seg_end = onset.sample + after + 2 * N;
+      timer_.Load(channels, seg_begin, seg_end);
+      for (std::size_t i = 0; i < onset.arrivals.size(); ++i) {
+        const std::optional<long long> edge =
+            timer_.LeadingEdge(onset.arrivals[i].direction, found_at[i] - N / 2, first_peak[i] + N);
+        if (edge) found_at[i] = *edge;
       }
     }
     // In order of arrival, each delay after the first.

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "sim/array_signal.h"
+#include "sim/beam_arrival_timer.h"
 #include "sim/mic_array.h"
 #include "sim/odas_writer.h"
 #include "sim/srp_phat.h"
@@ -46,6 +47,13 @@ struct OnsetOptions {
   // An arrival's time: the earliest frame, going back from the one where it first peaked, from
   // which the response towards it stays at or above rise_fraction of that peak's E.
   double rise_fraction = 0.5;
+  // Each arrival's time from the step of the whitened array's coherent power towards its
+  // direction, smoothed over edge_smooth_ms (sim/beam_arrival_timer.h), searched from half a
+  // frame before the frame where it was found to the end of the frame where it first peaked.
+  // Off: the frame times above (biased by level: a strong sound peaks as soon as it enters a
+  // frame).
+  bool beam_timing = true;
+  double edge_smooth_ms = 1.0;
   int max_arrivals = 8;
   double theta_merge_deg = 10.0;  // a peak this close to an arrival already found is not new
 
@@ -54,10 +62,10 @@ struct OnsetOptions {
 
 // One onset: where it is and what arrived after it.
 struct Onset {
-  long long sample = 0;       // the onset (after backtracking)
-  long long detected = 0;     // where the rise_db detector fired
-  double threshold = 0;       // the E a peak needed
-  double noise_floor = 0;     // the short frames' noise floor before the onset
+  long long sample = 0;                     // the onset (after backtracking)
+  long long detected = 0;                   // where the rise_db detector fired
+  double threshold = 0;                     // the E a peak needed
+  double noise_floor = 0;                   // the short frames' noise floor before the onset
   std::vector<ObservedDirection> arrivals;  // in order of arrival, each with delay_ms
 };
 
@@ -83,6 +91,7 @@ class OnsetFrontEnd {
   OnsetOptions options_;
   double fs_;
   SrpPhat srp_;
+  BeamArrivalTimer timer_;
 };
 
 }  // namespace diffloc

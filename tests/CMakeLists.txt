@@ -60,6 +60,7 @@ add_executable(diffloc_tests
   sim/mic_array_test.cpp
   sim/odas_writer_test.cpp
   sim/onset_front_end_test.cpp
+  sim/beam_arrival_timer_test.cpp
   sim/paths_json_test.cpp
   sim/planar_polygons_test.cpp
   sim/propagation_paths_test.cpp

@@ -131,7 +131,8 @@ std::string OnsetsCsv(const SuiteResults& results) {
       std::snprintf(line, sizeof line, "%s,%llu,%d,%d,%d,%d,%d,%.4f,%.4f,%s\n", s.name.c_str(),
                     static_cast<unsigned long long>(s.seed + k), c.onsets, c.with_arrivals,
                     c.first_edge, c.first_surface, c.first_unexplained, c.arrivals_mean,
-                    c.distinct_paths_mean, std::isfinite(c.delay_error_median_ms)
+                    c.distinct_paths_mean,
+                    std::isfinite(c.delay_error_median_ms)
                         ? FormatNumber(c.delay_error_median_ms, "%.4f").c_str()
                         : "");
       csv << line;
@@ -205,8 +206,8 @@ SuiteResults RunSuite(const SuiteOptions& options, std::ostream& progress_out) {
         const ExperimentResult r = RunSeed(p, seed, methods);
         for (std::size_t m = 0; m < r.runs.size(); ++m) {
           const MethodRun& run = r.runs[m];
-          slots[task].push_back({p.scenario.name, FrontEndName(p.scenario.frontend), run.preset, run.method,
-                                 run.N_d, seed, is_sweep[m], run.score, run.mean_direct,
+          slots[task].push_back({p.scenario.name, FrontEndName(p.scenario.frontend), run.preset,
+                                 run.method, run.N_d, seed, is_sweep[m], run.score, run.mean_direct,
                                  run.mean_reflection, run.mean_diffraction, run.rays_cut,
                                  run.trace_ms_median, run.filter_ms_median});
         }
@@ -344,12 +345,13 @@ std::string WriteSuite(const SuiteResults& results, const SuiteOptions& options,
       for (const auto& [e, a] :
            {std::pair{threshold, it->second.first}, {0.0, it->second.second}}) {
         auto pct = [](int k, int n) { return n > 0 ? Pct(static_cast<double>(k) / n) : "–"; };
-        md << "| " << s.name << " | " << FrontEndName(s.frontend) << " | " << FormatNumber(e) << " | " << a.claps
-           << " | " << pct(a.first_edge, a.claps) << " / " << pct(a.first_surface, a.claps) << " / "
-           << pct(a.first_unexplained, a.claps) << " | " << pct(a.any_edge, a.claps) << " | "
-           << pct(a.edge, a.directions) << " / " << pct(a.surface, a.directions) << " / "
-           << pct(a.unexplained, a.directions) << " | " << FormatNumber(a.burst_energy_median)
-           << " | " << FormatNumber(a.silent_energy_p99) << " |\n";
+        md << "| " << s.name << " | " << FrontEndName(s.frontend) << " | " << FormatNumber(e)
+           << " | " << a.claps << " | " << pct(a.first_edge, a.claps) << " / "
+           << pct(a.first_surface, a.claps) << " / " << pct(a.first_unexplained, a.claps) << " | "
+           << pct(a.any_edge, a.claps) << " | " << pct(a.edge, a.directions) << " / "
+           << pct(a.surface, a.directions) << " / " << pct(a.unexplained, a.directions) << " | "
+           << FormatNumber(a.burst_energy_median) << " | " << FormatNumber(a.silent_energy_p99)
+           << " |\n";
       }
     }
   }
@@ -376,12 +378,12 @@ std::string WriteSuite(const SuiteResults& results, const SuiteOptions& options,
          << over_seeds([](const OnsetClasses& c) { return c.onsets; }) << " | "
          << over_seeds([](const OnsetClasses& c) { return c.with_arrivals; }) << " | "
          << over_seeds([&](const OnsetClasses& c) { return share(c.first_edge, c.with_arrivals); })
-         << " | "
-         << over_seeds(
-                [&](const OnsetClasses& c) { return share(c.first_surface, c.with_arrivals); })
-         << " | "
-         << over_seeds(
-                [&](const OnsetClasses& c) { return share(c.first_unexplained, c.with_arrivals); })
+         << " | " << over_seeds([&](const OnsetClasses& c) {
+              return share(c.first_surface, c.with_arrivals);
+            })
+         << " | " << over_seeds([&](const OnsetClasses& c) {
+              return share(c.first_unexplained, c.with_arrivals);
+            })
          << " | " << over_seeds([](const OnsetClasses& c) { return c.arrivals_mean; }, "%.1f")
          << " | " << over_seeds([](const OnsetClasses& c) { return c.distinct_paths_mean; }, "%.1f")
          << " | "

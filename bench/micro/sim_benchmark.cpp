@@ -1,10 +1,13 @@
 // Google Benchmark: the forward simulator (reported, never asserted).
 #include <benchmark/benchmark.h>
 
+#include <chrono>
+
 #include "scenarios/room_builder.h"
 #include "scenarios/scenario.h"
 #include "scenarios/simulation.h"
 #include "sim/impulse_response.h"
+#include "sim/onset_front_end.h"
 #include "sim/propagation_paths.h"
 #include "sim/room_acoustics.h"
 #include "sim/srp_phat.h"
@@ -61,13 +64,39 @@ void BM_SrpPhatMovingClap(benchmark::State& state) {
 }
 BENCHMARK(BM_SrpPhatMovingClap)->Unit(benchmark::kSecond)->Iterations(1);
 
+// The onset front end (DESIGN §6.5) on static-clap-nlos-offplane-onset's 30 s of audio (30
+// claps): detection, the short frames, and with Arg 1 each arrival's beam timing (Arg 0: the
+// frame times). Counters: onsets, milliseconds per onset, and seconds of work per second of
+// audio.
+void BM_OnsetFrontEnd(benchmark::State& state) {
+  Scenario scenario = LoadScenario("static-clap-nlos-offplane-onset");
+  scenario.signal.onset.beam_timing = state.range(0) != 0;
+  const ArrayRecording rec = SynthesizeRecording(scenario, TrueMesh(scenario));
+  OnsetFrontEnd front_end(scenario.signal.array, rec.sample_rate_hz, scenario.signal.onset,
+                          scenario.signal.srp);
+  std::size_t onsets = 0;
+  double seconds = 0;
+  for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
+    const std::vector<Onset> found = front_end.Process(rec.audio);
+    seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    onsets = found.size();
+    benchmark::DoNotOptimize(found.data());
+  }
+  const double audio_s = rec.audio.front().size() / rec.sample_rate_hz;
+  state.counters["onsets"] = static_cast<double>(onsets);
+  state.counters["ms_per_onset"] = onsets > 0 ? 1e3 * seconds / onsets : 0.0;
+  state.counters["s_per_audio_s"] = seconds / audio_s;
+}
+BENCHMARK(BM_OnsetFrontEnd)->Arg(0)->Arg(1)->Unit(benchmark::kSecond)->Iterations(1);
+
 // One paper-room impulse response set: 130 paths × 8 microphones plus the tails.
 void BM_RoomImpulseResponsePaperRoom(benchmark::State& state) {
   const Mesh mesh = BuildRoomMesh(PaperRoom());
   const PathFinder finder(mesh);
   const auto paths = finder.Find(Vec3(3.5, 5.4, 1.2), Vec3(3.5, 1.4, 0.6));
-  const RoomImpulseResponder responder(MicArray::Cube(0.3), ComputeRoomAcoustics(mesh, kDefaultSpeedOfSound), {},
-                                       1);
+  const RoomImpulseResponder responder(MicArray::Cube(0.3),
+                                       ComputeRoomAcoustics(mesh, kDefaultSpeedOfSound), {}, 1);
   for (auto _ : state)
     benchmark::DoNotOptimize(responder(paths, Eigen::Quaterniond::Identity()).length());
   state.counters["paths"] = static_cast<double>(paths.size());

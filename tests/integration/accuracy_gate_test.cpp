@@ -219,6 +219,22 @@ TEST(AccuracyGate, OtherSignalLevelScenarios) {
   EXPECT_EQ(moving[1].da_fraction, 0.0);
 }
 
+// The onset front end (DESIGN §6.5) with the source off the box's plane of symmetry, where an
+// onset's first arrival is one path round an edge (80 % of claps). Measured 10-seed medians
+// [IQR] (m) when set: RA-SSL 0.43 [0.38, 0.58] in 55 % of windows, DA-SSL 0.29 [0.26, 0.32] in
+// 65 %; bounds as above. The aim, asserted: DA-SSL beats RA-SSL and reports in at least
+// half of the windows. (On the plane, static-clap-nlos-onset, both sit 3 m off: the first sound
+// is two simultaneous arrivals that one short frame merges into a phantom.)
+TEST(AccuracyGate, OnsetFrontEndOffThePlaneOfSymmetry) {
+  const Medians m = RunGate("static-clap-nlos-offplane-onset", Preset::kDiffloc);
+  std::printf("static-clap-nlos-offplane-onset: median RA %.3f m (%.0f %%), DA %.3f m (%.0f %%)\n",
+              m.ra, 100 * m.ra_fraction, m.da, 100 * m.da_fraction);
+  EXPECT_LT(m.ra, 1.05);
+  EXPECT_LT(m.da, 0.50);
+  EXPECT_LT(m.da, m.ra);
+  EXPECT_GE(m.da_fraction, 0.5);
+}
+
 TEST(AccuracyGate, SameSeedSameEstimates) {
   Scenario s = LoadScenario("static-clap-nlos");
   s.duration_s = 6;

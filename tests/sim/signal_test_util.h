@@ -1,17 +1,21 @@
 // Helpers shared by the signal-level tests (tests/sim): a loss-free path, angles between
-// directions, and the band part of a signal as the simulator splits bands.
+// directions, the band part of a signal as the simulator splits bands, and plane waves at the
+// cube array (the onset tests' two arrivals).
 #pragma once
 
 #include <algorithm>
 #include <cmath>
 #include <complex>
 #include <numbers>
+#include <random>
 #include <vector>
 
 #include "core/mesh.h"
+#include "sim/array_signal.h"
 #include "sim/band_spectrum.h"
 #include "sim/bands.h"
 #include "sim/fft.h"
+#include "sim/mic_array.h"
 #include "sim/propagation_paths.h"
 
 namespace diffloc::testing {
@@ -55,6 +59,61 @@ inline std::vector<double> BandPart(const std::vector<double>& x, int band, doub
   fft.Inverse(X, &y);
   y.resize(x.size());
   return y;
+}
+
+// Adds `pulse` as a plane wave from direction `from` (array frame), its centre reaching the
+// array's centre at sample `at`: each microphone gets it delayed by −p·u/c (fractional delays
+// as phase shifts in one long transform, band-limited below 7 kHz).
+inline void AddPlaneWave(const std::vector<double>& pulse, const Vec3& from, double at, double gain,
+                         const MicArray& array, Channels* channels) {
+  const int n = static_cast<int>(channels->front().size());
+  RealFft fft(RealFft::NextPowerOfTwo(2 * n));
+  std::vector<std::complex<double>> X;
+  fft.Forward(pulse, &X);
+  for (int m = 0; m < array.size(); ++m) {
+    const double delay = at - array.positions[m].dot(from.normalized()) / 343.0 * kFs;
+    std::vector<std::complex<double>> Y(X.size());
+    for (int k = 0; k < fft.bins(); ++k) {
+      // Band-limited below 7 kHz with a cosine taper from 6 kHz, as a microphone's anti-aliasing
+      // filter would: a fractional delay of a full-band pulse rings for milliseconds before it.
+      const double f = k * kFs / fft.size();
+      const double taper =
+          f < 6000 ? 1.0
+                   : (f > 7000 ? 0.0 : 0.5 + 0.5 * std::cos(std::numbers::pi * (f - 6000) / 1000));
+      Y[k] = X[k] * std::polar(gain * taper, -2 * std::numbers::pi * k * delay / fft.size());
+    }
+    std::vector<double> y;
+    fft.Inverse(Y, &y);
+    for (int i = 0; i < n; ++i) (*channels)[m][i] += y[i];
+  }
+}
+
+struct TwoArrivals {
+  MicArray array = MicArray::Cube(0.3);
+  Vec3 a = Vec3(0.3, 0.9, 0.2).normalized();   // the weak, first sound (round an edge)
+  Vec3 b = Vec3(-0.2, 0.5, 0.8).normalized();  // 4 ms later, 16 dB stronger (the ceiling)
+  Channels channels;
+  double onset = 8000;  // samples: A arrives at 0.5 s
+};
+
+// A clap (20 ms of white noise, 1 ms cosine ramps) from A, the same clap 4 ms later and 16 dB
+// stronger from B, in light independent noise 40 dB below A.
+inline TwoArrivals MakeTwoArrivals(std::uint64_t seed) {
+  TwoArrivals t;
+  const int n = 16000;
+  t.channels.assign(t.array.size(), std::vector<double>(n, 0.0));
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::vector<double> clap(320);
+  for (std::size_t i = 0; i < clap.size(); ++i) {
+    const double ramp = std::min({1.0, i / 16.0, (clap.size() - i) / 16.0});
+    clap[i] = ramp * g(rng);
+  }
+  AddPlaneWave(clap, t.a, t.onset, 1.0, t.array, &t.channels);
+  AddPlaneWave(clap, t.b, t.onset + 0.004 * kFs, std::pow(10.0, 16.0 / 20), t.array, &t.channels);
+  for (auto& c : t.channels)
+    for (double& v : c) v += 0.01 * g(rng);
+  return t;
 }
 
 }  // namespace diffloc::testing
