@@ -18,7 +18,8 @@ class OptionCheck {
   // v in the interval from lo to hi, each end closed unless said open; NaN and ±∞ fail.
   bool InRange(const char* key, double v, double lo, double hi, bool lo_open = false,
                bool hi_open = false) const {
-    const bool ok = std::isfinite(v) && (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
+    const bool ok =
+        std::isfinite(v) && (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
     return ok || Fail(key, v,
                       std::string("must be in ") + (lo_open ? "(" : "[") + Number(lo) + ", " +
                           Number(hi) + (hi_open ? ")" : "]"));
@@ -39,6 +40,12 @@ class OptionCheck {
   bool PowerOfTwo(const char* key, int v, int lo, int hi) const {
     return (v >= lo && v <= hi && (v & (v - 1)) == 0) ||
            Fail(key, v, "must be a power of two in [" + Number(lo) + ", " + Number(hi) + "]");
+  }
+  // A frequency band: min_frequency_hz ≥ 0 and max_frequency_hz above it (named as written).
+  bool Band(double min_frequency_hz, double max_frequency_hz) const {
+    return NonNegative("min_frequency_hz", min_frequency_hz) &&
+           That(max_frequency_hz > min_frequency_hz, "max_frequency_hz", max_frequency_hz,
+                "must exceed min_frequency_hz");
   }
   // Any other condition, with its own wording ("must be a power of two in [64, 8192]").
   bool That(bool ok, const char* key, double v, const std::string& what) const {

@@ -25,9 +25,7 @@ bool OnsetOptions::IsValid(std::string* error) const {
          c.InRange("before_ms", before_ms, 0, 100) &&
          c.InRange("after_ms", after_ms, 0, 1000, true) &&
          c.InRange("tukey_alpha", tukey_alpha, 0, 1, true) &&
-         c.NonNegative("min_frequency_hz", min_frequency_hz) &&
-         c.That(max_frequency_hz > min_frequency_hz, "max_frequency_hz", max_frequency_hz,
-                "must exceed min_frequency_hz") &&
+         c.Band(min_frequency_hz, max_frequency_hz) &&
          c.InRange("threshold_factor", threshold_factor, 1, 100) &&
          c.InRange("noise_frames", noise_frames, 1, 1000) &&
          c.InRange("rise_fraction", rise_fraction, 0, 1) &&
@@ -51,10 +49,7 @@ const OnsetOptions& Checked(const OnsetOptions& o, const MicArray& array, double
                             const SrpPhatOptions& base) {
   std::string why;
   if (!o.IsValid(&why)) throw InputError("frontend.srp.onset: " + why);
-  double largest = 0;
-  for (const Vec3& p : array.positions)
-    for (const Vec3& q : array.positions) largest = std::max(largest, (p - q).norm());
-  const double delay_samples = largest / base.speed_of_sound * fs;
+  const double delay_samples = array.Aperture() / base.speed_of_sound * fs;
   if (o.frame < 2 * delay_samples)
     throw InputError("frontend.srp.onset.frame = " + std::to_string(o.frame) +
                      ": must be at least twice the array's largest delay (" +

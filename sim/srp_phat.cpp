@@ -18,12 +18,9 @@ bool SrpPhatOptions::IsValid(std::string* error) const {
   // Named as in a scenario's frontend.srp (hop and max_directions come from frontend's hop_s and
   // max_directions).
   const OptionCheck c(error);
-  return c.PowerOfTwo("frame", frame, 64, 8192) &&
-         c.InRange("hop", hop, 1, frame) && c.InRange("max_directions", max_directions, 1, 16) &&
-         c.InRange("grid_level", grid_level, 1, 6) &&
-         c.NonNegative("min_frequency_hz", min_frequency_hz) &&
-         c.That(max_frequency_hz > min_frequency_hz, "max_frequency_hz", max_frequency_hz,
-                "must exceed min_frequency_hz") &&
+  return c.PowerOfTwo("frame", frame, 64, 8192) && c.InRange("hop", hop, 1, frame) &&
+         c.InRange("max_directions", max_directions, 1, 16) &&
+         c.InRange("grid_level", grid_level, 1, 6) && c.Band(min_frequency_hz, max_frequency_hz) &&
          c.InRange("interpolation", interpolation, 1, 16) &&
          c.InRange("suppression_samples", suppression_samples, 0, 64) &&
          c.InRange("refine_radius_deg", refine_radius_deg, 0, 20) &&

@@ -41,6 +41,11 @@ TEST(OptionCheck, EachCheckPassesItsRangeAndNamesKeyAndValueOtherwise) {
   EXPECT_FALSE(check.PowerOfTwo("frame", 32, 64, 8192));
   EXPECT_FALSE(check.That(false, "taps", 7, "must be even"));
   EXPECT_EQ(why, "taps = 7: must be even");
+  EXPECT_TRUE(check.Band(0, 8000));
+  EXPECT_FALSE(check.Band(-1, 8000));
+  EXPECT_EQ(why, "min_frequency_hz = -1: must be non-negative");
+  EXPECT_FALSE(check.Band(300, 300));
+  EXPECT_EQ(why, "max_frequency_hz = 300: must exceed min_frequency_hz");
   EXPECT_TRUE(OptionCheck(nullptr).InRange("a", 0.5, 0, 1));  // no message wanted
   EXPECT_FALSE(OptionCheck(nullptr).InRange("a", 2, 0, 1));
 }
