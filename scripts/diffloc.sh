@@ -34,6 +34,8 @@ case "${1:-}" in
     $d render error-time --scenario static-clap-nlos --out results/figures/error_time_static_clap_nlos.png
     $d render error-time --scenario moving-clap --out results/figures/error_time_moving_clap.png
     $d render onsets --scenario static-clap-nlos-onset --out results/figures/onsets_static_clap_nlos.png
+    $d render onsets --scenario static-clap-nlos-offplane-onset \
+      --out results/figures/onsets_static_clap_nlos_offplane.png
     # Speed, measured with Google Benchmark (medians of 3 repetitions); never asserted.
     build/release/bench/diffloc_microbench --benchmark_repetitions=3 \
       --benchmark_report_aggregates_only=true --benchmark_out_format=json \

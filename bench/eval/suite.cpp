@@ -165,6 +165,8 @@ std::vector<std::string> SuiteScenarioNames() {
                                                   "static-clap-nlos-tiled-srp",
                                                   "static-clap-nlos-srp-furnished",
                                                   "static-clap-nlos-onset-furnished",
+                                                  "static-clap-nlos-offplane-onset",
+                                                  "static-clap-nlos-offplane-onset-furnished",
                                                   "partition-clap"};
   std::vector<std::string> names;
   const std::vector<std::string> builtin = BuiltinScenarioNames();

@@ -23,34 +23,38 @@ using testing::kFs;
 using testing::MakeTwoArrivals;
 using testing::TwoArrivals;
 
+// Both arrival timings: on the samples (the default) and DESIGN's frame times.
 TEST(OnsetFrontEnd, WeakFirstArrivalLeadsAndTheDelayIsMeasured) {
-  for (std::uint64_t seed : {1, 2, 3}) {
-    const TwoArrivals t = MakeTwoArrivals(seed);
-    OnsetOptions options;
-    options.enabled = true;
-    OnsetFrontEnd front_end(t.array, kFs, options, SrpPhatOptions{});
-    const std::vector<Onset> onsets = front_end.Process(t.channels);
-    ASSERT_EQ(onsets.size(), 1u) << "seed " << seed;
-    const Onset& o = onsets.front();
-    std::printf("seed %d: onset %lld detected %lld floor %.3f threshold %.3f:",
-                static_cast<int>(seed), o.sample, o.detected, o.noise_floor, o.threshold);
-    for (const ObservedDirection& a : o.arrivals)
-      std::printf(" [%.1f ms E %.2f A %.0f° B %.0f°]", *a.delay_ms, a.energy,
-                  AngleDeg(a.direction, t.a), AngleDeg(a.direction, t.b));
-    std::printf("\n");
-    EXPECT_NEAR(o.sample, t.onset, 0.002 * kFs) << "seed " << seed;
-    ASSERT_GE(o.arrivals.size(), 2u) << "seed " << seed;
-    EXPECT_LT(AngleDeg(o.arrivals[0].direction, t.a), 3.0) << "seed " << seed;
-    EXPECT_LT(AngleDeg(o.arrivals[1].direction, t.b), 3.0) << "seed " << seed;
-    ASSERT_TRUE(o.arrivals[0].delay_ms && o.arrivals[1].delay_ms);
-    EXPECT_EQ(*o.arrivals[0].delay_ms, 0.0);
-    EXPECT_NEAR(*o.arrivals[1].delay_ms, 4.0, 0.5) << "seed " << seed;
-    // As an ODAS object: one, at the onset's hop, flagged, with both arrivals.
-    const std::vector<OdasFrame> frames = OnsetFrontEnd::ToFrames(onsets, 128);
-    ASSERT_EQ(frames.size(), 1u);
-    EXPECT_TRUE(frames[0].onset);
-    EXPECT_EQ(frames[0].time_stamp, o.sample / 128);
-  }
+  for (const bool beam_timing : {true, false})
+    for (std::uint64_t seed : {1, 2, 3}) {
+      SCOPED_TRACE(beam_timing ? "beam timing" : "frame times");
+      const TwoArrivals t = MakeTwoArrivals(seed);
+      OnsetOptions options;
+      options.enabled = true;
+      options.beam_timing = beam_timing;
+      OnsetFrontEnd front_end(t.array, kFs, options, SrpPhatOptions{});
+      const std::vector<Onset> onsets = front_end.Process(t.channels);
+      ASSERT_EQ(onsets.size(), 1u) << "seed " << seed;
+      const Onset& o = onsets.front();
+      std::printf("seed %d: onset %lld detected %lld floor %.3f threshold %.3f:",
+                  static_cast<int>(seed), o.sample, o.detected, o.noise_floor, o.threshold);
+      for (const ObservedDirection& a : o.arrivals)
+        std::printf(" [%.1f ms E %.2f A %.0f° B %.0f°]", *a.delay_ms, a.energy,
+                    AngleDeg(a.direction, t.a), AngleDeg(a.direction, t.b));
+      std::printf("\n");
+      EXPECT_NEAR(o.sample, t.onset, 0.002 * kFs) << "seed " << seed;
+      ASSERT_GE(o.arrivals.size(), 2u) << "seed " << seed;
+      EXPECT_LT(AngleDeg(o.arrivals[0].direction, t.a), 3.0) << "seed " << seed;
+      EXPECT_LT(AngleDeg(o.arrivals[1].direction, t.b), 3.0) << "seed " << seed;
+      ASSERT_TRUE(o.arrivals[0].delay_ms && o.arrivals[1].delay_ms);
+      EXPECT_EQ(*o.arrivals[0].delay_ms, 0.0);
+      EXPECT_NEAR(*o.arrivals[1].delay_ms, 4.0, 0.5) << "seed " << seed;
+      // As an ODAS object: one, at the onset's hop, flagged, with both arrivals.
+      const std::vector<OdasFrame> frames = OnsetFrontEnd::ToFrames(onsets, 128);
+      ASSERT_EQ(frames.size(), 1u);
+      EXPECT_TRUE(frames[0].onset);
+      EXPECT_EQ(frames[0].time_stamp, o.sample / 128);
+    }
 }
 
 TEST(OnsetFrontEnd, AnOrdinaryFrameHearsTheStrongSecondArrivalFirst) {
