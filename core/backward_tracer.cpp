@@ -15,7 +15,7 @@ bool TracerOptions::IsValid(std::string* error) const {
   return c.InRange("theta_merge_deg", theta_merge_deg, 0, 90, false, true) &&
          c.InRange("delay_merge_ms", delay_merge_ms, 0, 1000) &&
          c.AtLeast("max_arrivals", max_arrivals, 1) && c.InRange("N_d", N_d, 0, 100) &&
-         c.InRange("v_th", v_th, 0, 1, true) && c.InRange("max_order", max_order, 0, 8) &&
+         c.InRange("v_th", v_th, 0, 1, true) && c.InRange("edge_reach_m", edge_reach_m, 0, 10) && c.InRange("max_order", max_order, 0, 8) &&
          c.InRange("max_diffractions", max_diffractions, 0, 4) &&
          c.Positive("max_length_m", max_length_m) && c.AtLeast("max_rays", max_rays, 1) &&
          wedges.IsValid(error);
@@ -149,16 +149,18 @@ constexpr double kSphereSlack = 1e-9;
 }  // namespace
 
 std::vector<DiffractionPoint> BackwardTracer::Diffractions(const Vec3& q, const Vec3& d, double t,
-                                                           int exclude) const {
+                                                           bool hit, int exclude) const {
   std::vector<DiffractionPoint> out;
   if (wedges_.empty() || !(t > 0)) return out;
   const Vec3 end = q + t * d;
+  // How far past the segment's end, along it, an edge may lie.
+  const double behind = hit ? std::max(kBehindTolerance, options_.edge_reach_m) : kBehindTolerance;
   // Candidates: wedges near the cone of half-angle θ_D,max = acos(v_th) around the segment.
   const double tan_max =
       std::sqrt(std::max(0.0, 1 - options_.v_th * options_.v_th)) / options_.v_th;
   Box3 box(q);
   box.extend(end);
-  const double pad = t * tan_max + kBehindTolerance;
+  const double pad = t * tan_max + behind;
   box.extend(box.min() - Vec3::Constant(pad)).extend(box.max() + Vec3::Constant(pad));
   for (int w : index_->Query(box)) {
     if (w == exclude) continue;
@@ -168,12 +170,12 @@ std::vector<DiffractionPoint> BackwardTracer::Diffractions(const Vec3& q, const 
     const auto& [c, h] = wedge_spheres_[w];
     const Vec3 r = c - q;
     const double along = d.dot(r);
-    if (along + h <= 0 || along - h > t + kBehindTolerance + kSphereSlack) continue;
+    if (along + h <= 0 || along - h > t + behind + kSphereSlack) continue;
     if ((r - along * d).norm() - h > (along + h) * tan_max + kSphereSlack) continue;
     const Wedge& wedge = wedges_[w];
     if ((wedge.ClosestPoint(q) - q).norm() < kEdgeClearance) continue;  // starts at this edge
     double s = 0, u = 0;
-    ClosestPoints(q, end + kBehindTolerance * d, wedge.a, wedge.b, &s, &u);
+    ClosestPoints(q, end + behind * d, wedge.a, wedge.b, &s, &u);
     if (!(u > kEdgeEndFraction && u < 1 - kEdgeEndFraction)) continue;  // m_d inside the edge
     const Vec3 m_d = wedge.a + u * (wedge.b - wedge.a);
     const Vec3 to_edge = m_d - q;
@@ -181,7 +183,10 @@ std::vector<DiffractionPoint> BackwardTracer::Diffractions(const Vec3& q, const 
     if (dist < kMinPassDistance) continue;
     const double v_d = d.dot(to_edge) / dist;  // cos θ_D
     if (v_d < options_.v_th) continue;
-    if (d.dot(to_edge) > t + kBehindTolerance) continue;  // behind the surface the ray hits
+    // Behind the surface the ray hits, unless within edge_reach_m of where it hits.
+    if (d.dot(to_edge) > t + kBehindTolerance &&
+        !(hit && (m_d - end).norm() <= options_.edge_reach_m))
+      continue;
     // Hidden from q: tested just beyond the edge, off the faces' jitter.
     if (caster_->Occluded(q, m_d + kEdgeClearance * wedge.Bisector(), kVisibilityEpsilon)) continue;
     out.push_back({w, m_d, v_d});
@@ -239,7 +244,7 @@ void BackwardTracer::TraceRay(const Vec3& origin, const Vec3& direction, double 
   if (kind == RayKind::kDiffraction) ++counts->diffraction;
   if (order >= options_.max_order) return;
   if (options_.N_d > 0 && diffractions < options_.max_diffractions) {
-    for (const DiffractionPoint& dp : Diffractions(origin, direction, t, wedge)) {
+    for (const DiffractionPoint& dp : Diffractions(origin, direction, t, hit.has_value(), wedge)) {
       const Wedge& w = wedges_[dp.wedge];
       const double length = start_length + (dp.m_d - origin).norm();
       // Children start 1 mm off the edge, into the air, so they do not hit its own faces.

@@ -27,6 +27,11 @@ struct TracerOptions {
   int max_arrivals = 32;          // strongest clusters kept per window
   int N_d = 5;                    // N_d: diffraction rays per diffraction (0: RA-SSL)
   double v_th = 0.95;             // v_th: diffractability threshold on v_d = cos θ_D
+  // A ray aimed a few degrees off an edge often meets a surface before the edge and, by DESIGN
+  // §5.1, does not diffract there ("m_d not behind the surface the segment hits"). With this > 0
+  // an edge up to edge_reach_m from the ray's hit point still counts (the other conditions
+  // unchanged). 0: DESIGN's rule (with 0.1 m of tolerance).
+  double edge_reach_m = 0.0;
   int max_order = 3;              // reflections + diffractions per path
   int max_diffractions = 2;       // diffractions per path
   double max_length_m = 20.0;     // path length budget
@@ -114,9 +119,10 @@ class BackwardTracer {
                                             std::vector<int>* arrival_of = nullptr) const;
 
   // The diffraction condition (DESIGN §5.1) for the segment q → q + t·d (t = distance to the
-  // surface it hits, or its length budget): every wedge, other than `exclude`, with v_d ≥ v_th,
-  // m_d inside the edge, not behind the hit surface and visible from q.
-  std::vector<DiffractionPoint> Diffractions(const Vec3& q, const Vec3& d, double t,
+  // surface it hits when `hit`, else its length budget): every wedge, other than `exclude`, with
+  // v_d ≥ v_th, m_d inside the edge, not behind the hit surface (or within edge_reach_m of the
+  // hit point) and visible from q.
+  std::vector<DiffractionPoint> Diffractions(const Vec3& q, const Vec3& d, double t, bool hit,
                                              int exclude) const;
 
   // The N_d directions on Keller's cone at m_d (same angle to the edge as q → m_d), azimuths

@@ -66,6 +66,7 @@ const std::vector<std::pair<std::string, Reader>>& KeyTable() {
       {"max_arrivals", DIFFLOC_FIELD(int, o->tracer.max_arrivals)},
       {"N_d", DIFFLOC_FIELD(int, o->tracer.N_d)},
       {"v_th", DIFFLOC_FIELD(double, o->tracer.v_th)},
+      {"edge_reach_m", DIFFLOC_FIELD(double, o->tracer.edge_reach_m)},
       {"max_order", DIFFLOC_FIELD(int, o->tracer.max_order)},
       {"max_diffractions", DIFFLOC_FIELD(int, o->tracer.max_diffractions)},
       {"max_length_m", DIFFLOC_FIELD(double, o->tracer.max_length_m)},

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numbers>
 
 #include "scenarios/room_builder.h"
@@ -27,7 +28,7 @@ TEST(BackwardTracer, RayThroughAnEdgePointSpawnsExactlyNdConeRaysInTheShadow) {
   const Vec3 d = (m - q).normalized();
   const auto hit = tracer.caster().ClosestHit({q, d});
   ASSERT_TRUE(hit);
-  const auto hits = tracer.Diffractions(q, d, hit->distance, -1);
+  const auto hits = tracer.Diffractions(q, d, hit->distance, true, -1);
   ASSERT_EQ(hits.size(), 1u);
   EXPECT_NEAR(hits[0].v_d, 1.0, 1e-12);
   EXPECT_LT((hits[0].m_d - m).norm(), 1e-9);
@@ -53,6 +54,36 @@ TEST(BackwardTracer, RayThroughAnEdgePointSpawnsExactlyNdConeRaysInTheShadow) {
   EXPECT_EQ(counts.diffraction, 5);
 }
 
+// A ray along the box's front face (y = 3.1) that meets the face 0.6 m before the front-left
+// edge (2.7, 3.1): DESIGN's rule refuses that edge ("behind the surface the ray hits"); with
+// edge_reach_m it counts when the hit is within reach of it. The front-right edge, which the ray
+// passes 6 cm from before the hit, diffracts either way.
+TEST(BackwardTracer, EdgeReachLetsARayThatHitsTheFaceJustBeforeAnEdgeDiffract) {
+  const Vec3 q(5.0, 3.0, 1.0), hit_point(3.3, 3.1, 1.0);
+  const Vec3 d = (hit_point - q).normalized();
+  for (const double reach : {0.0, 0.5, 1.0}) {
+    SCOPED_TRACE(reach);
+    TracerOptions o = OneBounce();
+    o.edge_reach_m = reach;
+    const BackwardTracer tracer(BuildRoomMesh(PaperRoom()), o);
+    const auto hit = tracer.caster().ClosestHit({q, d});
+    ASSERT_TRUE(hit);
+    ASSERT_LT((hit->point - hit_point).norm(), 1e-4);  // float geometry
+    int left = 0, right = 0;
+    for (const DiffractionPoint& dp : tracer.Diffractions(q, d, hit->distance, true, -1)) {
+      left += std::abs(dp.m_d.x() - 2.7) < 1e-6 && std::abs(dp.m_d.y() - 3.1) < 1e-6;
+      right += std::abs(dp.m_d.x() - 4.3) < 1e-6 && std::abs(dp.m_d.y() - 3.1) < 1e-6;
+    }
+    EXPECT_EQ(right, 1);
+    EXPECT_EQ(left, reach >= 0.6 ? 1 : 0);
+    // Without a hit (the segment ends on its length budget) the reach does not apply.
+    int left_no_hit = 0;
+    for (const DiffractionPoint& dp : tracer.Diffractions(q, d, hit->distance, false, -1))
+      left_no_hit += std::abs(dp.m_d.x() - 2.7) < 1e-6;
+    EXPECT_EQ(left_no_hit, 0);
+  }
+}
+
 TEST(BackwardTracer, RaysFarFromEdgesOrIntoRoomCornersSpawnNone) {
   const BackwardTracer tracer(BuildRoomMesh(PaperRoom()), OneBounce());
   const Vec3 q(1.0, 3.5, 1.0), m(2.7, 3.1, 1.0);
@@ -62,7 +93,7 @@ TEST(BackwardTracer, RaysFarFromEdgesOrIntoRoomCornersSpawnNone) {
   const Vec3 off = Eigen::AngleAxisd(-30 * kPi / 180, Vec3::UnitZ()) * d;
   const auto hit = tracer.caster().ClosestHit({q, off});
   ASSERT_TRUE(hit);
-  EXPECT_TRUE(tracer.Diffractions(q, off, hit->distance, -1).empty());
+  EXPECT_TRUE(tracer.Diffractions(q, off, hit->distance, true, -1).empty());
   // Towards the concave corner of the room at (0, 0, ·): no wedge there.
   TraceCounts counts;
   tracer.Trace(q, {{(Vec3(0, 0, 1.2) - q).normalized(), 1.0}}, &counts);
