@@ -29,18 +29,10 @@ odaslive=$work/odas-build/bin/odaslive
 # The scenario's audio as odaslive reads it: raw interleaved 16-bit.
 rm -rf "$work/run"
 "$diffloc" simulate "$scenario" --out "$work/run"
-python3 - "$work/run/audio.wav" "$work/run/audio.raw" <<'PY'
-import array, struct, sys
-data, fmt = open(sys.argv[1], "rb").read(), None
-i = 12
-while i + 8 <= len(data):
-    cid, size = data[i:i + 4], struct.unpack("<I", data[i + 4:i + 8])[0]
-    if cid == b"fmt ":
-        fmt = struct.unpack("<HHIIHH", data[i + 8:i + 24])
-    if cid == b"data":
-        samples = data[i + 8:i + 8 + size]
-        break
-    i += 8 + size + (size & 1)
+PYTHONPATH="$root/scripts" python3 - "$work/run/audio.wav" "$work/run/audio.raw" <<'PY'
+import array, sys
+from wav_chunks import read_wav_chunks
+fmt, samples = read_wav_chunks(sys.argv[1])
 tag, bits = fmt[0], fmt[5]
 x = array.array("f" if (tag, bits) == (3, 32) else "h")
 x.frombytes(samples)

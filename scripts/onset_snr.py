@@ -16,21 +16,15 @@ import array
 import cmath
 import json
 import math
-import struct
 import sys
+
+from wav_chunks import read_wav_chunks
 
 
 def read_wav(path):
     """Channels of a 32-bit float WAV (as `diffloc simulate` writes it) and its rate."""
-    data, fmt, b, i = None, None, open(path, "rb").read(), 12
-    while i + 8 <= len(b):
-        cid, n = b[i:i + 4], struct.unpack("<I", b[i + 4:i + 8])[0]
-        if cid == b"fmt ":
-            fmt = struct.unpack("<HHIIHH", b[i + 8:i + 24])
-        elif cid == b"data":
-            data = b[i + 8:i + 8 + n]
-        i += 8 + n + (n & 1)
-    if fmt is None or data is None or fmt[0] != 3 or fmt[5] != 32:
+    fmt, data = read_wav_chunks(path)
+    if fmt[0] != 3 or fmt[5] != 32:
         sys.exit(f"{path}: not a 32-bit float WAV")
     samples = array.array("f")
     samples.frombytes(data)
