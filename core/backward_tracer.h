@@ -24,17 +24,18 @@ struct TracerOptions {
   // same direction but of different lengths stay two arrivals, so that each tree's delay is one
   // path's.
   double delay_merge_ms = 1.0;
-  int max_arrivals = 32;          // strongest clusters kept per window
-  int N_d = 5;                    // N_d: diffraction rays per diffraction (0: RA-SSL)
-  double v_th = 0.95;             // v_th: diffractability threshold on v_d = cos θ_D
+  int max_arrivals = 32;  // strongest clusters kept per window
+  int N_d = 5;            // N_d: diffraction rays per diffraction (0: RA-SSL)
+  double v_th = 0.95;     // v_th: diffractability threshold on v_d = cos θ_D
   // A ray aimed a few degrees off an edge often meets a surface before the edge and, by DESIGN
   // §5.1, does not diffract there ("m_d not behind the surface the segment hits"). With this > 0
   // an edge up to edge_reach_m from the ray's hit point still counts (the other conditions
-  // unchanged). 0: DESIGN's rule (with 0.1 m of tolerance).
-  double edge_reach_m = 0.0;
-  int max_order = 3;              // reflections + diffractions per path
-  int max_diffractions = 2;       // diffractions per path
-  double max_length_m = 20.0;     // path length budget
+  // unchanged). 0: DESIGN's rule (with 0.1 m of tolerance), which the paper preset keeps; 1 m
+  // is the diffloc preset's, chosen over 0, 0.5 and 1 m on every built-in (README, Choices).
+  double edge_reach_m = 1.0;
+  int max_order = 3;           // reflections + diffractions per path
+  int max_diffractions = 2;    // diffractions per path
+  double max_length_m = 20.0;  // path length budget
   // Rays per window, over all its trees. A tree grows as about N_d^(diffractions) per arrival;
   // past the cap no ray is traced and each one refused is counted (TraceCounts::cut).
   int max_rays = 20000;

@@ -19,6 +19,7 @@ void ApplyPreset(Preset preset, LocalizerOptions* options) {
   const ParticleFilterOptions defaults;
   ParticleFilterOptions& f = options->filter;
   f.epsilon = defaults.epsilon;
+  options->tracer.edge_reach_m = preset == Preset::kPaper ? 0.0 : TracerOptions{}.edge_reach_m;
   if (preset == Preset::kPaper) {
     f.likelihood = Likelihood::kSum;
     f.convergence = Convergence::kDet;
