@@ -39,6 +39,8 @@ struct OnsetOptions {
   double tukey_alpha = 0.5;
   double min_frequency_hz = 300.0;
   double max_frequency_hz = 7000.0;
+  // The short frames' PHAT-β (SrpPhatOptions::phat_beta): 1 is PHAT, as in the ordinary hops.
+  double phat_beta = 1.0;
   // A peak counts when its E is at least threshold_factor times the frames' noise floor: the
   // 90th percentile of the strongest E of noise_frames short frames spread over the quiet
   // history before the onset (short frames of diffuse sound reach E 0.06–0.08 on the cube).

@@ -26,7 +26,8 @@ bool SrpPhatOptions::IsValid(std::string* error) const {
          c.InRange("refine_radius_deg", refine_radius_deg, 0, 20) &&
          c.Positive("refine_step_deg", refine_step_deg) &&
          c.Positive("speed_of_sound", speed_of_sound) &&
-         c.InRange("tukey_alpha", tukey_alpha, 0, 1, true);
+         c.InRange("tukey_alpha", tukey_alpha, 0, 1, true) &&
+         c.InRange("phat_beta", phat_beta, 0, 1);
 }
 
 SrpPhat::SrpPhat(const MicArray& array, double sample_rate_hz, const SrpPhatOptions& options)
@@ -122,14 +123,25 @@ void SrpPhat::Correlate(const Channels& channels, long long end) {
     std::fill(cross.begin(), cross.end(), std::complex<double>(0, 0));
     const auto& Xi = spectra_[pairs_[p].first];
     const auto& Xj = spectra_[pairs_[p].second];
+    // Σ_k |C_k|^(1−β): the peak, times M / 2, of one coherent plane wave's correlation.
+    double weight = 0;
     for (int k = kmin_; k <= kmax_; ++k) {
       const std::complex<double> c = Xi[k] * std::conj(Xj[k]);
       const double a2 = std::norm(c);
-      if (a2 > 1e-60) cross[k] = c / std::sqrt(a2);
+      if (!(a2 > 1e-60)) continue;
+      if (options_.phat_beta == 1.0) {
+        cross[k] = c / std::sqrt(a2);
+      } else {
+        const double kept = std::pow(a2, 0.5 * (1 - options_.phat_beta));  // |C_k|^(1−β)
+        cross[k] = c * (kept / std::sqrt(a2));
+        weight += kept;
+      }
     }
     lag_fft_->Inverse(cross, &correlation);
-    for (int i = 0; i < M; ++i)
-      correlations_[p][i] = static_cast<float>(correlation[i] * normalisation_);
+    const double scale = options_.phat_beta == 1.0 ? normalisation_
+                         : weight > 0              ? M / (2.0 * weight)
+                                                   : 0.0;
+    for (int i = 0; i < M; ++i) correlations_[p][i] = static_cast<float>(correlation[i] * scale);
     correlations_[p][M] = correlations_[p][0];
   }
 }

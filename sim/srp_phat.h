@@ -16,7 +16,7 @@
 namespace diffloc {
 
 struct SrpPhatOptions {
-  int frame = 512;         // samples per frame (32 ms at 16 kHz)
+  int frame = 512;  // samples per frame (32 ms at 16 kHz)
   // The frame's window: a Tukey window whose tapers take this fraction of it; 1 is the Hann
   // window (ODAS's), smaller keeps more of a short frame at full weight (DESIGN §6.5).
   double tukey_alpha = 1.0;
@@ -26,6 +26,12 @@ struct SrpPhatOptions {
   // PHAT weighting over these frequencies (below, room modes and noise; above, nothing).
   double min_frequency_hz = 100.0;
   double max_frequency_hz = 8000.0;
+  // PHAT-β: each pair's cross-spectrum is divided by |X_i X_j*|^β. 1 is the phase transform
+  // (ODAS's). With β = 1 two coherent arrivals at the same instant from A and B give every pair
+  // the phase of the mean of their delays, so the one peak lies between A and B; β < 1 keeps
+  // part of the magnitude, and the sum of the two arrivals' terms peaks at A and at B. Each
+  // pair is normalised so that one coherent plane wave still gives R_ij = 1 at its delay.
+  double phat_beta = 1.0;
   // The cross-correlations are evaluated on a grid `interpolation` times finer than the
   // samples (zero-padded inverse FFT), then interpolated linearly.
   int interpolation = 4;
@@ -45,7 +51,8 @@ struct SrpPhatOptions {
 
 // The steered response power with phase transform on all microphone pairs:
 // P(u) = Σ_{i<j} R_ij(τ_ij(u)), τ_ij(u) = (p_j − p_i)·u / c, with R_ij the inverse transform of
-// X_i X_j* / |X_i X_j*| normalised so that one coherent plane wave gives R_ij = 1 at its delay.
+// X_i X_j* / |X_i X_j*|^β (β = 1: PHAT) normalised so that one coherent plane wave gives R_ij = 1
+// at its delay.
 // E = P / (number of pairs), clamped to [0, 1]. Directions are unit vectors in the array's
 // frame, pointing to where the sound comes from.
 class SrpPhat {

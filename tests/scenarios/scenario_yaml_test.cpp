@@ -108,9 +108,11 @@ TEST(ScenarioYaml, EverySignalLevelKeySurvivesReadWriteRead) {
       NonDefaultKeys(AudioKeys(), defaults.signal.audio, 4,
                      {{"sample_rate_hz", "32000"}, {"filter_taps", "2048"}}) +
       "  srp:\n" +
-      NonDefaultKeys(SrpKeys(), defaults.signal.srp, 4, {{"frame", "1024"}, {"grid_level", "3"}}) +
+      NonDefaultKeys(SrpKeys(), defaults.signal.srp, 4,
+                     {{"frame", "1024"}, {"grid_level", "3"}, {"phat_beta", "0.5"}}) +
       "    onset:\n" +
-      NonDefaultKeys(OnsetKeys(), defaults.signal.onset, 6, {{"frame", "128"}, {"step", "32"}});
+      NonDefaultKeys(OnsetKeys(), defaults.signal.onset, 6,
+                     {{"frame", "128"}, {"step", "32"}, {"phat_beta", "0.7"}});
   const Scenario a = ParseScenario(yaml, "every-signal-key.yaml", ".");
   const Scenario b = ParseScenario(ScenarioToYaml(a), "resolved.yaml", ".");
   ExpectSameNonDefault(SharedFrontEndKeys(), a.frontend_common, b.frontend_common,
@@ -206,6 +208,10 @@ TEST(ScenarioYaml, FrontendSwitchAndItsKeys) {
             "whole number of samples");
   ExpectBad(base + "frontend:\n  kind: srp-phat\n  srp:\n    max_frequency_hz: 9000\n",
             "frontend.srp.max_frequency_hz", "half the sample rate");
+  ExpectBad(base + "frontend:\n  kind: srp-phat\n  srp:\n    phat_beta: 1.5\n", "frontend.srp",
+            "phat_beta = 1.5");
+  ExpectBad(base + "frontend:\n  kind: srp-phat\n  srp:\n    onset:\n      phat_beta: -0.5\n",
+            "frontend.srp.onset", "phat_beta = -0.5");
   ExpectBad(base + "frontend:\n  kind: srp-phat\n  audio:\n    filter_taps: 7\n", "frontend.audio",
             "filter_taps = 7: must be even and in [16, 8192]");
   ExpectBad(base + "frontend:\n  kind: srp-phat\n  srp:\n    frames: 512\n", "frontend.srp.frames",

@@ -62,6 +62,63 @@ TEST(SrpPhat, FreeFieldStrongestDirectionWithinThreeDegrees) {
       errors[errors.size() / 2], errors[errors.size() * 95 / 100], errors.back(), errors.size());
 }
 
+// Two equal claps at the same instant from A and B, 50° apart (the paper room's two vertical-edge
+// paths on its plane of symmetry), in one short frame: PHAT gives every pair the phase of the
+// mean of the two delays, so its one peak lies midway between A and B or on that point's mirror
+// through the cube's x-z plane (the README's phantom, Known gaps); with β = 0 the two arrivals'
+// terms peak at A and at B. And one plane wave gives E near 1 whatever β (the normalisation).
+TEST(SrpPhat, PhatMergesTwoSimultaneousArrivalsWhereBetaZeroSeparatesThem) {
+  const MicArray array = MicArray::Cube(0.3);
+  const Vec3 a = Vec3(0.42, 0.90, 0.14).normalized(), b = Vec3(-0.42, 0.90, 0.14).normalized();
+  const Vec3 mid = (a + b).normalized(), mirror(mid.x(), -mid.y(), mid.z());
+  ASSERT_NEAR(AngleDeg(a, b), 50, 1);
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::vector<double> clap(320);
+  for (std::size_t i = 0; i < clap.size(); ++i)
+    clap[i] = std::min({1.0, i / 16.0, (clap.size() - i) / 16.0}) * g(rng);
+  const int n = 4096;
+  const double at = 2000;
+  Channels two(array.size(), std::vector<double>(n, 0.0)), one = two;
+  testing::AddPlaneWave(clap, a, at, 1.0, array, &two);
+  testing::AddPlaneWave(clap, b, at, 1.0, array, &two);
+  testing::AddPlaneWave(clap, a, at, 1.0, array, &one);
+  SrpPhatOptions o;  // the onset front end's short frames
+  o.frame = 64;
+  o.hop = 16;
+  o.tukey_alpha = 0.5;
+  o.min_frequency_hz = 300;
+  o.max_frequency_hz = 7000;
+  for (double beta : {1.0, 0.5, 0.0}) {
+    o.phat_beta = beta;
+    SrpPhat srp(array, kFs, o);
+    const Vec3 single = srp.FrameEndingAt(one, static_cast<long long>(at) + 48).front().direction;
+    EXPECT_LT(AngleDeg(single, a), 2.0) << "beta " << beta;
+    // Near 1 (a short frame's window takes slightly different parts of the clap at each
+    // microphone); without the per-pair normalisation β = 0 would be off by the signal's power.
+    const double e = srp.ResponsesAt(one, static_cast<long long>(at) + 48, {a}).front();
+    EXPECT_GT(e, 0.75) << "beta " << beta;
+    EXPECT_LE(e, 1.0) << "beta " << beta;
+  }
+  int merged = 0, separated = 0, frames = 0, phat_on_one = 0;
+  for (long long end = static_cast<long long>(at) + 48; end < at + 320; end += 16, ++frames) {
+    o.phat_beta = 1.0;
+    const Vec3 phat = SrpPhat(array, kFs, o).FrameEndingAt(two, end).front().direction;
+    merged += std::min(AngleDeg(phat, mid), AngleDeg(phat, mirror)) < 2;
+    phat_on_one += std::min(AngleDeg(phat, a), AngleDeg(phat, b)) < 5;
+    o.phat_beta = 0.0;
+    const Vec3 plain = SrpPhat(array, kFs, o).FrameEndingAt(two, end).front().direction;
+    separated += std::min(AngleDeg(plain, a), AngleDeg(plain, b)) < 5;
+  }
+  std::printf(
+      "two simultaneous arrivals, %d frames: PHAT midway or mirrored in %d, beta 0 on A or "
+      "B in %d\n",
+      frames, merged, separated);
+  EXPECT_EQ(merged, frames);
+  EXPECT_EQ(phat_on_one, 0);
+  EXPECT_GE(separated, frames * 3 / 4);
+}
+
 TEST(SrpPhat, DefaultOptionsAreValidAndMessagesNameTheKeyAndValue) {
   std::string why;
   EXPECT_TRUE(SrpPhatOptions{}.IsValid(&why)) << why;
@@ -69,6 +126,10 @@ TEST(SrpPhat, DefaultOptionsAreValidAndMessagesNameTheKeyAndValue) {
   srp.frame = 500;
   EXPECT_FALSE(srp.IsValid(&why));
   EXPECT_EQ(why, "frame = 500: must be a power of two in [64, 8192]");
+  srp = SrpPhatOptions{};
+  srp.phat_beta = 1.5;
+  EXPECT_FALSE(srp.IsValid(&why));
+  EXPECT_NE(why.find("phat_beta = 1.5"), std::string::npos) << why;
 }
 
 }  // namespace
