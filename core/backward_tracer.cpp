@@ -5,8 +5,8 @@
 #include <numbers>
 
 #include "core/check.h"
-#include "core/option_check.h"
 #include "core/error.h"
+#include "core/option_check.h"
 
 namespace diffloc {
 
@@ -15,7 +15,8 @@ bool TracerOptions::IsValid(std::string* error) const {
   return c.InRange("theta_merge_deg", theta_merge_deg, 0, 90, false, true) &&
          c.InRange("delay_merge_ms", delay_merge_ms, 0, 1000) &&
          c.AtLeast("max_arrivals", max_arrivals, 1) && c.InRange("N_d", N_d, 0, 100) &&
-         c.InRange("v_th", v_th, 0, 1, true) && c.InRange("edge_reach_m", edge_reach_m, 0, 10) && c.InRange("max_order", max_order, 0, 8) &&
+         c.InRange("v_th", v_th, 0, 1, true) && c.InRange("edge_reach_m", edge_reach_m, 0, 10) &&
+         c.InRange("max_order", max_order, 0, 8) &&
          c.InRange("max_diffractions", max_diffractions, 0, 4) &&
          c.Positive("max_length_m", max_length_m) && c.AtLeast("max_rays", max_rays, 1) &&
          wedges.IsValid(error);
@@ -89,14 +90,14 @@ std::vector<WorldDirection> BackwardTracer::MergeArrivals(
 namespace {
 
 // Named tolerances (metres unless said otherwise).
-constexpr double kDegenerate = 1e-18;          // squared lengths below this are zero
-constexpr double kEdgeEndFraction = 1e-6;      // m_d strictly inside the edge: u in (ε, 1 − ε)
-constexpr double kMinPassDistance = 1e-6;      // a ray through the edge line sees no shadow side
-constexpr double kVisibilityEpsilon = 1e-5;    // the occlusion test's end offset
-constexpr double kSurfaceOffset = 1e-4;        // reflected rays start this far off the surface,
-                                               // and other rays ignore hits nearer than this
-constexpr double kDiffractionStart = 1e-3;     // diffraction rays start this far off the edge
-constexpr double kUnitTolerance = 1e-9;        // |d|² − 1 for a unit direction; length budget
+constexpr double kDegenerate = 1e-18;        // squared lengths below this are zero
+constexpr double kEdgeEndFraction = 1e-6;    // m_d strictly inside the edge: u in (ε, 1 − ε)
+constexpr double kMinPassDistance = 1e-6;    // a ray through the edge line sees no shadow side
+constexpr double kVisibilityEpsilon = 1e-5;  // the occlusion test's end offset
+constexpr double kSurfaceOffset = 1e-4;      // reflected rays start this far off the surface,
+                                             // and other rays ignore hits nearer than this
+constexpr double kDiffractionStart = 1e-3;   // diffraction rays start this far off the edge
+constexpr double kUnitTolerance = 1e-9;      // |d|² − 1 for a unit direction; length budget
 
 // Closest points of the segments p0 + s (p1 − p0) and q0 + u (q1 − q0), s, u ∈ [0, 1].
 void ClosestPoints(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1, double* s_out,
@@ -144,7 +145,6 @@ constexpr double kEdgeClearance = 0.05;
 // Rounding margin of the bounding-sphere pre-test in Diffractions (m): it may only reject what
 // the exact test would.
 constexpr double kSphereSlack = 1e-9;
-
 
 }  // namespace
 
@@ -224,7 +224,8 @@ std::vector<Vec3> BackwardTracer::ConeDirections(const Wedge& wedge, const Vec3&
 void BackwardTracer::TraceRay(const Vec3& origin, const Vec3& direction, double start_length,
                               int order, int diffractions, RayKind kind, int parent, int wedge,
                               int ray_limit, RayPathTree* tree, TraceCounts* counts) const {
-  DIFFLOC_ASSERT(std::abs(direction.squaredNorm() - 1.0) < kUnitTolerance, "ray directions are unit");
+  DIFFLOC_ASSERT(std::abs(direction.squaredNorm() - 1.0) < kUnitTolerance,
+                 "ray directions are unit");
   DIFFLOC_ASSERT(origin.allFinite() && std::isfinite(start_length), "rays start somewhere finite");
   const double remaining = options_.max_length_m - start_length;
   if (!(remaining > 0)) return;
@@ -236,7 +237,8 @@ void BackwardTracer::TraceRay(const Vec3& origin, const Vec3& direction, double 
   const double t_min = kind == RayKind::kDiffraction ? kEdgeClearance : kSurfaceOffset;
   const std::optional<Hit> hit = caster_->ClosestHit({origin, direction, t_min, remaining});
   const double t = hit ? hit->distance : remaining;
-  DIFFLOC_ASSERT(t >= 0 && t <= remaining + kUnitTolerance, "a segment stays within the length budget");
+  DIFFLOC_ASSERT(t >= 0 && t <= remaining + kUnitTolerance,
+                 "a segment stays within the length budget");
   const int index = static_cast<int>(tree->segments.size());
   tree->segments.push_back({origin, origin + t * direction, start_length, kind, parent, wedge});
   if (kind == RayKind::kPrimary) ++counts->direct;
@@ -256,8 +258,8 @@ void BackwardTracer::TraceRay(const Vec3& origin, const Vec3& direction, double 
   }
   if (hit) {
     const Vec3 reflected = direction - 2.0 * direction.dot(hit->normal) * hit->normal;
-    TraceRay(hit->point + kSurfaceOffset * hit->normal, reflected, start_length + t, order + 1, diffractions,
-             RayKind::kReflection, index, -1, ray_limit, tree, counts);
+    TraceRay(hit->point + kSurfaceOffset * hit->normal, reflected, start_length + t, order + 1,
+             diffractions, RayKind::kReflection, index, -1, ray_limit, tree, counts);
   }
 }
 

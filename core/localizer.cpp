@@ -102,8 +102,8 @@ std::vector<WindowEstimate> Localizer::Run(const std::vector<OdasHop>& hops,
       const Pose pose = poses.At(hops[h].time_s, 0.05);
       bool delayed = false;
       for (const ArrayDirection& d : hops[h].directions) {
-        directions.push_back({pose.orientation * d.direction, d.energy, d.delay_ms,
-                              d.delay_ms ? burst : -1});
+        directions.push_back(
+            {pose.orientation * d.direction, d.energy, d.delay_ms, d.delay_ms ? burst : -1});
         delayed |= d.delay_ms.has_value();
       }
       burst += delayed;
@@ -151,8 +151,8 @@ std::vector<WindowEstimate> ReadEstimatesCsv(const std::filesystem::path& path) 
     e.t = CsvNumber(f[0], where, "t");
     e.converged = CsvNumber(f[4], where, "converged") != 0;
     if (e.converged)
-      e.position =
-          Vec3(CsvNumber(f[1], where, "x"), CsvNumber(f[2], where, "y"), CsvNumber(f[3], where, "z"));
+      e.position = Vec3(CsvNumber(f[1], where, "x"), CsvNumber(f[2], where, "y"),
+                        CsvNumber(f[3], where, "z"));
     e.has_observations = true;
     if (!out.empty() && !(e.t > out.back().t)) throw InputError(where + "t must increase");
     out.push_back(e);

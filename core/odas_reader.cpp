@@ -126,8 +126,7 @@ std::vector<OdasHop> ParseOdasSsl(const std::string& text, const std::string& or
           throw InputError(where + "\"delay_ms\" " + std::to_string(*delay_ms) +
                            " must be in [0, 1000]");
       }
-      const double threshold =
-          delay_ms ? options.onset_energy_threshold : options.energy_threshold;
+      const double threshold = delay_ms ? options.onset_energy_threshold : options.energy_threshold;
       if (v.norm() < 1e-9 || energy < threshold) continue;
       hop.directions.push_back({v.normalized(), energy, delay_ms});
     }

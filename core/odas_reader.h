@@ -46,10 +46,10 @@ struct OdasHop {
 // Parses ODAS SSL JSON: objects {"timeStamp": N, "src": [{"x", "y", "z", "E"}, …]} one after the
 // other, with or without newlines or commas between them (an enclosing JSON array is accepted
 // too). `src` may hold any number of entries and each may carry "delay_ms" (finite, in
-// [0, 1000]); time stamps may repeat (an onset's object shares its hop). Zero vectors (ODAS's empty slots) and entries with E below the threshold are dropped;
-// other vectors are normalised. Throws InputError naming `origin` and the line for malformed or
-// truncated JSON, a missing or non-numeric field, NaN or infinite numbers, E outside [0, 1], or
-// a time stamp that goes backwards.
+// [0, 1000]); time stamps may repeat (an onset's object shares its hop). Zero vectors (ODAS's empty
+// slots) and entries with E below the threshold are dropped; other vectors are normalised. Throws
+// InputError naming `origin` and the line for malformed or truncated JSON, a missing or non-numeric
+// field, NaN or infinite numbers, E outside [0, 1], or a time stamp that goes backwards.
 std::vector<OdasHop> ParseOdasSsl(const std::string& text, const std::string& origin,
                                   const OdasReadOptions& options = {});
 std::vector<OdasHop> ReadOdasSsl(const std::filesystem::path& path,

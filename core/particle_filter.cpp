@@ -3,17 +3,17 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <array>
-#include <optional>
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
 #include "core/check.h"
 #include "core/error.h"
-#include "core/option_check.h"
 #include "core/free_space.h"
+#include "core/option_check.h"
 
 namespace diffloc {
 
@@ -25,7 +25,8 @@ bool ParticleFilterOptions::IsValid(std::string* error) const {
          c.InRange("sigma_theta_deg", sigma_theta_deg, 0, 90, false, true) &&
          c.InRange("epsilon", epsilon, 0, 10) && c.NonNegative("r_0", r_0) &&
          c.InRange("recovery_fraction", recovery_fraction, 0, 1) &&
-         c.NonNegative("box_margin", box_margin) && c.InRange("motion_tries", motion_tries, 1, 1000) &&
+         c.NonNegative("box_margin", box_margin) &&
+         c.InRange("motion_tries", motion_tries, 1, 1000) &&
          c.InRange("uniform_tries", uniform_tries, 1, 1e8) &&
          c.InRange("sigma_tau_ms", sigma_tau_ms, 0, 100, true) &&
          c.InRange("epsilon_tau", epsilon_tau, 0, 10) &&

@@ -37,8 +37,8 @@ enum class DelayUse {
 // time after the burst's first arrival. Only delays of the same burst are compared.
 struct BurstDelays {
   struct Arrival {
-    int tree = -1;       // index into the window's trees
-    double tau_s = 0;    // τ_n, s
+    int tree = -1;     // index into the window's trees
+    double tau_s = 0;  // τ_n, s
   };
   std::vector<Arrival> arrivals;
 };
@@ -70,8 +70,8 @@ struct ParticleFilterOptions {
   // Delays between arrivals (DESIGN §5.5): residual r_n = τ_n − ℓ_n(x)/c against the burst's
   // fitted emission time, scored as g_n · log(ε_τ + exp(−(r_n − t̂₀)²/(2σ_τ²))).
   DelayUse delays = DelayUse::kAuto;
-  double sigma_tau_ms = 0.5;  // σ_τ: 0.5 ms ≈ 17 cm of path
-  double epsilon_tau = 0.2;   // ε_τ: the floor of each arrival's delay factor
+  double sigma_tau_ms = 0.5;      // σ_τ: 0.5 ms ≈ 17 cm of path
+  double epsilon_tau = 0.2;       // ε_τ: the floor of each arrival's delay factor
   double speed_of_sound = 343.0;  // c, m/s, turns path lengths into delays
 
   bool IsValid(std::string* error) const;

@@ -43,8 +43,8 @@ std::vector<int> WedgeIndex::Query(const Box3& box) const {
   // A box over many cells lists most wedges several times: scanning every wedge's box once is
   // cheaper than gathering, sorting and de-duplicating the cells' lists (a room-sized box of a
   // ray crossing a scan), and gives the same answer.
-  const long long cells = static_cast<long long>(hi.x() - lo.x() + 1) * (hi.y() - lo.y() + 1) *
-                          (hi.z() - lo.z() + 1);
+  const long long cells =
+      static_cast<long long>(hi.x() - lo.x() + 1) * (hi.y() - lo.y() + 1) * (hi.z() - lo.z() + 1);
   if (num_wedges_ <= kDirectScanMax || cells * kDirectScanCellFraction >= dims_.prod()) {
     for (std::size_t i = 0; i < num_wedges_; ++i)
       if (wedge_boxes_[i].intersects(box)) out.push_back(static_cast<int>(i));

@@ -1,7 +1,7 @@
 #include "render/canvas.h"
 
-#include <GL/osmesa.h>
 #include <GL/gl.h>
+#include <GL/osmesa.h>
 
 #include <algorithm>
 #include <cmath>
@@ -156,14 +156,17 @@ Image Canvas::Read() const {
       for (int dy = 0; dy < s; ++dy)
         for (int dx = 0; dx < s; ++dx) {
           const int row = impl_->h - 1 - (y * s + dy);  // the buffer's bottom row comes first
-          const GLubyte* p = &impl_->buffer[(static_cast<std::size_t>(row) * impl_->w + x * s + dx) * 4];
+          const GLubyte* p =
+              &impl_->buffer[(static_cast<std::size_t>(row) * impl_->w + x * s + dx) * 4];
           r += p[0];
           g += p[1];
           b += p[2];
         }
       const int n = s * s;
-      out.Set(x, y, {static_cast<std::uint8_t>((r + n / 2) / n), static_cast<std::uint8_t>((g + n / 2) / n),
-                     static_cast<std::uint8_t>((b + n / 2) / n)});
+      out.Set(
+          x, y,
+          {static_cast<std::uint8_t>((r + n / 2) / n), static_cast<std::uint8_t>((g + n / 2) / n),
+           static_cast<std::uint8_t>((b + n / 2) / n)});
     }
   return out;
 }

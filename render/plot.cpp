@@ -96,7 +96,8 @@ Image RenderPlot(const PlotSpec& spec, int width, int height, const Font& font,
   std::tie(L.y20, L.y21) = y_range(true, spec.y2_range);
   const std::vector<double> yt = NiceTicks(L.y0, L.y1), y2t = NiceTicks(L.y20, L.y21);
   const std::vector<double> xt = categorical ? std::vector<double>{} : NiceTicks(L.x0, L.x1, 8);
-  const double ystep = yt.size() > 1 ? yt[1] - yt[0] : 1, y2step = y2t.size() > 1 ? y2t[1] - y2t[0] : 1;
+  const double ystep = yt.size() > 1 ? yt[1] - yt[0] : 1,
+               y2step = y2t.size() > 1 ? y2t[1] - y2t[0] : 1;
   const double xstep = xt.size() > 1 ? xt[1] - xt[0] : 1;
 
   // Margins from the text they hold.
@@ -124,7 +125,8 @@ Image RenderPlot(const PlotSpec& spec, int width, int height, const Font& font,
   for (const Series& s : spec.series)
     if (!s.label.empty()) entries.push_back({s.label, s.colour, s.style, s.hollow, s.width_px});
   if (!spec.band_label.empty() && !spec.bands.empty())
-    entries.push_back({spec.band_label, spec.bands.front().colour.rgb, SeriesStyle::kBars, false, 0});
+    entries.push_back(
+        {spec.band_label, spec.bands.front().colour.rgb, SeriesStyle::kBars, false, 0});
   const double row = tick_px * 1.5, sample_w = 44 * u, gap = 30 * u;
   std::vector<double> legend_x(entries.size()), legend_y(entries.size());
   {
@@ -275,11 +277,11 @@ Image RenderPlot(const PlotSpec& spec, int width, int height, const Font& font,
   }
   font.Draw(&image, spec.x_label, 0.5 * (L.left + L.right), height - 20 * u, label_px, ink,
             HAlign::kCentre, VAlign::kBottom);
-  font.Draw(&image, spec.y_label, 24 * u, 0.5 * (L.top + L.bottom), label_px, ink,
-            HAlign::kCentre, VAlign::kTop, true);
+  font.Draw(&image, spec.y_label, 24 * u, 0.5 * (L.top + L.bottom), label_px, ink, HAlign::kCentre,
+            VAlign::kTop, true);
   if (has_right)
-    font.Draw(&image, spec.y2_label, width - 24 * u - label_px, 0.5 * (L.top + L.bottom),
-              label_px, ink, HAlign::kCentre, VAlign::kTop, true);
+    font.Draw(&image, spec.y2_label, width - 24 * u - label_px, 0.5 * (L.top + L.bottom), label_px,
+              ink, HAlign::kCentre, VAlign::kTop, true);
   for (std::size_t i = 0; i < entries.size(); ++i)
     font.Draw(&image, entries[i].label, legend_x[i] + sample_w + 10 * u, legend_y[i], tick_px, ink,
               HAlign::kLeft, VAlign::kMiddle);

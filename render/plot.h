@@ -18,18 +18,19 @@ enum class SeriesStyle { kLine, kMarkers, kLineAndMarkers, kBars };
 struct Series {
   std::string label;  // empty: not in the legend
   std::vector<double> x, y;
-  // Error bars (absolute values, same length as y) or empty; NaN entries are skipped (as are NaN y).
+  // Error bars (absolute values, same length as y) or empty; NaN entries are skipped (as are NaN
+  // y).
   std::vector<double> low, high;
   Rgb colour = palette::kBlue;
   SeriesStyle style = SeriesStyle::kLine;
-  double width_px = 3.0;       // line width
-  double marker_px = 6.0;      // marker radius
-  bool right_axis = false;     // against the second y axis
+  double width_px = 3.0;    // line width
+  double marker_px = 6.0;   // marker radius
+  bool right_axis = false;  // against the second y axis
   // Bars and markers on categories: the offset from the category's centre, in categories, and
   // the bar's width in categories.
   double x_offset = 0.0, bar_width = 0.8;
-  bool hollow = false;         // markers drawn as rings (e.g. reference values)
-  bool connect_gaps = false;   // lines run across NaN points instead of breaking there
+  bool hollow = false;        // markers drawn as rings (e.g. reference values)
+  bool connect_gaps = false;  // lines run across NaN points instead of breaking there
 };
 
 // Shaded interval [x0, x1] across the whole plot height, behind the series.
@@ -43,7 +44,7 @@ struct PlotSpec {
   std::string x_label, y_label, y2_label;  // with units, e.g. "time (s)"
   std::vector<Series> series;
   std::vector<Band> bands;
-  std::string band_label;                  // legend entry for the bands (empty: none)
+  std::string band_label;  // legend entry for the bands (empty: none)
   // Categorical x: tick i at x = i labelled categories[i] (turned 90° when they do not fit).
   std::vector<std::string> categories;
   std::optional<std::pair<double, double>> x_range, y_range, y2_range;  // else from the data

@@ -118,13 +118,15 @@ Image RenderScene(const SceneContent& content, const Camera& camera, const Font&
       bool shell = true;
       for (int k = 0; k < 3; ++k) {
         const Vec3& v = mesh.vertices[mesh.triangles[t][k]];
-        const double d = std::min((v - box.min()).cwiseAbs().minCoeff(),
-                                  (v - box.max()).cwiseAbs().minCoeff());
+        const double d =
+            std::min((v - box.min()).cwiseAbs().minCoeff(), (v - box.max()).cwiseAbs().minCoeff());
         shell &= d < 0.1;  // a reconstruction jitters its vertices by about 1 cm
       }
       const double shade = 0.55 + 0.45 * std::max(0.0, n.dot(light));
       const Rgb base = shell ? Rgb{236, 236, 236} : Rgb{150, 150, 160};
-      auto s = [shade](std::uint8_t v) { return static_cast<std::uint8_t>(std::lround(v * shade)); };
+      auto s = [shade](std::uint8_t v) {
+        return static_cast<std::uint8_t>(std::lround(v * shade));
+      };
       for (int k = 0; k < 3; ++k) corners.push_back(mesh.vertices[mesh.triangles[t][k]]);
       colours.push_back({{s(base.r), s(base.g), s(base.b)}, 1.0});
     }
@@ -195,7 +197,8 @@ Image RenderScene(const SceneContent& content, const Camera& camera, const Font&
   const double bx0 = 16 * u, by1 = camera.height - 16 * u;
   const double bx1 = bx0 + 3 * pad + sample + text_w, by0 = by1 - 2 * pad - row * entries.size();
   canvas.Rectangle(bx0, by0, bx1, by1, {palette::kGrey, 1.0});
-  canvas.Rectangle(bx0 + 1.5 * u, by0 + 1.5 * u, bx1 - 1.5 * u, by1 - 1.5 * u, {palette::kWhite, 0.92});
+  canvas.Rectangle(bx0 + 1.5 * u, by0 + 1.5 * u, bx1 - 1.5 * u, by1 - 1.5 * u,
+                   {palette::kWhite, 0.92});
   for (std::size_t i = 0; i < entries.size(); ++i) {
     const double cy = by0 + pad + row * (i + 0.5), cx = bx0 + pad + 0.5 * sample;
     const Entry& e = entries[i];

@@ -38,11 +38,11 @@ struct Camera {
 };
 
 struct SceneContent {
-  const Mesh* mesh = nullptr;          // normals into the air
+  const Mesh* mesh = nullptr;  // normals into the air
   std::vector<Wedge> wedges;
-  std::vector<RayPathTree> trees;      // one window's, coloured by ray kind
+  std::vector<RayPathTree> trees;  // one window's, coloured by ray kind
   std::vector<Vec3> particles;
-  std::vector<Vec3> source_track;      // the source's path (a moving source), may be empty
+  std::vector<Vec3> source_track;  // the source's path (a moving source), may be empty
   std::optional<Vec3> source, array;
   std::vector<Vec3> estimates;
   std::string title;

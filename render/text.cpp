@@ -113,8 +113,8 @@ void Font::Draw(Image* image, const std::string& text, double x, double y, int p
     for (int col = 0; col < c.width; ++col) {
       const float a = c.a[static_cast<std::size_t>(r) * c.width + col];
       if (a <= 0) continue;
-      const int u = static_cast<int>(std::lround(along)) + col;   // along the text
-      const int w = static_cast<int>(std::lround(across)) + r;    // down the text
+      const int u = static_cast<int>(std::lround(along)) + col;  // along the text
+      const int w = static_cast<int>(std::lround(across)) + r;   // down the text
       if (vertical)
         image->Blend(ox + w, oy - u, colour, a);  // turned: along goes up, down goes right
       else

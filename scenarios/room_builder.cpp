@@ -35,7 +35,8 @@ bool BoxRoom::InAir(const Vec3& p) const {
 
 bool BoxRoom::IsValid(std::string* error) const {
   auto fail = [&](const std::string& why) { return InvalidBecause(error, why); };
-  if (!std::isfinite(size.z()) || !(size.z() > 0)) return fail("size: the height (z) must be positive");
+  if (!std::isfinite(size.z()) || !(size.z() > 0))
+    return fail("size: the height (z) must be positive");
   if (footprint.empty() && (!size.allFinite() || !(size.minCoeff() > 0)))
     return fail("size: every extent must be positive");
   for (std::size_t i = 0; i < footprint.size(); ++i) {

@@ -173,9 +173,9 @@ Scenario ParseScenario(const std::string& text, const std::string& origin,
   }
   // The front end's kind by its YAML name (the choices are checked by the reader).
   auto read_kind = [&](YamlMap& map, const std::string& key) {
-    const std::string name = map.String(key, FrontEndName(s.frontend),
-                                        {FrontEndName(FrontEndKind::kGeometric),
-                                         FrontEndName(FrontEndKind::kSrpPhat)});
+    const std::string name =
+        map.String(key, FrontEndName(s.frontend),
+                   {FrontEndName(FrontEndKind::kGeometric), FrontEndName(FrontEndKind::kSrpPhat)});
     return name == FrontEndName(FrontEndKind::kSrpPhat) ? FrontEndKind::kSrpPhat
                                                         : FrontEndKind::kGeometric;
   };
@@ -253,8 +253,8 @@ Scenario ParseScenario(const std::string& text, const std::string& origin,
   {
     // The signal front end's hop is the shared hop in samples.
     SignalFrontEndSpec& sig = s.signal;
-    sig.srp.hop =
-        std::max(1, static_cast<int>(std::lround(s.frontend_common.hop_s * sig.audio.sample_rate_hz)));
+    sig.srp.hop = std::max(
+        1, static_cast<int>(std::lround(s.frontend_common.hop_s * sig.audio.sample_rate_hz)));
     sig.srp.max_directions = s.frontend_common.max_directions;
     sig.audio.speed_of_sound = sig.srp.speed_of_sound = s.SpeedOfSound();
     std::string why;

@@ -254,7 +254,8 @@ std::vector<TruthSample> ReadTruthCsv(const std::filesystem::path& path) {
     const std::string where = path.string() + ":" + std::to_string(table.lines[i]) + ": ";
     TruthSample s;
     s.t = CsvNumber(f[0], where, "t");
-    s.source = Vec3(CsvNumber(f[1], where, "x"), CsvNumber(f[2], where, "y"), CsvNumber(f[3], where, "z"));
+    s.source =
+        Vec3(CsvNumber(f[1], where, "x"), CsvNumber(f[2], where, "y"), CsvNumber(f[3], where, "z"));
     s.active = CsvNumber(f[4], where, "active") != 0;
     s.los = CsvNumber(f[5], where, "los") != 0;
     if (!out.empty() && !(s.t > out.back().t)) throw InputError(where + "t must increase");
@@ -268,15 +269,16 @@ void WriteSimulation(const SimulationResult& result, const Scenario& scenario,
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw InputError(dir.string() + ": cannot create folder: " + ec.message());
-  WriteFileAtomically(dir / "observations.json",
-                      WriteOdasSsl(ObservationFrames(result), scenario.frontend_common.max_directions));
+  WriteFileAtomically(
+      dir / "observations.json",
+      WriteOdasSsl(ObservationFrames(result), scenario.frontend_common.max_directions));
   std::string poses =
       "# diffloc robot (array) poses, TUM RGB-D format: timestamp tx ty tz qx qy qz qw\n";
   char line[256];
   for (const auto& [t, p] : result.poses) {
     const Eigen::Quaterniond& q = p.orientation;
-    std::snprintf(line, sizeof line, "%.6f %.6f %.6f %.6f %.9f %.9f %.9f %.9f\n", t,
-                  p.position.x(), p.position.y(), p.position.z(), q.x(), q.y(), q.z(), q.w());
+    std::snprintf(line, sizeof line, "%.6f %.6f %.6f %.6f %.9f %.9f %.9f %.9f\n", t, p.position.x(),
+                  p.position.y(), p.position.z(), q.x(), q.y(), q.z(), q.w());
     poses += line;
   }
   WriteFileAtomically(dir / "poses.txt", poses);

@@ -7,9 +7,9 @@
 
 #include "core/trajectory.h"
 #include "scenarios/scenario.h"
-#include "sim/onset_front_end.h"
 #include "sim/array_signal.h"
 #include "sim/odas_writer.h"
+#include "sim/onset_front_end.h"
 #include "sim/room_acoustics.h"
 
 namespace diffloc {
@@ -22,7 +22,7 @@ struct TruthSample {
 };
 
 struct SimulationResult {
-  std::vector<OdasFrame> frames;   // one per hop, directions in the array's frame
+  std::vector<OdasFrame> frames;  // one per hop, directions in the array's frame
   // The onset front end (DESIGN §6.5), when on: every onset found and its arrivals, and one ODAS
   // object per onset with arrivals (OdasFrame::onset), at the hop holding the onset.
   std::vector<Onset> onsets;

@@ -9,9 +9,9 @@
 namespace diffloc {
 
 struct RecordedChannels {
-  Channels channels;              // one per microphone, in the file's channel order
-  double sample_rate_hz = 0;      // after resampling
-  double original_rate_hz = 0;    // the file's
+  Channels channels;            // one per microphone, in the file's channel order
+  double sample_rate_hz = 0;    // after resampling
+  double original_rate_hz = 0;  // the file's
 };
 
 // Reads any multichannel file libsndfile reads and resamples it to `sample_rate_hz` (band-limited,

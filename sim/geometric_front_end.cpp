@@ -130,7 +130,8 @@ std::vector<ObservedDirection> GeometricFrontEnd::Hop(const std::vector<Propagat
         if (masked) continue;
         picked.push_back(path.arrival_dir);
         const Vec3 world = Perturb(path.arrival_dir, PathSpreadRad(path), rng);
-        out.push_back({world_to_array * world, std::clamp(snr[i] / snr_max, 0.0, 1.0), std::nullopt});
+        out.push_back(
+            {world_to_array * world, std::clamp(snr[i] / snr_max, 0.0, 1.0), std::nullopt});
         if (options_.delays) out.back().delay_ms = arrival_ms[i] - first_ms;
       }
     }
@@ -138,7 +139,7 @@ std::vector<ObservedDirection> GeometricFrontEnd::Hop(const std::vector<Propagat
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
   if (uniform(rng) < options_.spurious_rate) {
     ObservedDirection spurious{RandomUnit(rng), uniform(rng) * options_.spurious_max_energy,
-                                std::nullopt};
+                               std::nullopt};
     if (static_cast<int>(out.size()) < common_.max_directions) {
       out.push_back(spurious);
     } else {

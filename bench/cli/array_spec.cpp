@@ -35,8 +35,8 @@ MicArray ArrayFromCommandLine(const std::string& array, const std::string& mics_
   try {
     root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
-    throw InputError(mics_file + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " +
-                     e.msg);
+    throw InputError(mics_file + ":" + std::to_string(e.mark.line + 1) +
+                     ": not valid YAML: " + e.msg);
   }
   if (!root.IsMap()) throw InputError(mics_file + ": expected a mapping with 'microphones'");
   YamlMap m(root, mics_file, "");

@@ -43,9 +43,8 @@ int RunDoa(const DoaArgs& args, CommandIo io) {
   const std::string text = WriteOdasSsl(frames, srp_options.max_directions);
   WriteOutput(io, args.out, text);
   char line[320];
-  std::snprintf(line, sizeof line,
-                "doa: %zu channels, %.0f Hz%s, %zu hops of %d samples%s", rec.channels.size(),
-                rec.original_rate_hz,
+  std::snprintf(line, sizeof line, "doa: %zu channels, %.0f Hz%s, %zu hops of %d samples%s",
+                rec.channels.size(), rec.original_rate_hz,
                 rec.original_rate_hz != rec.sample_rate_hz ? " (resampled to 16000 Hz)" : "",
                 hops.size(), srp_options.hop, args.onset ? "" : "\n");
   io.err << line;

@@ -45,10 +45,11 @@ std::string OdasConfig(const MicArray& array, const OdasConfigArgs& args) {
     // Omnidirectional: every direction passes (angle 180°).
     c << "    { mu = " << Triple(p.x(), p.y(), p.z())
       << "; sigma2 = ( +0.0, +0.0, +0.0, +0.0, +0.0, +0.0, +0.0, +0.0, +0.0 );"
-      << " direction = ( +0.0, +0.0, +1.0 ); angle = ( 180.0, 180.0 ); }"
-      << (m + 1 < n ? "," : "") << "\n";
+      << " direction = ( +0.0, +0.0, +1.0 ); angle = ( 180.0, 180.0 ); }" << (m + 1 < n ? "," : "")
+      << "\n";
   }
-  c << "  );\n  spatialfilters = ( { direction = ( +0.0, +0.0, +1.0 ); angle = ( 180.0, 180.0 ); } );\n"
+  c << "  );\n  spatialfilters = ( { direction = ( +0.0, +0.0, +1.0 ); angle = ( 180.0, 180.0 ); } "
+       ");\n"
     << "  nThetas = 181;\n  gainMin = 0.25;\n};\n\n"
     << "sne: { b = 3; alphaS = 0.1; L = 150; delta = 3.0; alphaD = 0.1; };\n\n"
     << "ssl: {\n  nPots = 4;\n  nMatches = 10;\n  probMin = 0.5;\n  nRefinedLevels = 1;\n"
@@ -71,7 +72,8 @@ std::string OdasConfig(const MicArray& array, const OdasConfigArgs& args) {
     << "  ms: { alphaPmin = 0.07; eta = 0.5; alphaZ = 0.8; thetaWin = 0.3; alphaWin = 0.3;"
     << " maxAbsenceProb = 0.9; Gmin = 0.01; winSizeLocal = 3; winSizeGlobal = 23;"
     << " winSizeFrame = 256; };\n  ss: { Gmin = 0.01; Gmid = 0.9; Gslope = 10.0; };\n"
-    << "  separated: { fS = 16000; hopSize = 128; nBits = 16; interface: { type = \"blackhole\"; }; };\n"
+    << "  separated: { fS = 16000; hopSize = 128; nBits = 16; interface: { type = \"blackhole\"; "
+       "}; };\n"
     << "  postfiltered: { fS = 16000; hopSize = 128; nBits = 16; gain = 10.0;"
     << " interface: { type = \"blackhole\"; }; };\n};\n\n"
     << "classify: {\n  frameSize = 1024;\n  winSize = 3;\n  tauMin = 32;\n  tauMax = 200;\n"

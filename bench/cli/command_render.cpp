@@ -41,7 +41,8 @@ void RegisterRenderCommand(CLI::App& app, CommandIo io, CommandAction* action) {
   for (const std::string& k : FigureKinds()) kinds += (kinds.empty() ? "" : " | ") + k;
   CLI::App* sub = app.add_subcommand("render", "Draw a figure offscreen as PNG (DESIGN 13)");
   sub->add_option("kind", args->kind, kinds)->required();
-  sub->add_option("--scenario", args->scenario, "Built-in name or YAML (scene-*, error-time, onsets)");
+  sub->add_option("--scenario", args->scenario,
+                  "Built-in name or YAML (scene-*, error-time, onsets)");
   sub->add_option("--seed", args->seed, "Seed (default: the scenario's)");
   sub->add_option("--results", args->results, "A `diffloc bench` folder (nd-sweep, suite)");
   sub->add_option("--out", args->out, "PNG file (default KIND.png)");

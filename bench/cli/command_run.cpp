@@ -43,8 +43,8 @@ int RunScenario(const RunArgs& args, CommandIo io) {
   progress.Finish();
 
   // The summary: one line per seed, then the median and interquartile range.
-  io.out << s.name << " (" << FrontEndName(s.frontend) << " front end, " << s.duration_s << " s), preset "
-         << args.preset << ", " << args.seeds << " seed(s)\n";
+  io.out << s.name << " (" << FrontEndName(s.frontend) << " front end, " << s.duration_s
+         << " s), preset " << args.preset << ", " << args.seeds << " seed(s)\n";
   io.out << "  seed";
   for (const Method& m : methods)
     io.out << "  " << m.name << " (N_d=" << m.options.tracer.N_d << "): error m / NLOS / est.";

@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <memory>
 
-#include "bench/eval/arrival_classification.h"
 #include "bench/cli/command.h"
+#include "bench/eval/arrival_classification.h"
 #include "scenarios/simulation.h"
 
 namespace diffloc {

@@ -35,8 +35,8 @@ struct ArrivalClasses {
 // The onset front end's measure (DESIGN §6.5): per onset, where its first arrival points and how
 // many distinct true paths its arrivals match.
 struct OnsetClasses {
-  int onsets = 0;               // onsets detected
-  int with_arrivals = 0;        // ... that yielded at least one arrival
+  int onsets = 0;         // onsets detected
+  int with_arrivals = 0;  // ... that yielded at least one arrival
   int first_edge = 0, first_surface = 0, first_unexplained = 0;
   double distinct_paths_mean = 0;  // distinct paths matched per onset with arrivals
   double arrivals_mean = 0;        // arrivals per onset with arrivals

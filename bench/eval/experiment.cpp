@@ -17,9 +17,7 @@ Method MakeMethod(const std::string& preset, const LocalizerOptions& base, int N
   return m;
 }
 
-Trajectory TrajectoryOf(const SimulationResult& simulation) {
-  return Trajectory(simulation.poses);
-}
+Trajectory TrajectoryOf(const SimulationResult& simulation) { return Trajectory(simulation.poses); }
 
 MethodRun Localize(const Mesh& mesh, const std::vector<OdasHop>& hops, const Trajectory& poses,
                    const std::vector<TruthSample>& truth, const LocalizerOptions& options) {

@@ -91,8 +91,8 @@ Image SceneFigure(const FigureRequest& r, bool top) {
       content.source_track.push_back(scenario.source.track.At(s));
   char when[64];
   std::snprintf(when, sizeof when, " at t = %.1f s", t);
-  content.title = Title(std::string(top ? "Top view" : "Perspective") + when +
-                            ", DA-SSL (N_d = 5)", scenario, scenario.seed);
+  content.title = Title(std::string(top ? "Top view" : "Perspective") + when + ", DA-SSL (N_d = 5)",
+                        scenario, scenario.seed);
   const Box3 bounds = prepared.localizer_mesh.Bounds();
   const render::Camera camera = top ? render::Camera::TopView(bounds, r.width, r.height)
                                     : render::Camera::Perspective(bounds, r.width, r.height);
@@ -106,7 +106,8 @@ Image ErrorTimeFigure(const FigureRequest& r) {
   const PreparedScenario prepared = PrepareScenario(scenario);
   std::vector<Method> methods;
   for (const char* preset : {"paper", "diffloc"})
-    for (int N_d : {0, 5}) methods.push_back(MakeMethod(preset, PresetOptions(*ParsePreset(preset)), N_d));
+    for (int N_d : {0, 5})
+      methods.push_back(MakeMethod(preset, PresetOptions(*ParsePreset(preset)), N_d));
   const ExperimentResult run = RunSeed(prepared, scenario.seed, methods);
   const std::vector<TruthSample>& truth = run.simulation.truth;
   PlotSpec spec;
@@ -156,9 +157,10 @@ Image ErrorTimeFigure(const FigureRequest& r) {
       double err = NAN;
       if (e.converged && k < windows && active[k]) {
         // The truth sample nearest the window's centre.
-        const auto it = std::min_element(truth.begin(), truth.end(), [&](const auto& a, const auto& b) {
-          return std::abs(a.t - e.t) < std::abs(b.t - e.t);
-        });
+        const auto it =
+            std::min_element(truth.begin(), truth.end(), [&](const auto& a, const auto& b) {
+              return std::abs(a.t - e.t) < std::abs(b.t - e.t);
+            });
         err = (e.position - it->source).norm();
       }
       s.y.push_back(err);
@@ -205,7 +207,8 @@ Image NdSweepFigure(const FigureRequest& r) {
     for (const auto& row : times) {
       if (row.at("preset") != "diffloc" || row.at("scenario") != name) continue;
       t.x.push_back(Number(row, "N_d", timing));
-      t.y.push_back(Number(row, "median_trace_ms", timing) + Number(row, "median_filter_ms", timing));
+      t.y.push_back(Number(row, "median_trace_ms", timing) +
+                    Number(row, "median_filter_ms", timing));
     }
     spec.series.push_back(std::move(e));
     spec.series.push_back(std::move(t));
@@ -231,7 +234,8 @@ Image SuiteFigure(const FigureRequest& r) {
   const double width = 0.2;
   Series none{"no estimate", {}, {}, {}, {}, palette::kGrey, SeriesStyle::kMarkers};
   none.marker_px = 4;
-  Series paper_ra{"An et al. RA-SSL / DA-SSL", {}, {}, {}, {}, palette::kBlack, SeriesStyle::kMarkers};
+  Series paper_ra{"An et al. RA-SSL / DA-SSL", {}, {}, {}, {}, palette::kBlack,
+                  SeriesStyle::kMarkers};
   paper_ra.hollow = true;
   paper_ra.marker_px = 8;
   for (int m = 0; m < 4; ++m) {
@@ -286,7 +290,8 @@ Image OnsetFigure(const FigureRequest& r) {
   spec.x_label = "onset time (s)";
   spec.y_label = "delay after the first arrival (ms)";
   spec.y_from_zero = false;  // arrivals at 0 ms stay clear of the axis
-  Series edge{"via an edge (diffraction)", {}, {}, {}, {}, palette::kVermillion, SeriesStyle::kMarkers};
+  Series edge{"via an edge (diffraction)", {}, {}, {}, {}, palette::kVermillion,
+              SeriesStyle::kMarkers};
   Series surface{"off a surface / direct", {}, {}, {}, {}, palette::kBlue, SeriesStyle::kMarkers};
   Series none{"no path within 10°", {}, {}, {}, {}, palette::kGrey, SeriesStyle::kMarkers};
   for (Series* s : {&edge, &surface, &none}) s->marker_px = 7;
@@ -312,8 +317,8 @@ Image OnsetFigure(const FigureRequest& r) {
 }  // namespace
 
 const std::vector<std::string>& FigureKinds() {
-  static const std::vector<std::string> kKinds = {"scene-top", "scene-perspective", "error-time",
-                                                  "nd-sweep", "suite", "onsets"};
+  static const std::vector<std::string> kKinds = {
+      "scene-top", "scene-perspective", "error-time", "nd-sweep", "suite", "onsets"};
   return kKinds;
 }
 

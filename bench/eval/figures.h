@@ -16,9 +16,9 @@ bool FigureNeedsScenario(const std::string& kind);
 
 struct FigureRequest {
   std::string kind;
-  std::string scenario;             // built-in name or YAML (scene-*, error-time, onsets)
-  std::uint64_t seed = 0;           // 0: the scenario's own
-  std::filesystem::path results;    // a `diffloc bench` output folder (nd-sweep, suite)
+  std::string scenario;           // built-in name or YAML (scene-*, error-time, onsets)
+  std::uint64_t seed = 0;         // 0: the scenario's own
+  std::filesystem::path results;  // a `diffloc bench` output folder (nd-sweep, suite)
   int width = 1600, height = 1000;
 };
 

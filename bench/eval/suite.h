@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
-#include <ostream>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -62,7 +62,8 @@ SuiteResults RunSuite(const SuiteOptions& options, std::ostream& progress_out);
 
 // Writes paper_suite.{md,csv,json}, paper_suite_seeds.csv, paper_suite_onsets_seeds.csv (its
 // header alone when no onset scenario ran), paper_table.md, nd_sweep.{md,csv}, nd_sweep_seeds.csv
-// and nd_sweep_timing.csv into `dir`, each atomically; returns the Markdown of paper_suite.md. Everything but the *_timing file is identical between runs.
+// and nd_sweep_timing.csv into `dir`, each atomically; returns the Markdown of paper_suite.md.
+// Everything but the *_timing file is identical between runs.
 std::string WriteSuite(const SuiteResults& results, const SuiteOptions& options,
                        const std::filesystem::path& dir);
 

@@ -278,10 +278,11 @@ TEST(Cli, BenchWritesTheSuiteResults) {
   two_jobs.insert(two_jobs.end(), {"--jobs", "2"});
   const CliResult r = RunDiffloc(one_job);
   ASSERT_EQ(r.code, 0) << r.err;
-  const char* files[] = {"paper_suite.md",        "paper_suite.csv",    "paper_suite.json",
-                         "paper_suite_seeds.csv", "paper_table.md",     "nd_sweep.md",
-                         "nd_sweep.csv",          "nd_sweep_seeds.csv", "nd_sweep_timing.csv",
-                         "paper_suite_onsets_seeds.csv"};
+  const char* files[] = {"paper_suite.md",      "paper_suite.csv",
+                         "paper_suite.json",    "paper_suite_seeds.csv",
+                         "paper_table.md",      "nd_sweep.md",
+                         "nd_sweep.csv",        "nd_sweep_seeds.csv",
+                         "nd_sweep_timing.csv", "paper_suite_onsets_seeds.csv"};
   std::map<std::string, std::string> first;
   for (const char* f : files) {
     EXPECT_TRUE(std::filesystem::exists(dir / "results" / f)) << f;
