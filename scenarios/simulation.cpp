@@ -161,8 +161,11 @@ ArrayRecording Synthesize(const Scenario& scenario, const Mesh& true_mesh,
   }
   rec.snr_db = MeasuredSnrDb(clean, noise, active);
   rec.audio = std::move(clean);
+  // Held as audio.wav holds it, in 32-bit float samples: the front ends hear the recording as
+  // written, so `diffloc doa` on audio.wav reproduces observations.json exactly.
   for (std::size_t m = 0; m < rec.audio.size(); ++m)
-    for (std::size_t i = 0; i < x.size(); ++i) rec.audio[m][i] += noise[m][i];
+    for (std::size_t i = 0; i < x.size(); ++i)
+      rec.audio[m][i] = static_cast<float>(rec.audio[m][i] + noise[m][i]);
   return rec;
 }
 

@@ -65,8 +65,8 @@ SimulationResult Simulate(const Scenario& scenario, const Mesh& true_mesh);
 
 // Renders the scenario's audio at its array (signal-level front end settings, whatever the
 // scenario's front end): the source waveform through per-microphone room impulse responses,
-// recomputed every path_update_s while anything moves, plus sensor noise. Deterministic for the
-// scenario's seed. Throws InputError.
+// recomputed every path_update_s while anything moves, plus sensor noise, rounded to 32-bit floats
+// as audio.wav stores it. Deterministic for the scenario's seed. Throws InputError.
 ArrayRecording SynthesizeRecording(const Scenario& scenario, const Mesh& true_mesh);
 
 // truth.csv (DESIGN §8): t,x,y,z,active,los; read back by ReadTruthCsv below.

@@ -8,6 +8,7 @@
 #include "bench/cli/array_spec.h"
 #include "bench/cli/command.h"
 #include "core/atomic_file.h"
+#include "scenarios/scenario.h"
 #include "sim/array_recording.h"
 #include "sim/onset_front_end.h"
 #include "sim/srp_phat.h"
@@ -18,12 +19,14 @@ namespace {
 struct DoaArgs {
   std::string audio, array, mics, out;
   bool onset = false;
+  double temperature_c = SimulationSpec{}.temperature_c;  // the scenarios' default
 };
 
 int RunDoa(const DoaArgs& args, CommandIo io) {
   const MicArray array = ArrayFromCommandLine(args.array, args.mics);
   const RecordedChannels rec = ReadArrayRecording(args.audio, array.size());
-  const SrpPhatOptions srp_options;  // ODAS's: 512-sample frames every 128 (8 ms), 4 peaks
+  SrpPhatOptions srp_options;  // ODAS's: 512-sample frames every 128 (8 ms), 4 peaks
+  srp_options.speed_of_sound = SpeedOfSound(args.temperature_c);  // as a scenario's simulation
   SrpPhat srp(array, rec.sample_rate_hz, srp_options);
   const std::vector<OdasFrame> hops = srp.Process(rec.channels);
   std::vector<OdasFrame> frames;
@@ -63,6 +66,10 @@ void RegisterDoaCommand(CLI::App& app, CommandIo io, CommandAction* action) {
   sub->add_option("--array", args->array, "cube or cube:SIDE (metres)");
   sub->add_option("--mics", args->mics, "YAML: microphones: [[x, y, z], ...] in channel order");
   sub->add_flag("--onset", args->onset, "Add each onset's arrivals with delay_ms (DESIGN 6.5)");
+  sub->add_option("--temperature-c", args->temperature_c,
+                  "Air temperature (°C), for the speed of sound")
+      ->capture_default_str()
+      ->check(CLI::Range(-49.0, 59.0));
   sub->add_option("--out", args->out, "Write here (default: standard output)");
   sub->callback([=] { *action = [=] { return RunDoa(*args, io); }; });
 }

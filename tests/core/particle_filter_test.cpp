@@ -195,6 +195,53 @@ TEST(ParticleFilter, DelayFactorIsFullAtTheSourceAndLowerElsewhere) {
               filter.DelayLogFactor(b.S, b.trees, {b.burst}), 1e-9);
 }
 
+// Issue 11's known answer: around the L corridor's corner every backward tree passes the
+// corner's edge, so directions alone leave the edge scoring near the source; the true paths'
+// exact delays tell them apart. The cone is sampled finely (N_d = 20, rays a few degrees apart):
+// with N_d = 5 no ray of some trees passes near the source, and the delay factor there is
+// −1.76 instead of the full 1.64 (the model gap README's L corridor passage describes).
+TEST(ParticleFilter, ExactDelaysTellTheSourceAroundACornerFromTheCornersEdge) {
+  const BoxRoom room = *BuiltinRoom("l-corridor");
+  Mesh mesh = BuildRoomMesh(room);
+  const Vec3 S(7.0, 6.0, 1.2), R(1.5, 1.0, 0.6);  // l-corridor-clap's source and robot
+  const Vec3 E(6.0, 2.0, 1.0);  // on the corner's edge (x = 6, y = 2), between S and R in height
+  PathOptions po;
+  po.max_order = 2;
+  const auto paths = PathFinder(mesh, po).Find(S, R);
+  ASSERT_GE(paths.size(), 2u);
+  double first = 1e9;
+  for (const PropagationPath& p : paths) first = std::min(first, p.delay_s);
+  std::vector<WorldDirection> directions;
+  for (const PropagationPath& p : paths)
+    directions.push_back({p.arrival_dir, 1.0, (p.delay_s - first) * 1e3, 0});
+  TracerOptions to;
+  to.max_order = 2;
+  to.N_d = 20;
+  BackwardTracer tracer(mesh, to);
+  std::vector<int> tree_of;
+  const std::vector<RayPathTree> trees = tracer.Trace(R, directions, nullptr, &tree_of);
+  BurstDelays burst;
+  for (std::size_t i = 0; i < directions.size(); ++i)
+    if (tree_of[i] >= 0) burst.arrivals.push_back({tree_of[i], *directions[i].delay_ms * 1e-3});
+  ASSERT_GE(burst.arrivals.size(), 2u);
+  ParticleFilterOptions o;
+  o.speed_of_sound = 343.0;  // the path finder's default speed of sound
+  ParticleFilter filter(mesh.Bounds(), std::make_shared<RayCaster>(mesh), o, 1);
+  const double without = std::log(filter.Weight(S, trees) / filter.Weight(E, trees));
+  const double with = std::log(filter.Weight(S, trees, {burst}) / filter.Weight(E, trees, {burst}));
+  std::printf(
+      "L corner: %zu paths, %zu trees with delays; log W(S)/W(edge) %.2f without delays, "
+      "%.2f with\n",
+      paths.size(), burst.arrivals.size(), without, with);
+  // At the source every tree's delay fits: the factor is the full Σ_n log(1 + ε_τ); at the edge
+  // the legs beyond it are missing and the factor falls below 0.
+  const double full = static_cast<double>(burst.arrivals.size()) * std::log(1 + o.epsilon_tau);
+  EXPECT_NEAR(filter.DelayLogFactor(S, trees, {burst}), full, 0.01 * full);
+  EXPECT_LT(filter.DelayLogFactor(E, trees, {burst}), 0.0);
+  // So the delays widen the source's lead over the edge by more than e³.
+  EXPECT_GT(with, without + 3.0);
+}
+
 TEST(ParticleFilter, DefaultOptionsAreValid) {
   std::string why;
   EXPECT_TRUE(ParticleFilterOptions{}.IsValid(&why)) << why;

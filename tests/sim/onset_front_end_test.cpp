@@ -68,6 +68,30 @@ TEST(OnsetFrontEnd, AnOrdinaryFrameHearsTheStrongSecondArrivalFirst) {
   EXPECT_GT(AngleDeg(d.front().direction, t.a), 20.0);
 }
 
+// Issue 11's known answers: noise alone gives no onset in 30 s; a tone switched on in it (and
+// held to the end) gives one, where it starts.
+TEST(OnsetFrontEnd, ThirtySecondsOfNoiseHaveNoOnsetAndAHeldToneHasOne) {
+  const MicArray array = MicArray::Cube(0.3);
+  const int n = static_cast<int>(30 * kFs);
+  Channels channels(array.size(), std::vector<double>(n, 0.0));
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> g(0.0, 0.01);
+  for (auto& c : channels)
+    for (double& v : c) v = g(rng);
+  OnsetOptions options;
+  options.enabled = true;
+  OnsetFrontEnd front_end(array, kFs, options, SrpPhatOptions{});
+  EXPECT_TRUE(front_end.Process(channels).empty());
+  // A 1 kHz tone 30 dB over the noise from 12.5 s on, reaching every microphone at once.
+  const long long on = static_cast<long long>(12.5 * kFs);
+  for (auto& c : channels)
+    for (long long i = on; i < n; ++i)
+      c[i] += 0.3 * std::sqrt(2.0) * std::sin(2 * std::numbers::pi * 1000 * (i - on) / kFs);
+  const std::vector<Onset> onsets = front_end.Process(channels);
+  ASSERT_EQ(onsets.size(), 1u);
+  EXPECT_NEAR(onsets.front().sample, on, 0.003 * kFs);
+}
+
 TEST(OnsetFrontEnd, SilenceHasNoOnsetAndBadOptionsNameTheKey) {
   MicArray array = MicArray::Cube(0.3);
   Channels silence(array.size(), std::vector<double>(16000, 0.0));

@@ -395,12 +395,40 @@ TEST(Cli, DoaOnARecordingFindsTheClapsDirection) {
            {{"doa", "--audio", (dir / "quiet.wav").string(), "--array", "cube"}, "silent"},
            {{"doa", "--audio", (dir / "rec.wav").string()}, "exactly one of --array"},
            {{"doa", "--audio", (dir / "rec.wav").string(), "--array", "cube:9"}, "[0.02, 5]"},
-           {{"doa", "--audio", (dir / "missing.wav").string(), "--array", "cube"},
-            "no such file"}}) {
+           {{"doa", "--audio", (dir / "missing.wav").string(), "--array", "cube"}, "no such file"},
+           {{"doa", "--audio", (dir / "rec.wav").string(), "--array", "cube", "--temperature-c",
+             "80"},
+            "--temperature-c"}}) {
     const CliResult bad = RunDiffloc(args);
     EXPECT_EQ(bad.code, 2) << message;
     EXPECT_NE(bad.err.find(message), std::string::npos) << bad.err;
   }
+}
+
+// Issue 11's known answer: `doa` on the audio.wav that `simulate` wrote (the signal-level front
+// end with onsets, 3 s of the paper room's claps) reproduces simulate's observations.json byte
+// for byte; at another air temperature (another speed of sound) it does not.
+TEST(Cli, DoaOnSimulatesAudioReproducesItsObservationsExactly) {
+  const testing::TempDir dir;
+  testing::WriteText(dir / "srp.yaml",
+                     "name: srp\nduration_s: 3\nroom:\n  builtin: paper\nsource:\n"
+                     "  position: [3.5, 5.4, 1.2]\nrobot:\n  position: [3.5, 1.4, 0.6]\n"
+                     "frontend:\n  kind: srp-phat\n  srp:\n    onset: true\n");
+  const std::string out = (dir / "out").string();
+  const CliResult sim = RunDiffloc({"simulate", (dir / "srp.yaml").string(), "--out", out});
+  ASSERT_EQ(sim.code, 0) << sim.err;
+  const CliResult doa = RunDiffloc({"doa", "--audio", out + "/audio.wav", "--array", "cube",
+                                    "--onset", "--out", (dir / "doa.json").string()});
+  ASSERT_EQ(doa.code, 0) << doa.err;
+  EXPECT_NE(doa.err.find("onsets with"), std::string::npos) << doa.err;
+  const std::string simulated = testing::ReadText(out + "/observations.json");
+  EXPECT_GT(simulated.size(), 10000u);
+  EXPECT_TRUE(testing::ReadText(dir / "doa.json") == simulated);
+  const CliResult warm =
+      RunDiffloc({"doa", "--audio", out + "/audio.wav", "--array", "cube", "--onset",
+                  "--temperature-c", "30", "--out", (dir / "warm.json").string()});
+  ASSERT_EQ(warm.code, 0) << warm.err;
+  EXPECT_FALSE(testing::ReadText(dir / "warm.json") == simulated);
 }
 
 // `render` refuses what it cannot draw, naming it, and writes a PNG of the asked size.
