@@ -137,6 +137,37 @@ TEST(ParticleFilter, NoFreeSpaceIsAnError) {
   }
 }
 
+// Every path from S to R up to `max_order` (reflections and diffractions), traced back from R with
+// `N_d` diffraction rays as exact directions, and the paths' true delays after the first as one
+// burst.
+struct TracedPaths {
+  std::size_t paths = 0;
+  std::vector<RayPathTree> trees;
+  BurstDelays burst;
+};
+
+TracedPaths TraceTruePaths(const Mesh& mesh, const Vec3& S, const Vec3& R, int max_order, int N_d) {
+  PathOptions po;
+  po.max_order = max_order;
+  const auto paths = PathFinder(mesh, po).Find(S, R);
+  double first = 1e9;
+  for (const PropagationPath& p : paths) first = std::min(first, p.delay_s);
+  std::vector<WorldDirection> directions;
+  for (const PropagationPath& p : paths)
+    directions.push_back({p.arrival_dir, 1.0, (p.delay_s - first) * 1e3, 0});
+  TracerOptions to;
+  to.N_d = N_d;
+  to.max_order = max_order;
+  BackwardTracer tracer(mesh, to);
+  TracedPaths out;
+  out.paths = paths.size();
+  std::vector<int> tree_of;
+  out.trees = tracer.Trace(R, directions, nullptr, &tree_of);
+  for (std::size_t i = 0; i < directions.size(); ++i)
+    if (tree_of[i] >= 0) out.burst.arrivals.push_back({tree_of[i], *directions[i].delay_ms * 1e-3});
+  return out;
+}
+
 // A shoebox with its direct path and six first-order reflections, traced back from the array,
 // and their true delays after the direct sound as one burst.
 struct Shoebox {
@@ -151,22 +182,9 @@ Shoebox MakeShoebox() {
   BoxRoom room;
   room.size = Vec3(6, 5, 3);
   b.mesh = BuildRoomMesh(room);
-  PathOptions po;
-  po.max_order = 1;
-  const auto paths = PathFinder(b.mesh, po).Find(b.S, b.R);
-  double direct = 1e9;
-  for (const PropagationPath& p : paths) direct = std::min(direct, p.delay_s);
-  std::vector<WorldDirection> directions;
-  for (const PropagationPath& p : paths)
-    directions.push_back({p.arrival_dir, 1.0, (p.delay_s - direct) * 1e3, 0});
-  TracerOptions to;
-  to.N_d = 0;
-  to.max_order = 1;
-  BackwardTracer tracer(b.mesh, to);
-  std::vector<int> tree_of;
-  b.trees = tracer.Trace(b.R, directions, nullptr, &tree_of);
-  for (std::size_t i = 0; i < directions.size(); ++i)
-    if (tree_of[i] >= 0) b.burst.arrivals.push_back({tree_of[i], *directions[i].delay_ms * 1e-3});
+  TracedPaths traced = TraceTruePaths(b.mesh, b.S, b.R, 1, 0);
+  b.trees = std::move(traced.trees);
+  b.burst = std::move(traced.burst);
   return b;
 }
 
@@ -205,24 +223,10 @@ TEST(ParticleFilter, ExactDelaysTellTheSourceAroundACornerFromTheCornersEdge) {
   Mesh mesh = BuildRoomMesh(room);
   const Vec3 S(7.0, 6.0, 1.2), R(1.5, 1.0, 0.6);  // l-corridor-clap's source and robot
   const Vec3 E(6.0, 2.0, 1.0);  // on the corner's edge (x = 6, y = 2), between S and R in height
-  PathOptions po;
-  po.max_order = 2;
-  const auto paths = PathFinder(mesh, po).Find(S, R);
-  ASSERT_GE(paths.size(), 2u);
-  double first = 1e9;
-  for (const PropagationPath& p : paths) first = std::min(first, p.delay_s);
-  std::vector<WorldDirection> directions;
-  for (const PropagationPath& p : paths)
-    directions.push_back({p.arrival_dir, 1.0, (p.delay_s - first) * 1e3, 0});
-  TracerOptions to;
-  to.max_order = 2;
-  to.N_d = 20;
-  BackwardTracer tracer(mesh, to);
-  std::vector<int> tree_of;
-  const std::vector<RayPathTree> trees = tracer.Trace(R, directions, nullptr, &tree_of);
-  BurstDelays burst;
-  for (std::size_t i = 0; i < directions.size(); ++i)
-    if (tree_of[i] >= 0) burst.arrivals.push_back({tree_of[i], *directions[i].delay_ms * 1e-3});
+  const TracedPaths traced = TraceTruePaths(mesh, S, R, 2, 20);
+  const std::vector<RayPathTree>& trees = traced.trees;
+  const BurstDelays& burst = traced.burst;
+  ASSERT_GE(traced.paths, 2u);
   ASSERT_GE(burst.arrivals.size(), 2u);
   ParticleFilterOptions o;
   o.speed_of_sound = 343.0;  // the path finder's default speed of sound
@@ -232,7 +236,7 @@ TEST(ParticleFilter, ExactDelaysTellTheSourceAroundACornerFromTheCornersEdge) {
   std::printf(
       "L corner: %zu paths, %zu trees with delays; log W(S)/W(edge) %.2f without delays, "
       "%.2f with\n",
-      paths.size(), burst.arrivals.size(), without, with);
+      traced.paths, burst.arrivals.size(), without, with);
   // At the source every tree's delay fits: the factor is the full Σ_n log(1 + ε_τ); at the edge
   // the legs beyond it are missing and the factor falls below 0.
   const double full = static_cast<double>(burst.arrivals.size()) * std::log(1 + o.epsilon_tau);

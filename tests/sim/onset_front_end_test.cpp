@@ -92,17 +92,10 @@ TEST(OnsetFrontEnd, ThirtySecondsOfNoiseHaveNoOnsetAndAHeldToneHasOne) {
   EXPECT_NEAR(onsets.front().sample, on, 0.003 * kFs);
 }
 
-TEST(OnsetFrontEnd, SilenceHasNoOnsetAndBadOptionsNameTheKey) {
+TEST(OnsetFrontEnd, BadOptionsNameTheKey) {
   MicArray array = MicArray::Cube(0.3);
-  Channels silence(array.size(), std::vector<double>(16000, 0.0));
-  std::mt19937_64 rng(5);
-  std::normal_distribution<double> g(0.0, 0.01);
-  for (auto& c : silence)
-    for (double& v : c) v = g(rng);
   OnsetOptions options;
   options.enabled = true;
-  OnsetFrontEnd front_end(array, kFs, options, SrpPhatOptions{});
-  EXPECT_TRUE(front_end.Process(silence).empty());
   options.frame = 32;  // shorter than twice the cube's 24-sample diagonal delay
   try {
     OnsetFrontEnd bad(array, kFs, options, SrpPhatOptions{});
