@@ -24,6 +24,9 @@ add_library(diffloc_bench STATIC
   eval/statistics.cpp
   eval/suite.cpp
   eval/sweep.cpp
+  eval/paper_numbers.cpp
+  eval/run_metrics.cpp
+  eval/suite_tables.cpp
   eval/scoring.cpp
 )
 add_library(diffloc::bench ALIAS diffloc_bench)

@@ -28,9 +28,15 @@ std::size_t CsvTable::Column(const std::string& name) const {
 }
 
 CsvTable ReadCsvFile(const std::filesystem::path& path, const std::vector<std::string>& headers) {
-  std::istringstream in(ReadTextFile(path));
+  return ParseCsv(ReadTextFile(path), path.string(), headers);
+}
+
+CsvTable ParseCsv(const std::string& text, const std::string& origin,
+                  const std::vector<std::string>& headers) {
+  const std::filesystem::path path = origin;  // names the text in messages
+  std::istringstream in(text);
   CsvTable table;
-  table.origin = path.string();
+  table.origin = origin;
   std::string line;
   if (!std::getline(in, line)) throw InputError(path.string() + ": empty file");
   if (!line.empty() && line.back() == '\r') line.pop_back();

@@ -24,6 +24,10 @@ struct CsvTable {
 CsvTable ReadCsvFile(const std::filesystem::path& path,
                      const std::vector<std::string>& headers = {});
 
+// The same from text in memory; `origin` names it in messages.
+CsvTable ParseCsv(const std::string& text, const std::string& origin,
+                  const std::vector<std::string>& headers = {});
+
 // A field as a finite number; an empty field or "nan" is NaN when `allow_missing`. Throws
 // InputError "WHERE NAME: 'text' is not a number".
 double CsvNumber(const std::string& text, const std::string& where, const std::string& name,

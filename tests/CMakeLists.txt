@@ -4,10 +4,12 @@ add_executable(diffloc_tests
   bench/cli/array_spec_test.cpp
   bench/cli/cli_test.cpp
   bench/cli/mesh_source_test.cpp
+  bench/cli/score_command_test.cpp
   bench/eval/arrival_classification_test.cpp
   bench/eval/experiment_test.cpp
   bench/eval/figures_test.cpp
   bench/eval/parallel_test.cpp
+  bench/eval/run_metrics_test.cpp
   bench/eval/scoring_test.cpp
   bench/eval/statistics_test.cpp
   bench/eval/sweep_test.cpp

@@ -5,6 +5,7 @@
 
 #include "bench/cli/command.h"
 #include "bench/eval/parallel.h"
+#include "bench/eval/scoring.h"
 #include "bench/eval/statistics.h"
 #include "bench/eval/suite.h"
 
@@ -12,6 +13,7 @@ namespace diffloc {
 namespace {
 
 int RunBench(const SuiteOptions& options, const std::string& out, CommandIo io) {
+  CheckCutoff(options.cutoff_m);
   const SuiteResults results = RunSuite(options, io.err);
   const std::string md = WriteSuite(results, options, out);
   io.out << md << "\n(" << results.rows.size() << " localizer runs of " << results.scenarios.size()
@@ -48,6 +50,9 @@ void RegisterBenchCommand(CLI::App& app, CommandIo io, CommandAction* action) {
   sub->add_option("--nd-max", options->nd_sweep_max, "Largest N_d of the sweep")
       ->capture_default_str()
       ->check(CLI::Range(1, 100));
+  sub->add_option("--cutoff-m", options->cutoff_m,
+                  "The cut-off error's c, m: an estimate further off, or none, counts c")
+      ->capture_default_str();
   sub->add_option("--out", *out, "Output folder")->capture_default_str();
   sub->callback([=] {
     InstallInterruptHandler();

@@ -7,6 +7,7 @@
 #include "bench/cli/command.h"
 #include "bench/eval/experiment.h"
 #include "bench/eval/parallel.h"
+#include "bench/eval/run_metrics.h"
 #include "bench/eval/statistics.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -20,9 +21,11 @@ struct RunArgs {
   std::optional<int> N_d;
   int seeds = 10;
   int jobs = 1;
+  double cutoff_m = kDefaultCutoffM;
 };
 
 int RunScenario(const RunArgs& args, CommandIo io) {
+  CheckCutoff(args.cutoff_m);
   const Preset preset = PresetFromName(args.preset, "--preset");
   LocalizerOptions base = PresetOptions(preset);
   OdasReadOptions odas;
@@ -38,42 +41,44 @@ int RunScenario(const RunArgs& args, CommandIo io) {
   Progress progress(io.err, "diffloc run", StderrIsTerminal());
   ParallelFor(
       args.seeds, args.jobs,
-      [&](std::size_t k) { results[k] = RunSeed(prepared, s.seed + k, methods); },
+      [&](std::size_t k) { results[k] = RunSeed(prepared, s.seed + k, methods, false, args.cutoff_m); },
       [&](std::size_t done, std::size_t total) { progress.Update(done, total); });
   progress.Finish();
 
   // The summary: one line per seed, then the median and interquartile range.
   io.out << s.name << " (" << FrontEndName(s.frontend) << " front end, " << s.duration_s
-         << " s), preset " << args.preset << ", " << args.seeds << " seed(s)\n";
+         << " s), preset " << args.preset << ", " << args.seeds << " seed(s); cut-off error c = "
+         << FormatNumber(args.cutoff_m) << " m\n";
   io.out << "  seed";
   for (const Method& m : methods)
-    io.out << "  " << m.name << " (N_d=" << m.options.tracer.N_d << "): error m / NLOS / est.";
+    io.out << "  " << m.name << " (N_d=" << m.options.tracer.N_d << "): cut-off / error / est.";
   io.out << "\n";
-  std::vector<std::vector<double>> l2(methods.size()), nlos(methods.size()), est(methods.size());
+  std::vector<std::vector<double>> cutoff(methods.size()), l2(methods.size()),
+      nlos(methods.size()), est(methods.size());
   for (const ExperimentResult& r : results) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "  %4llu", static_cast<unsigned long long>(r.seed));
-    io.out << buf;
+    io.out << "  " << FormatField(static_cast<double>(r.seed), "%4.0f");
     for (std::size_t m = 0; m < r.runs.size(); ++m) {
       const Score& sc = r.runs[m].score;
+      cutoff[m].push_back(sc.cutoff_error_m);
       l2[m].push_back(sc.mean_l2_m);
       nlos[m].push_back(sc.mean_l2_nlos_m);
       est[m].push_back(sc.fraction_estimated);
-      std::snprintf(buf, sizeof buf, "  %32s",
-                    (FormatNumber(sc.mean_l2_m) + " / " + FormatNumber(sc.mean_l2_nlos_m) + " / " +
-                     FormatNumber(100 * sc.fraction_estimated, "%.0f%%"))
-                        .c_str());
-      io.out << buf;
+      const std::string cell = FormatNumber(sc.cutoff_error_m) + " / " +
+                               FormatNumber(sc.mean_l2_m) + " / " +
+                               FormatNumber(100 * sc.fraction_estimated, "%.0f%%");
+      io.out << "  " << std::string(cell.size() < 38 ? 38 - cell.size() : 0, ' ') << cell;
     }
     io.out << "\n";
   }
   for (std::size_t m = 0; m < methods.size(); ++m)
-    io.out << methods[m].name << ": error " << FormatSpread(SpreadOf(l2[m]))
-           << " m (median [IQR] over seeds with an estimate: " << SpreadOf(l2[m]).n << "/"
-           << args.seeds << "), NLOS " << FormatSpread(SpreadOf(nlos[m])) << " m, estimated "
-           << FormatNumber(100 * SpreadOf(est[m]).median, "%.0f %%") << " of active windows\n";
+    io.out << methods[m].name << ": cut-off error " << FormatSpread(SpreadOf(cutoff[m]))
+           << " m (median [IQR] over seeds); mean error " << FormatSpread(SpreadOf(l2[m]))
+           << " m over the windows with an estimate (seeds with one: " << SpreadOf(l2[m]).n
+           << "/" << args.seeds << "), NLOS " << FormatSpread(SpreadOf(nlos[m]))
+           << " m; estimated " << FormatNumber(100 * SpreadOf(est[m]).median, "%.0f %%")
+           << " of active windows\n";
   if (methods.size() == 2 && SpreadOf(l2[0]).n > 0 && SpreadOf(l2[1]).n > 0)
-    io.out << "improvement e_RA / e_DA - 1 (medians): "
+    io.out << "improvement e_RA / e_DA - 1 (medians of the mean error): "
            << FormatNumber(100 * (SpreadOf(l2[0]).median / SpreadOf(l2[1]).median - 1), "%.0f %%")
            << "\n";
 
@@ -82,9 +87,7 @@ int RunScenario(const RunArgs& args, CommandIo io) {
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
     if (ec) throw InputError(dir.string() + ": cannot create folder: " + ec.message());
-    std::string summary =
-        "scenario,preset,method,N_d,seed,mean_l2_m,mean_l2_nlos_m,"
-        "fraction_estimated\n";
+    std::string summary = "scenario,preset,seed," + MetricsCsvHeader() + "\n";
     for (const ExperimentResult& r : results) {
       const std::filesystem::path seed_dir = dir / ("seed-" + std::to_string(r.seed));
       std::filesystem::create_directories(seed_dir, ec);
@@ -93,12 +96,8 @@ int RunScenario(const RunArgs& args, CommandIo io) {
       for (const MethodRun& run : r.runs) {
         WriteFileAtomically(seed_dir / ("estimates-" + run.method + ".csv"),
                             EstimatesToCsv(run.estimates));
-        char line[320];
-        std::snprintf(line, sizeof line, "%s,%s,%s,%d,%llu,%.4f,%.4f,%.4f\n", s.name.c_str(),
-                      args.preset.c_str(), run.method.c_str(), run.N_d,
-                      static_cast<unsigned long long>(r.seed), run.score.mean_l2_m,
-                      run.score.mean_l2_nlos_m, run.score.fraction_estimated);
-        summary += line;
+        summary += s.name + "," + args.preset + "," + std::to_string(r.seed) + "," +
+                   MetricsCsvRow(MetricsOf(run)) + "\n";
       }
     }
     WriteFileAtomically(dir / "summary.csv", summary);
@@ -125,6 +124,9 @@ void RegisterRunCommand(CLI::App& app, CommandIo io, CommandAction* action) {
   sub->add_option("--jobs", args->jobs, "Threads")
       ->capture_default_str()
       ->check(CLI::Range(1, 1024));
+  sub->add_option("--cutoff-m", args->cutoff_m,
+                  "The cut-off error's c, m: an estimate further off, or none, counts c")
+      ->capture_default_str();
   sub->add_option("--out", args->out, "Write per-seed estimates and truth here");
   sub->callback([=] {
     InstallInterruptHandler();

@@ -4,6 +4,7 @@
 
 #include "bench/cli/command.h"
 #include "bench/eval/parallel.h"
+#include "bench/eval/scoring.h"
 #include "bench/eval/sweep.h"
 #include "core/error.h"
 
@@ -16,6 +17,7 @@ struct SweepArgs {
   int jobs = 1;
   std::string shard, preset = "diffloc", out;
   int N_d = 5;
+  double cutoff_m = kDefaultCutoffM;
 };
 
 int RunSweepCommand(const SweepArgs& args, CommandIo io) {
@@ -36,6 +38,8 @@ int RunSweepCommand(const SweepArgs& args, CommandIo io) {
   spec.seeds = args.seeds;
   spec.preset = args.preset;
   spec.N_d = args.N_d;
+  CheckCutoff(args.cutoff_m);
+  spec.cutoff_m = args.cutoff_m;
   SweepRunOptions options;
   options.jobs = args.jobs;
   if (!args.shard.empty()) ParseShard(args.shard, &options.shard_index, &options.shard_count);
@@ -77,6 +81,9 @@ void RegisterSweepCommand(CLI::App& app, CommandIo io, CommandAction* action) {
   sub->add_option("--nd", args->N_d, "DA-SSL's N_d when N_d is not swept")
       ->capture_default_str()
       ->check(CLI::Range(1, 100));
+  sub->add_option("--cutoff-m", args->cutoff_m,
+                  "The cut-off error's c, m: an estimate further off, or none, counts c")
+      ->capture_default_str();
   sub->add_option("--merge", args->merge, "Join the slices in these folders")->expected(1, -1);
   sub->add_option("--out", args->out, "Output folder (for --merge: default the first folder)");
   sub->callback([=] {

@@ -20,13 +20,14 @@ Method MakeMethod(const std::string& preset, const LocalizerOptions& base, int N
 Trajectory TrajectoryOf(const SimulationResult& simulation) { return Trajectory(simulation.poses); }
 
 MethodRun Localize(const Mesh& mesh, const std::vector<OdasHop>& hops, const Trajectory& poses,
-                   const std::vector<TruthSample>& truth, const LocalizerOptions& options) {
+                   const std::vector<TruthSample>& truth, const LocalizerOptions& options,
+                   double cutoff_m) {
   Localizer localizer(mesh, options);
   MethodRun run;
   run.method = options.tracer.N_d == 0 ? "RA-SSL" : "DA-SSL";
   run.N_d = options.tracer.N_d;
   run.estimates = localizer.Run(hops, poses);
-  run.score = ScoreEstimates(run.estimates, truth, options.window_s);
+  run.score = ScoreEstimates(run.estimates, truth, options.window_s, cutoff_m);
   std::vector<double> trace_ms, filter_ms;
   for (const WindowEstimate& e : run.estimates) {
     if (!e.has_observations) continue;
@@ -58,7 +59,7 @@ PreparedScenario PrepareScenario(const Scenario& scenario) {
 }
 
 ExperimentResult RunSeed(const PreparedScenario& prepared, std::uint64_t seed,
-                         const std::vector<Method>& methods, bool keep_audio) {
+                         const std::vector<Method>& methods, bool keep_audio, double cutoff_m) {
   Scenario scenario = prepared.scenario;
   scenario.seed = seed;
   ExperimentResult result;
@@ -85,7 +86,7 @@ ExperimentResult RunSeed(const PreparedScenario& prepared, std::uint64_t seed,
     LocalizerOptions options = method.options;
     options.seed = DeriveSeed(seed, SeedStream::kFilter);
     MethodRun run =
-        Localize(prepared.localizer_mesh, hops, poses, result.simulation.truth, options);
+        Localize(prepared.localizer_mesh, hops, poses, result.simulation.truth, options, cutoff_m);
     run.method = method.name;
     run.preset = method.preset;
     result.runs.push_back(std::move(run));

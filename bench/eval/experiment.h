@@ -62,18 +62,20 @@ struct ExperimentResult {
 
 // One seed: simulates the scenario with `seed`, writes the ODAS stream and reads it back through
 // the reader a real robot's output would go through, and localizes it with every method (the
-// filter seeded from the seed's filter stream).
+// filter seeded from the seed's filter stream); each run is scored with the cut-off `cutoff_m`.
 ExperimentResult RunSeed(const PreparedScenario& prepared, std::uint64_t seed,
-                         const std::vector<Method>& methods, bool keep_audio = false);
+                         const std::vector<Method>& methods, bool keep_audio = false,
+                         double cutoff_m = kDefaultCutoffM);
 
 // The scenario's own seed, with the default preset's RA-SSL/DA-SSL for each N_d (kept for the
 // tests and the simplest callers).
 ExperimentResult RunExperiment(const Scenario& scenario, const std::vector<int>& N_d_values,
                                const LocalizerOptions& base);
 
-// Localizes `hops` with `options` and scores against `truth`.
+// Localizes `hops` with `options` and scores against `truth` with the cut-off `cutoff_m`.
 MethodRun Localize(const Mesh& mesh, const std::vector<OdasHop>& hops, const Trajectory& poses,
-                   const std::vector<TruthSample>& truth, const LocalizerOptions& options);
+                   const std::vector<TruthSample>& truth, const LocalizerOptions& options,
+                   double cutoff_m = kDefaultCutoffM);
 
 Trajectory TrajectoryOf(const SimulationResult& simulation);
 

@@ -8,6 +8,7 @@
 
 #include "bench/eval/arrival_classification.h"
 #include "bench/eval/experiment.h"
+#include "bench/eval/paper_numbers.h"
 #include "bench/eval/suite.h"
 #include "core/csv.h"
 #include "core/error.h"
@@ -177,9 +178,9 @@ Image NdSweepFigure(const FigureRequest& r) {
   const auto file = r.results / "nd_sweep.csv", timing = r.results / "nd_sweep_timing.csv";
   const auto rows = ReadCsv(file), times = ReadCsv(timing);
   PlotSpec spec;
-  spec.title = "N_d sweep (diffloc preset, median over seeds with IQR)";
+  spec.title = "N_d sweep (diffloc preset, median over seeds with IQR; rings: mean error)";
   spec.x_label = "N_d (diffraction rays per diffraction)";
-  spec.y_label = "L2 error (m)";
+  spec.y_label = "cut-off error (m)";
   spec.y2_label = "time per window (ms)";
   std::vector<std::string> scenarios;
   for (const auto& row : rows)
@@ -189,8 +190,12 @@ Image NdSweepFigure(const FigureRequest& r) {
   if (scenarios.empty()) throw InputError(file.string() + ": no rows for the diffloc preset");
   int colour = 0;
   for (const std::string& name : scenarios) {
-    Series e, t;
-    e.label = name + ": error";
+    Series e, mean, t;
+    e.label = name + ": cut-off error";
+    mean.label = name + ": mean error over windows with an estimate";
+    mean.colour = palette::Series(colour);
+    mean.style = SeriesStyle::kMarkers;
+    mean.hollow = true;
     t.label = name + ": trace + filter time";
     e.colour = t.colour = palette::Series(colour++);
     e.style = SeriesStyle::kLineAndMarkers;
@@ -200,9 +205,11 @@ Image NdSweepFigure(const FigureRequest& r) {
     for (const auto& row : rows) {
       if (row.at("preset") != "diffloc" || row.at("scenario") != name) continue;
       e.x.push_back(Number(row, "N_d", file));
-      e.y.push_back(Number(row, "median_l2_m", file));
-      e.low.push_back(Number(row, "q25_l2_m", file));
-      e.high.push_back(Number(row, "q75_l2_m", file));
+      e.y.push_back(Number(row, "median_cutoff_error_m", file));
+      e.low.push_back(Number(row, "q25_cutoff_error_m", file));
+      e.high.push_back(Number(row, "q75_cutoff_error_m", file));
+      mean.x.push_back(e.x.back());
+      mean.y.push_back(Number(row, "median_l2_m", file));
     }
     for (const auto& row : times) {
       if (row.at("preset") != "diffloc" || row.at("scenario") != name) continue;
@@ -211,19 +218,25 @@ Image NdSweepFigure(const FigureRequest& r) {
                     Number(row, "median_filter_ms", timing));
     }
     spec.series.push_back(std::move(e));
+    spec.series.push_back(std::move(mean));
     spec.series.push_back(std::move(t));
   }
   // Dashed look for time lines is not available: they are thinner and on the right axis.
   return render::RenderPlot(spec, r.width, r.height, render::Font());
 }
 
-// Per scenario, each method's error as a bar with its IQR; An et al.'s numbers as rings.
+// Per scenario, each method's cut-off error as a bar with its IQR, the share of windows with an
+// estimate as a diamond on the right axis above it, and An et al.'s mean errors as rings.
 Image SuiteFigure(const FigureRequest& r) {
   const auto file = r.results / "paper_suite.csv";
   const auto rows = ReadCsv(file);
   PlotSpec spec;
-  spec.title = "Suite: median L2 error over seeds with IQR; rings: An et al., Table I";
-  spec.y_label = "L2 error (m)";
+  spec.title =
+      "Suite: cut-off error (bars, median over seeds with IQR) and share of windows with an "
+      "estimate (dots); rings: An et al.'s mean error";
+  spec.y_label = "cut-off error (m)";
+  spec.y2_label = "windows with an estimate (%)";
+  spec.y2_range = std::pair{0.0, 100.0};
   for (const auto& row : rows)
     if (std::find(spec.categories.begin(), spec.categories.end(), row.at("scenario")) ==
         spec.categories.end())
@@ -232,47 +245,47 @@ Image SuiteFigure(const FigureRequest& r) {
   const std::pair<const char*, const char*> methods[] = {
       {"paper", "RA-SSL"}, {"paper", "DA-SSL"}, {"diffloc", "RA-SSL"}, {"diffloc", "DA-SSL"}};
   const double width = 0.2;
-  Series none{"no estimate", {}, {}, {}, {}, palette::kGrey, SeriesStyle::kMarkers};
-  none.marker_px = 4;
-  Series paper_ra{"An et al. RA-SSL / DA-SSL", {}, {}, {}, {}, palette::kBlack,
+  Series paper_ra{"An et al. RA-SSL / DA-SSL (mean error)", {}, {}, {}, {}, palette::kBlack,
                   SeriesStyle::kMarkers};
   paper_ra.hollow = true;
   paper_ra.marker_px = 8;
+  std::vector<Series> shares;
   for (int m = 0; m < 4; ++m) {
-    Series s;
+    Series s, share;
     s.label = std::string(methods[m].first) + " " + methods[m].second;
-    s.colour = palette::Series(m);
+    s.colour = share.colour = palette::Series(m);
     s.style = SeriesStyle::kBars;
     s.bar_width = width * 0.9;
-    s.x_offset = (m - 1.5) * width;
+    s.x_offset = share.x_offset = (m - 1.5) * width;
+    share.style = SeriesStyle::kMarkers;
+    share.marker_px = 4;
+    share.right_axis = true;
     for (std::size_t c = 0; c < spec.categories.size(); ++c) {
       for (const auto& row : rows) {
         if (row.at("scenario") != spec.categories[c] || row.at("preset") != methods[m].first ||
             row.at("method") != methods[m].second)
           continue;
-        const double y = Number(row, "median_l2_m", file);
         s.x.push_back(c);
-        s.y.push_back(y);
-        s.low.push_back(Number(row, "q25_l2_m", file));
-        s.high.push_back(Number(row, "q75_l2_m", file));
-        if (!std::isfinite(y)) {
-          none.x.push_back(c + s.x_offset);
-          none.y.push_back(0.0);
-        }
+        s.y.push_back(Number(row, "median_cutoff_error_m", file));
+        s.low.push_back(Number(row, "q25_cutoff_error_m", file));
+        s.high.push_back(Number(row, "q75_cutoff_error_m", file));
+        share.x.push_back(c);
+        share.y.push_back(100 * Number(row, "median_fraction_estimated", file));
       }
     }
     spec.series.push_back(std::move(s));
+    shares.push_back(std::move(share));
   }
+  for (Series& share : shares) spec.series.push_back(std::move(share));
   for (std::size_t c = 0; c < spec.categories.size(); ++c)
-    if (const auto paper = PaperErrors(spec.categories[c])) {
+    if (const auto paper = PaperNumbers(spec.categories[c])) {
       // Beside the paper preset's bars: RA at its RA bar, DA at its DA bar.
       paper_ra.x.push_back(c - 1.5 * width);
-      paper_ra.y.push_back(paper->first);
+      paper_ra.y.push_back(paper->ra);
       paper_ra.x.push_back(c - 0.5 * width);
-      paper_ra.y.push_back(paper->second);
+      paper_ra.y.push_back(paper->da);
     }
   spec.series.push_back(paper_ra);
-  spec.series.push_back(none);
   return render::RenderPlot(spec, r.width, r.height, render::Font());
 }
 

@@ -10,6 +10,10 @@
 
 namespace diffloc {
 
+// The cut-off c of the cut-off error (DESIGN §8): an estimate further off than c, and a window
+// with sound but no estimate, each count c.
+inline constexpr double kDefaultCutoffM = 2.0;
+
 struct Score {
   int windows = 0;            // windows scored
   int active_windows = 0;     // windows in which the source sounded
@@ -19,13 +23,23 @@ struct Score {
   double mean_l2_m = 0;       // mean L2 error over active windows with an estimate (NaN if none)
   double mean_l2_nlos_m = 0;  // the same over NLOS windows
   double fraction_estimated = 0;  // estimated / active
+  // The cut-off error (DESIGN §8; OSPA of order 1 for one target): the mean over active windows
+  // of min(‖x̂ − x‖, c), where a window without an estimate counts c. NaN when no window is
+  // active. It cannot reward silence: a method that reports nothing scores exactly c.
+  double cutoff_m = kDefaultCutoffM;  // c
+  double cutoff_error_m = 0;
 };
 
 // A window (centre t, length W) is active when any truth sample in it is active, and out of
 // line of sight when most of its active samples are. The error of an estimate is its L2
-// distance to the true source at the window's centre (nearest truth sample).
+// distance to the true source at the window's centre (nearest truth sample). `cutoff_m` > 0 is
+// the cut-off error's c.
 Score ScoreEstimates(const std::vector<WindowEstimate>& estimates,
-                     const std::vector<TruthSample>& truth, double window_s);
+                     const std::vector<TruthSample>& truth, double window_s,
+                     double cutoff_m = kDefaultCutoffM);
+
+// Checks a cut-off given on the command line: InputError naming `option` unless finite and > 0.
+void CheckCutoff(double cutoff_m, const std::string& option = "--cutoff-m");
 
 // The improvement of DA-SSL over RA-SSL as the paper defines it: e_RA / e_DA − 1.
 double Improvement(double error_ra, double error_da);

@@ -12,6 +12,7 @@
 
 #include "bench/eval/arrival_classification.h"
 #include "bench/eval/experiment.h"
+#include "bench/eval/run_metrics.h"
 
 namespace diffloc {
 
@@ -23,18 +24,16 @@ struct SuiteOptions {
   // Scenarios (among `scenarios`) that also get the N_d sweep 0 … nd_sweep_max.
   std::vector<std::string> nd_sweep_scenarios{"static-clap-nlos", "partition-clap"};
   int nd_sweep_max = 10;
-  bool progress = false;  // a progress line on `progress_out`
+  double cutoff_m = kDefaultCutoffM;  // the cut-off error's c (DESIGN §8)
+  bool progress = false;              // a progress line on `progress_out`
 };
 
 // One localizer run of one seed: a row of paper_suite_seeds.csv or nd_sweep_seeds.csv.
 struct SuiteRow {
-  std::string scenario, frontend, preset, method;
-  int N_d = 0;
+  std::string scenario, frontend, preset;
   std::uint64_t seed = 0;
   bool nd_sweep = false;  // a row of the N_d sweep rather than of the suite
-  Score score;
-  double mean_direct = 0, mean_reflection = 0, mean_diffraction = 0;
-  long long rays_cut = 0;
+  RunMetrics metrics;
   double trace_ms_median = 0, filter_ms_median = 0;  // timings: not compared between runs
 };
 
@@ -53,14 +52,10 @@ struct SuiteResults {
 // Every built-in scenario in the suite's order: the paper's cases first, then the rest.
 std::vector<std::string> SuiteScenarioNames();
 
-// An et al.'s Table I (avg. L2 error, m: RA-SSL, DA-SSL) for the paper case a scenario reproduces
-// (its name without a front-end suffix), or nullopt.
-std::optional<std::pair<double, double>> PaperErrors(const std::string& scenario);
-
 // Runs every (scenario, seed) on `jobs` threads. Throws InputError for a bad scenario.
 SuiteResults RunSuite(const SuiteOptions& options, std::ostream& progress_out);
 
-// Writes paper_suite.{md,csv,json}, paper_suite_seeds.csv, paper_suite_onsets_seeds.csv (its
+// Writes (suite_tables.cpp) paper_suite.{md,csv,json}, paper_suite_seeds.csv, paper_suite_onsets_seeds.csv (its
 // header alone when no onset scenario ran), paper_table.md, nd_sweep.{md,csv}, nd_sweep_seeds.csv
 // and nd_sweep_timing.csv into `dir`, each atomically; returns the Markdown of paper_suite.md.
 // Everything but the *_timing file is identical between runs.

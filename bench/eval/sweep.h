@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "bench/eval/scoring.h"
+
 namespace diffloc {
 
 // One swept key and its values, as given: "N_d=0,5,10". A key is a localizer key
@@ -31,6 +33,7 @@ struct SweepSpec {
   int seeds = 10;
   std::string preset = "diffloc";  // the base of every cell's localizer options
   int N_d = 5;                     // DA-SSL's N_d when N_d is not swept (RA-SSL is N_d = 0)
+  double cutoff_m = kDefaultCutoffM;  // the cut-off error's c (DESIGN §8)
 
   std::string ToJson() const;  // sweep.json: what the folder holds
 };

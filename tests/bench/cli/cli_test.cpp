@@ -15,24 +15,14 @@
 #include "render/image.h"
 #include "sim/mic_array.h"
 #include "sim/wav_writer.h"
+#include "tests/bench/cli/cli_test_util.h"
 #include "tests/test_util.h"
 
 namespace diffloc {
 namespace {
 
-struct CliResult {
-  int code;
-  std::string out, err;
-};
-
-CliResult RunDiffloc(std::vector<std::string> args) {
-  args.insert(args.begin(), "diffloc");
-  std::vector<const char*> argv;
-  for (const auto& a : args) argv.push_back(a.c_str());
-  std::ostringstream out, err;
-  const int code = RunCli(static_cast<int>(argv.size()), argv.data(), out, err);
-  return {code, out.str(), err.str()};
-}
+using testing::CliResult;
+using testing::RunDiffloc;
 
 TEST(Cli, WedgesOfThePaperRoom) {
   const CliResult r = RunDiffloc({"wedges", "--room", "paper"});
@@ -323,7 +313,7 @@ TEST(Cli, RunSummarisesOneScenarioOverSeeds) {
   EXPECT_NE(r.out.find("static-clap-nlos (geometric front end, 30 s), preset paper, 2 seed(s)"),
             std::string::npos)
       << r.out;
-  EXPECT_NE(r.out.find("RA-SSL: error"), std::string::npos);
+  EXPECT_NE(r.out.find("RA-SSL: cut-off error"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("improvement"), std::string::npos);
   for (const char* f : {"summary.csv", "seed-1/truth.csv", "seed-2/estimates-DA-SSL.csv"})
     EXPECT_TRUE(std::filesystem::exists(dir / "run" / f)) << f;

@@ -4,7 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+
+#include "core/error.h"
 
 namespace diffloc {
 namespace {
@@ -42,6 +45,64 @@ TEST(Scoring, CountsActiveAndNlosWindowsAndAveragesTheErrors) {
   const Score none = ScoreEstimates({Estimate(0.7, false)}, truth, 0.2);
   EXPECT_TRUE(std::isnan(none.mean_l2_m));
   EXPECT_EQ(none.fraction_estimated, 0.0);
+}
+
+// DESIGN §8's cut-off error on known answers: silence scores exactly c, exact estimates 0, an
+// estimate 5 m off counts c.
+TEST(Scoring, CutoffErrorCountsSilenceAndFarEstimatesAsTheCutoff) {
+  const Vec3 source(1, 2, 1);
+  std::vector<TruthSample> truth;
+  std::vector<WindowEstimate> silent, exact, mixed;
+  for (int w = 0; w < 5; ++w) {
+    const double t = 0.1 + 0.2 * w;
+    truth.push_back({t, source, true, false});
+    silent.push_back(Estimate(t, false));
+    exact.push_back(Estimate(t, true, source));
+  }
+  // Windows: exact, 5 m off, 0.5 m off, silent, 1 m off → (0 + c + 0.5 + c + 1) / 5.
+  mixed = exact;
+  mixed[1].position = source + Vec3(3, 4, 0);
+  mixed[2].position = source + Vec3(0, 0.5, 0);
+  mixed[3].converged = false;
+  mixed[4].position = source + Vec3(1, 0, 0);
+  for (const double c : {2.0, 1.0, 7.5}) {
+    const Score s = ScoreEstimates(silent, truth, 0.2, c);
+    EXPECT_DOUBLE_EQ(s.cutoff_error_m, c);
+    EXPECT_DOUBLE_EQ(s.cutoff_m, c);
+    EXPECT_TRUE(std::isnan(s.mean_l2_m));  // the mean error has nothing to average
+    EXPECT_DOUBLE_EQ(ScoreEstimates(exact, truth, 0.2, c).cutoff_error_m, 0.0);
+    const double expected =
+        (0.0 + std::min(5.0, c) + std::min(0.5, c) + c + std::min(1.0, c)) / 5.0;
+    EXPECT_DOUBLE_EQ(ScoreEstimates(mixed, truth, 0.2, c).cutoff_error_m, expected) << c;
+  }
+  // The default c is DESIGN's 2 m, and the 5 m estimate counts 2, not 5.
+  EXPECT_DOUBLE_EQ(kDefaultCutoffM, 2.0);
+  EXPECT_DOUBLE_EQ(ScoreEstimates(mixed, truth, 0.2).cutoff_error_m, (0 + 2 + 0.5 + 2 + 1) / 5.0);
+  // The mean error over the windows with an estimate ignores the silent one.
+  EXPECT_DOUBLE_EQ(ScoreEstimates(mixed, truth, 0.2).mean_l2_m, (0 + 5 + 0.5 + 1) / 4.0);
+}
+
+TEST(Scoring, CutoffErrorSkipsSilentWindowsOfTheSourceAndIsNanWithoutAny) {
+  const Vec3 source(0, 0, 0);
+  // Window 0.3 has no active truth sample: neither its estimate nor its silence is scored.
+  const std::vector<TruthSample> truth = {{0.1, source, true, false}, {0.3, source, false, false}};
+  const std::vector<WindowEstimate> estimates = {Estimate(0.1, true, Vec3(0.4, 0, 0)),
+                                                 Estimate(0.3, false)};
+  EXPECT_DOUBLE_EQ(ScoreEstimates(estimates, truth, 0.2).cutoff_error_m, 0.4);
+  const std::vector<TruthSample> quiet = {{0.1, source, false, false}};
+  EXPECT_TRUE(std::isnan(ScoreEstimates(estimates, quiet, 0.2).cutoff_error_m));
+}
+
+TEST(Scoring, ACutoffMustBeAPositiveDistance) {
+  EXPECT_NO_THROW(CheckCutoff(0.5));
+  for (const double bad : {0.0, -1.0, double(NAN), double(INFINITY)}) {
+    try {
+      CheckCutoff(bad, "--cutoff-m");
+      ADD_FAILURE() << bad;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("--cutoff-m"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(Scoring, ImprovementIsTheErrorRatioMinusOne) {
