@@ -16,6 +16,7 @@ add_library(diffloc_bench STATIC
   cli/command_odas_config.cpp
   cli/command_render.cpp
   cli/array_spec.cpp
+  cli/localize_answer.cpp
   cli/mesh_source.cpp
   eval/figures.cpp
   eval/arrival_classification.cpp

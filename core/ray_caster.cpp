@@ -2,8 +2,12 @@
 
 #include <embree3/rtcore.h>
 
+#include "core/error.h"
+
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <mutex>
@@ -96,6 +100,17 @@ bool SegmentRay(const Vec3& from, const Vec3& to, double epsilon, RTCRay* out) {
 
 }  // namespace
 
+std::string EmbreeDeviceConfig() {
+  const char* isa = std::getenv("DIFFLOC_EMBREE_ISA");
+  const std::string chosen = isa ? isa : kEmbreeIsa;
+  static const char* const kKnown[] = {"sse2", "sse4.2", "avx", "avx2", "avx512"};
+  if (chosen == "auto") return "";
+  if (std::find(std::begin(kKnown), std::end(kKnown), chosen) == std::end(kKnown))
+    throw InputError("DIFFLOC_EMBREE_ISA = '" + chosen +
+                     "': expected one of auto, sse2, sse4.2, avx, avx2, avx512");
+  return "isa=" + chosen;
+}
+
 RayCaster::RayCaster(const Mesh& mesh) : impl_(std::make_unique<Impl>()) {
   impl_->vertices = mesh.vertices;
   impl_->triangles = mesh.triangles;
@@ -113,8 +128,11 @@ RayCaster::RayCaster(const Mesh& mesh) : impl_(std::make_unique<Impl>()) {
       }
     }
   }
-  impl_->device = rtcNewDevice(nullptr);
-  if (!impl_->device) throw std::runtime_error("Embree: cannot create a device");
+  impl_->device = rtcNewDevice(EmbreeDeviceConfig().c_str());
+  if (!impl_->device)
+    throw std::runtime_error("Embree: cannot create a device with '" + EmbreeDeviceConfig() +
+                             "' (does this CPU have SSE4.2? DIFFLOC_EMBREE_ISA=auto lets Embree "
+                             "choose)");
   rtcSetDeviceErrorFunction(impl_->device, &Impl::OnError, impl_.get());
 
   impl_->scene = rtcNewScene(impl_->device);
@@ -150,13 +168,42 @@ std::size_t RayCaster::NumTriangles() const { return impl_->triangles.size(); }
 
 namespace {
 
+// The distance along the unit direction d from o to the plane of triangle t, in double precision;
+// `fallback` (Embree's single-precision distance) for a ray that grazes the plane. Embree's
+// distance is a float computed with the CPU's approximate reciprocal (rcpps), whose last bits
+// differ between CPUs: recomputing it keeps a hit's distance and point the same on any machine
+// (docs/reproducibility.md) and exact to double precision.
+double PlaneDistance(const Vec3& o, const Vec3& d, const std::array<int, 3>& t,
+                     const std::vector<Vec3>& vertices, double fallback) {
+  const Vec3& a = vertices[t[0]];
+  const Vec3 n = (vertices[t[1]] - a).cross(vertices[t[2]] - a);
+  const double n_dot_d = n.dot(d);
+  const double distance = n.dot(a - o) / n_dot_d;
+  // Accept the exact value only where it agrees with Embree's to well within a float's error
+  // over the scene: a grazing ray's plane distance is ill-conditioned.
+  if (!std::isfinite(distance) || std::abs(distance - fallback) > 1e-3 * (1.0 + fallback))
+    return fallback;
+  return distance;
+}
+
+// The mesh as the caster keeps it beside Embree's copy.
+struct SceneArrays {
+  const std::vector<Vec3>& vertices;
+  const std::vector<std::array<int, 3>>& triangles;
+  const std::vector<Vec3>& normals;
+  const std::vector<int>& twin;
+};
+
 std::optional<Hit> FromEmbree(const RTCRayHit& rh, const Ray& ray, double dir_norm,
-                              const std::vector<Vec3>& normals, const std::vector<int>& twin) {
+                              const SceneArrays& scene) {
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
+  const std::vector<Vec3>& normals = scene.normals;
+  const std::vector<int>& twin = scene.twin;
   Hit hit;
-  hit.distance = rh.ray.tfar;
   hit.triangle = static_cast<int>(rh.hit.primID);
   const Vec3 d = ray.direction / dir_norm;
+  hit.distance = PlaneDistance(ray.origin, d, scene.triangles[hit.triangle], scene.vertices,
+                               rh.ray.tfar);
   if (twin[hit.triangle] >= 0 && normals[hit.triangle].dot(d) > 0)
     hit.triangle = twin[hit.triangle];
   hit.point = ray.origin + d * hit.distance;
@@ -174,7 +221,8 @@ std::optional<Hit> RayCaster::ClosestHit(const Ray& ray) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   rtcIntersect1(impl_->scene, &context, &rh);
-  return FromEmbree(rh, ray, dir_norm, impl_->normals, impl_->twin);
+  return FromEmbree(rh, ray, dir_norm,
+                    {impl_->vertices, impl_->triangles, impl_->normals, impl_->twin});
 }
 
 bool RayCaster::Occluded(const Vec3& from, const Vec3& to, double epsilon) const {
@@ -211,7 +259,9 @@ std::vector<std::optional<Hit>> RayCaster::ClosestHits(std::span<const Ray> rays
                    sizeof(RTCRayHit));
   std::vector<std::optional<Hit>> out(rays.size());
   for (std::size_t i = 0; i < rays.size(); ++i)
-    if (valid[i]) out[i] = FromEmbree(batch[i], rays[i], norms[i], impl_->normals, impl_->twin);
+    if (valid[i])
+      out[i] = FromEmbree(batch[i], rays[i], norms[i],
+                          {impl_->vertices, impl_->triangles, impl_->normals, impl_->twin});
   return out;
 }
 

@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "core/mesh.h"
@@ -31,6 +32,17 @@ struct Hit {
   Vec3 point = Vec3::Zero();
   Vec3 normal = Vec3::Zero();  // the mesh's face normal (as it was when the caster was built)
 };
+
+// The SIMD instruction set Embree is pinned to. Embree chooses its SIMD width at run time, and
+// its BVH and traversal differ with it: the same rays hit in other last digits on SSE4.2, AVX2
+// and AVX-512 machines, and the particle filter carries such digits into other results. Every
+// x86-64 CPU since 2008 has SSE4.2, and tracing is no slower with it (docs/reproducibility.md).
+inline constexpr const char* kEmbreeIsa = "sse4.2";
+
+// The device configuration: "isa=" + kEmbreeIsa, or the environment's DIFFLOC_EMBREE_ISA (one of
+// sse2, sse4.2, avx, avx2, avx512; "auto" lets Embree choose) for checking results across
+// instruction sets. Throws InputError naming the variable for any other value.
+std::string EmbreeDeviceConfig();
 
 class RayCaster {
  public:

@@ -10,6 +10,12 @@ WedgeIndex::WedgeIndex(const std::vector<Wedge>& wedges, double cell_m)
   for (const Wedge& w : wedges) bounds_.extend(w.a).extend(w.b);
   if (wedges.empty()) bounds_ = Box3(Vec3::Zero(), Vec3::Zero());
   const Vec3 size = bounds_.sizes();
+  // Cells grow where `cell_m` would make more than kMaxCells of them (a huge or mis-scaled
+  // mesh): the answers are the same, only the grid is coarser.
+  const double cells_at_cell_m = (size / cell_).array().ceil().max(1.0).prod();
+  if (!(cells_at_cell_m <= kMaxCells))
+    cell_ *= std::cbrt(cells_at_cell_m / kMaxCells) * (1 + 1e-9);
+  if (!std::isfinite(cell_) || cell_ <= 0) cell_ = 1.0;
   for (int k = 0; k < 3; ++k)
     dims_[k] = std::max(1, static_cast<int>(std::ceil(size[k] / cell_)) + 1);
   cells_.resize(static_cast<std::size_t>(dims_.prod()));

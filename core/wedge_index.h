@@ -10,8 +10,8 @@ namespace diffloc {
 
 class WedgeIndex {
  public:
-  // Cells of `cell_m` metres over the wedges' bounds; each wedge is listed in every cell its
-  // segment's bounding box touches.
+  // Cells of `cell_m` metres over the wedges' bounds (larger where that would make more than
+  // kMaxCells); each wedge is listed in every cell its segment's bounding box touches.
   explicit WedgeIndex(const std::vector<Wedge>& wedges, double cell_m = 0.5);
 
   // Indices of the wedges whose own bounding boxes meet the box, each once, in increasing order.
@@ -20,6 +20,9 @@ class WedgeIndex {
   std::vector<int> Query(const Box3& box) const;
 
   static constexpr std::size_t kDirectScanMax = 64;
+  // At most about this many cells: on a mesh so large that `cell_m` would give more, the cells
+  // are made larger.
+  static constexpr double kMaxCells = 1 << 21;
   // Boxes over at least 1/kDirectScanCellFraction of the grid's cells are scanned directly too.
   static constexpr long long kDirectScanCellFraction = 8;
   std::size_t size() const { return num_wedges_; }

@@ -3,6 +3,8 @@
 #include <optional>
 
 #include "bench/cli/command.h"
+#include "bench/cli/localize_answer.h"
+#include "bench/cli/mesh_source.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/localizer.h"
@@ -19,6 +21,7 @@ struct LocalizeArgs {
   std::optional<double> hop_s;
   std::optional<std::uint64_t> seed;
   double scale = 1.0;
+  bool json = false;
 };
 
 int RunLocalize(const LocalizeArgs& args, CommandIo io) {
@@ -52,6 +55,7 @@ int RunLocalize(const LocalizeArgs& args, CommandIo io) {
   mesh_options.orientation.interior_point =
       poses.At(poses.IsFixed() ? 0.0 : poses.Begin()).position;
   const Mesh mesh = LoadMesh(args.mesh, mesh_options);
+  io.err << MeshUnitsNote(mesh, args.mesh, /*fail_when_unusable=*/true);
   Localizer localizer(mesh, options);
   const std::vector<WindowEstimate> estimates = localizer.Run(hops, poses);
   int converged = 0, heard = 0;
@@ -64,11 +68,25 @@ int RunLocalize(const LocalizeArgs& args, CommandIo io) {
   if (cut > 0)
     io.err << "diffloc: note: the ray cap (max_rays = " << options.tracer.max_rays
            << " per window) refused " << cut << " rays in all; see rays_cut in the estimates\n";
-  io.out << estimates.size() << " windows of " << options.window_s * 1000 << " ms, " << heard
+  const LocalizeAnswer answer = SummarizeLocalization(
+      estimates, hops, poses, options.tracer.N_d, localizer.tracer().wedges().size(),
+      options.filter.convergence == Convergence::kAxis ? options.filter.sigma_axis : 0.0);
+  // With --json the answer object is what standard output holds (the estimates need --out).
+  std::ostream& report = args.json ? io.err : io.out;
+  report << estimates.size() << " windows of " << options.window_s * 1000 << " ms, " << heard
          << " with sound, " << converged << " estimates (N_d = " << options.tracer.N_d << ", "
          << localizer.tracer().wedges().size() << " wedges)\n";
   const std::string csv = EstimatesToCsv(estimates);
+  if (args.json) {
+    if (args.out.empty()) throw InputError("--json needs --out FILE for the estimates");
+    WriteFileAtomically(args.out, csv);
+    io.out << AnswerJson(answer).dump() << "\n";
+    return 0;
+  }
   if (WriteOutput(io, args.out, csv)) io.out << "wrote " << args.out << "\n";
+  // The answer comes last, where a person looks; on standard error when the estimates took
+  // standard output.
+  (args.out.empty() ? io.err : io.out) << AnswerText(answer);
   return 0;
 }
 
@@ -91,6 +109,9 @@ void RegisterLocalizeCommand(CLI::App& app, CommandIo io, CommandAction* action)
   sub->add_option("--scale", args->scale, "Scale of the mesh file's coordinates")
       ->capture_default_str();
   sub->add_option("--out", args->out, "Write estimates.csv here (default: standard output)");
+  sub->add_flag("--json", args->json,
+                "Print the answer as one JSON object (position, spread or track, counts, or the "
+                "hint when there is none); needs --out");
   sub->callback([=] { *action = [=] { return RunLocalize(*args, io); }; });
 }
 

@@ -1,5 +1,7 @@
 #include "bench/cli/mesh_source.h"
 
+#include "bench/eval/statistics.h"
+
 #include <cmath>
 #include <cstdio>
 #include <ostream>
@@ -93,6 +95,7 @@ Mesh ResolveMesh(const MeshSourceArgs& args, MeshLoadSummary* summary, std::stri
   MeshLoadSummary local;
   if (!summary) summary = &local;
   Mesh mesh = LoadMesh(args.mesh_path, options, summary);
+  if (notes) *notes << MeshUnitsNote(mesh, args.mesh_path, false);
   if (notes && summary->orientation.chosen_interior) {
     const Vec3& p = *summary->orientation.chosen_interior;
     char point[96];
@@ -108,6 +111,23 @@ Mesh ResolveMesh(const MeshSourceArgs& args, MeshLoadSummary* summary, std::stri
     }
   }
   return mesh;
+}
+
+std::string MeshUnitsNote(const Mesh& mesh, const std::string& path, bool fail_when_unusable) {
+  if (mesh.triangles.empty()) return "";
+  const Vec3 size = mesh.Bounds().sizes();
+  const double extent = size.maxCoeff();
+  if (!(extent > kLargeMeshExtentM)) return "";
+  char text[160];
+  std::snprintf(text, sizeof text, "%.1f x %.1f x %.1f", size.x(), size.y(), size.z());
+  // The scale that brings the largest extent to room size: millimetres, else centimetres.
+  const char* hint = extent / 1000.0 >= 1.0 ? "--scale 0.001 if it is in millimetres"
+                                            : "--scale 0.01 if it is in centimetres";
+  const std::string message = path + ": the mesh is " + text + " m (read as metres); " + hint;
+  if (fail_when_unusable && extent > kMaxMeshExtentM)
+    throw InputError(message + " (the localizer takes meshes up to " +
+                     FormatNumber(kMaxMeshExtentM, "%.0f") + " m across)");
+  return "diffloc: note: " + message + "\n";
 }
 
 }  // namespace diffloc

@@ -28,6 +28,14 @@ void AddMeshSourceOptions(CLI::App* sub, MeshSourceArgs* args, bool positional);
 Mesh ResolveMesh(const MeshSourceArgs& args, MeshLoadSummary* summary, std::string* description,
                  std::ostream* notes = nullptr);
 
+// What a mesh's size says about its units. diffloc works in metres; a room tens of metres across
+// or more is more likely in centimetres or millimetres. Returns a note ("" when the size looks
+// like metres) naming `path`, its size and the --scale that would make it metres. With
+// `fail_when_unusable`, a mesh more than kMaxMeshExtentM across is an InputError with that text
+// instead (the localizer's grids and length budgets are for rooms and buildings).
+inline constexpr double kLargeMeshExtentM = 50.0, kMaxMeshExtentM = 1000.0;
+std::string MeshUnitsNote(const Mesh& mesh, const std::string& path, bool fail_when_unusable);
+
 // A note for a mesh in which no wedge was found: the likely causes.
 std::string NoWedgesNote(double theta_W_deg);
 

@@ -10,9 +10,12 @@ namespace {
 
 // The grid (many wedges) and the direct scan (few) both return exactly the wedges whose
 // bounding boxes meet the query box, sorted, each once.
-TEST(WedgeIndex, QueryIsExactlyTheWedgesWhoseBoxesMeetTheBox) {
-  std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> u(0.0, 10.0), len(-1.5, 1.5);
+// The same on wedges spread over 10 km, where 0.5 m cells would be 10^12 of them: the index
+// builds (its cells grow) and still answers exactly.
+void CheckQueries(double extent_m, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  const double s = extent_m / 10.0;
+  std::uniform_real_distribution<double> u(0.0, extent_m), len(-1.5 * s, 1.5 * s);
   for (const std::size_t count : {std::size_t{20}, std::size_t{300}}) {
     std::vector<Wedge> wedges(count);
     for (Wedge& w : wedges) {
@@ -32,6 +35,10 @@ TEST(WedgeIndex, QueryIsExactlyTheWedgesWhoseBoxesMeetTheBox) {
     }
   }
 }
+
+TEST(WedgeIndex, QueryIsExactlyTheWedgesWhoseBoxesMeetTheBox) { CheckQueries(10.0, 11); }
+
+TEST(WedgeIndex, AHugeMeshGetsLargerCellsAndTheSameAnswers) { CheckQueries(1e4, 12); }
 
 }  // namespace
 }  // namespace diffloc

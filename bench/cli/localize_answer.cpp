@@ -1,0 +1,120 @@
+#include "bench/cli/localize_answer.h"
+
+#include <algorithm>
+
+#include "bench/eval/statistics.h"
+
+namespace diffloc {
+namespace {
+
+bool IsStatic(const Trajectory& poses) {
+  if (poses.IsFixed()) return true;
+  const Vec3 first = poses.poses().front().pose.position;
+  for (const TimedPose& p : poses.poses())
+    if ((p.pose.position - first).norm() > 0.1) return false;
+  return true;
+}
+
+std::string Xyz(const Vec3& p) {
+  return "(" + FormatNumber(p.x()) + ", " + FormatNumber(p.y()) + ", " + FormatNumber(p.z()) +
+         ")";
+}
+
+}  // namespace
+
+LocalizeAnswer SummarizeLocalization(const std::vector<WindowEstimate>& estimates,
+                                     const std::vector<OdasHop>& hops, const Trajectory& poses,
+                                     int N_d, std::size_t wedges, double sigma_axis_m) {
+  LocalizeAnswer a;
+  a.static_array = IsStatic(poses);
+  a.windows = static_cast<int>(estimates.size());
+  std::vector<const WindowEstimate*> found;
+  std::vector<double> axes;
+  for (const WindowEstimate& e : estimates) {
+    a.heard += e.has_observations;
+    if (e.has_observations) axes.push_back(e.axis_m);
+    if (e.converged) found.push_back(&e);
+  }
+  a.estimated = static_cast<int>(found.size());
+  if (!found.empty()) {
+    if (a.static_array) {
+      for (int k = 0; k < 3; ++k) {
+        std::vector<double> v;
+        for (const WindowEstimate* e : found) v.push_back(e->position[k]);
+        a.position[k] = SpreadOf(v).median;
+      }
+      std::vector<double> d;
+      for (const WindowEstimate* e : found) d.push_back((e->position - a.position).norm());
+      a.spread_m = SpreadOf(d).median;
+    } else {
+      a.position = found.back()->position;
+      a.last_t = found.back()->t;
+      for (std::size_t i = 1; i < found.size(); ++i)
+        a.track_m += (found[i]->position - found[i - 1]->position).norm();
+    }
+    return a;
+  }
+  const bool any_delay = std::any_of(hops.begin(), hops.end(), [](const OdasHop& h) {
+    return std::any_of(h.directions.begin(), h.directions.end(),
+                       [](const ArrayDirection& d) { return d.delay_ms.has_value(); });
+  });
+  if (a.heard == 0) {
+    a.hint =
+        "no window has a direction above the reader's E threshold: check --observations (is it "
+        "the SSL output, not SST?) and energy_threshold in --params";
+  } else if (N_d > 0 && wedges == 0) {
+    a.hint =
+        "the mesh has no wedges, so nothing diffracts: see `diffloc mesh-info --mesh M` (a mesh "
+        "in the wrong units, or too coarse a theta_W_deg)";
+  } else if (!any_delay) {
+    a.hint =
+        "the observations are ordinary hops (no delay_ms): out of line of sight one direction "
+        "per window gives no range. Run `diffloc doa --onset` on the recording to add each "
+        "onset's arrivals, or --preset paper to report bearings as positions";
+  } else if (sigma_axis_m > 0) {
+    a.hint = "the particle cloud never converged: its largest axis was " +
+             FormatNumber(SpreadOf(axes).median) + " m (median over windows with sound), above " +
+             "sigma_axis = " + FormatNumber(sigma_axis_m) +
+             " m; more windows (a longer recording) or a larger sigma_axis in --params";
+  } else {
+    a.hint = "the particle cloud never converged (convergence: det)";
+  }
+  return a;
+}
+
+std::string AnswerText(const LocalizeAnswer& a) {
+  if (a.estimated == 0) return "no estimate: " + a.hint + "\n";
+  const std::string share =
+      FormatNumber(a.heard ? 100.0 * a.estimated / a.heard : 0.0, "%.0f") + " % of the " +
+      std::to_string(a.heard) + " windows with sound";
+  if (a.static_array)
+    return "source at " + Xyz(a.position) + " m: the median of " + std::to_string(a.estimated) +
+           " estimates (" + share + "), spread " + FormatNumber(a.spread_m) +
+           " m (median distance from it)\n";
+  return "source last at " + Xyz(a.position) + " m (t = " + FormatNumber(a.last_t, "%.1f") +
+         " s); " + std::to_string(a.estimated) + " estimates (" + share + ") along a track of " +
+         FormatNumber(a.track_m, "%.1f") + " m\n";
+}
+
+nlohmann::ordered_json AnswerJson(const LocalizeAnswer& a) {
+  nlohmann::ordered_json j;
+  j["windows"] = a.windows;
+  j["with_sound"] = a.heard;
+  j["estimated"] = a.estimated;
+  j["static_array"] = a.static_array;
+  if (a.estimated == 0) {
+    j["position"] = nullptr;
+    j["hint"] = a.hint;
+    return j;
+  }
+  j["position"] = {a.position.x(), a.position.y(), a.position.z()};
+  if (a.static_array) {
+    j["spread_m"] = a.spread_m;
+  } else {
+    j["t"] = a.last_t;
+    j["track_m"] = a.track_m;
+  }
+  return j;
+}
+
+}  // namespace diffloc

@@ -1,0 +1,140 @@
+// `diffloc localize` on a user's own data: the answer line, the hint when there is no estimate,
+// and a mesh in millimetres (issue: your own recording, end to end).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "scenarios/scenario.h"
+#include "tests/bench/cli/cli_test_util.h"
+#include "tests/test_util.h"
+
+namespace diffloc {
+namespace {
+
+using testing::CliResult;
+using testing::RunDiffloc;
+
+// Simulates the built-in `name` shortened to `duration_s` into dir/sim.
+std::string SimulateShort(const testing::TempDir& dir, const std::string& name, double duration_s) {
+  Scenario s = LoadScenario(name);
+  s.duration_s = duration_s;
+  testing::WriteText(dir / "s.yaml", ScenarioToYaml(s));
+  const std::string out = (dir / "sim").string();
+  const CliResult r = RunDiffloc({"simulate", (dir / "s.yaml").string(), "--out", out});
+  EXPECT_EQ(r.code, 0) << r.err;
+  return out;
+}
+
+// A 7 x 7 x 3 m room with a 2 x 1 x 2 m box, as an OBJ whose coordinates are multiples of 0.5 m
+// times `unit` (1 for metres, 1000 for millimetres): multiples of 0.5 survive × 0.001 exactly.
+std::string RoomObj(double unit) {
+  std::ostringstream obj;
+  auto box = [&](double x0, double y0, double z0, double x1, double y1, double z1, int base) {
+    for (int i = 0; i < 8; ++i)
+      obj << "v " << unit * (i & 1 ? x1 : x0) << " " << unit * (i & 2 ? y1 : y0) << " "
+          << unit * (i & 4 ? z1 : z0) << "\n";
+    // Quads of the cube's six faces (vertex bits: x = 1, y = 2, z = 4), wound outwards.
+    const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                             {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+    for (const auto& f : faces)
+      obj << "f " << base + f[0] << " " << base + f[1] << " " << base + f[2] << " " << base + f[3]
+          << "\n";
+  };
+  box(0, 0, 0, 7, 7, 3, 1);
+  box(2.5, 3, 0, 4.5, 4, 2, 9);
+  return obj.str();
+}
+
+TEST(LocalizeCommand, AMeshInMillimetresIsAnInputErrorNamingTheScale) {
+  testing::TempDir dir;
+  const std::string sim = SimulateShort(dir, "static-clap-nlos", 4);
+  testing::WriteText(dir / "room_m.obj", RoomObj(1));
+  testing::WriteText(dir / "room_mm.obj", RoomObj(1000));
+  auto localize = [&](const std::string& mesh, const std::string& out,
+                      std::vector<std::string> extra = {}) {
+    std::vector<std::string> args{"localize",       "--mesh",  (dir / mesh).string(),
+                                  "--observations", sim + "/observations.json",
+                                  "--poses",        sim + "/poses.txt",
+                                  "--out",          (dir / out).string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return RunDiffloc(args);
+  };
+  const CliResult mm = localize("room_mm.obj", "mm.csv");
+  EXPECT_EQ(mm.code, 2) << mm.out;
+  EXPECT_NE(mm.err.find("room_mm.obj"), std::string::npos) << mm.err;
+  EXPECT_NE(mm.err.find("7000.0 x 7000.0 x 3000.0 m"), std::string::npos) << mm.err;
+  EXPECT_NE(mm.err.find("--scale 0.001"), std::string::npos) << mm.err;
+  EXPECT_EQ(mm.err.find("internal error"), std::string::npos) << mm.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "mm.csv"));
+  const CliResult metres = localize("room_m.obj", "m.csv");
+  const CliResult scaled = localize("room_mm.obj", "scaled.csv", {"--scale", "0.001"});
+  ASSERT_EQ(metres.code, 0) << metres.err;
+  ASSERT_EQ(scaled.code, 0) << scaled.err;
+  EXPECT_EQ(metres.err.find("--scale"), std::string::npos) << metres.err;
+  // The same estimates: every row's t, x, y, z, converged, gv, axis_m, ess (the timings differ).
+  auto estimates = [&](const std::string& file) {
+    std::vector<std::string> rows;
+    std::istringstream in(testing::ReadText(dir / file));
+    for (std::string line; std::getline(in, line);) {
+      std::size_t end = 0;
+      for (int k = 0; k < 8; ++k) end = line.find(',', end) + 1;
+      rows.push_back(line.substr(0, end));
+    }
+    return rows;
+  };
+  const auto m_rows = estimates("m.csv");
+  EXPECT_GT(m_rows.size(), 10u);
+  EXPECT_EQ(m_rows, estimates("scaled.csv"));
+  // A mesh tens of metres across is only a note.
+  testing::WriteText(dir / "room_dm.obj", RoomObj(10));
+  const CliResult dm = localize("room_dm.obj", "dm.csv");
+  EXPECT_EQ(dm.code, 0) << dm.err;
+  EXPECT_NE(dm.err.find("note: "), std::string::npos) << dm.err;
+  EXPECT_NE(dm.err.find("--scale 0.01"), std::string::npos) << dm.err;
+}
+
+TEST(LocalizeCommand, HopOnlyObservationsOutOfSightEndWithAHintNamingOnset) {
+  testing::TempDir dir;
+  const std::string sim = SimulateShort(dir, "static-clap-nlos-srp", 4);
+  const CliResult r = RunDiffloc({"localize", "--mesh", sim + "/localizer_mesh.ply",
+                                  "--observations", sim + "/observations.json", "--poses",
+                                  sim + "/poses.txt", "--out", (dir / "e.csv").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("0 estimates"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("no estimate: the observations are ordinary hops"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("doa --onset"), std::string::npos) << r.out;
+  const CliResult j = RunDiffloc({"localize", "--mesh", sim + "/localizer_mesh.ply",
+                                  "--observations", sim + "/observations.json", "--poses",
+                                  sim + "/poses.txt", "--out", (dir / "e.csv").string(), "--json"});
+  ASSERT_EQ(j.code, 0) << j.err;
+  const auto json = nlohmann::json::parse(j.out);
+  EXPECT_TRUE(json["position"].is_null());
+  EXPECT_NE(json["hint"].get<std::string>().find("--onset"), std::string::npos);
+}
+
+TEST(LocalizeCommand, OnsetObservationsEndWithTheMedianPositionNearTheSource) {
+  testing::TempDir dir;
+  const std::string sim = SimulateShort(dir, "static-clap-nlos-offplane-onset", 30);
+  const CliResult r = RunDiffloc({"localize", "--mesh", sim + "/localizer_mesh.ply",
+                                  "--observations", sim + "/observations.json", "--poses",
+                                  sim + "/poses.txt", "--out", (dir / "e.csv").string(), "--json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto json = nlohmann::json::parse(r.out);
+  ASSERT_TRUE(json["position"].is_array()) << r.out;
+  const Vec3 source = LoadScenario("static-clap-nlos-offplane-onset").source.track.At(0);
+  const Vec3 p(json["position"][0], json["position"][1], json["position"][2]);
+  EXPECT_LT((p - source).norm(), 0.2) << r.out;
+  EXPECT_TRUE(json["static_array"].get<bool>());
+  EXPECT_GT(json["estimated"].get<int>(), json["with_sound"].get<int>() / 2);
+  const CliResult text = RunDiffloc({"localize", "--mesh", sim + "/localizer_mesh.ply",
+                                     "--observations", sim + "/observations.json", "--poses",
+                                     sim + "/poses.txt", "--out", (dir / "e.csv").string()});
+  EXPECT_NE(text.out.find("source at ("), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("windows with sound), spread"), std::string::npos) << text.out;
+}
+
+}  // namespace
+}  // namespace diffloc
