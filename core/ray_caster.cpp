@@ -202,8 +202,8 @@ std::optional<Hit> FromEmbree(const RTCRayHit& rh, const Ray& ray, double dir_no
   Hit hit;
   hit.triangle = static_cast<int>(rh.hit.primID);
   const Vec3 d = ray.direction / dir_norm;
-  hit.distance = PlaneDistance(ray.origin, d, scene.triangles[hit.triangle], scene.vertices,
-                               rh.ray.tfar);
+  hit.distance =
+      PlaneDistance(ray.origin, d, scene.triangles[hit.triangle], scene.vertices, rh.ray.tfar);
   if (twin[hit.triangle] >= 0 && normals[hit.triangle].dot(d) > 0)
     hit.triangle = twin[hit.triangle];
   hit.point = ray.origin + d * hit.distance;

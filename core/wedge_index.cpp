@@ -13,8 +13,7 @@ WedgeIndex::WedgeIndex(const std::vector<Wedge>& wedges, double cell_m)
   // Cells grow where `cell_m` would make more than kMaxCells of them (a huge or mis-scaled
   // mesh): the answers are the same, only the grid is coarser.
   const double cells_at_cell_m = (size / cell_).array().ceil().max(1.0).prod();
-  if (!(cells_at_cell_m <= kMaxCells))
-    cell_ *= std::cbrt(cells_at_cell_m / kMaxCells) * (1 + 1e-9);
+  if (!(cells_at_cell_m <= kMaxCells)) cell_ *= std::cbrt(cells_at_cell_m / kMaxCells) * (1 + 1e-9);
   if (!std::isfinite(cell_) || cell_ <= 0) cell_ = 1.0;
   for (int k = 0; k < 3; ++k)
     dims_[k] = std::max(1, static_cast<int>(std::ceil(size[k] / cell_)) + 1);

@@ -2,11 +2,13 @@
 // the signal-level front end on a robot's own recording (DESIGN §6.4, §6.5) — SRP-PHAT hops as
 // ODAS reports them and, with --onset, each onset's arrivals with their delays — written as ODAS
 // SSL JSON for `diffloc localize`.
+#include <cmath>
 #include <cstdio>
 #include <memory>
 
 #include "bench/cli/array_spec.h"
 #include "bench/cli/command.h"
+#include "bench/eval/statistics.h"
 #include "core/atomic_file.h"
 #include "scenarios/scenario.h"
 #include "sim/array_recording.h"
@@ -34,6 +36,16 @@ int RunDoa(const DoaArgs& args, CommandIo io) {
   if (args.onset) {
     OnsetOptions options;
     options.enabled = true;
+    // The short frame must hold twice the array's largest inter-microphone delay: a larger
+    // array gets longer frames (in steps of 16 samples) instead of an error it cannot fix.
+    const double largest_delay = array.Aperture() / srp_options.speed_of_sound * rec.sample_rate_hz;
+    const int needed = 16 * static_cast<int>(std::ceil(2 * largest_delay / 16));
+    if (needed > options.frame) {
+      io.err << "doa: onset frames of " << needed << " samples (default " << options.frame
+             << "): twice the array's largest delay, " << FormatNumber(largest_delay, "%.1f")
+             << " samples\n";
+      options.frame = needed;
+    }
     OnsetFrontEnd front_end(array, rec.sample_rate_hz, options, srp_options);
     const std::vector<Onset> found = front_end.Process(rec.channels);
     onsets = found.size();
@@ -63,9 +75,17 @@ void RegisterDoaCommand(CLI::App& app, CommandIo io, CommandAction* action) {
       "doa", "Directions of arrival (ODAS SSL JSON) from a multichannel recording");
   sub->add_option("--audio", args->audio, "The array's recording (WAV, one channel per mic)")
       ->required();
-  sub->add_option("--array", args->array, "cube or cube:SIDE (metres)");
+  sub->add_option("--array", args->array,
+                  "cube (side 0.3 m) or cube:SIDE (metres): 8 microphones at the corners, "
+                  "channel i at (x, y, z) = (±SIDE/2) by bit 0, 1, 2 of i (- when 0), i.e. "
+                  "channel 0 at (-,-,-), 1 (+,-,-), 2 (-,+,-), 3 (+,+,-), 4 (-,-,+) … 7 (+,+,+), "
+                  "in the array frame of the poses");
   sub->add_option("--mics", args->mics, "YAML: microphones: [[x, y, z], ...] in channel order");
-  sub->add_flag("--onset", args->onset, "Add each onset's arrivals with delay_ms (DESIGN 6.5)");
+  sub->add_flag("--onset", args->onset,
+                "Add each onset's arrivals with delay_ms: the first milliseconds after a clap or a "
+                "syllable hold the sound round an obstacle's edge before the reflections bury it. "
+                "Out of line of sight the localizer needs them: plain hops give one direction per "
+                "window and no range");
   sub->add_option("--temperature-c", args->temperature_c,
                   "Air temperature (°C), for the speed of sound")
       ->capture_default_str()

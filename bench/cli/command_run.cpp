@@ -41,20 +41,22 @@ int RunScenario(const RunArgs& args, CommandIo io) {
   Progress progress(io.err, "diffloc run", StderrIsTerminal());
   ParallelFor(
       args.seeds, args.jobs,
-      [&](std::size_t k) { results[k] = RunSeed(prepared, s.seed + k, methods, false, args.cutoff_m); },
+      [&](std::size_t k) {
+        results[k] = RunSeed(prepared, s.seed + k, methods, false, args.cutoff_m);
+      },
       [&](std::size_t done, std::size_t total) { progress.Update(done, total); });
   progress.Finish();
 
   // The summary: one line per seed, then the median and interquartile range.
   io.out << s.name << " (" << FrontEndName(s.frontend) << " front end, " << s.duration_s
-         << " s), preset " << args.preset << ", " << args.seeds << " seed(s); cut-off error c = "
-         << FormatNumber(args.cutoff_m) << " m\n";
+         << " s), preset " << args.preset << ", " << args.seeds
+         << " seed(s); cut-off error c = " << FormatNumber(args.cutoff_m) << " m\n";
   io.out << "  seed";
   for (const Method& m : methods)
     io.out << "  " << m.name << " (N_d=" << m.options.tracer.N_d << "): cut-off / error / est.";
   io.out << "\n";
-  std::vector<std::vector<double>> cutoff(methods.size()), l2(methods.size()),
-      nlos(methods.size()), est(methods.size());
+  std::vector<std::vector<double>> cutoff(methods.size()), l2(methods.size()), nlos(methods.size()),
+      est(methods.size());
   for (const ExperimentResult& r : results) {
     io.out << "  " << FormatField(static_cast<double>(r.seed), "%4.0f");
     for (std::size_t m = 0; m < r.runs.size(); ++m) {
@@ -73,10 +75,9 @@ int RunScenario(const RunArgs& args, CommandIo io) {
   for (std::size_t m = 0; m < methods.size(); ++m)
     io.out << methods[m].name << ": cut-off error " << FormatSpread(SpreadOf(cutoff[m]))
            << " m (median [IQR] over seeds); mean error " << FormatSpread(SpreadOf(l2[m]))
-           << " m over the windows with an estimate (seeds with one: " << SpreadOf(l2[m]).n
-           << "/" << args.seeds << "), NLOS " << FormatSpread(SpreadOf(nlos[m]))
-           << " m; estimated " << FormatNumber(100 * SpreadOf(est[m]).median, "%.0f %%")
-           << " of active windows\n";
+           << " m over the windows with an estimate (seeds with one: " << SpreadOf(l2[m]).n << "/"
+           << args.seeds << "), NLOS " << FormatSpread(SpreadOf(nlos[m])) << " m; estimated "
+           << FormatNumber(100 * SpreadOf(est[m]).median, "%.0f %%") << " of active windows\n";
   if (methods.size() == 2 && SpreadOf(l2[0]).n > 0 && SpreadOf(l2[1]).n > 0)
     io.out << "improvement e_RA / e_DA - 1 (medians of the mean error): "
            << FormatNumber(100 * (SpreadOf(l2[0]).median / SpreadOf(l2[1]).median - 1), "%.0f %%")

@@ -16,8 +16,7 @@ bool IsStatic(const Trajectory& poses) {
 }
 
 std::string Xyz(const Vec3& p) {
-  return "(" + FormatNumber(p.x()) + ", " + FormatNumber(p.y()) + ", " + FormatNumber(p.z()) +
-         ")";
+  return "(" + FormatNumber(p.x()) + ", " + FormatNumber(p.y()) + ", " + FormatNumber(p.z()) + ")";
 }
 
 }  // namespace
@@ -84,9 +83,8 @@ LocalizeAnswer SummarizeLocalization(const std::vector<WindowEstimate>& estimate
 
 std::string AnswerText(const LocalizeAnswer& a) {
   if (a.estimated == 0) return "no estimate: " + a.hint + "\n";
-  const std::string share =
-      FormatNumber(a.heard ? 100.0 * a.estimated / a.heard : 0.0, "%.0f") + " % of the " +
-      std::to_string(a.heard) + " windows with sound";
+  const std::string share = FormatNumber(a.heard ? 100.0 * a.estimated / a.heard : 0.0, "%.0f") +
+                            " % of the " + std::to_string(a.heard) + " windows with sound";
   if (a.static_array)
     return "source at " + Xyz(a.position) + " m: the median of " + std::to_string(a.estimated) +
            " estimates (" + share + "), spread " + FormatNumber(a.spread_m) +

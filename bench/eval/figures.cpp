@@ -231,9 +231,7 @@ Image SuiteFigure(const FigureRequest& r) {
   const auto file = r.results / "paper_suite.csv";
   const auto rows = ReadCsv(file);
   PlotSpec spec;
-  spec.title =
-      "Suite: cut-off error (bars, median over seeds with IQR) and share of windows with an "
-      "estimate (dots); rings: An et al.'s mean error";
+  spec.title = "Suite: cut-off error (bars: median, IQR) and windows with an estimate (dots)";
   spec.y_label = "cut-off error (m)";
   spec.y2_label = "windows with an estimate (%)";
   spec.y2_range = std::pair{0.0, 100.0};
@@ -245,7 +243,12 @@ Image SuiteFigure(const FigureRequest& r) {
   const std::pair<const char*, const char*> methods[] = {
       {"paper", "RA-SSL"}, {"paper", "DA-SSL"}, {"diffloc", "RA-SSL"}, {"diffloc", "DA-SSL"}};
   const double width = 0.2;
-  Series paper_ra{"An et al. RA-SSL / DA-SSL (mean error)", {}, {}, {}, {}, palette::kBlack,
+  Series paper_ra{"An et al. RA-SSL / DA-SSL (mean error)",
+                  {},
+                  {},
+                  {},
+                  {},
+                  palette::kBlack,
                   SeriesStyle::kMarkers};
   paper_ra.hollow = true;
   paper_ra.marker_px = 8;

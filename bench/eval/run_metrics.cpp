@@ -57,13 +57,14 @@ std::string FormatField(double v, const char* format) {
 }
 
 RunMetrics MetricsOf(const MethodRun& run) {
-  return {run.method,         run.N_d,           run.score,   run.mean_direct,
-          run.mean_reflection, run.mean_diffraction, run.rays_cut};
+  return {run.method,           run.N_d,     run.score, run.mean_direct, run.mean_reflection,
+          run.mean_diffraction, run.rays_cut};
 }
 
 std::string MetricsCsvHeader() {
   std::string header;
-  for (const MetricColumn& c : Columns()) header += (header.empty() ? "" : ",") + std::string(c.name);
+  for (const MetricColumn& c : Columns())
+    header += (header.empty() ? "" : ",") + std::string(c.name);
   return header;
 }
 

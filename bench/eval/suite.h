@@ -55,10 +55,11 @@ std::vector<std::string> SuiteScenarioNames();
 // Runs every (scenario, seed) on `jobs` threads. Throws InputError for a bad scenario.
 SuiteResults RunSuite(const SuiteOptions& options, std::ostream& progress_out);
 
-// Writes (suite_tables.cpp) paper_suite.{md,csv,json}, paper_suite_seeds.csv, paper_suite_onsets_seeds.csv (its
-// header alone when no onset scenario ran), paper_table.md, nd_sweep.{md,csv}, nd_sweep_seeds.csv
-// and nd_sweep_timing.csv into `dir`, each atomically; returns the Markdown of paper_suite.md.
-// Everything but the *_timing file is identical between runs.
+// Writes (suite_tables.cpp) paper_suite.{md,csv,json}, paper_suite_seeds.csv,
+// paper_suite_onsets_seeds.csv (its header alone when no onset scenario ran), paper_table.md,
+// nd_sweep.{md,csv}, nd_sweep_seeds.csv and nd_sweep_timing.csv into `dir`, each atomically;
+// returns the Markdown of paper_suite.md. Everything but the *_timing file is identical between
+// runs.
 std::string WriteSuite(const SuiteResults& results, const SuiteOptions& options,
                        const std::filesystem::path& dir);
 

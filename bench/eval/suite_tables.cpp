@@ -123,7 +123,8 @@ std::string CutoffTable(const SuiteView& view) {
      << "|---|---|---|---|---|---|---|\n";
   for (const Scenario& s : view.scenarios()) {
     md << "| " << s.name << " | " << FrontEndName(s.frontend);
-    MethodCells(md, view, s.name, [&](const Group& g) { return SpreadCell(g.Of(Cutoff), view.seeds); });
+    MethodCells(md, view, s.name,
+                [&](const Group& g) { return SpreadCell(g.Of(Cutoff), view.seeds); });
     md << " | " << Improvement(view, s.name, "paper", Cutoff) << " / "
        << Improvement(view, s.name, "diffloc", Cutoff) << " |\n";
   }
@@ -146,8 +147,7 @@ std::string VerdictTable(const SuiteView& view) {
   };
   for (const Scenario& s : view.scenarios()) {
     md << "| " << s.name
-       << pair(view.Find(s.name, "diffloc", true), view.Find(s.name, "diffloc", false), "DA",
-               "RA")
+       << pair(view.Find(s.name, "diffloc", true), view.Find(s.name, "diffloc", false), "DA", "RA")
        << pair(view.Find(s.name, "diffloc", true), view.Find(s.name, "paper", true), "diffloc",
                "paper")
        << pair(view.Find(s.name, "diffloc", false), view.Find(s.name, "paper", false), "diffloc",
@@ -238,13 +238,12 @@ std::string ArrivalsTable(const SuiteView& view) {
     const auto it = results.arrivals.find(s.name);
     if (it == results.arrivals.end()) continue;
     for (const auto& [e, a] : {std::pair{threshold, it->second.first}, {0.0, it->second.second}})
-      md << "| " << s.name << " | " << FrontEndName(s.frontend) << " | " << FormatNumber(e)
-         << " | " << a.claps << " | " << pct(a.first_edge, a.claps) << " / "
-         << pct(a.first_surface, a.claps) << " / " << pct(a.first_unexplained, a.claps) << " | "
-         << pct(a.any_edge, a.claps) << " | " << pct(a.edge, a.directions) << " / "
-         << pct(a.surface, a.directions) << " / " << pct(a.unexplained, a.directions) << " | "
-         << FormatNumber(a.burst_energy_median) << " | " << FormatNumber(a.silent_energy_p99)
-         << " |\n";
+      md << "| " << s.name << " | " << FrontEndName(s.frontend) << " | " << FormatNumber(e) << " | "
+         << a.claps << " | " << pct(a.first_edge, a.claps) << " / " << pct(a.first_surface, a.claps)
+         << " / " << pct(a.first_unexplained, a.claps) << " | " << pct(a.any_edge, a.claps) << " | "
+         << pct(a.edge, a.directions) << " / " << pct(a.surface, a.directions) << " / "
+         << pct(a.unexplained, a.directions) << " | " << FormatNumber(a.burst_energy_median)
+         << " | " << FormatNumber(a.silent_energy_p99) << " |\n";
   }
   return md.str();
 }
@@ -282,8 +281,7 @@ std::string OnsetTable(const SuiteView& view) {
           })
        << " | " << over_seeds([](const OnsetClasses& c) { return c.arrivals_mean; }, "%.1f")
        << " | " << over_seeds([](const OnsetClasses& c) { return c.distinct_paths_mean; }, "%.1f")
-       << " | "
-       << over_seeds([](const OnsetClasses& c) { return c.delay_error_median_ms; }, "%.2f")
+       << " | " << over_seeds([](const OnsetClasses& c) { return c.delay_error_median_ms; }, "%.2f")
        << " |\n";
   }
   return md.str();
@@ -332,11 +330,10 @@ std::pair<std::string, std::string> Aggregates(const SuiteView& view) {
         const Spread cut = g->Of(Cutoff), l2 = g->Of(L2), nlos = g->Of(L2Nlos);
         csv << s.name << ',' << FrontEndName(s.frontend) << ',' << preset << ',' << method << ','
             << nd << ',' << g->rows.size() << ',' << l2.n << f(view.cutoff_m, "%.2f")
-            << f(cut.median) << f(cut.q25) << f(cut.q75) << f(l2.median) << f(l2.q25)
-            << f(l2.q75) << f(nlos.median) << f(nlos.q25) << f(nlos.q75)
-            << f(g->Of(Fraction).median) << f(g->Of(Direct).median, "%.2f")
-            << f(g->Of(Reflection).median, "%.2f") << f(g->Of(Diffraction).median, "%.2f")
-            << "\n";
+            << f(cut.median) << f(cut.q25) << f(cut.q75) << f(l2.median) << f(l2.q25) << f(l2.q75)
+            << f(nlos.median) << f(nlos.q25) << f(nlos.q75) << f(g->Of(Fraction).median)
+            << f(g->Of(Direct).median, "%.2f") << f(g->Of(Reflection).median, "%.2f")
+            << f(g->Of(Diffraction).median, "%.2f") << "\n";
         json.push_back({{"scenario", s.name},
                         {"frontend", FrontEndName(s.frontend)},
                         {"preset", preset},
@@ -457,9 +454,8 @@ NdSweepFiles NdSweep(const SuiteView& view, const SuiteOptions& options,
         if (!g) continue;
         const Spread cut = g->Of(Cutoff), l2 = g->Of(L2);
         csv << s << ',' << preset << ',' << nd << ',' << g->rows.size() << ',' << l2.n
-            << f(cut.median) << f(cut.q25) << f(cut.q75) << f(l2.median) << f(l2.q25)
-            << f(l2.q75) << f(g->Of(Fraction).median) << f(g->Of(Diffraction).median, "%.2f")
-            << "\n";
+            << f(cut.median) << f(cut.q25) << f(cut.q75) << f(l2.median) << f(l2.q25) << f(l2.q75)
+            << f(g->Of(Fraction).median) << f(g->Of(Diffraction).median, "%.2f") << "\n";
         timing << s << ',' << preset << ',' << nd << f(g->Of(TraceMs).median)
                << f(g->Of(FilterMs).median) << "\n";
       }

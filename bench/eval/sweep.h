@@ -31,8 +31,8 @@ struct SweepSpec {
   std::vector<std::string> scenarios;  // built-in names or YAML files
   std::vector<SweepParam> params;
   int seeds = 10;
-  std::string preset = "diffloc";  // the base of every cell's localizer options
-  int N_d = 5;                     // DA-SSL's N_d when N_d is not swept (RA-SSL is N_d = 0)
+  std::string preset = "diffloc";     // the base of every cell's localizer options
+  int N_d = 5;                        // DA-SSL's N_d when N_d is not swept (RA-SSL is N_d = 0)
   double cutoff_m = kDefaultCutoffM;  // the cut-off error's c (DESIGN §8)
 
   std::string ToJson() const;  // sweep.json: what the folder holds

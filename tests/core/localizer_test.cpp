@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/error.h"
 #include "core/localizer_preset.h"
 #include "scenarios/room_builder.h"
@@ -96,26 +98,31 @@ TEST(Localizer, ProductLikelihoodToleratesASpuriousArrival) {
 // One bearing, again and again, from a static array has no range: the cloud is a line along it.
 // `det` (the paper) calls that line converged because det Σ → 0 for it; `axis` does not. This
 // asserts the paper's flaw, so that nobody "fixes" axis back to det.
-TEST(Localizer, OneRepeatedBearingIsNoEstimateUnderAxisButIsUnderDet) {
+// One bearing has no range: under `axis` its cloud stays stretched along the ray (and its
+// reflection), √λ_max above 0.5 m in every window, so DESIGN's first σ_axis of 0.5 m reports
+// nothing; the default σ_axis of 1.0 m (half the cut-off error's c) reports such a cloud, with
+// its axis_m for the user to see. The paper's det test reports the line as a position.
+TEST(Localizer, OneRepeatedBearingStaysAStretchedCloud) {
   const Mesh mesh = BuildRoomMesh(PaperRoom());
   const Vec3 R(3.5, 1.4, 0.6);
   const std::vector<WorldDirection> one{{Vec3(0.1, 1, 0.5).normalized(), 1.0}};
   for (const Preset preset : {Preset::kDiffloc, Preset::kPaper}) {
     LocalizerOptions options = PresetOptions(preset);
     options.tracer.N_d = 0;
+    if (preset == Preset::kDiffloc) options.filter.sigma_axis = 0.5;
     Localizer localizer(mesh, options);
     int converged = 0;
-    double axis = 0;
+    double min_axis = INFINITY;
     for (int window = 1; window <= 40; ++window) {
       const WindowEstimate e = localizer.Step(0.2 * window, R, one);
       if (window > 10) {
         converged += e.converged;
-        axis = std::max(axis, e.axis_m);
+        min_axis = std::min(min_axis, e.axis_m);
       }
     }
     if (preset == Preset::kDiffloc) {
       EXPECT_EQ(converged, 0);
-      EXPECT_GT(axis, 0.5);  // the line is long
+      EXPECT_GT(min_axis, 0.5);  // the line is long in every window
     } else {
       EXPECT_GE(converged, 25);  // det Σ is small for the line: reported as a position
     }

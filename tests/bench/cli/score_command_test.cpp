@@ -17,8 +17,7 @@ namespace {
 using testing::CliResult;
 using testing::RunDiffloc;
 
-const char* const kTruth =
-    "t,x,y,z,active,los\n0.1,1,1,1,1,0\n0.3,1,1,1,1,0\n0.5,1,1,1,0,0\n";
+const char* const kTruth = "t,x,y,z,active,los\n0.1,1,1,1,1,0\n0.3,1,1,1,1,0\n0.5,1,1,1,0,0\n";
 
 TEST(ScoreCommand, SaysNoEstimateInsteadOfNan) {
   testing::TempDir dir;
@@ -43,8 +42,8 @@ TEST(ScoreCommand, ABadCutoffIsAnInputError) {
   testing::TempDir dir;
   testing::WriteText(dir / "truth.csv", kTruth);
   for (const char* bad : {"0", "-2", "nan"}) {
-    const CliResult r = RunDiffloc({"score", "--estimates", (dir / "truth.csv").string(),
-                                    "--truth", (dir / "truth.csv").string(), "--cutoff-m", bad});
+    const CliResult r = RunDiffloc({"score", "--estimates", (dir / "truth.csv").string(), "--truth",
+                                    (dir / "truth.csv").string(), "--cutoff-m", bad});
     EXPECT_EQ(r.code, 2) << bad << ": " << r.out;
     EXPECT_NE(r.err.find("--cutoff-m"), std::string::npos) << r.err;
   }
@@ -88,8 +87,8 @@ double HandCutoff(const std::filesystem::path& estimates, const std::filesystem:
 
 TEST(ScoreCommand, RunsCutoffColumnEqualsAHandComputationFromItsFiles) {
   testing::TempDir dir;
-  const CliResult r = RunDiffloc({"run", "static-clap-nlos", "--seeds", "1", "--jobs", "1",
-                                  "--out", dir.path().string()});
+  const CliResult r = RunDiffloc(
+      {"run", "static-clap-nlos", "--seeds", "1", "--jobs", "1", "--out", dir.path().string()});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("cut-off error"), std::string::npos) << r.out;
   const CsvTable summary = ReadCsvFile(dir / "summary.csv");
@@ -97,8 +96,9 @@ TEST(ScoreCommand, RunsCutoffColumnEqualsAHandComputationFromItsFiles) {
   for (const auto& row : summary.rows) {
     const std::string seed = row[summary.Column("seed")];
     const std::filesystem::path seed_dir = dir / ("seed-" + seed);
-    const double hand = HandCutoff(seed_dir / ("estimates-" + row[summary.Column("method")] + ".csv"),
-                                   seed_dir / "truth.csv", 2.0);
+    const double hand =
+        HandCutoff(seed_dir / ("estimates-" + row[summary.Column("method")] + ".csv"),
+                   seed_dir / "truth.csv", 2.0);
     const double column = std::stod(row[summary.Column("cutoff_error_m")]);
     EXPECT_NEAR(column, hand, 1e-4) << row[summary.Column("method")];  // the column has 4 digits
     EXPECT_GT(column, 0.0);
