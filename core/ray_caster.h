@@ -36,7 +36,7 @@ struct Hit {
 // The SIMD instruction set Embree is pinned to. Embree chooses its SIMD width at run time, and
 // its BVH and traversal differ with it: the same rays hit in other last digits on SSE4.2, AVX2
 // and AVX-512 machines, and the particle filter carries such digits into other results. Every
-// x86-64 CPU since 2008 has SSE4.2, and tracing is no slower with it (docs/reproducibility.md).
+// x86-64 CPU since 2008 has SSE4.2; it costs a little tracing speed (docs/reproducibility.md).
 inline constexpr const char* kEmbreeIsa = "sse4.2";
 
 // The device configuration: "isa=" + kEmbreeIsa, or the environment's DIFFLOC_EMBREE_ISA (one of
