@@ -3,6 +3,7 @@ include(GoogleTest)
 add_executable(diffloc_tests
   bench/cli/array_spec_test.cpp
   bench/cli/cli_test.cpp
+  bench/cli/doa_command_test.cpp
   bench/cli/localize_command_test.cpp
   bench/cli/mesh_source_test.cpp
   bench/cli/score_command_test.cpp

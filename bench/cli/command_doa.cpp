@@ -36,15 +36,16 @@ int RunDoa(const DoaArgs& args, CommandIo io) {
   if (args.onset) {
     OnsetOptions options;
     options.enabled = true;
-    // The short frame must hold twice the array's largest inter-microphone delay: a larger
-    // array gets longer frames (in steps of 16 samples) instead of an error it cannot fix.
+    // The short frame must hold twice the array's largest inter-microphone delay and be a power
+    // of two: a larger array gets the next power of two instead of an error it cannot fix.
     const double largest_delay = array.Aperture() / srp_options.speed_of_sound * rec.sample_rate_hz;
-    const int needed = 16 * static_cast<int>(std::ceil(2 * largest_delay / 16));
-    if (needed > options.frame) {
-      io.err << "doa: onset frames of " << needed << " samples (default " << options.frame
-             << "): twice the array's largest delay, " << FormatNumber(largest_delay, "%.1f")
-             << " samples\n";
-      options.frame = needed;
+    int frame = options.frame;
+    while (frame < 2 * largest_delay && frame < (1 << 20)) frame *= 2;
+    if (frame != options.frame) {
+      io.err << "doa: onset frames of " << frame << " samples (default " << options.frame
+             << "): at least twice the array's largest delay, "
+             << FormatNumber(largest_delay, "%.1f") << " samples\n";
+      options.frame = frame;
     }
     OnsetFrontEnd front_end(array, rec.sample_rate_hz, options, srp_options);
     const std::vector<Onset> found = front_end.Process(rec.channels);

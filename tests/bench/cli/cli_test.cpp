@@ -338,21 +338,8 @@ TEST(Cli, HelpExitsZero) {
 TEST(Cli, DoaOnARecordingFindsTheClapsDirection) {
   const MicArray array = MicArray::Cube(0.3);
   const Vec3 from = Vec3(0.5, 0.8, 0.3).normalized();
-  const int fs = 48000, n = 2 * fs;
-  Channels channels(array.size(), std::vector<double>(n, 0.0));
-  std::mt19937_64 rng(3);
-  std::normal_distribution<double> g(0.0, 1.0);
-  for (double t0 : {0.4, 1.2}) {
-    std::vector<double> clap(960);  // 20 ms, smoothed white noise (no energy near 24 kHz)
-    double prev = 0;
-    for (double& v : clap) prev = v = 0.5 * (prev + g(rng));
-    for (int m = 0; m < array.size(); ++m) {
-      const long long start = std::lround(t0 * fs - array.positions[m].dot(from) / 343.0 * fs);
-      for (std::size_t i = 0; i < clap.size(); ++i) channels[m][start + i] += 0.3 * clap[i];
-    }
-  }
-  for (auto& c : channels)
-    for (double& v : c) v += 1e-3 * g(rng);
+  const int fs = 48000;
+  const Channels channels = testing::TwoClapRecording(array, from, fs);
   const testing::TempDir dir;
   WriteMultichannelWav(dir / "rec.wav", channels, fs);
   const CliResult r = RunDiffloc({"doa", "--audio", (dir / "rec.wav").string(), "--array", "cube",
