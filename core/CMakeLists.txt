@@ -18,6 +18,10 @@ add_library(diffloc_core STATIC
   ray_caster.cpp
   wedge.cpp
   wedge_json.cpp
+  materials.cpp
+  planar_polygons.cpp
+  propagation_paths.cpp
+  utd.cpp
 )
 add_library(diffloc::core ALIAS diffloc_core)
 target_include_directories(diffloc_core PUBLIC ${PROJECT_SOURCE_DIR})

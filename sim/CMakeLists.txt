@@ -11,9 +11,6 @@ add_library(diffloc_sim STATIC
   onset_front_end.cpp
   beam_arrival_timer.cpp
   wav_writer.cpp
-  materials.cpp
-  planar_polygons.cpp
-  propagation_paths.cpp
   front_end_common.cpp
   geometric_front_end.cpp
   odas_writer.cpp
@@ -22,7 +19,6 @@ add_library(diffloc_sim STATIC
   track.cpp
   wav_source.cpp
   array_recording.cpp
-  utd.cpp
 )
 add_library(diffloc::sim ALIAS diffloc_sim)
 target_link_libraries(diffloc_sim PUBLIC diffloc::core PRIVATE PkgConfig::SNDFILE PkgConfig::FFTW3 diffloc::warnings)

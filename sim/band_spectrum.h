@@ -1,7 +1,7 @@
 // diffloc: from 8 octave-band values to a continuous spectrum, and back (DESIGN §6.4).
 #pragma once
 
-#include "sim/bands.h"
+#include "core/bands.h"
 
 namespace diffloc {
 

@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "core/odas_reader.h"
-#include "sim/bands.h"
+#include "core/bands.h"
 #include "sim/front_end_common.h"
-#include "sim/propagation_paths.h"
+#include "core/propagation_paths.h"
 #include "sim/source_signal.h"
 
 namespace diffloc {

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "sim/mic_array.h"
-#include "sim/propagation_paths.h"
+#include "core/propagation_paths.h"
 #include "sim/room_acoustics.h"
 
 namespace diffloc {

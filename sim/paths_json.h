@@ -4,7 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
-#include "sim/propagation_paths.h"
+#include "core/propagation_paths.h"
 
 namespace diffloc {
 

@@ -4,7 +4,7 @@
 #include <limits>
 
 #include "core/error.h"
-#include "sim/materials.h"
+#include "core/materials.h"
 
 namespace diffloc {
 

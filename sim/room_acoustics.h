@@ -3,7 +3,7 @@
 #pragma once
 
 #include "core/mesh.h"
-#include "sim/bands.h"
+#include "core/bands.h"
 
 namespace diffloc {
 

@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "sim/bands.h"
+#include "core/bands.h"
 
 namespace diffloc {
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "sim/array_signal.h"
-#include "sim/bands.h"
+#include "core/bands.h"
 #include "sim/fft.h"
 #include "sim/mic_array.h"
 #include "sim/odas_writer.h"

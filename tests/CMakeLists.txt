@@ -37,6 +37,11 @@ add_executable(diffloc_tests
   core/wedge_index_test.cpp
   core/wedge_json_test.cpp
   core/wedge_test.cpp
+  core/bands_test.cpp
+  core/materials_test.cpp
+  core/planar_polygons_test.cpp
+  core/propagation_paths_test.cpp
+  core/utd_test.cpp
   integration/accuracy_gate_test.cpp
   integration/shared_data_test.cpp
   integration/user_mesh_test.cpp
@@ -55,26 +60,21 @@ add_executable(diffloc_tests
   sim/array_recording_test.cpp
   sim/array_signal_test.cpp
   sim/band_spectrum_test.cpp
-  sim/bands_test.cpp
   sim/fft_test.cpp
   sim/front_end_common_test.cpp
   sim/geometric_front_end_test.cpp
   sim/impulse_response_test.cpp
-  sim/materials_test.cpp
   sim/mic_array_test.cpp
   sim/odas_writer_test.cpp
   sim/onset_front_end_test.cpp
   sim/beam_arrival_timer_test.cpp
   sim/paths_json_test.cpp
-  sim/planar_polygons_test.cpp
-  sim/propagation_paths_test.cpp
   sim/room_acoustics_test.cpp
   sim/source_signal_test.cpp
   sim/source_waveform_test.cpp
   sim/sphere_grid_test.cpp
   sim/srp_phat_test.cpp
   sim/track_test.cpp
-  sim/utd_test.cpp
   sim/wav_source_test.cpp
   sim/wav_writer_test.cpp
 )

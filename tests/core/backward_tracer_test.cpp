@@ -6,7 +6,7 @@
 #include <numbers>
 
 #include "scenarios/room_builder.h"
-#include "sim/propagation_paths.h"
+#include "core/propagation_paths.h"
 
 namespace diffloc {
 namespace {

@@ -9,7 +9,7 @@
 #include "core/error.h"
 #include "core/localizer_preset.h"
 #include "scenarios/room_builder.h"
-#include "sim/propagation_paths.h"
+#include "core/propagation_paths.h"
 
 namespace diffloc {
 namespace {

@@ -11,7 +11,7 @@
 #include "core/free_space.h"
 #include "core/localizer.h"
 #include "scenarios/room_builder.h"
-#include "sim/propagation_paths.h"
+#include "core/propagation_paths.h"
 
 namespace diffloc {
 namespace {

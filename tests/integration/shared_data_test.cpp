@@ -6,7 +6,7 @@
 #include "core/mesh_loader.h"
 #include "core/ray_caster.h"
 #include "core/wedge.h"
-#include "sim/propagation_paths.h"
+#include "core/propagation_paths.h"
 #include "tests/test_util.h"
 
 namespace diffloc {

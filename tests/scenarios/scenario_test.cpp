@@ -8,7 +8,7 @@
 
 #include "core/error.h"
 #include "scenarios/simulation.h"
-#include "sim/propagation_paths.h"
+#include "core/propagation_paths.h"
 #include "tests/test_util.h"
 
 namespace diffloc {

@@ -12,7 +12,7 @@
 #include "scenarios/room_builder.h"
 #include "sim/fft.h"
 #include "sim/mic_array.h"
-#include "sim/propagation_paths.h"
+#include "core/propagation_paths.h"
 #include "sim/room_acoustics.h"
 #include "tests/sim/signal_test_util.h"
 

@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "scenarios/room_builder.h"
-#include "sim/propagation_paths.h"
+#include "core/propagation_paths.h"
 
 namespace diffloc {
 namespace {

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "scenarios/room_builder.h"
-#include "sim/materials.h"
+#include "core/materials.h"
 
 namespace diffloc {
 namespace {

@@ -13,10 +13,10 @@
 #include "core/mesh.h"
 #include "sim/array_signal.h"
 #include "sim/band_spectrum.h"
-#include "sim/bands.h"
+#include "core/bands.h"
 #include "sim/fft.h"
 #include "sim/mic_array.h"
-#include "sim/propagation_paths.h"
+#include "core/propagation_paths.h"
 
 namespace diffloc::testing {
 

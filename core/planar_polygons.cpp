@@ -1,4 +1,4 @@
-#include "sim/planar_polygons.h"
+#include "core/planar_polygons.h"
 
 #include <cmath>
 #include <map>

@@ -1,6 +1,6 @@
 // Surface materials (sim/materials.cpp, DESIGN §6.2): the table, the reflection factor √(1 − α),
 // lookup ignoring case, and the fallback for names the table does not know.
-#include "sim/materials.h"
+#include "core/materials.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "sim/utd.h"
+#include "core/utd.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,11 +1,11 @@
-#include "sim/propagation_paths.h"
+#include "core/propagation_paths.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
 #include "core/error.h"
-#include "sim/utd.h"
+#include "core/utd.h"
 
 namespace diffloc {
 

@@ -1,4 +1,4 @@
-#include "sim/materials.h"
+#include "core/materials.h"
 
 #include <algorithm>
 #include <cctype>

@@ -1,6 +1,6 @@
 // The reflectors of the image-source method (sim/planar_polygons.cpp, DESIGN §6.1): a shoebox is
 // six polygons whose planes face into the air, and containment is judged in the plane.
-#include "sim/planar_polygons.h"
+#include "core/planar_polygons.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "sim/propagation_paths.h"
+#include "core/propagation_paths.h"
 
 #include <gtest/gtest.h>
 

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/bands.h"
+#include "core/bands.h"
 
 namespace diffloc {
 

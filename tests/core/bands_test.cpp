@@ -1,5 +1,5 @@
 // The simulator's octave bands and the speed of sound (sim/bands.h, DESIGN §3).
-#include "sim/bands.h"
+#include "core/bands.h"
 
 #include <gtest/gtest.h>
 

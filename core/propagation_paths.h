@@ -10,9 +10,9 @@
 #include "core/mesh.h"
 #include "core/ray_caster.h"
 #include "core/wedge.h"
-#include "sim/bands.h"
-#include "sim/materials.h"
-#include "sim/planar_polygons.h"
+#include "core/bands.h"
+#include "core/materials.h"
+#include "core/planar_polygons.h"
 
 namespace diffloc {
 

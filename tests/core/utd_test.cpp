@@ -1,4 +1,4 @@
-#include "sim/utd.h"
+#include "core/utd.h"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <numbers>
 
 #include "core/mesh.h"
-#include "sim/bands.h"
+#include "core/bands.h"
 
 namespace diffloc {
 namespace {
