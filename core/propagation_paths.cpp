@@ -18,6 +18,10 @@ bool PathOptions::IsValid(std::string* error) const {
     return fail("speed of sound must be positive");
   if (!std::isfinite(edge_offset_m) || !(edge_offset_m > 0))
     return fail("edge offset must be positive");
+  if (!std::isfinite(surface_tolerance_m) || surface_tolerance_m < 0 || surface_tolerance_m > 0.5)
+    return fail("surface tolerance must be in [0, 0.5] m");
+  if (!std::isfinite(fit_angle_deg) || !(fit_angle_deg > 0) || fit_angle_deg > 45)
+    return fail("fit angle must be in (0, 45] degrees");
   return wedges.IsValid(error);
 }
 
@@ -61,6 +65,16 @@ double AirAzimuth(const Wedge& w, const Vec3& p) {
              : phi;
 }
 
+// Whether p lies in the air around wedge w, or within `slack_m` of it (grazing along a face
+// counts as in the air: a leg across a face shared by two wedges).
+bool InWedgeAir(const Wedge& w, const Vec3& p, double slack_m) {
+  const double r = (p - w.ClosestPoint(p)).norm();
+  if (r <= slack_m) return true;
+  const double slack = 1e-9 + (slack_m > 0 ? std::asin(std::min(1.0, slack_m / r)) : 0.0);
+  const double phi = w.Azimuth(p);
+  return phi <= w.n * std::numbers::pi + slack || phi >= 2 * std::numbers::pi - slack;
+}
+
 std::string KindName(const std::vector<bool>& is_diffraction) {
   if (is_diffraction.empty()) return "direct";
   std::string kind;
@@ -81,7 +95,17 @@ PathFinder::PathFinder(const Mesh& mesh, const PathOptions& options)
     : mesh_(mesh), options_(options) {
   std::string why;
   if (!options.IsValid(&why)) throw InputError("path options: " + why);
-  polygons_ = MergeCoplanarTriangles(mesh_, options.polygons);
+  if (options.surface_tolerance_m > 0) {
+    PlanarPolygonOptions fit = options.polygons;
+    fit.angle_tolerance_rad = options.fit_angle_deg * std::numbers::pi / 180.0;
+    fit.offset_tolerance_m = options.surface_tolerance_m;
+    polygons_ = FitPlanarRegions(mesh_, fit);
+  } else {
+    polygons_ = MergeCoplanarTriangles(mesh_, options.polygons);
+  }
+  triangle_polygon_.assign(mesh_.NumTriangles(), -1);
+  for (std::size_t p = 0; p < polygons_.size(); ++p)
+    for (int t : polygons_[p].triangles) triangle_polygon_[t] = static_cast<int>(p);
   for (const PlanarPolygon& p : polygons_) {
     const std::string& name =
         mesh_.material_names.empty() ? std::string("default") : mesh_.material_names[p.material];
@@ -90,49 +114,142 @@ PathFinder::PathFinder(const Mesh& mesh, const PathOptions& options)
     polygon_reflection_.push_back(m->ReflectionFactor());
   }
   if (options.max_diffractions > 0) wedges_ = ExtractWedges(mesh_, options.wedges);
-  // The search visits every sequence of reflectors and edges up to max_order: refuse a mesh on
-  // which that would not finish (a raw scan with thousands of wedges) instead of hanging.
-  const double elements = static_cast<double>(polygons_.size() + wedges_.size());
-  double sequences = 0, power = 1;
-  for (int k = 1; k <= options.max_order; ++k) sequences += (power *= elements);
-  if (sequences > kMaxPathSequences)
+
+  // Which element may follow which: a necessary condition of Evaluate's validity tests (a
+  // reflection's neighbours lie in front of its plane, a diffraction's in the air around its
+  // edge), tested on the elements' points with a lenient margin, so pruning never drops a path.
+  const int E = NumElements();
+  std::vector<std::vector<Vec3>> points(E);
+  for (int k = 0; k < E; ++k) {
+    const Element e = ElementAt(k);
+    if (e.diffraction) {
+      const Wedge& w = wedges_[e.index];
+      points[k] = {w.a, w.b, 0.5 * (w.a + w.b)};
+    } else {
+      for (int t : polygons_[e.index].triangles)
+        for (int v = 0; v < 3; ++v) points[k].push_back(mesh_.Vertex(t, v));
+    }
+  }
+  const double margin = std::max(1e-6, options.surface_tolerance_m);
+  auto roughly_faces = [&](const Element& e, const Vec3& p) {
+    if (!e.diffraction) return polygons_[e.index].SignedDistance(p) > -margin;
+    return InWedgeAir(wedges_[e.index], p, margin);
+  };
+  std::vector<std::vector<char>> sees(E, std::vector<char>(E, 0));  // sees[a][b]: b in front of a
+  for (int a = 0; a < E; ++a)
+    for (int b = 0; b < E; ++b) {
+      if (a == b) continue;
+      const Element ea = ElementAt(a);
+      for (const Vec3& p : points[b])
+        if (roughly_faces(ea, p)) {
+          sees[a][b] = 1;
+          break;
+        }
+    }
+  facing_.assign(static_cast<std::size_t>(E) * E, 0);
+  for (int a = 0; a < E; ++a)
+    for (int b = 0; b < E; ++b) facing_[a * E + b] = sees[a][b] && sees[b][a];
+
+  // The search's size after pruning: walks along facing pairs, counted by length and by the
+  // diffractions used. Refuse a mesh on which it would not finish instead of hanging.
+  const int D = options.max_diffractions;
+  std::vector<double> count(static_cast<std::size_t>(E) * (D + 1), 0.0), next(count.size());
+  for (int k = 0; k < E; ++k) {
+    const int d = ElementAt(k).diffraction;
+    if (d <= D) count[k * (D + 1) + d] = 1;
+  }
+  for (int length = 1; length <= options.max_order; ++length) {
+    for (double c : count) search_size_ += c;
+    if (length == options.max_order) break;
+    std::fill(next.begin(), next.end(), 0.0);
+    for (int a = 0; a < E; ++a)
+      for (int d = 0; d <= D; ++d) {
+        const double c = count[a * (D + 1) + d];
+        if (c == 0) continue;
+        for (int b = 0; b < E; ++b) {
+          if (!facing_[a * E + b]) continue;
+          const int d2 = d + ElementAt(b).diffraction;
+          if (d2 <= D) next[b * (D + 1) + d2] += c;
+        }
+      }
+    count.swap(next);
+  }
+  if (search_size_ > kMaxPathSequences)
     throw InputError("path search: " + std::to_string(polygons_.size()) + " reflectors and " +
                      std::to_string(wedges_.size()) + " wedges at order " +
                      std::to_string(options.max_order) + " would test about " +
-                     std::to_string(static_cast<long long>(sequences)) +
+                     std::to_string(static_cast<long long>(search_size_)) +
                      " sequences; lower the order or the diffractions, or simulate on a simpler "
                      "(true) room mesh");
   caster_ = std::make_unique<RayCaster>(mesh_);
 }
 
+bool PathFinder::Faces(const Element& e, const Vec3& p) const {
+  const double tol = options_.surface_tolerance_m;
+  if (!e.diffraction) return polygons_[e.index].SignedDistance(p) > (tol > 0 ? -tol : 1e-9);
+  return InWedgeAir(wedges_[e.index], p, tol);
+}
+
+PathFinder::ReceiverSide PathFinder::Prepare(const Vec3& receiver) const {
+  ReceiverSide side;
+  side.receiver = receiver;
+  const int E = NumElements();
+  // Grow sequences from the receiver's end: the last element faces the receiver, each earlier
+  // one faces the one after it.
+  std::vector<int> reversed;  // element indices, receiver side first
+  auto grow = [&](auto&& self, int diffractions) -> void {
+    std::vector<Element> sequence;
+    for (auto it = reversed.rbegin(); it != reversed.rend(); ++it)
+      sequence.push_back(ElementAt(*it));
+    side.sequences.push_back(std::move(sequence));
+    if (static_cast<int>(reversed.size()) >= options_.max_order) return;
+    for (int k = 0; k < E; ++k) {
+      const Element e = ElementAt(k);
+      if (diffractions + e.diffraction > options_.max_diffractions) continue;
+      if (!facing_[k * E + reversed.back()]) continue;  // k comes before reversed.back()
+      reversed.push_back(k);
+      self(self, diffractions + e.diffraction);
+      reversed.pop_back();
+    }
+  };
+  for (int k = 0; k < E; ++k) {
+    const Element e = ElementAt(k);
+    if (e.diffraction > options_.max_diffractions || !Faces(e, receiver)) continue;
+    reversed.assign(1, k);
+    grow(grow, e.diffraction);
+  }
+  // The order of a forward depth-first search (a prefix before its extensions, reflectors
+  // before edges), so that paths of equal delay keep one order.
+  std::sort(side.sequences.begin(), side.sequences.end());
+  return side;
+}
+
 std::vector<PropagationPath> PathFinder::Find(const Vec3& source, const Vec3& receiver) const {
+  return Find(source, Prepare(receiver));
+}
+
+std::vector<PropagationPath> PathFinder::Find(const Vec3& source, const ReceiverSide& side) const {
   std::vector<PropagationPath> paths;
-  std::vector<Element> sequence;
-  PropagationPath direct;
-  if (Evaluate(sequence, source, receiver, &direct)) paths.push_back(direct);
-  Enumerate(&sequence, 0, source, receiver, &paths);
+  PropagationPath path;
+  if (Evaluate({}, source, side.receiver, &path)) paths.push_back(path);
+  for (const std::vector<Element>& sequence : side.sequences) {
+    if (!Faces(sequence.front(), source)) continue;
+    if (Evaluate(sequence, source, side.receiver, &path)) paths.push_back(std::move(path));
+  }
   std::stable_sort(
       paths.begin(), paths.end(),
       [](const PropagationPath& a, const PropagationPath& b) { return a.delay_s < b.delay_s; });
   return paths;
 }
 
-void PathFinder::Enumerate(std::vector<Element>* sequence, int diffractions, const Vec3& source,
-                           const Vec3& receiver, std::vector<PropagationPath>* out) const {
-  if (static_cast<int>(sequence->size()) >= options_.max_order) return;
-  auto visit = [&](Element e) {
-    if (!sequence->empty() && sequence->back().diffraction == e.diffraction &&
-        sequence->back().index == e.index)
-      return;  // the same reflector or edge twice in a row
-    sequence->push_back(e);
-    PropagationPath path;
-    if (Evaluate(*sequence, source, receiver, &path)) out->push_back(std::move(path));
-    Enumerate(sequence, diffractions + e.diffraction, source, receiver, out);
-    sequence->pop_back();
-  };
-  for (std::size_t p = 0; p < polygons_.size(); ++p) visit({false, static_cast<int>(p)});
-  if (diffractions < options_.max_diffractions)
-    for (std::size_t w = 0; w < wedges_.size(); ++w) visit({true, static_cast<int>(w)});
+bool PathFinder::Reaches(const Vec3& from, const Vec3& to, int polygon) const {
+  const Vec3 d = to - from;
+  const double length = d.norm();
+  if (!(length > 0)) return false;
+  const double grazing = std::max(std::abs(d.dot(polygons_[polygon].normal)) / length, 0.1);
+  const double slack = options_.surface_tolerance_m / grazing;
+  const std::optional<Hit> hit = caster_->ClosestHit({from, d, 0.0, length + slack});
+  return hit && hit->distance >= length - slack && triangle_polygon_[hit->triangle] == polygon;
 }
 
 bool PathFinder::Evaluate(const std::vector<Element>& sequence, const Vec3& S, const Vec3& R,
@@ -217,7 +334,8 @@ bool PathFinder::Evaluate(const std::vector<Element>& sequence, const Vec3& S, c
     if (!(lambda > lambda_prev + 1e-9 && lambda < 1.0 - 1e-9)) return false;
     lambda_prev = lambda;
     const Vec3 hit = before[i].Inverse(x0 + lambda * (x1 - x0));
-    if (!PolygonContains(mesh_, poly, hit, 1e-7)) return false;
+    // On a noisy mesh the leg's ray test below checks containment.
+    if (options_.surface_tolerance_m == 0 && !PolygonContains(mesh_, poly, hit, 1e-7)) return false;
     points.push_back(hit);
   }
   points.push_back(R);
@@ -227,26 +345,27 @@ bool PathFinder::Evaluate(const std::vector<Element>& sequence, const Vec3& S, c
   for (std::size_t i = 0; i < m; ++i) {
     const Vec3& prev = points[i];
     const Vec3& next = points[i + 2];
-    if (sequence[i].diffraction) {
-      const Wedge& w = wedges_[sequence[i].index];
-      const double limit = w.n * std::numbers::pi;
-      // In the air or grazing along a face (a leg across a face shared by two wedges).
-      auto in_air = [&](double phi) {
-        return phi <= limit + 1e-9 || phi >= 2 * std::numbers::pi - 1e-9;
-      };
-      if (!in_air(w.Azimuth(prev)) || !in_air(w.Azimuth(next))) return false;
-    } else {
-      const PlanarPolygon& poly = polygons_[sequence[i].index];
-      if (!(poly.SignedDistance(prev) > 1e-9 && poly.SignedDistance(next) > 1e-9)) return false;
+    // Edges: in the air or grazing along a face (a leg across a face shared by two wedges).
+    if (!Faces(sequence[i], prev) || !Faces(sequence[i], next)) return false;
+  }
+  const double tol = options_.surface_tolerance_m;
+  auto lifted = [&](std::size_t k) -> Vec3 {  // point k, off its edge (or noisy reflector)
+    if (k == 0 || k == points.size() - 1) return points[k];
+    const Element& e = sequence[k - 1];
+    if (e.diffraction)
+      // Twice the tolerance: the bisector leaves a face at 45° or less, and a leg across a face
+      // shared by two edges must clear that face's noise.
+      return points[k] + std::max(options_.edge_offset_m, 2 * tol) * wedges_[e.index].Bisector();
+    return tol > 0 ? Vec3(points[k] + tol * polygons_[e.index].normal) : points[k];
+  };
+  for (std::size_t k = 0; k + 1 < points.size(); ++k) {
+    const bool ends_on_reflector = k + 2 < points.size() && !sequence[k].diffraction;
+    if (tol > 0 && ends_on_reflector) {
+      if (!Reaches(lifted(k), points[k + 1], sequence[k].index)) return false;
+    } else if (caster_->Occluded(lifted(k), lifted(k + 1), 1e-5)) {
+      return false;
     }
   }
-  auto lifted = [&](std::size_t k) -> Vec3 {  // point k, off its edge if it is on one
-    if (k == 0 || k == points.size() - 1 || !sequence[k - 1].diffraction) return points[k];
-    const Wedge& w = wedges_[sequence[k - 1].index];
-    return points[k] + options_.edge_offset_m * w.Bisector();
-  };
-  for (std::size_t k = 0; k + 1 < points.size(); ++k)
-    if (caster_->Occluded(lifted(k), lifted(k + 1), 1e-5)) return false;
 
   // 5. Gains (DESIGN §6.2): reflection factors times the direct 1/L spreading, or the UTD chain
   // (e^{−jks₁}/s₁) Π D_i √(acc_i / (s_{i+1}(acc_i + s_{i+1}))) e^{−jk s_{i+1}}, where acc_i is the

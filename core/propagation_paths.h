@@ -16,6 +16,9 @@
 
 namespace diffloc {
 
+// The surface tolerance for a noisy mesh (a reconstruction's 1 cm jitter is 3σ inside it).
+inline constexpr double kNoisySurfaceToleranceM = 0.03;
+
 struct PathOptions {
   int max_order = 3;         // K: reflections + diffractions per path
   int max_diffractions = 2;  // diffractions per path (two are needed behind a deep obstacle)
@@ -25,6 +28,13 @@ struct PathOptions {
   // Legs that start or end on an edge are tested for occlusion this far off the edge, along the
   // bisector of its faces, so that a leg along a face shared by two wedges is not blocked by it.
   double edge_offset_m = 1e-3;
+  // 0: the mesh's planes are exact (the simulator's true room). > 0: a noisy mesh (the
+  // localizer's reconstruction, a scan): reflectors are fitted planar regions (FitPlanarRegions
+  // with fit_angle_deg and this offset tolerance), and a leg that ends on a reflector must reach
+  // one of that reflector's triangles within this distance of the fitted plane; points on
+  // reflectors (edges: twice) are lifted this far into the air before their legs are tested.
+  double surface_tolerance_m = 0;
+  double fit_angle_deg = 10;  // a noisy mesh's triangles join a region within this angle
 
   bool IsValid(std::string* error) const;
 };
@@ -56,6 +66,13 @@ struct PropagationPath {
 // caster; Find is const and can be called for many source/receiver pairs.
 class PathFinder {
  public:
+  // One reflector (index into polygons()) or edge (index into wedges()) of a path.
+  struct Element {
+    bool diffraction;
+    int index;
+    auto operator<=>(const Element&) const = default;
+  };
+
   // The largest search accepted: Σ_k (reflectors + wedges)^k for k ≤ max_order (the paper room
   // needs 7 × 10³, the cluttered room 2 × 10⁵).
   static constexpr double kMaxPathSequences = 5e6;
@@ -68,6 +85,20 @@ class PathFinder {
   // business (scenario validation rejects it).
   std::vector<PropagationPath> Find(const Vec3& source, const Vec3& receiver) const;
 
+  // The receiver's side of the search, built once for many sources (reciprocity: the array is
+  // fixed within a window, DESIGN §5.6): every sequence of reflectors and edges whose last
+  // element the receiver faces and whose consecutive elements face each other.
+  struct ReceiverSide {
+    Vec3 receiver = Vec3::Zero();
+    std::vector<std::vector<Element>> sequences;  // source side first
+  };
+  ReceiverSide Prepare(const Vec3& receiver) const;
+  // Find(source, side.receiver) restricted to the prepared sequences: the same paths.
+  std::vector<PropagationPath> Find(const Vec3& source, const ReceiverSide& side) const;
+  // Sequences the search may visit after the facing pruning (what the constructor's limit
+  // counts).
+  double SearchSize() const { return search_size_; }
+
   const Mesh& mesh() const { return mesh_; }
   const std::vector<PlanarPolygon>& polygons() const { return polygons_; }
   const std::vector<Wedge>& wedges() const { return wedges_; }
@@ -77,20 +108,30 @@ class PathFinder {
   std::size_t unconverged_paths() const { return unconverged_; }
 
  private:
-  struct Element {
-    bool diffraction;
-    int index;
-  };
-  void Enumerate(std::vector<Element>* sequence, int diffractions, const Vec3& source,
-                 const Vec3& receiver, std::vector<PropagationPath>* out) const;
   bool Evaluate(const std::vector<Element>& sequence, const Vec3& source, const Vec3& receiver,
                 PropagationPath* path) const;
+  // Whether point p is in front of element e (reflector: the air side of its plane; edge: the
+  // air around it), as Evaluate tests a path's neighbours.
+  bool Faces(const Element& e, const Vec3& p) const;
+  // Whether a leg from `from` reaches the reflection point `to` on polygon `polygon` of a noisy
+  // mesh: the first surface the ray meets is one of the polygon's triangles, near `to`.
+  bool Reaches(const Vec3& from, const Vec3& to, int polygon) const;
+  int NumElements() const { return static_cast<int>(polygons_.size() + wedges_.size()); }
+  Element ElementAt(int k) const {
+    const int np = static_cast<int>(polygons_.size());
+    return k < np ? Element{false, k} : Element{true, k - np};
+  }
 
   Mesh mesh_;
   PathOptions options_;
   std::vector<PlanarPolygon> polygons_;
   std::vector<BandArray> polygon_reflection_;  // √(1 − α_b) per polygon
   std::vector<Wedge> wedges_;
+  std::vector<int> triangle_polygon_;  // per mesh triangle: its polygon, or −1
+  // facing_[a * NumElements() + b]: element b may follow element a on a path (some point of b
+  // lies in front of a and some point of a in front of b).
+  std::vector<char> facing_;
+  double search_size_ = 0;
   std::unique_ptr<RayCaster> caster_;
   mutable std::atomic<std::size_t> unconverged_{0};
 };

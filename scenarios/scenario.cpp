@@ -7,7 +7,7 @@
 #include "core/free_space.h"
 #include "core/ray_caster.h"
 #include "scenarios/scenario.h"
-#include "sim/bands.h"
+#include "core/bands.h"
 
 namespace diffloc {
 

@@ -17,7 +17,7 @@
 #include "sim/impulse_response.h"
 #include "sim/mic_array.h"
 #include "sim/onset_front_end.h"
-#include "sim/propagation_paths.h"
+#include "core/propagation_paths.h"
 #include "sim/source_signal.h"
 #include "sim/srp_phat.h"
 #include "sim/track.h"

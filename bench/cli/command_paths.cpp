@@ -8,7 +8,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "scenarios/simulation.h"
-#include "sim/materials.h"
+#include "core/materials.h"
 #include "sim/paths_json.h"
 
 namespace diffloc {
@@ -26,6 +26,7 @@ struct PathsArgs {
   MeshSourceArgs mesh;
   std::string source, receiver;
   std::optional<int> max_order, max_diffractions;
+  std::optional<double> surface_tolerance_m;
   std::string material = "plaster";
   std::string out;
 };
@@ -65,14 +66,22 @@ int RunPaths(const PathsArgs& args, CommandIo io) {
     source = ParseVec3(args.source, "--source");
     receiver = ParseVec3(args.receiver, "--receiver");
   }
+  // A reconstruction or a file (a scan, a SLAM mesh) is noisy: fit its reflectors.
+  if (args.mesh.reconstructed || !args.mesh.mesh_path.empty())
+    options.surface_tolerance_m = kNoisySurfaceToleranceM;
+  if (args.surface_tolerance_m) options.surface_tolerance_m = *args.surface_tolerance_m;
   if (args.max_order) options.max_order = *args.max_order;
   if (args.max_diffractions) options.max_diffractions = *args.max_diffractions;
   std::string why;
-  if (!options.IsValid(&why)) throw InputError("--max-order/--max-diffractions: " + why);
+  if (!options.IsValid(&why)) throw InputError("--max-order/--max-diffractions/--surface-tolerance: " + why);
   const PathFinder finder(mesh, options);
   const std::vector<PropagationPath> paths = finder.Find(source, receiver);
   io.out << paths.size() << " paths (max order " << options.max_order << ", up to "
-         << options.max_diffractions << " diffractions)\n";
+         << options.max_diffractions << " diffractions; " << finder.polygons().size()
+         << " reflectors, " << finder.wedges().size() << " wedges";
+  if (options.surface_tolerance_m > 0)
+    io.out << ", fitted within " << options.surface_tolerance_m << " m";
+  io.out << ")\n";
   if (finder.unconverged_paths() > 0)
     io.err << "diffloc: note: " << finder.unconverged_paths()
            << " two-edge path(s) dropped: the equal-angle iteration did not converge\n";
@@ -104,6 +113,9 @@ void RegisterPathsCommand(CLI::App& app, CommandIo io, CommandAction* action) {
   sub->add_option("--receiver", args->receiver, "Receiver position x,y,z (with --mesh or --room)");
   sub->add_option("--max-order", args->max_order, "Reflections + diffractions per path");
   sub->add_option("--max-diffractions", args->max_diffractions, "Diffractions per path (0..2)");
+  sub->add_option("--surface-tolerance", args->surface_tolerance_m,
+                  "Fit reflectors as planar regions within this many metres (default 0.03 for "
+                  "--reconstructed and --mesh, 0 = exact planes otherwise)");
   sub->add_option("--material", args->material,
                   "With --mesh: the material of surfaces whose material is not in the table")
       ->capture_default_str();

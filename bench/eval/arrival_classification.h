@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "scenarios/simulation.h"
-#include "sim/propagation_paths.h"
+#include "core/propagation_paths.h"
 
 namespace diffloc {
 

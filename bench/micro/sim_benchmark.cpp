@@ -8,7 +8,7 @@
 #include "scenarios/simulation.h"
 #include "sim/impulse_response.h"
 #include "sim/onset_front_end.h"
-#include "sim/propagation_paths.h"
+#include "core/propagation_paths.h"
 #include "sim/room_acoustics.h"
 #include "sim/srp_phat.h"
 

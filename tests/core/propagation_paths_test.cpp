@@ -182,3 +182,58 @@ TEST(Paths, ReciprocityOfEveryPath) {
 
 }  // namespace
 }  // namespace diffloc
+
+namespace diffloc {
+namespace {
+
+// For every path of `truth`, a path of `found` of the same kind whose arrival direction lies
+// within max_deg and whose delay within max_ms; returns the truth's paths that have none.
+std::vector<std::string> Unmatched(const std::vector<PropagationPath>& truth,
+                                   const std::vector<PropagationPath>& found, double max_deg,
+                                   double max_ms) {
+  std::vector<std::string> missing;
+  std::vector<bool> used(found.size(), false);
+  for (const PropagationPath& t : truth) {
+    bool matched = false;
+    for (std::size_t k = 0; k < found.size() && !matched; ++k) {
+      const PropagationPath& f = found[k];
+      if (used[k] || f.kind != t.kind) continue;
+      const double angle =
+          std::acos(std::clamp(f.arrival_dir.dot(t.arrival_dir), -1.0, 1.0)) * 180 / std::numbers::pi;
+      if (angle <= max_deg && std::abs(f.delay_s - t.delay_s) * 1e3 <= max_ms)
+        matched = used[k] = true;
+    }
+    if (!matched)
+      missing.push_back(t.kind + " at " + std::to_string(t.delay_s * 1e3) + " ms");
+  }
+  return missing;
+}
+
+TEST(NoisyMeshPaths, TheReconstructedPaperRoomHasTheTrueRoomsPathsUpToOrderTwo) {
+  const BoxRoom room = PaperRoom();
+  PathOptions exact;
+  exact.max_order = 2;
+  PathOptions noisy = exact;
+  noisy.surface_tolerance_m = kNoisySurfaceToleranceM;
+  const PathFinder truth(BuildRoomMesh(room), exact);
+  const PathFinder fitted(BuildReconstructedRoomMesh(room), noisy);
+  // The true room's 11 reflectors are found again as 11 fitted regions.
+  EXPECT_EQ(fitted.polygons().size(), truth.polygons().size());
+  // The paper's static scene and two other source/receiver pairs around the box.
+  const std::vector<std::pair<Vec3, Vec3>> pairs = {{Vec3(3.5, 5.4, 1.2), Vec3(3.5, 1.4, 0.6)},
+                                                    {Vec3(1.2, 5.8, 1.5), Vec3(5.1, 1.1, 0.9)},
+                                                    {Vec3(5.5, 4.9, 0.8), Vec3(2.0, 2.2, 1.4)}};
+  for (const auto& [S, R] : pairs) {
+    const auto want = truth.Find(S, R);
+    const auto got = fitted.Find(S, R);
+    ASSERT_GE(want.size(), 10u);
+    const std::vector<std::string> missing = Unmatched(want, got, 2.0, 0.1);
+    std::string list;
+    for (const std::string& m : missing) list += "\n  " + m;
+    EXPECT_TRUE(missing.empty()) << missing.size() << " of " << want.size()
+                                 << " true paths not found on the reconstruction:" << list;
+  }
+}
+
+}  // namespace
+}  // namespace diffloc

@@ -64,14 +64,30 @@ TEST(SharedData, CopyroomScanLoadsWithOpenEdgesAndWedges) {
   }
 }
 
-TEST(SharedData, CopyroomScanRefusesAnOverlongPathSearchButLocalizes) {
+TEST(SharedData, CopyroomScanRunsOrderThreeOnFittedReflectorsAndRefusesAnOverlongSearch) {
   REQUIRE_SHARED_DATA();
   Mesh mesh = LoadMesh(data / "copyroom_c2000_opt.ply");
   for (std::string& name : mesh.material_names) name = "plaster";  // a scan names none
-  // Thousands of wedges at order 3: a clear error instead of a search that would not finish.
+  // Order 3 with fitted reflectors: the facing pruning keeps the search finite (it was refused
+  // before: 122 reflectors and 58 wedges would have been about 5.9 million sequences).
+  PathOptions fitted;
+  fitted.surface_tolerance_m = kNoisySurfaceToleranceM;
+  const PathFinder finder(mesh, fitted);
+  EXPECT_LT(finder.SearchSize(), PathFinder::kMaxPathSequences);
+  EXPECT_GT(finder.polygons().size(), 20u);
+  const auto scan_paths = finder.Find(Vec3(0.5, 1.0, 0.0), Vec3(0.5, -0.5, 0.0));
+  ASSERT_GT(scan_paths.size(), 100u);
+  EXPECT_EQ(scan_paths.front().kind, "direct");
+  EXPECT_NEAR(scan_paths.front().length_m, 1.5, 1e-9);
+  int third_order = 0;
+  for (const PropagationPath& p : scan_paths) third_order += p.order == 3;
+  EXPECT_GT(third_order, 0);
+  // A search that would not finish is a clear error instead of a hang.
+  PathOptions overlong = fitted;
+  overlong.max_order = 6;
   try {
-    PathFinder finder(mesh, {});
-    ADD_FAILURE() << "accepted";
+    PathFinder refused(mesh, overlong);
+    ADD_FAILURE() << "accepted, " << refused.SearchSize() << " sequences";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("sequences"), std::string::npos) << e.what();
   }
