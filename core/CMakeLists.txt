@@ -22,6 +22,7 @@ add_library(diffloc_core STATIC
   planar_polygons.cpp
   propagation_paths.cpp
   utd.cpp
+  forward_scoring.cpp
 )
 add_library(diffloc::core ALIAS diffloc_core)
 target_include_directories(diffloc_core PUBLIC ${PROJECT_SOURCE_DIR})

@@ -3,6 +3,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
+#include <optional>
 #include <sstream>
 
 #include "core/csv.h"
@@ -13,7 +15,7 @@ namespace diffloc {
 
 bool LocalizerOptions::IsValid(std::string* error) const {
   return OptionCheck(error).Positive("window_s", window_s) && tracer.IsValid(error) &&
-         filter.IsValid(error);
+         filter.IsValid(error) && forward.IsValid(error);
 }
 
 namespace {
@@ -33,7 +35,10 @@ const LocalizerOptions& Checked(const LocalizerOptions& options) {
 Localizer::Localizer(const Mesh& mesh, const LocalizerOptions& options)
     : options_(Checked(options)),
       tracer_(NonEmpty(mesh), options.tracer),
-      filter_(mesh.Bounds(), tracer_.shared_caster(), options.filter, options.seed) {}
+      filter_(mesh.Bounds(), tracer_.shared_caster(), options.filter, options.seed) {
+  if (UsesForward(options.filter.likelihood))
+    forward_ = std::make_unique<ForwardModel>(mesh, options.forward, options.filter.speed_of_sound);
+}
 
 WindowEstimate Localizer::Step(double t, const Vec3& array,
                                const std::vector<WorldDirection>& directions) {
@@ -65,8 +70,26 @@ WindowEstimate Localizer::Step(double t, const Vec3& array,
       }
     if (!seen) arrivals.push_back({tree_of[i], *d.delay_ms * 1e-3});
   }
+  std::optional<ForwardWindow> forward;
+  if (forward_) {
+    // The observed arrivals are the trees' merged directions, with the delay of their burst's
+    // arrival when they carry one.
+    std::vector<ObservedArrival> observed;
+    for (std::size_t n = 0; n < trees.size(); ++n) {
+      ObservedArrival a{trees[n].direction, trees[n].energy, std::nullopt};
+      for (const BurstDelays& b : bursts)
+        for (const BurstDelays::Arrival& d : b.arrivals)
+          if (d.tree == static_cast<int>(n) && !a.tau_s) a.tau_s = d.tau_s;
+      observed.push_back(a);
+    }
+    const ParticleFilterOptions& f = options_.filter;
+    forward.emplace(*forward_, array, std::move(observed),
+                    ForwardScoreConstants{f.sigma_theta_deg * std::numbers::pi / 180.0, f.epsilon,
+                                          f.sigma_tau_ms * 1e-3, f.epsilon_tau});
+  }
   const auto t1 = std::chrono::steady_clock::now();
-  const FilterEstimate estimate = filter_.Update(trees, array, bursts);
+  const FilterEstimate estimate =
+      filter_.Update(trees, array, bursts, forward ? &*forward : nullptr);
   const auto t2 = std::chrono::steady_clock::now();
   last_trees_ = std::move(trees);  // kept outside the timed span
   out.converged = estimate.converged;

@@ -19,6 +19,7 @@ struct LocalizerOptions {
   std::uint64_t seed = 1;
   TracerOptions tracer;
   ParticleFilterOptions filter;
+  ForwardOptions forward;  // used by the forward and hybrid likelihoods (DESIGN §5.6)
 
   bool IsValid(std::string* error) const;
 };
@@ -51,6 +52,8 @@ class Localizer {
 
   const BackwardTracer& tracer() const { return tracer_; }
   const ParticleFilter& filter() const { return filter_; }
+  // The forward model (nullptr unless the likelihood is forward or hybrid).
+  const ForwardModel* forward() const { return forward_.get(); }
   // The trees of the last window with observations (for figures and inspection).
   const std::vector<RayPathTree>& last_trees() const { return last_trees_; }
 
@@ -58,6 +61,7 @@ class Localizer {
   LocalizerOptions options_;
   BackwardTracer tracer_;
   ParticleFilter filter_;
+  std::unique_ptr<ForwardModel> forward_;  // built when the likelihood uses it
   std::vector<RayPathTree> last_trees_;
 };
 

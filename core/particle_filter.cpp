@@ -367,7 +367,11 @@ double ParticleFilter::Weight(const Vec3& x, const std::vector<RayPathTree>& tre
 }
 
 FilterEstimate ParticleFilter::Update(const std::vector<RayPathTree>& trees, const Vec3& array,
-                                      const std::vector<BurstDelays>& bursts) {
+                                      const std::vector<BurstDelays>& bursts,
+                                      const ForwardWindow* forward) {
+  const bool uses_forward = UsesForward(options_.likelihood);
+  if (uses_forward && !forward)
+    throw std::invalid_argument("ParticleFilter::Update: the forward likelihood needs a window");
   if (particles_.empty()) {
     particles_.resize(options_.N_p);
     for (Vec3& x : particles_) x = DrawNew(trees, array);
@@ -378,12 +382,16 @@ FilterEstimate ParticleFilter::Update(const std::vector<RayPathTree>& trees, con
   std::vector<double> best;
   const auto prepared = Prepare(trees);
   TreeExponents(particles_, prepared, options_.sigma_w, tan_sigma_theta_, &best);
-  std::vector<double> w = LogWeights(best, particles_.size(), trees.size(), options_);
-  if (!bursts.empty()) {
+  std::vector<double> w = options_.likelihood == Likelihood::kForward
+                              ? std::vector<double>(particles_.size(), 0.0)
+                              : LogWeights(best, particles_.size(), trees.size(), options_);
+  if (!bursts.empty() && options_.likelihood != Likelihood::kForward) {
     const std::vector<double> delay =
         DelayLogs(particles_, prepared, bursts, options_, tan_sigma_theta_);
     for (std::size_t i = 0; i < w.size(); ++i) w[i] += delay[i];
   }
+  if (uses_forward)
+    for (std::size_t i = 0; i < w.size(); ++i) w[i] += forward->LogLikelihood(particles_[i]);
   double log_max = -std::numeric_limits<double>::infinity();
   for (double v : w) log_max = std::max(log_max, v);
   double total = 0;

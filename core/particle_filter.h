@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/backward_tracer.h"
+#include "core/forward_scoring.h"
 #include "core/ray_caster.h"
 
 namespace diffloc {
@@ -17,7 +18,12 @@ namespace diffloc {
 enum class Likelihood {
   kProduct,  // log w = Σ_n log(ε + g_n): every arrival must be explained (diffloc's default)
   kSum,      // w = Σ_n g_n: the paper's and RA-SSL's weight
+  kForward,  // the forward likelihood alone (DESIGN §5.6); the trees only propose particles
+  kHybrid,   // product (with its delay term) × forward
 };
+
+// Whether the likelihood asks the forward model (DESIGN §5.6).
+inline bool UsesForward(Likelihood l) { return l == Likelihood::kForward || l == Likelihood::kHybrid; }
 
 // Where new particles come from: the first window's and the recovery draws (DESIGN §5.2).
 enum class ParticleDraw {
@@ -99,8 +105,11 @@ class ParticleFilter {
   // Particles are drawn the first time (uniform in free space, away from the array). Throws
   // InputError when no point of free space is found in `uniform_tries` draws.
   // `bursts` (may be empty) add the delay term of DESIGN §5.5 unless options.delays is off.
+  // `forward` scores the particles under the forward and hybrid likelihoods (DESIGN §5.6); it is
+  // required for them and ignored otherwise.
   FilterEstimate Update(const std::vector<RayPathTree>& trees, const Vec3& array,
-                        const std::vector<BurstDelays>& bursts = {});
+                        const std::vector<BurstDelays>& bursts = {},
+                        const ForwardWindow* forward = nullptr);
 
   // g_n(x) = max_{s ∈ R_n} exp(−dist(x, s)² / (2σ(ℓ)²)) for every tree, with ℓ the path length
   // from the array to the segment's foot and σ(ℓ) = σ_w + ℓ·tan σ_θ (DESIGN §5.2).

@@ -14,6 +14,9 @@ bool PathOptions::IsValid(std::string* error) const {
   if (max_order < 0 || max_order > 6) return fail("max_order must be in [0, 6]");
   if (max_diffractions < 0 || max_diffractions > 2)
     return fail("max_diffractions must be in [0, 2]");
+  if (max_reflections < 0 || max_reflections > 6) return fail("max_reflections must be in [0, 6]");
+  if (first_gain_band < 0 || last_gain_band >= kNumBands || first_gain_band > last_gain_band)
+    return fail("gain bands must be within 0 .. 7, first before last");
   if (!std::isfinite(speed_of_sound) || !(speed_of_sound > 0))
     return fail("speed of sound must be positive");
   if (!std::isfinite(edge_offset_m) || !(edge_offset_m > 0))
@@ -203,9 +206,11 @@ PathFinder::ReceiverSide PathFinder::Prepare(const Vec3& receiver) const {
       sequence.push_back(ElementAt(*it));
     side.sequences.push_back(std::move(sequence));
     if (static_cast<int>(reversed.size()) >= options_.max_order) return;
+    const int reflections = static_cast<int>(reversed.size()) - diffractions;
     for (int k = 0; k < E; ++k) {
       const Element e = ElementAt(k);
       if (diffractions + e.diffraction > options_.max_diffractions) continue;
+      if (reflections + (e.diffraction ? 0 : 1) > options_.max_reflections) continue;
       if (!facing_[k * E + reversed.back()]) continue;  // k comes before reversed.back()
       reversed.push_back(k);
       self(self, diffractions + e.diffraction);
@@ -214,7 +219,9 @@ PathFinder::ReceiverSide PathFinder::Prepare(const Vec3& receiver) const {
   };
   for (int k = 0; k < E; ++k) {
     const Element e = ElementAt(k);
-    if (e.diffraction > options_.max_diffractions || !Faces(e, receiver)) continue;
+    if (e.diffraction > options_.max_diffractions || (e.diffraction ? 0 : 1) > options_.max_reflections ||
+        !Faces(e, receiver))
+      continue;
     reversed.assign(1, k);
     grow(grow, e.diffraction);
   }
@@ -419,7 +426,7 @@ bool PathFinder::Evaluate(const std::vector<Element>& sequence, const Vec3& S, c
       ++j;
     }
   }
-  for (int b = 0; b < kNumBands; ++b) {
+  for (int b = options_.first_gain_band; b <= options_.last_gain_band; ++b) {
     const double k = Wavenumber(b, options_.speed_of_sound);
     std::complex<double> p;
     if (nd == 0) {
@@ -428,7 +435,7 @@ bool PathFinder::Evaluate(const std::vector<Element>& sequence, const Vec3& S, c
       p = std::polar(1.0 / s[0], -k * s[0]);
       for (std::size_t j = 0; j < nd; ++j) {
         const double acc = spread_source[j], next = utd[j].s_receiver;
-        p *= UtdCoefficient(utd[j], k) * std::sqrt(acc / (next * (acc + next))) *
+        p *= UtdCoefficient(utd[j], k, options_.fast_gains) * std::sqrt(acc / (next * (acc + next))) *
              std::polar(1.0, -k * next);
       }
     }

@@ -22,6 +22,7 @@ inline constexpr double kNoisySurfaceToleranceM = 0.03;
 struct PathOptions {
   int max_order = 3;         // K: reflections + diffractions per path
   int max_diffractions = 2;  // diffractions per path (two are needed behind a deep obstacle)
+  int max_reflections = 6;   // reflections per path (the order bounds them first)
   double speed_of_sound = kDefaultSpeedOfSound;
   PlanarPolygonOptions polygons;
   WedgeOptions wedges;
@@ -35,6 +36,11 @@ struct PathOptions {
   // reflectors (edges: twice) are lifted this far into the air before their legs are tested.
   double surface_tolerance_m = 0;
   double fit_angle_deg = 10;  // a noisy mesh's triangles join a region within this angle
+  // Gains are computed in the bands first_gain_band..last_gain_band only (others stay 0), with
+  // the tabulated UTD transition function when `fast_gains`: the forward scoring's levels. The
+  // simulator computes every band exactly.
+  int first_gain_band = 0, last_gain_band = kNumBands - 1;
+  bool fast_gains = false;
 
   bool IsValid(std::string* error) const;
 };

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 namespace diffloc {
 namespace {
@@ -53,6 +54,25 @@ cd TransitionFunction(double X) {
   return {static_cast<double>(F.real()), static_cast<double>(F.imag())};
 }
 
+std::complex<double> TabulatedTransitionFunction(double X) {
+  constexpr double kLogMin = -6, kLogMax = 6;
+  constexpr int kPerDecade = 64;
+  constexpr int kPoints = static_cast<int>((kLogMax - kLogMin) * kPerDecade) + 1;
+  static const std::vector<cd> table = [] {
+    std::vector<cd> t(kPoints);
+    for (int i = 0; i < kPoints; ++i)
+      t[i] = TransitionFunction(std::pow(10.0, kLogMin + static_cast<double>(i) / kPerDecade));
+    return t;
+  }();
+  if (!(X > 0)) return 0.0;
+  const double position = (std::log10(X) - kLogMin) * kPerDecade;
+  if (position <= 0) return TransitionFunction(X);      // below 1e-6: the series is quick
+  if (position >= kPoints - 1) return TransitionFunction(X);  // above 1e6: a dozen terms
+  const int i = static_cast<int>(position);
+  const double f = position - i;
+  return (1.0 - f) * table[i] + f * table[i + 1];
+}
+
 namespace {
 
 // One of the four terms: cot((π + sβ)/(2n)) F(kL a^s(β)), s = ±1, with
@@ -60,7 +80,7 @@ namespace {
 // ε = π + s(β − 2nπN^s) is the distance to the term's pole; near it (a shadow or reflection
 // boundary) cot ≈ 2n/ε and F ≈ √(πX) e^{jπ/4} − 2jX with X = kLε²/2, so the product tends to
 // n [sgn(ε) √(2πkL) e^{jπ/4} − 2j kL ε].
-cd Term(double n, double beta, int s, double kL) {
+cd Term(double n, double beta, int s, double kL, bool tabulated) {
   const double N = std::round((beta + s * kPi) / (2.0 * n * kPi));
   const double eps = kPi + s * (beta - 2.0 * n * kPi * N);
   if (std::abs(eps) < 1e-7) {
@@ -70,19 +90,20 @@ cd Term(double n, double beta, int s, double kL) {
   }
   const double c = std::cos((2.0 * n * kPi * N - beta) / 2.0);
   const double a = 2.0 * c * c;
-  return TransitionFunction(kL * a) / std::tan((kPi + s * beta) / (2.0 * n));
+  const cd F = tabulated ? TabulatedTransitionFunction(kL * a) : TransitionFunction(kL * a);
+  return F / std::tan((kPi + s * beta) / (2.0 * n));
 }
 
 }  // namespace
 
-cd UtdCoefficient(const UtdGeometry& g, double k) {
+cd UtdCoefficient(const UtdGeometry& g, double k, bool tabulated) {
   const double sin_beta0 = std::max(std::sin(g.beta0), 1e-9);
   const double L = g.s_source * g.s_receiver * sin_beta0 * sin_beta0 / (g.s_source + g.s_receiver);
   const double kL = k * L;
   const double beta_minus = g.phi_receiver - g.phi_source;
   const double beta_plus = g.phi_receiver + g.phi_source;
-  const cd sum = Term(g.n, beta_minus, +1, kL) + Term(g.n, beta_minus, -1, kL) +
-                 Term(g.n, beta_plus, +1, kL) + Term(g.n, beta_plus, -1, kL);
+  const cd sum = Term(g.n, beta_minus, +1, kL, tabulated) + Term(g.n, beta_minus, -1, kL, tabulated) +
+                 Term(g.n, beta_plus, +1, kL, tabulated) + Term(g.n, beta_plus, -1, kL, tabulated);
   const cd prefactor =
       -std::polar(1.0, -kPi / 4.0) / (2.0 * g.n * std::sqrt(2.0 * kPi * k) * sin_beta0);
   return prefactor * sum;

@@ -16,6 +16,12 @@ namespace diffloc {
 // accurate to about 1e-14.
 std::complex<double> TransitionFunction(double X);
 
+// F(X) from a table of TransitionFunction built once (log-spaced in X, 64 points per decade from
+// 1e-6 to 1e6, interpolated linearly in log X; the limits outside), relative error below 1e-4
+// (tested). For the localizer's forward scoring, which calls it for every particle; the
+// simulator uses the exact function.
+std::complex<double> TabulatedTransitionFunction(double X);
+
 // Geometry of one diffraction in the wedge's frame (core/wedge.h): azimuths from face 1.
 struct UtdGeometry {
   double n = 1.5;           // exterior angle / π, in (1, 2]
@@ -30,7 +36,8 @@ struct UtdGeometry {
 // (rigid wedge). Where a cotangent's pole meets F → 0 (at a shadow or reflection boundary) the
 // product is replaced by its limit, so D is finite everywhere and jumps at a boundary by
 // exactly what makes the total field continuous.
-std::complex<double> UtdCoefficient(const UtdGeometry& g, double k);
+// `tabulated`: F from TabulatedTransitionFunction.
+std::complex<double> UtdCoefficient(const UtdGeometry& g, double k, bool tabulated = false);
 
 // The diffracted pressure of a unit point source (free field e^{−jkr}/r):
 // (e^{−jks′}/s′) · D · √(s′/(s(s + s′))) · e^{−jks}.

@@ -37,6 +37,7 @@ add_executable(diffloc_tests
   core/wedge_index_test.cpp
   core/wedge_json_test.cpp
   core/wedge_test.cpp
+  core/forward_scoring_test.cpp
   core/bands_test.cpp
   core/materials_test.cpp
   core/planar_polygons_test.cpp

@@ -2,8 +2,11 @@
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
+#include <random>
 
 #include "bench/eval/experiment.h"
+#include "core/forward_scoring.h"
+#include "core/free_space.h"
 #include "core/localizer.h"
 #include "core/localizer_preset.h"
 #include "core/mesh_loader.h"
@@ -115,6 +118,78 @@ void BM_WindowPerPreset(benchmark::State& state) {
   state.SetLabel(PresetName(preset));
 }
 BENCHMARK(BM_WindowPerPreset)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+// One window's forward scoring (DESIGN §5.6): the array's side built once, then every particle's
+// predicted arrivals and score, on the paper room's reconstruction of static-clap-nlos. Arg 0:
+// particles; arg 1: the predicted paths' order (1–3; ≤ 2 reflections, ≤ 1 diffraction).
+void BM_ForwardWindow(benchmark::State& state) {
+  const Windows& w = ClapWindows();
+  const BackwardTracer tracer(w.mesh, {});
+  ForwardOptions options;
+  options.max_order = static_cast<int>(state.range(1));
+  const ForwardModel model(w.mesh, options, 343.0);
+  std::vector<Vec3> particles;
+  std::mt19937_64 rng(1);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const Box3 box = w.mesh.Bounds();
+  while (particles.size() < static_cast<std::size_t>(state.range(0))) {
+    const Vec3 x = box.min() + (box.max() - box.min()).cwiseProduct(Vec3(u(rng), u(rng), u(rng)));
+    if (InFreeSpace(*tracer.shared_caster(), x)) particles.push_back(x);
+  }
+  std::size_t i = 0;
+  for (auto _ : state) {
+    std::vector<ObservedArrival> observed;
+    for (const RayPathTree& t : tracer.Trace(w.array, w.windows[i++ % w.windows.size()]))
+      observed.push_back({t.direction, t.energy, std::nullopt});
+    const ForwardWindow window(model, w.array, std::move(observed), {});
+    double sum = 0;
+    for (const Vec3& x : particles) sum += window.LogLikelihood(x);
+    benchmark::DoNotOptimize(sum);
+  }
+  state.counters["reflectors"] = static_cast<double>(model.paths().polygons().size());
+  state.counters["wedges"] = static_cast<double>(model.paths().wedges().size());
+}
+BENCHMARK(BM_ForwardWindow)
+    ->Args({100, 3})
+    ->Args({300, 3})
+    ->Args({100, 2})
+    ->Args({100, 1})
+    ->Unit(benchmark::kMillisecond);
+
+// The same on the copyroom scan from (0.5, 0.2, 0.3), 100 and 300 particles, order 3.
+void BM_ForwardWindow_CopyroomScan(benchmark::State& state) {
+  const auto path = std::filesystem::path(DIFFLOC_SHARED_DATA) / "copyroom_c2000_opt.ply";
+  if (!std::filesystem::exists(path)) {
+    state.SkipWithError(("missing " + path.string()).c_str());
+    return;
+  }
+  const Windows& w = ClapWindows();
+  const Vec3 array(0.5, 0.2, 0.3);
+  MeshLoadOptions load;
+  load.orientation.interior_point = array;
+  const Mesh mesh = LoadMesh(path, load);
+  const ForwardModel model(mesh, {}, 343.0);
+  const RayCaster caster(mesh);
+  std::vector<Vec3> particles;
+  std::mt19937_64 rng(1);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const Box3 box = mesh.Bounds();
+  while (particles.size() < static_cast<std::size_t>(state.range(0))) {
+    const Vec3 x = box.min() + (box.max() - box.min()).cwiseProduct(Vec3(u(rng), u(rng), u(rng)));
+    if ((x - array).norm() > 0.5 && InFreeSpace(caster, x)) particles.push_back(x);
+  }
+  std::vector<ObservedArrival> observed;
+  for (const WorldDirection& d : w.windows.front()) observed.push_back({d.direction, d.energy, {}});
+  for (auto _ : state) {
+    const ForwardWindow window(model, array, observed, {});
+    double sum = 0;
+    for (const Vec3& x : particles) sum += window.LogLikelihood(x);
+    benchmark::DoNotOptimize(sum);
+  }
+  state.counters["reflectors"] = static_cast<double>(model.paths().polygons().size());
+  state.counters["wedges"] = static_cast<double>(model.paths().wedges().size());
+}
+BENCHMARK(BM_ForwardWindow_CopyroomScan)->Arg(100)->Arg(300)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace diffloc

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <complex>
 #include <numbers>
 
 #include "core/mesh.h"
@@ -91,6 +93,27 @@ void ExpectContinuousAt(double n, const Cyl& S, double rho, double z, double phi
     EXPECT_LE(std::abs(across - smooth) / std::abs(p(-h)), 0.01)
         << "n=" << n << " boundary at " << phi_boundary * 180 / kPi << " deg, band "
         << kBandCentresHz[b] << " Hz";
+  }
+}
+
+// The table's promise: relative error below 1e-4 against the exact F over the whole tabulated
+// range, sampled off the table's nodes (between them the interpolation error is largest), and
+// the exact value outside it.
+TEST(TransitionFunction, TabulatedAgreesWithTheExactFunction) {
+  double worst = 0;
+  for (double log_x = -7.0; log_x <= 7.0; log_x += 0.0137) {
+    const double X = std::pow(10.0, log_x);
+    const std::complex<double> exact = TransitionFunction(X);
+    const std::complex<double> table = TabulatedTransitionFunction(X);
+    worst = std::max(worst, std::abs(table - exact) / std::abs(exact));
+  }
+  EXPECT_LT(worst, 1e-4);
+  EXPECT_EQ(TabulatedTransitionFunction(0.0), std::complex<double>(0.0));
+  // UTD coefficients from the table match the exact ones to the same order.
+  const UtdGeometry g{1.5, 0.4, 4.0, 1.3, 2.1, 1.2};
+  for (double k : {2.0, 20.0, 200.0}) {
+    const auto exact = UtdCoefficient(g, k);
+    EXPECT_LT(std::abs(UtdCoefficient(g, k, true) - exact) / std::abs(exact), 1e-4) << k;
   }
 }
 

@@ -1,0 +1,184 @@
+#include "core/forward_scoring.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/error.h"
+#include "core/materials.h"
+#include "core/option_check.h"
+
+namespace diffloc {
+
+bool ForwardOptions::IsValid(std::string* error) const {
+  const OptionCheck c(error);
+  return c.InRange("forward_max_order", max_order, 0, 4) &&
+         c.InRange("forward_max_reflections", max_reflections, 0, 4) &&
+         c.InRange("forward_max_diffractions", max_diffractions, 0, 2) &&
+         c.InRange("forward_surface_tolerance_m", surface_tolerance_m, 0, 0.5) &&
+         c.InRange("forward_dynamic_range_db", dynamic_range_db, 0, 120, true) &&
+         c.InRange("forward_hop_frame_ms", hop_frame_ms, 0, 1000, true) &&
+         c.InRange("forward_onset_frame_ms", onset_frame_ms, 0, 1000, true) &&
+         c.InRange("forward_merge_db", merge_db, 0, 60) &&
+         c.InRange("forward_strong_db", strong_db, 0, 60) &&
+         c.InRange("forward_heard_count", heard_count, 0, 64) &&
+         c.InRange("forward_epsilon_miss", epsilon_miss, 0, 10, true);
+}
+
+namespace {
+
+constexpr int kFirstLevelBand = 3, kLastLevelBand = 6;  // the 500 Hz .. 4 kHz octaves
+
+Mesh WithKnownMaterials(Mesh mesh) {
+  ReplaceUnknownMaterials(&mesh.material_names, "plaster");
+  return mesh;
+}
+
+PathOptions EngineOptions(const ForwardOptions& options, double speed_of_sound) {
+  std::string why;
+  if (!options.IsValid(&why)) throw InputError("forward scoring options: " + why);
+  PathOptions p;
+  p.max_order = options.max_order;
+  p.max_reflections = options.max_reflections;
+  p.max_diffractions = options.max_diffractions;
+  p.speed_of_sound = speed_of_sound;
+  p.surface_tolerance_m = options.surface_tolerance_m;
+  p.first_gain_band = kFirstLevelBand;
+  p.last_gain_band = kLastLevelBand;
+  p.fast_gains = true;
+  return p;
+}
+
+// Energy in the octaves a DOA front end listens to (500 Hz–4 kHz), dB.
+double BandLevelDb(const PropagationPath& path) {
+  double energy = 0;
+  for (int b = kFirstLevelBand; b <= kLastLevelBand; ++b) energy += std::norm(path.gain[b]);
+  return 10.0 * std::log10(std::max(energy, 1e-300));
+}
+
+double Angle(const Vec3& a, const Vec3& b) {
+  return std::acos(std::clamp(a.dot(b), -1.0, 1.0));
+}
+
+}  // namespace
+
+void MergeSimultaneousArrivals(std::vector<PredictedArrival>* arrivals, double frame_s,
+                               double merge_db) {
+  std::vector<PredictedArrival>& out = *arrivals;
+  const std::size_t n = out.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    if (out[k].group >= 0) continue;
+    std::vector<std::size_t> members{k};
+    for (std::size_t j = k + 1; j < n; ++j)
+      if (out[j].group < 0 && std::abs(out[j].delay_s - out[k].delay_s) < frame_s &&
+          out[j].level_db >= out[k].level_db - merge_db)
+        members.push_back(j);
+    if (members.size() < 2) continue;
+    PredictedArrival merged;
+    merged.merged = true;
+    Vec3 sum = Vec3::Zero();
+    double energy = 0;
+    merged.delay_s = out[k].delay_s;
+    for (std::size_t j : members) {
+      const double e = std::pow(10.0, out[j].level_db / 10.0);
+      sum += e * out[j].direction;
+      energy += e;
+      merged.delay_s = std::min(merged.delay_s, out[j].delay_s);
+    }
+    if (!(sum.norm() > 1e-9)) continue;  // opposite directions: no single phantom
+    merged.group = static_cast<int>(out.size());
+    for (std::size_t j : members) out[j].group = merged.group;
+    merged.direction = sum.normalized();
+    merged.level_db = 10.0 * std::log10(energy);
+    out.push_back(merged);
+  }
+}
+
+ForwardModel::ForwardModel(const Mesh& mesh, const ForwardOptions& options,
+                           double speed_of_sound)
+    : options_(options),
+      finder_(std::make_unique<PathFinder>(WithKnownMaterials(mesh),
+                                           EngineOptions(options, speed_of_sound))) {}
+
+std::vector<PredictedArrival> ForwardModel::Predict(const Vec3& x,
+                                                    const PathFinder::ReceiverSide& side,
+                                                    double frame_s) const {
+  const std::vector<PropagationPath> paths = finder_->Find(x, side);
+  std::vector<PredictedArrival> out;
+  double strongest = -std::numeric_limits<double>::infinity();
+  for (const PropagationPath& p : paths) {
+    out.push_back({p.arrival_dir, p.delay_s, BandLevelDb(p)});
+    strongest = std::max(strongest, out.back().level_db);
+  }
+  std::erase_if(out, [&](const PredictedArrival& a) {
+    return a.level_db < strongest - options_.dynamic_range_db;
+  });
+  std::stable_sort(out.begin(), out.end(), [](const PredictedArrival& a, const PredictedArrival& b) {
+    return a.level_db > b.level_db;
+  });
+  MergeSimultaneousArrivals(&out, frame_s, options_.merge_db);
+  return out;
+}
+
+ForwardWindow::ForwardWindow(const ForwardModel& model, const Vec3& array,
+                             std::vector<ObservedArrival> observed,
+                             const ForwardScoreConstants& constants)
+    : model_(&model),
+      side_(model.paths().Prepare(array)),
+      observed_(std::move(observed)),
+      constants_(constants) {
+  bool delays = false;
+  for (const ObservedArrival& o : observed_) delays |= o.tau_s.has_value();
+  frame_s_ = 1e-3 * (delays ? model.options().onset_frame_ms : model.options().hop_frame_ms);
+}
+
+std::vector<PredictedArrival> ForwardWindow::Predict(const Vec3& x) const {
+  return model_->Predict(x, side_, frame_s_);
+}
+
+double ForwardWindow::LogLikelihood(const Vec3& x) const { return LogLikelihood(Predict(x)); }
+
+double ForwardWindow::LogLikelihood(const std::vector<PredictedArrival>& predicted) const {
+  const ForwardOptions& o = model_->options();
+  const double two_sigma2 = 2 * constants_.sigma_theta_rad * constants_.sigma_theta_rad;
+  auto match = [&](const Vec3& a, const Vec3& b) {
+    const double angle = Angle(a, b);
+    return std::exp(-angle * angle / two_sigma2);
+  };
+  double first_s = std::numeric_limits<double>::infinity();
+  double strongest = -std::numeric_limits<double>::infinity();
+  for (const PredictedArrival& p : predicted) {
+    first_s = std::min(first_s, p.delay_s);
+    if (!p.merged) strongest = std::max(strongest, p.level_db);
+  }
+  double log_l = 0;
+  // Every observed arrival should be explained.
+  for (const ObservedArrival& obs : observed_) {
+    double best = 0;
+    for (const PredictedArrival& p : predicted) {
+      double h = 1;
+      if (obs.tau_s) {
+        const double r = *obs.tau_s - (p.delay_s - first_s);
+        h = (constants_.epsilon_tau +
+             std::exp(-r * r / (2 * constants_.sigma_tau_s * constants_.sigma_tau_s))) /
+            (1 + constants_.epsilon_tau);
+      }
+      best = std::max(best, match(obs.direction, p.direction) * h);
+    }
+    log_l += std::log(constants_.epsilon + best);
+  }
+  // Every strong predicted arrival should have been heard.
+  int must_hear = o.heard_count;  // the predictions come strongest first
+  for (const PredictedArrival& p : predicted) {
+    if (p.merged || p.level_db < strongest - o.strong_db || must_hear-- <= 0) continue;
+    double heard = 0;
+    for (const ObservedArrival& obs : observed_) {
+      heard = std::max(heard, match(obs.direction, p.direction));
+      if (p.group >= 0) heard = std::max(heard, match(obs.direction, predicted[p.group].direction));
+    }
+    log_l += std::log((o.epsilon_miss + heard) / (1 + o.epsilon_miss));
+  }
+  return log_l;
+}
+
+}  // namespace diffloc
