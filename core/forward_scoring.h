@@ -115,6 +115,10 @@ class ForwardWindow {
   std::vector<PredictedArrival> Predict(const Vec3& x) const;
 
   double frame_s() const { return frame_s_; }
+  // The sequences of reflectors and edges prepared on the array's side.
+  std::size_t sequences() const { return side_.sequences.size(); }
+  // Every valid path from x (before the dynamic range and the merge).
+  std::vector<PropagationPath> Paths(const Vec3& x) const { return model_->paths().Find(x, side_); }
 
  private:
   const ForwardModel* model_;

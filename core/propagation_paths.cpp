@@ -1,8 +1,10 @@
 #include "core/propagation_paths.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "core/error.h"
 #include "core/utd.h"
@@ -11,7 +13,8 @@ namespace diffloc {
 
 bool PathOptions::IsValid(std::string* error) const {
   auto fail = [&](const std::string& why) { return InvalidBecause(error, why); };
-  if (max_order < 0 || max_order > 6) return fail("max_order must be in [0, 6]");
+  if (max_order < 0 || max_order > kMaxOrder)
+    return fail("max_order must be in [0, " + std::to_string(kMaxOrder) + "]");
   if (max_diffractions < 0 || max_diffractions > 2)
     return fail("max_diffractions must be in [0, 2]");
   if (max_reflections < 0 || max_reflections > 6) return fail("max_reflections must be in [0, 6]");
@@ -36,20 +39,6 @@ BandArray PropagationPath::GainDb() const {
 }
 
 namespace {
-
-// An isometry x ↦ A x + b (a composition of mirrors).
-struct Isometry {
-  Eigen::Matrix3d A = Eigen::Matrix3d::Identity();
-  Vec3 b = Vec3::Zero();
-  Vec3 operator()(const Vec3& x) const { return A * x + b; }
-  Vec3 Inverse(const Vec3& y) const { return A.transpose() * (y - b); }
-  Vec3 Direction(const Vec3& d) const { return A * d; }
-  // this ∘ mirror across the plane n · x = d.
-  Isometry ThenMirror(const Vec3& n, double d) const {
-    const Eigen::Matrix3d M = Eigen::Matrix3d::Identity() - 2.0 * n * n.transpose();
-    return {A * M, A * (2.0 * d * n) + b};
-  }
-};
 
 // The point on the line a + t e (e unit) where |P − Q| + |Q − R| is least: the equal-angle point
 // (unfold P and R into one plane around the line). Returns t.
@@ -187,6 +176,11 @@ PathFinder::PathFinder(const Mesh& mesh, const PathOptions& options)
   caster_ = std::make_unique<RayCaster>(mesh_);
 }
 
+PathFinder::Isometry PathFinder::Isometry::ThenMirror(const Vec3& n, double d) const {
+  const Eigen::Matrix3d M = Eigen::Matrix3d::Identity() - 2.0 * n * n.transpose();
+  return {A * M, A * (2.0 * d * n) + b};
+}
+
 bool PathFinder::Faces(const Element& e, const Vec3& p) const {
   const double tol = options_.surface_tolerance_m;
   if (!e.diffraction) return polygons_[e.index].SignedDistance(p) > (tol > 0 ? -tol : 1e-9);
@@ -200,11 +194,12 @@ PathFinder::ReceiverSide PathFinder::Prepare(const Vec3& receiver) const {
   // Grow sequences from the receiver's end: the last element faces the receiver, each earlier
   // one faces the one after it.
   std::vector<int> reversed;  // element indices, receiver side first
+  std::vector<std::vector<Element>> sequences;
   auto grow = [&](auto&& self, int diffractions) -> void {
     std::vector<Element> sequence;
     for (auto it = reversed.rbegin(); it != reversed.rend(); ++it)
       sequence.push_back(ElementAt(*it));
-    side.sequences.push_back(std::move(sequence));
+    sequences.push_back(std::move(sequence));
     if (static_cast<int>(reversed.size()) >= options_.max_order) return;
     const int reflections = static_cast<int>(reversed.size()) - diffractions;
     for (int k = 0; k < E; ++k) {
@@ -227,8 +222,37 @@ PathFinder::ReceiverSide PathFinder::Prepare(const Vec3& receiver) const {
   }
   // The order of a forward depth-first search (a prefix before its extensions, reflectors
   // before edges), so that paths of equal delay keep one order.
-  std::sort(side.sequences.begin(), side.sequences.end());
+  std::sort(sequences.begin(), sequences.end());
+  side.sequences.reserve(sequences.size());
+  for (std::vector<Element>& sequence : sequences)
+    side.sequences.push_back(Unfold(std::move(sequence), receiver));
   return side;
+}
+
+PathFinder::Unfolded PathFinder::Unfold(std::vector<Element> elements, const Vec3& receiver) const {
+  Unfolded u;
+  const std::size_t m = elements.size();
+  u.before.resize(m);
+  u.direction.resize(m);
+  u.point.resize(m);
+  Isometry T;
+  for (std::size_t i = 0; i < m; ++i) {
+    u.before[i] = T;
+    if (elements[i].diffraction) {
+      const Wedge& w = wedges_[elements[i].index];
+      u.edges.push_back(static_cast<int>(i));
+      u.direction[i] = T.Direction(w.e_z);
+      u.point[i] = T(w.a);
+    } else {
+      const PlanarPolygon& poly = polygons_[elements[i].index];
+      u.direction[i] = T.Direction(poly.normal);
+      u.point[i] = T(poly.offset * poly.normal);
+      T = T.ThenMirror(poly.normal, poly.offset);
+    }
+  }
+  u.receiver = T(receiver);
+  u.elements = std::move(elements);
+  return u;
 }
 
 std::vector<PropagationPath> PathFinder::Find(const Vec3& source, const Vec3& receiver) const {
@@ -238,9 +262,14 @@ std::vector<PropagationPath> PathFinder::Find(const Vec3& source, const Vec3& re
 std::vector<PropagationPath> PathFinder::Find(const Vec3& source, const ReceiverSide& side) const {
   std::vector<PropagationPath> paths;
   PropagationPath path;
-  if (Evaluate({}, source, side.receiver, &path)) paths.push_back(path);
-  for (const std::vector<Element>& sequence : side.sequences) {
-    if (!Faces(sequence.front(), source)) continue;
+  if (Evaluate(Unfold({}, side.receiver), source, side.receiver, &path)) paths.push_back(path);
+  // Whether the source faces each element, tested once: the first check of every sequence.
+  const int np = static_cast<int>(polygons_.size());
+  std::vector<char> faces_source(NumElements());
+  for (int k = 0; k < NumElements(); ++k) faces_source[k] = Faces(ElementAt(k), source);
+  for (const Unfolded& sequence : side.sequences) {
+    const Element& front = sequence.elements.front();
+    if (!faces_source[front.diffraction ? np + front.index : front.index]) continue;
     if (Evaluate(sequence, source, side.receiver, &path)) paths.push_back(std::move(path));
   }
   std::stable_sort(
@@ -259,48 +288,31 @@ bool PathFinder::Reaches(const Vec3& from, const Vec3& to, int polygon) const {
   return hit && hit->distance >= length - slack && triangle_polygon_[hit->triangle] == polygon;
 }
 
-bool PathFinder::Evaluate(const std::vector<Element>& sequence, const Vec3& S, const Vec3& R,
+bool PathFinder::Evaluate(const Unfolded& u, const Vec3& S, const Vec3& R,
                           PropagationPath* path) const {
-  // 1. Unfold: every point after a reflection is mirrored (DESIGN §6.1). T_before[i] maps the
-  // world after the reflections preceding element i into the unfolded space.
+  // 1. The unfolding (DESIGN §6.1) comes prepared with the sequence.
+  const std::vector<Element>& sequence = u.elements;
   const std::size_t m = sequence.size();
-  std::vector<Isometry> before(m);
-  Isometry T;
-  std::vector<int> diffraction_elements;
-  for (std::size_t i = 0; i < m; ++i) {
-    before[i] = T;
-    if (sequence[i].diffraction) {
-      diffraction_elements.push_back(static_cast<int>(i));
-    } else {
-      const PlanarPolygon& poly = polygons_[sequence[i].index];
-      T = T.ThenMirror(poly.normal, poly.offset);
-    }
-  }
-  const Vec3 R_u = T(R);
+  const Vec3& R_u = u.receiver;
 
   // 2. Diffraction points: the shortest unfolded path through the mirrored edges (equal angles
   // at every edge). One edge: closed form; two: alternate closed forms until converged.
-  const std::size_t nd = diffraction_elements.size();
-  std::vector<Vec3> line_a(nd), line_e(nd);
-  std::vector<double> t(nd), len(nd);
-  for (std::size_t j = 0; j < nd; ++j) {
-    const int i = diffraction_elements[j];
-    const Wedge& w = wedges_[sequence[i].index];
-    line_a[j] = before[i](w.a);
-    line_e[j] = before[i].Direction(w.e_z);
-    len[j] = w.Length();
-  }
-  auto point_on = [&](std::size_t j) -> Vec3 { return line_a[j] + t[j] * line_e[j]; };
+  const std::size_t nd = u.edges.size();
+  std::array<double, 2> t{}, len{};
+  for (std::size_t j = 0; j < nd; ++j) len[j] = wedges_[sequence[u.edges[j]].index].Length();
+  auto point_on = [&](std::size_t j) -> Vec3 {
+    return u.point[u.edges[j]] + t[j] * u.direction[u.edges[j]];
+  };
   if (nd == 1) {
-    t[0] = EqualAngleParameter(line_a[0], line_e[0], S, R_u);
+    t[0] = EqualAngleParameter(u.point[u.edges[0]], u.direction[u.edges[0]], S, R_u);
   } else if (nd == 2) {
     t[0] = 0.5 * len[0];
     t[1] = 0.5 * len[1];
     bool converged = false;
     for (int iter = 0; iter < 1000 && !converged; ++iter) {
-      const double t0 = EqualAngleParameter(line_a[0], line_e[0], S, point_on(1));
+      const double t0 = EqualAngleParameter(u.point[u.edges[0]], u.direction[u.edges[0]], S, point_on(1));
       t[0] = t0;
-      const double t1 = EqualAngleParameter(line_a[1], line_e[1], point_on(0), R_u);
+      const double t1 = EqualAngleParameter(u.point[u.edges[1]], u.direction[u.edges[1]], point_on(0), R_u);
       const double change = std::abs(t1 - t[1]);
       t[1] = t1;
       converged = change < 1e-13 && iter > 0;
@@ -317,22 +329,26 @@ bool PathFinder::Evaluate(const std::vector<Element>& sequence, const Vec3& S, c
     if (!(t[j] > kEndTolerance && t[j] < len[j] - kEndTolerance)) return false;
 
   // 3. Reflection points: where the unfolded legs cross the mirrored planes, in order.
-  std::vector<Vec3> nodes_u{S};
-  for (std::size_t j = 0; j < nd; ++j) nodes_u.push_back(point_on(j));
-  nodes_u.push_back(R_u);
-  std::vector<Vec3> points{S};
+  constexpr std::size_t kMaxNodes = PathOptions::kMaxOrder + 2;
+  std::array<Vec3, kMaxNodes> nodes_u;  // source, the diffraction points, receiver (unfolded)
+  std::size_t num_nodes = 0;
+  nodes_u[num_nodes++] = S;
+  for (std::size_t j = 0; j < nd; ++j) nodes_u[num_nodes++] = point_on(j);
+  nodes_u[num_nodes++] = R_u;
+  std::array<Vec3, kMaxNodes> points;  // source, every reflection/diffraction point, receiver
+  std::size_t num_points = 0;
+  points[num_points++] = S;
   std::size_t leg = 0;
   double lambda_prev = 0;
   for (std::size_t i = 0; i < m; ++i) {
     if (sequence[i].diffraction) {
-      points.push_back(before[i].Inverse(nodes_u[leg + 1]));
+      points[num_points++] = u.before[i].Inverse(nodes_u[leg + 1]);
       ++leg;
       lambda_prev = 0;
       continue;
     }
-    const PlanarPolygon& poly = polygons_[sequence[i].index];
-    const Vec3 n_u = before[i].Direction(poly.normal);
-    const Vec3 p_u = before[i](poly.offset * poly.normal);
+    const Vec3& n_u = u.direction[i];
+    const Vec3& p_u = u.point[i];
     const Vec3& x0 = nodes_u[leg];
     const Vec3& x1 = nodes_u[leg + 1];
     const double denom = n_u.dot(x1 - x0);
@@ -340,12 +356,14 @@ bool PathFinder::Evaluate(const std::vector<Element>& sequence, const Vec3& S, c
     const double lambda = n_u.dot(p_u - x0) / denom;
     if (!(lambda > lambda_prev + 1e-9 && lambda < 1.0 - 1e-9)) return false;
     lambda_prev = lambda;
-    const Vec3 hit = before[i].Inverse(x0 + lambda * (x1 - x0));
+    const Vec3 hit = u.before[i].Inverse(x0 + lambda * (x1 - x0));
     // On a noisy mesh the leg's ray test below checks containment.
-    if (options_.surface_tolerance_m == 0 && !PolygonContains(mesh_, poly, hit, 1e-7)) return false;
-    points.push_back(hit);
+    if (options_.surface_tolerance_m == 0 &&
+        !PolygonContains(mesh_, polygons_[sequence[i].index], hit, 1e-7))
+      return false;
+    points[num_points++] = hit;
   }
-  points.push_back(R);
+  points[num_points++] = R;
 
   // 4. Validity in the world: reflections see both neighbours in front of their plane;
   // diffractions see both in the air around the edge; no leg is occluded.
@@ -357,7 +375,7 @@ bool PathFinder::Evaluate(const std::vector<Element>& sequence, const Vec3& S, c
   }
   const double tol = options_.surface_tolerance_m;
   auto lifted = [&](std::size_t k) -> Vec3 {  // point k, off its edge (or noisy reflector)
-    if (k == 0 || k == points.size() - 1) return points[k];
+    if (k == 0 || k == num_points - 1) return points[k];
     const Element& e = sequence[k - 1];
     if (e.diffraction)
       // Twice the tolerance: the bisector leaves a face at 45° or less, and a leg across a face
@@ -365,8 +383,8 @@ bool PathFinder::Evaluate(const std::vector<Element>& sequence, const Vec3& S, c
       return points[k] + std::max(options_.edge_offset_m, 2 * tol) * wedges_[e.index].Bisector();
     return tol > 0 ? Vec3(points[k] + tol * polygons_[e.index].normal) : points[k];
   };
-  for (std::size_t k = 0; k + 1 < points.size(); ++k) {
-    const bool ends_on_reflector = k + 2 < points.size() && !sequence[k].diffraction;
+  for (std::size_t k = 0; k + 1 < num_points; ++k) {
+    const bool ends_on_reflector = k + 2 < num_points && !sequence[k].diffraction;
     if (tol > 0 && ends_on_reflector) {
       if (!Reaches(lifted(k), points[k + 1], sequence[k].index)) return false;
     } else if (caster_->Occluded(lifted(k), lifted(k + 1), 1e-5)) {
@@ -379,7 +397,7 @@ bool PathFinder::Evaluate(const std::vector<Element>& sequence, const Vec3& S, c
   // unfolded distance from the source to edge i.
   PropagationPath& out = *path;
   out = PropagationPath{};
-  out.points = points;
+  out.points.assign(points.begin(), points.begin() + num_points);
   BandArray reflection;
   reflection.fill(1.0);
   for (std::size_t i = 0; i < m; ++i) {
@@ -395,15 +413,16 @@ bool PathFinder::Evaluate(const std::vector<Element>& sequence, const Vec3& S, c
   }
   out.order = static_cast<int>(m);
   out.kind = KindName(out.is_diffraction);
-  std::vector<double> s;  // unfolded distances between source, edges and receiver
-  for (std::size_t k = 0; k + 1 < nodes_u.size(); ++k)
-    s.push_back((nodes_u[k + 1] - nodes_u[k]).norm());
-  for (double d : s) out.length_m += d;
+  std::array<double, kMaxNodes> s{};  // unfolded distances between source, edges and receiver
+  for (std::size_t k = 0; k + 1 < num_nodes; ++k) {
+    s[k] = (nodes_u[k + 1] - nodes_u[k]).norm();
+    out.length_m += s[k];
+  }
   out.delay_s = out.length_m / options_.speed_of_sound;
-  out.arrival_dir = (points[points.size() - 2] - R).normalized();
+  out.arrival_dir = (points[num_points - 2] - R).normalized();
 
-  std::vector<UtdGeometry> utd(nd);
-  std::vector<double> spread_source(nd);
+  std::array<UtdGeometry, 2> utd;
+  std::array<double, 2> spread_source{};
   {
     double acc = s[0];
     std::size_t j = 0;
@@ -426,6 +445,8 @@ bool PathFinder::Evaluate(const std::vector<Element>& sequence, const Vec3& S, c
       ++j;
     }
   }
+  std::array<std::optional<UtdCoefficientAt>, 2> D;
+  for (std::size_t j = 0; j < nd; ++j) D[j].emplace(utd[j]);
   for (int b = options_.first_gain_band; b <= options_.last_gain_band; ++b) {
     const double k = Wavenumber(b, options_.speed_of_sound);
     std::complex<double> p;
@@ -435,7 +456,7 @@ bool PathFinder::Evaluate(const std::vector<Element>& sequence, const Vec3& S, c
       p = std::polar(1.0 / s[0], -k * s[0]);
       for (std::size_t j = 0; j < nd; ++j) {
         const double acc = spread_source[j], next = utd[j].s_receiver;
-        p *= UtdCoefficient(utd[j], k, options_.fast_gains) * std::sqrt(acc / (next * (acc + next))) *
+        p *= (*D[j])(k, options_.fast_gains) * std::sqrt(acc / (next * (acc + next))) *
              std::polar(1.0, -k * next);
       }
     }

@@ -20,7 +20,8 @@ namespace diffloc {
 inline constexpr double kNoisySurfaceToleranceM = 0.03;
 
 struct PathOptions {
-  int max_order = 3;         // K: reflections + diffractions per path
+  static constexpr int kMaxOrder = 6;
+  int max_order = 3;         // K: reflections + diffractions per path, at most kMaxOrder
   int max_diffractions = 2;  // diffractions per path (two are needed behind a deep obstacle)
   int max_reflections = 6;   // reflections per path (the order bounds them first)
   double speed_of_sound = kDefaultSpeedOfSound;
@@ -91,12 +92,34 @@ class PathFinder {
   // business (scenario validation rejects it).
   std::vector<PropagationPath> Find(const Vec3& source, const Vec3& receiver) const;
 
+  // An isometry x ↦ A x + b (a composition of mirrors).
+  struct Isometry {
+    Eigen::Matrix3d A = Eigen::Matrix3d::Identity();
+    Vec3 b = Vec3::Zero();
+    Vec3 operator()(const Vec3& x) const { return A * x + b; }
+    Vec3 Inverse(const Vec3& y) const { return A.transpose() * (y - b); }
+    Vec3 Direction(const Vec3& d) const { return A * d; }
+    // this ∘ mirror across the plane n · x = d.
+    Isometry ThenMirror(const Vec3& n, double d) const;
+  };
+  // A sequence of elements with its unfolding (DESIGN §6.1), which depends on the sequence and
+  // the receiver alone: every point after a reflection is mirrored, and before[i] maps the world
+  // after the reflections preceding element i into the unfolded space.
+  struct Unfolded {
+    std::vector<Element> elements;  // source side first
+    std::vector<Isometry> before;   // per element
+    Vec3 receiver = Vec3::Zero();   // the receiver, unfolded through every reflection
+    // Per element, unfolded: a reflector's plane (normal, a point on it) or an edge's line
+    // (direction e_z, start a).
+    std::vector<Vec3> direction, point;
+    std::vector<int> edges;  // the positions of the diffractions in `elements`
+  };
   // The receiver's side of the search, built once for many sources (reciprocity: the array is
   // fixed within a window, DESIGN §5.6): every sequence of reflectors and edges whose last
-  // element the receiver faces and whose consecutive elements face each other.
+  // element the receiver faces and whose consecutive elements face each other, unfolded.
   struct ReceiverSide {
     Vec3 receiver = Vec3::Zero();
-    std::vector<std::vector<Element>> sequences;  // source side first
+    std::vector<Unfolded> sequences;
   };
   ReceiverSide Prepare(const Vec3& receiver) const;
   // Find(source, side.receiver) restricted to the prepared sequences: the same paths.
@@ -114,8 +137,9 @@ class PathFinder {
   std::size_t unconverged_paths() const { return unconverged_; }
 
  private:
-  bool Evaluate(const std::vector<Element>& sequence, const Vec3& source, const Vec3& receiver,
+  bool Evaluate(const Unfolded& sequence, const Vec3& source, const Vec3& receiver,
                 PropagationPath* path) const;
+  Unfolded Unfold(std::vector<Element> elements, const Vec3& receiver) const;
   // Whether point p is in front of element e (reflector: the air side of its plane; edge: the
   // air around it), as Evaluate tests a path's neighbours.
   bool Faces(const Element& e, const Vec3& p) const;

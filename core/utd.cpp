@@ -73,40 +73,53 @@ std::complex<double> TabulatedTransitionFunction(double X) {
   return (1.0 - f) * table[i] + f * table[i + 1];
 }
 
-namespace {
-
 // One of the four terms: cot((π + sβ)/(2n)) F(kL a^s(β)), s = ±1, with
 // a^s(β) = 2cos²((2nπN^s − β)/2) and N^s the integer nearest (β + sπ)/(2nπ).
 // ε = π + s(β − 2nπN^s) is the distance to the term's pole; near it (a shadow or reflection
 // boundary) cot ≈ 2n/ε and F ≈ √(πX) e^{jπ/4} − 2jX with X = kLε²/2, so the product tends to
-// n [sgn(ε) √(2πkL) e^{jπ/4} − 2j kL ε].
-cd Term(double n, double beta, int s, double kL, bool tabulated) {
+// n [sgn(ε) √(2πkL) e^{jπ/4} − 2j kL ε]. Everything but kL is fixed by the geometry.
+UtdCoefficientAt::Term UtdCoefficientAt::MakeTerm(double n, double beta, int s) {
+  Term t;
   const double N = std::round((beta + s * kPi) / (2.0 * n * kPi));
-  const double eps = kPi + s * (beta - 2.0 * n * kPi * N);
-  if (std::abs(eps) < 1e-7) {
-    const double sign = eps > 0 ? 1.0 : (eps < 0 ? -1.0 : 0.0);
-    return n *
-           (sign * std::sqrt(2.0 * kPi * kL) * std::polar(1.0, kPi / 4.0) - 2.0 * kJ * kL * eps);
-  }
+  t.eps = kPi + s * (beta - 2.0 * n * kPi * N);
+  t.at_pole = std::abs(t.eps) < 1e-7;
+  if (t.at_pole) return t;
   const double c = std::cos((2.0 * n * kPi * N - beta) / 2.0);
-  const double a = 2.0 * c * c;
-  const cd F = tabulated ? TabulatedTransitionFunction(kL * a) : TransitionFunction(kL * a);
-  return F / std::tan((kPi + s * beta) / (2.0 * n));
+  t.a = 2.0 * c * c;
+  t.tan = std::tan((kPi + s * beta) / (2.0 * n));
+  return t;
 }
 
-}  // namespace
+cd UtdCoefficientAt::Value(const Term& t, double kL, bool tabulated) const {
+  if (t.at_pole) {
+    const double sign = t.eps > 0 ? 1.0 : (t.eps < 0 ? -1.0 : 0.0);
+    return n_ * (sign * std::sqrt(2.0 * kPi * kL) * std::polar(1.0, kPi / 4.0) -
+                 2.0 * kJ * kL * t.eps);
+  }
+  const cd F = tabulated ? TabulatedTransitionFunction(kL * t.a) : TransitionFunction(kL * t.a);
+  return F / t.tan;
+}
 
-cd UtdCoefficient(const UtdGeometry& g, double k, bool tabulated) {
-  const double sin_beta0 = std::max(std::sin(g.beta0), 1e-9);
-  const double L = g.s_source * g.s_receiver * sin_beta0 * sin_beta0 / (g.s_source + g.s_receiver);
-  const double kL = k * L;
+UtdCoefficientAt::UtdCoefficientAt(const UtdGeometry& g) : n_(g.n) {
+  sin_beta0_ = std::max(std::sin(g.beta0), 1e-9);
+  L_ = g.s_source * g.s_receiver * sin_beta0_ * sin_beta0_ / (g.s_source + g.s_receiver);
   const double beta_minus = g.phi_receiver - g.phi_source;
   const double beta_plus = g.phi_receiver + g.phi_source;
-  const cd sum = Term(g.n, beta_minus, +1, kL, tabulated) + Term(g.n, beta_minus, -1, kL, tabulated) +
-                 Term(g.n, beta_plus, +1, kL, tabulated) + Term(g.n, beta_plus, -1, kL, tabulated);
+  terms_ = {MakeTerm(g.n, beta_minus, +1), MakeTerm(g.n, beta_minus, -1),
+            MakeTerm(g.n, beta_plus, +1), MakeTerm(g.n, beta_plus, -1)};
+}
+
+cd UtdCoefficientAt::operator()(double k, bool tabulated) const {
+  const double kL = k * L_;
+  const cd sum = Value(terms_[0], kL, tabulated) + Value(terms_[1], kL, tabulated) +
+                 Value(terms_[2], kL, tabulated) + Value(terms_[3], kL, tabulated);
   const cd prefactor =
-      -std::polar(1.0, -kPi / 4.0) / (2.0 * g.n * std::sqrt(2.0 * kPi * k) * sin_beta0);
+      -std::polar(1.0, -kPi / 4.0) / (2.0 * n_ * std::sqrt(2.0 * kPi * k) * sin_beta0_);
   return prefactor * sum;
+}
+
+cd UtdCoefficient(const UtdGeometry& g, double k, bool tabulated) {
+  return UtdCoefficientAt(g)(k, tabulated);
 }
 
 cd UtdDiffractedPressure(const UtdGeometry& g, double k) {

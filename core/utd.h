@@ -7,6 +7,7 @@
 // a free-field wave is e^{−jkr}/r.
 #pragma once
 
+#include <array>
 #include <complex>
 
 namespace diffloc {
@@ -38,6 +39,24 @@ struct UtdGeometry {
 // exactly what makes the total field continuous.
 // `tabulated`: F from TabulatedTransitionFunction.
 std::complex<double> UtdCoefficient(const UtdGeometry& g, double k, bool tabulated = false);
+
+// D of one geometry at many wavenumbers: the parts that do not depend on k (the four terms'
+// cotangents, arguments a^±(β) and poles, L) computed once. Gives exactly UtdCoefficient's values.
+class UtdCoefficientAt {
+ public:
+  explicit UtdCoefficientAt(const UtdGeometry& g);
+  std::complex<double> operator()(double k, bool tabulated = false) const;
+
+ private:
+  struct Term {
+    bool at_pole = false;
+    double eps = 0, a = 0, tan = 1;
+  };
+  static Term MakeTerm(double n, double beta, int s);
+  std::complex<double> Value(const Term& t, double kL, bool tabulated) const;
+  double n_, sin_beta0_, L_;
+  std::array<Term, 4> terms_;
+};
 
 // The diffracted pressure of a unit point source (free field e^{−jkr}/r):
 // (e^{−jks′}/s′) · D · √(s′/(s(s + s′))) · e^{−jks}.

@@ -119,6 +119,25 @@ void BM_WindowPerPreset(benchmark::State& state) {
 }
 BENCHMARK(BM_WindowPerPreset)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
+// Counters of a forward benchmark: the mesh's elements, the sequences prepared on the array's
+// side, and the valid paths and scored (predicted) arrivals per particle.
+void ReportForwardCounts(const ForwardModel& model, const Vec3& array,
+                         const std::vector<Vec3>& particles,
+                         const std::vector<ObservedArrival>& observed, benchmark::State& state) {
+  const ForwardWindow window(model, array, observed, {});
+  double paths = 0, arrivals = 0;
+  for (const Vec3& x : particles) {
+    paths += static_cast<double>(window.Paths(x).size());
+    arrivals += static_cast<double>(window.Predict(x).size());
+  }
+  const double n = static_cast<double>(particles.size());
+  state.counters["reflectors"] = static_cast<double>(model.paths().polygons().size());
+  state.counters["wedges"] = static_cast<double>(model.paths().wedges().size());
+  state.counters["sequences"] = static_cast<double>(window.sequences());
+  state.counters["paths"] = paths / n;
+  state.counters["arrivals"] = arrivals / n;
+}
+
 // One window's forward scoring (DESIGN §5.6): the array's side built once, then every particle's
 // predicted arrivals and score, on the paper room's reconstruction of static-clap-nlos. Arg 0:
 // particles; arg 1: the predicted paths' order (1–3; ≤ 2 reflections, ≤ 1 diffraction).
@@ -146,8 +165,7 @@ void BM_ForwardWindow(benchmark::State& state) {
     for (const Vec3& x : particles) sum += window.LogLikelihood(x);
     benchmark::DoNotOptimize(sum);
   }
-  state.counters["reflectors"] = static_cast<double>(model.paths().polygons().size());
-  state.counters["wedges"] = static_cast<double>(model.paths().wedges().size());
+  ReportForwardCounts(model, w.array, particles, {}, state);
 }
 BENCHMARK(BM_ForwardWindow)
     ->Args({100, 3})
@@ -186,8 +204,7 @@ void BM_ForwardWindow_CopyroomScan(benchmark::State& state) {
     for (const Vec3& x : particles) sum += window.LogLikelihood(x);
     benchmark::DoNotOptimize(sum);
   }
-  state.counters["reflectors"] = static_cast<double>(model.paths().polygons().size());
-  state.counters["wedges"] = static_cast<double>(model.paths().wedges().size());
+  ReportForwardCounts(model, array, particles, observed, state);
 }
 BENCHMARK(BM_ForwardWindow_CopyroomScan)->Arg(100)->Arg(300)->Unit(benchmark::kMillisecond);
 
