@@ -70,6 +70,7 @@ WindowEstimate Localizer::Step(double t, const Vec3& array,
       }
     if (!seen) arrivals.push_back({tree_of[i], *d.delay_ms * 1e-3});
   }
+  const auto t1 = std::chrono::steady_clock::now();  // the forward window's set-up is filtering
   std::optional<ForwardWindow> forward;
   if (forward_) {
     // The observed arrivals are the trees' merged directions, with the delay of their burst's
@@ -87,11 +88,11 @@ WindowEstimate Localizer::Step(double t, const Vec3& array,
                     ForwardScoreConstants{f.sigma_theta_deg * std::numbers::pi / 180.0, f.epsilon,
                                           f.sigma_tau_ms * 1e-3, f.epsilon_tau});
   }
-  const auto t1 = std::chrono::steady_clock::now();
   const FilterEstimate estimate =
       filter_.Update(trees, array, bursts, forward ? &*forward : nullptr);
   const auto t2 = std::chrono::steady_clock::now();
   last_trees_ = std::move(trees);  // kept outside the timed span
+  last_forward_ = std::move(forward);
   out.converged = estimate.converged;
   out.position = estimate.mean;
   out.gv = estimate.gv;
@@ -102,8 +103,9 @@ WindowEstimate Localizer::Step(double t, const Vec3& array,
   return out;
 }
 
-std::vector<WindowEstimate> Localizer::Run(const std::vector<OdasHop>& hops,
-                                           const Trajectory& poses) {
+std::vector<WindowEstimate> Localizer::Run(
+    const std::vector<OdasHop>& hops, const Trajectory& poses,
+    const std::function<void(const WindowEstimate&)>& after_each) {
   std::vector<WindowEstimate> out;
   if (hops.empty()) return out;
   if (!poses.Covers(hops.front().time_s, hops.back().time_s, 0.05)) {
@@ -135,6 +137,7 @@ std::vector<WindowEstimate> Localizer::Run(const std::vector<OdasHop>& hops,
     const double clamped =
         poses.IsFixed() ? centre : std::clamp(centre, poses.Begin(), poses.End());
     out.push_back(Step(centre, poses.At(clamped).position, directions));
+    if (after_each) after_each(out.back());
   }
   return out;
 }

@@ -3,7 +3,9 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -48,7 +50,11 @@ class Localizer {
   // Every window from 0 to the last hop. Each hop's directions are rotated into the world with
   // the pose at its time; the array position is the pose at the window's centre. Throws
   // InputError when the poses do not cover the observations.
-  std::vector<WindowEstimate> Run(const std::vector<OdasHop>& hops, const Trajectory& poses);
+  // `after_each`, when given, is called after every window with its estimate (the localizer's
+  // state, e.g. last_forward(), is that window's).
+  std::vector<WindowEstimate> Run(
+      const std::vector<OdasHop>& hops, const Trajectory& poses,
+      const std::function<void(const WindowEstimate&)>& after_each = {});
 
   const BackwardTracer& tracer() const { return tracer_; }
   const ParticleFilter& filter() const { return filter_; }
@@ -56,6 +62,9 @@ class Localizer {
   const ForwardModel* forward() const { return forward_.get(); }
   // The trees of the last window with observations (for figures and inspection).
   const std::vector<RayPathTree>& last_trees() const { return last_trees_; }
+  // The forward scoring of the last window with observations (nullptr without the forward model
+  // or before the first such window): what the particles were scored by.
+  const ForwardWindow* last_forward() const { return last_forward_ ? &*last_forward_ : nullptr; }
 
  private:
   LocalizerOptions options_;
@@ -63,6 +72,7 @@ class Localizer {
   ParticleFilter filter_;
   std::unique_ptr<ForwardModel> forward_;  // built when the likelihood uses it
   std::vector<RayPathTree> last_trees_;
+  std::optional<ForwardWindow> last_forward_;
 };
 
 // estimates.csv (DESIGN §8): t,x,y,z,converged,gv,axis_m,ess,n_direct,n_reflection,

@@ -1,5 +1,6 @@
 // `diffloc run SCENARIO`: one scenario end to end over seeds — simulate, localize, score — with a
 // one-screen summary (DESIGN §9).
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -78,6 +79,26 @@ int RunScenario(const RunArgs& args, CommandIo io) {
            << " m over the windows with an estimate (seeds with one: " << SpreadOf(l2[m]).n << "/"
            << args.seeds << "), NLOS " << FormatSpread(SpreadOf(nlos[m])) << " m; estimated "
            << FormatNumber(100 * SpreadOf(est[m]).median, "%.0f %%") << " of active windows\n";
+  // Why a forward-scored run is off (issue 23): does the model prefer the truth or the estimate?
+  for (std::size_t m = 0; m < methods.size(); ++m) {
+    std::vector<double> gap, truth_above;
+    for (const ExperimentResult& r : results) {
+      const std::vector<double>& g = r.runs[m].forward_gaps;
+      if (g.empty()) continue;
+      gap.push_back(SpreadOf(g).median);
+      truth_above.push_back(static_cast<double>(std::count_if(
+                                g.begin(), g.end(), [](double v) { return v > 0; })) /
+                            static_cast<double>(g.size()));
+    }
+    if (gap.empty()) continue;
+    io.out << methods[m].name << ": forward score of the truth minus the estimate's "
+           << FormatSpread(SpreadOf(gap))
+           << " log units (median over windows, then median [IQR] over seeds); the truth scores "
+              "higher in "
+           << FormatNumber(100 * SpreadOf(truth_above).median, "%.0f %%")
+           << " of the windows (higher: the filter missed it; lower: the model prefers the "
+              "estimate)\n";
+  }
   if (methods.size() == 2 && SpreadOf(l2[0]).n > 0 && SpreadOf(l2[1]).n > 0)
     io.out << "improvement e_RA / e_DA - 1 (medians of the mean error): "
            << FormatNumber(100 * (SpreadOf(l2[0]).median / SpreadOf(l2[1]).median - 1), "%.0f %%")

@@ -14,6 +14,8 @@ namespace diffloc {
 Method MakeMethod(const std::string& preset, const LocalizerOptions& base, int N_d) {
   Method m{N_d == 0 ? "RA-SSL" : "DA-SSL", preset, base, OdasReadOptions{}.energy_threshold};
   m.options.tracer.N_d = N_d;
+  // RA-SSL knows no diffraction: neither its rays nor its forward predictions bend (issue 23).
+  if (N_d == 0) m.options.forward.max_diffractions = 0;
   return m;
 }
 
@@ -26,7 +28,14 @@ MethodRun Localize(const Mesh& mesh, const std::vector<OdasHop>& hops, const Tra
   MethodRun run;
   run.method = options.tracer.N_d == 0 ? "RA-SSL" : "DA-SSL";
   run.N_d = options.tracer.N_d;
-  run.estimates = localizer.Run(hops, poses);
+  run.estimates = localizer.Run(hops, poses, [&](const WindowEstimate& e) {
+    const ForwardWindow* forward = localizer.last_forward();
+    if (!forward || !e.converged || !e.has_observations || truth.empty()) return;
+    const TruthSample& at = NearestTruth(truth, e.t);
+    if (at.active)
+      run.forward_gaps.push_back(forward->LogLikelihood(at.source) -
+                                 forward->LogLikelihood(e.position));
+  });
   run.score = ScoreEstimates(run.estimates, truth, options.window_s, cutoff_m);
   std::vector<double> trace_ms, filter_ms;
   for (const WindowEstimate& e : run.estimates) {

@@ -26,7 +26,8 @@ struct Method {
   double energy_threshold = OdasReadOptions{}.energy_threshold;  // the reader's E threshold
 };
 
-// RA-SSL (N_d = 0) and DA-SSL (N_d) from `base`, named by the method.
+// RA-SSL (N_d = 0) and DA-SSL (N_d) from `base`, named by the method. RA-SSL knows no diffraction:
+// its forward predictions (forward and hybrid likelihoods) take forward.max_diffractions = 0.
 Method MakeMethod(const std::string& preset, const LocalizerOptions& base, int N_d);
 
 struct MethodRun {
@@ -40,6 +41,11 @@ struct MethodRun {
   // Medians over the windows with sound of the measured trace and filter times (ms). Timings,
   // not results: they change from run to run.
   double trace_ms_median = 0, filter_ms_median = 0;
+  // Under the forward or hybrid likelihood, per active window with an estimate: the forward
+  // log-likelihood of the true source minus that of the estimate (DESIGN §5.6). Positive: the
+  // model prefers the truth and the filter did not find it (a search failure); negative: the
+  // model prefers the estimate (a model failure). Empty without the forward model.
+  std::vector<double> forward_gaps;
 };
 
 // What every seed of a scenario shares.

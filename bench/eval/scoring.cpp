@@ -10,6 +10,13 @@
 
 namespace diffloc {
 
+const TruthSample& NearestTruth(const std::vector<TruthSample>& truth, double t) {
+  auto at = std::lower_bound(truth.begin(), truth.end(), t,
+                             [](const TruthSample& s, double time) { return s.t < time; });
+  if (at == truth.end() || (at != truth.begin() && t - (at - 1)->t < at->t - t)) --at;
+  return *at;
+}
+
 Score ScoreEstimates(const std::vector<WindowEstimate>& estimates,
                      const std::vector<TruthSample>& truth, double window_s, double cutoff_m) {
   Score score;
@@ -34,11 +41,7 @@ Score ScoreEstimates(const std::vector<WindowEstimate>& estimates,
       sum_cutoff += cutoff_m;
       continue;
     }
-    // The truth sample nearest to the window's centre.
-    auto at = std::lower_bound(truth.begin(), truth.end(), e.t,
-                               [](const TruthSample& s, double t) { return s.t < t; });
-    if (at == truth.end() || (at != truth.begin() && e.t - (at - 1)->t < at->t - e.t)) --at;
-    const double error = (e.position - at->source).norm();
+    const double error = (e.position - NearestTruth(truth, e.t).source).norm();
     ++score.estimated_windows;
     sum += error;
     sum_cutoff += std::min(error, cutoff_m);

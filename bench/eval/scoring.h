@@ -34,6 +34,9 @@ struct Score {
 // line of sight when most of its active samples are. The error of an estimate is its L2
 // distance to the true source at the window's centre (nearest truth sample). `cutoff_m` > 0 is
 // the cut-off error's c.
+// The truth sample nearest to time t (`truth` sorted by time, not empty).
+const TruthSample& NearestTruth(const std::vector<TruthSample>& truth, double t);
+
 Score ScoreEstimates(const std::vector<WindowEstimate>& estimates,
                      const std::vector<TruthSample>& truth, double window_s,
                      double cutoff_m = kDefaultCutoffM);

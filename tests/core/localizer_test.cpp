@@ -166,6 +166,44 @@ TEST(Localizer, RunRejectsPosesThatDoNotCoverTheObservations) {
   EXPECT_THROW(localizer.Run(hops, poses), InputError);
 }
 
+// The forward likelihood (DESIGN §5.6) on the shoebox's seven exact directions: the cloud settles
+// on the source, the window's forward scoring stays readable after the step (last_forward), and
+// Run reports every window to its observer.
+TEST(Localizer, ForwardLikelihoodSettlesOnTheShoeboxSource) {
+  BoxRoom room;
+  room.size = Vec3(6, 5, 3);
+  const Mesh mesh = BuildRoomMesh(room);
+  const Vec3 S(4.5, 3.5, 1.2), R(1.5, 1.5, 0.8);
+  PathOptions paths_options;
+  paths_options.max_order = 1;
+  std::vector<WorldDirection> directions;
+  for (const PropagationPath& p : PathFinder(mesh, paths_options).Find(S, R))
+    directions.push_back({p.arrival_dir, 1.0});
+  LocalizerOptions options = PresetOptions(Preset::kDiffloc);
+  options.filter.likelihood = Likelihood::kForward;
+  options.seed = 3;
+  Localizer localizer(mesh, options);
+  ASSERT_NE(localizer.forward(), nullptr);
+  EXPECT_EQ(localizer.last_forward(), nullptr);
+  WindowEstimate e;
+  for (int window = 1; window <= 15; ++window) e = localizer.Step(0.2 * window, R, directions);
+  ASSERT_TRUE(e.converged);
+  std::printf("forward: %.3f m after 15 windows\n", (e.position - S).norm());
+  EXPECT_LT((e.position - S).norm(), 0.15);  // measured 0.056 m (seed 3)
+  const ForwardWindow* forward = localizer.last_forward();
+  ASSERT_NE(forward, nullptr);
+  EXPECT_GT(forward->LogLikelihood(S), forward->LogLikelihood(Vec3(4.5, 1.0, 1.2)) + 3);
+
+  std::vector<OdasHop> hops(2);
+  hops[1].time_s = 0.5;
+  int calls = 0;
+  const Trajectory poses({{0.0, {}}, {1.0, {}}});
+  const auto estimates =
+      Localizer(mesh, options).Run(hops, poses, [&](const WindowEstimate&) { ++calls; });
+  EXPECT_EQ(calls, static_cast<int>(estimates.size()));
+  EXPECT_EQ(calls, 3);
+}
+
 TEST(Localizer, DefaultOptionsAreValid) {
   std::string why;
   EXPECT_TRUE(LocalizerOptions{}.IsValid(&why)) << why;

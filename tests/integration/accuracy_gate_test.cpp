@@ -212,7 +212,9 @@ TEST(AccuracyGate, DoorwayAndApproachingRobot) {
     EXPECT_LT(m.da, g.max_da);
     EXPECT_GT(m.ra_fraction, 0.3);
     // The doorway's edge is 4.6 m from the source: every window counts c (10-seed medians 2.00).
-    if (std::string(g.scenario) == "two-rooms-speech") EXPECT_GE(m.da_cutoff, 1.9);
+    if (std::string(g.scenario) == "two-rooms-speech") {
+      EXPECT_GE(m.da_cutoff, 1.9);
+    }
   }
   const Medians paper = RunGate("l-corridor-approach", Preset::kPaper);
   std::printf("l-corridor-approach, paper: median RA %.3f m, DA %.3f m\n", paper.ra, paper.da);

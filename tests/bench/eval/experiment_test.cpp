@@ -28,5 +28,18 @@ TEST(Experiment, SameSeedSameRunOtherSeedOtherDraw) {
   EXPECT_NE(onsets(a), onsets(c));
 }
 
+// RA-SSL is the method without diffraction: its forward predictions do not bend either, while
+// DA-SSL keeps the base's diffractions.
+TEST(Experiment, RaSslPredictsWithoutDiffraction) {
+  LocalizerOptions base;
+  base.forward.max_diffractions = 1;
+  const Method ra = MakeMethod("diffloc", base, 0), da = MakeMethod("diffloc", base, 5);
+  EXPECT_EQ(ra.name, "RA-SSL");
+  EXPECT_EQ(ra.options.forward.max_diffractions, 0);
+  EXPECT_EQ(da.name, "DA-SSL");
+  EXPECT_EQ(da.options.tracer.N_d, 5);
+  EXPECT_EQ(da.options.forward.max_diffractions, 1);
+}
+
 }  // namespace
 }  // namespace diffloc
