@@ -62,6 +62,27 @@ double Angle(const Vec3& a, const Vec3& b) {
 
 }  // namespace
 
+template <typename Match>
+double ForwardWindow::ReferenceDelay(const std::vector<PredictedArrival>& predicted,
+                                     const Match& match) const {
+  double earliest = std::numeric_limits<double>::infinity();
+  for (const PredictedArrival& p : predicted) earliest = std::min(earliest, p.delay_s);
+  if (!model_->options().reference_heard_first || !first_heard_) return earliest;
+  double best = -1, delay = earliest;
+  for (const PredictedArrival& p : predicted) {
+    const double m = match(first_heard_->direction, p.direction);
+    if (m > best + 1e-12 || (m > best - 1e-12 && p.delay_s < delay)) {
+      best = m;
+      delay = p.delay_s;
+    }
+  }
+  return delay;
+}
+
+namespace {
+
+}  // namespace
+
 void MergeSimultaneousArrivals(std::vector<PredictedArrival>* arrivals, double frame_s,
                                double merge_db) {
   std::vector<PredictedArrival>& out = *arrivals;
@@ -128,7 +149,12 @@ ForwardWindow::ForwardWindow(const ForwardModel& model, const Vec3& array,
       observed_(std::move(observed)),
       constants_(constants) {
   bool delays = false;
-  for (const ObservedArrival& o : observed_) delays |= o.tau_s.has_value();
+  for (const ObservedArrival& o : observed_) {
+    delays |= o.tau_s.has_value();
+    // The first heard arrival: the strongest of those at τ = 0.
+    if (o.tau_s && *o.tau_s <= 0 && (!first_heard_ || o.energy > first_heard_->energy))
+      first_heard_ = o;
+  }
   frame_s_ = 1e-3 * (delays ? model.options().onset_frame_ms : model.options().hop_frame_ms);
 }
 
@@ -145,12 +171,14 @@ double ForwardWindow::LogLikelihood(const std::vector<PredictedArrival>& predict
     const double angle = Angle(a, b);
     return std::exp(-angle * angle / two_sigma2);
   };
-  double first_s = std::numeric_limits<double>::infinity();
   double strongest = -std::numeric_limits<double>::infinity();
-  for (const PredictedArrival& p : predicted) {
-    first_s = std::min(first_s, p.delay_s);
+  for (const PredictedArrival& p : predicted)
     if (!p.merged) strongest = std::max(strongest, p.level_db);
-  }
+  // Observed delays count from the burst's first heard arrival (τ = 0), which need not be the
+  // first predicted one: the front end misses a weak early path (a double diffraction 12 dB
+  // below the ceiling's reflection behind the paper room's box). The predicted arrival that
+  // best matches the heard first arrival's direction is the reference (`reference_delay_s`).
+  const double first_s = ReferenceDelay(predicted, match);
   double log_l = 0;
   // Every observed arrival should be explained.
   for (const ObservedArrival& obs : observed_) {

@@ -39,6 +39,10 @@ struct ForwardOptions {
   double strong_db = 6;
   int heard_count = 4;
   double epsilon_miss = 0.2;
+  // Observed delays count from the first heard arrival. true: the predicted arrival that best
+  // matches its direction is the reference; false: the first predicted arrival (DESIGN §5.6 as
+  // written), which a weak early path the front end missed shifts.
+  bool reference_heard_first = false;
 
   bool IsValid(std::string* error) const;
 };
@@ -115,6 +119,7 @@ class ForwardWindow {
   std::vector<PredictedArrival> Predict(const Vec3& x) const;
 
   double frame_s() const { return frame_s_; }
+  const std::vector<ObservedArrival>& observed() const { return observed_; }
   // The sequences of reflectors and edges prepared on the array's side.
   std::size_t sequences() const { return side_.sequences.size(); }
   // Every valid path from x (before the dynamic range and the merge).
@@ -126,6 +131,9 @@ class ForwardWindow {
   std::vector<ObservedArrival> observed_;
   ForwardScoreConstants constants_;
   double frame_s_;
+  std::optional<ObservedArrival> first_heard_;  // the strongest observed arrival at τ = 0
+  template <typename Match>
+  double ReferenceDelay(const std::vector<PredictedArrival>& predicted, const Match& match) const;
 };
 
 }  // namespace diffloc

@@ -118,6 +118,9 @@ const std::vector<std::pair<std::string, Reader>>& KeyTable() {
       {"forward_strong_db", DIFFLOC_FIELD(double, o->forward.strong_db)},
       {"forward_heard_count", DIFFLOC_FIELD(int, o->forward.heard_count)},
       {"forward_epsilon_miss", DIFFLOC_FIELD(double, o->forward.epsilon_miss)},
+      {"forward_delay_reference",
+       Choice(&LocalizerOptions::forward, &ForwardOptions::reference_heard_first,
+              std::vector<std::pair<std::string, bool>>{{"heard", true}, {"first", false}})},
   };
   return kKeys;
 }

@@ -140,12 +140,13 @@ void ReportForwardCounts(const ForwardModel& model, const Vec3& array,
 
 // One window's forward scoring (DESIGN §5.6): the array's side built once, then every particle's
 // predicted arrivals and score, on the paper room's reconstruction of static-clap-nlos. Arg 0:
-// particles; arg 1: the predicted paths' order (1–3; ≤ 2 reflections, ≤ 1 diffraction).
+// particles; arg 1: the predicted paths' order (1–3; ≤ 2 reflections); arg 2: diffractions.
 void BM_ForwardWindow(benchmark::State& state) {
   const Windows& w = ClapWindows();
   const BackwardTracer tracer(w.mesh, {});
   ForwardOptions options;
   options.max_order = static_cast<int>(state.range(1));
+  options.max_diffractions = static_cast<int>(state.range(2));
   const ForwardModel model(w.mesh, options, 343.0);
   std::vector<Vec3> particles;
   std::mt19937_64 rng(1);
@@ -168,13 +169,16 @@ void BM_ForwardWindow(benchmark::State& state) {
   ReportForwardCounts(model, w.array, particles, {}, state);
 }
 BENCHMARK(BM_ForwardWindow)
-    ->Args({100, 3})
-    ->Args({300, 3})
-    ->Args({100, 2})
-    ->Args({100, 1})
+    ->Args({100, 3, 1})
+    ->Args({300, 3, 1})
+    ->Args({100, 2, 1})
+    ->Args({100, 1, 1})
+    ->Args({100, 3, 2})
+    ->Args({300, 3, 2})
     ->Unit(benchmark::kMillisecond);
 
-// The same on the copyroom scan from (0.5, 0.2, 0.3), 100 and 300 particles, order 3.
+// The same on the copyroom scan from (0.5, 0.2, 0.3), 100 particles, order 3: one iteration
+// (about 36 s; the cost is linear in the particles, as BM_ForwardWindow shows).
 void BM_ForwardWindow_CopyroomScan(benchmark::State& state) {
   const auto path = std::filesystem::path(DIFFLOC_SHARED_DATA) / "copyroom_c2000_opt.ply";
   if (!std::filesystem::exists(path)) {
@@ -206,7 +210,7 @@ void BM_ForwardWindow_CopyroomScan(benchmark::State& state) {
   }
   ReportForwardCounts(model, array, particles, observed, state);
 }
-BENCHMARK(BM_ForwardWindow_CopyroomScan)->Arg(100)->Arg(300)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ForwardWindow_CopyroomScan)->Arg(100)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace diffloc

@@ -126,6 +126,30 @@ TEST(ForwardScoring, TwoEqualSimultaneousArrivalsFiftyDegreesApartMergeIntoTheir
   EXPECT_EQ(apart.size(), 2u);
 }
 
+// A weak early path the front end missed: the heard delays count from the arrival heard first.
+// With `reference_heard_first` the predicted arrival matching that direction is the reference and
+// both delays fit; counted from the first predicted arrival both miss by 4 ms (8 σ_τ).
+TEST(ForwardScoring, DelaysCountFromTheArrivalHeardFirstWhenAsked) {
+  BoxRoom room;
+  room.size = Vec3(6, 5, 3);
+  const Mesh mesh = BuildRoomMesh(room);
+  const Vec3 A = Vec3::UnitX(), B = Vec3::UnitY(), C = Vec3(0, 0, 1);
+  const std::vector<PredictedArrival> predicted = {
+      {A, 10e-3, -40}, {B, 14e-3, -10}, {C, 17e-3, -12}};
+  const std::vector<ObservedArrival> observed = {{B, 1.0, 0.0}, {C, 0.5, 3e-3}};
+  double score[2];
+  for (bool heard : {false, true}) {
+    ForwardOptions options;
+    options.reference_heard_first = heard;
+    const ForwardModel model(mesh, options, 343.0);
+    const ForwardWindow window(model, Vec3(1, 1, 1), observed, Constants());
+    score[heard] = window.LogLikelihood(predicted);
+  }
+  // Each of the two observations: log(ε + 1) against log(ε + ε_τ / (1 + ε_τ)).
+  const double per_arrival = std::log(1.2) - std::log(0.2 + 0.2 / 1.2);
+  EXPECT_NEAR(score[1] - score[0], 2 * per_arrival, 0.05);
+}
+
 TEST(ForwardScoring, OptionsNameTheKeyThatIsWrong) {
   ForwardOptions o;
   std::string why;

@@ -20,7 +20,9 @@ TEST(LocalizerParams, BadValuesNameTheKeyAndValue) {
            {"min_wedge_length_m: -0.1", "min_wedge_length_m = -0.1: must be non-negative"},
            {"v_th: 0", "v_th = 0: must be in (0, 1]"},
            {"window_s: 0", "window_s = 0: must be positive"},
-           {"sigma_tau_ms: 0", "sigma_tau_ms = 0: must be in (0, 100]"}}) {
+           {"sigma_tau_ms: 0", "sigma_tau_ms = 0: must be in (0, 100]"},
+           {"forward_max_order: 9", "forward_max_order = 9: must be in [0, 4]"},
+           {"forward_hop_frame_ms: 0", "forward_hop_frame_ms = 0: must be in (0, 1000]"}}) {
     LocalizerOptions o;
     OdasReadOptions odas;
     try {
@@ -29,6 +31,29 @@ TEST(LocalizerParams, BadValuesNameTheKeyAndValue) {
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find("p.yaml: " + message), std::string::npos) << e.what();
     }
+  }
+}
+
+// The forward scoring's keys (DESIGN §5.6) reach ForwardOptions; a name that is not a choice is
+// named with the choices.
+TEST(LocalizerParams, ForwardScoringKeys) {
+  LocalizerOptions o;
+  OdasReadOptions odas;
+  ParseLocalizerParams(
+      "likelihood: hybrid\nforward_max_diffractions: 2\nforward_delay_reference: heard\n"
+      "forward_onset_frame_ms: 1\n",
+      "p.yaml", &o, &odas);
+  EXPECT_EQ(o.filter.likelihood, Likelihood::kHybrid);
+  EXPECT_EQ(o.forward.max_diffractions, 2);
+  EXPECT_TRUE(o.forward.reference_heard_first);
+  EXPECT_DOUBLE_EQ(o.forward.onset_frame_ms, 1.0);
+  try {
+    ParseLocalizerParams("forward_delay_reference: later\n", "p.yaml", &o, &odas);
+    FAIL() << "accepted 'later'";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("forward_delay_reference"), std::string::npos) << what;
+    EXPECT_NE(what.find("heard"), std::string::npos) << what;
   }
 }
 
