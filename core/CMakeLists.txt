@@ -17,9 +17,11 @@ add_library(diffloc_core STATIC
   trajectory.cpp
   ray_caster.cpp
   wedge.cpp
+  wedge_geometry.cpp
   wedge_json.cpp
   materials.cpp
   planar_polygons.cpp
+  path_search.cpp
   propagation_paths.cpp
   utd.cpp
   forward_scoring.cpp

@@ -56,9 +56,7 @@ double BandLevelDb(const PropagationPath& path) {
   return 10.0 * std::log10(std::max(energy, 1e-300));
 }
 
-double Angle(const Vec3& a, const Vec3& b) {
-  return std::acos(std::clamp(a.dot(b), -1.0, 1.0));
-}
+double Angle(const Vec3& a, const Vec3& b) { return std::acos(std::clamp(a.dot(b), -1.0, 1.0)); }
 
 }  // namespace
 
@@ -79,9 +77,7 @@ double ForwardWindow::ReferenceDelay(const std::vector<PredictedArrival>& predic
   return delay;
 }
 
-namespace {
-
-}  // namespace
+namespace {}  // namespace
 
 void MergeSimultaneousArrivals(std::vector<PredictedArrival>* arrivals, double frame_s,
                                double merge_db) {
@@ -115,8 +111,7 @@ void MergeSimultaneousArrivals(std::vector<PredictedArrival>* arrivals, double f
   }
 }
 
-ForwardModel::ForwardModel(const Mesh& mesh, const ForwardOptions& options,
-                           double speed_of_sound)
+ForwardModel::ForwardModel(const Mesh& mesh, const ForwardOptions& options, double speed_of_sound)
     : options_(options),
       finder_(std::make_unique<PathFinder>(WithKnownMaterials(mesh),
                                            EngineOptions(options, speed_of_sound))) {}
@@ -134,9 +129,9 @@ std::vector<PredictedArrival> ForwardModel::Predict(const Vec3& x,
   std::erase_if(out, [&](const PredictedArrival& a) {
     return a.level_db < strongest - options_.dynamic_range_db;
   });
-  std::stable_sort(out.begin(), out.end(), [](const PredictedArrival& a, const PredictedArrival& b) {
-    return a.level_db > b.level_db;
-  });
+  std::stable_sort(
+      out.begin(), out.end(),
+      [](const PredictedArrival& a, const PredictedArrival& b) { return a.level_db > b.level_db; });
   MergeSimultaneousArrivals(&out, frame_s, options_.merge_db);
   return out;
 }

@@ -57,7 +57,7 @@ struct ObservedArrival {
 // One arrival as the forward model predicts it.
 struct PredictedArrival {
   Vec3 direction = Vec3::UnitX();
-  double delay_s = 0;  // absolute propagation delay
+  double delay_s = 0;   // absolute propagation delay
   double level_db = 0;  // energy in the front end's band (500 Hz–4 kHz octaves)
   int group = -1;       // the merge group it belongs to (index into the merged list), or −1
   bool merged = false;  // true for a group's merged direction
@@ -104,8 +104,8 @@ class ForwardModel {
 // observed arrivals.
 class ForwardWindow {
  public:
-  ForwardWindow(const ForwardModel& model, const Vec3& array,
-                std::vector<ObservedArrival> observed, const ForwardScoreConstants& constants);
+  ForwardWindow(const ForwardModel& model, const Vec3& array, std::vector<ObservedArrival> observed,
+                const ForwardScoreConstants& constants);
 
   // log of the forward likelihood of x (DESIGN §5.6):
   //   Σ_j log(ε + max_k exp(−∠(u_j, u_k)² / 2σ_θ²) · h_jk)

@@ -7,12 +7,12 @@
 #include <string>
 #include <vector>
 
-#include "core/mesh.h"
-#include "core/ray_caster.h"
-#include "core/wedge.h"
 #include "core/bands.h"
 #include "core/materials.h"
+#include "core/mesh.h"
 #include "core/planar_polygons.h"
+#include "core/ray_caster.h"
+#include "core/wedge.h"
 
 namespace diffloc {
 
@@ -140,6 +140,9 @@ class PathFinder {
   bool Evaluate(const Unfolded& sequence, const Vec3& source, const Vec3& receiver,
                 PropagationPath* path) const;
   Unfolded Unfold(std::vector<Element> elements, const Vec3& receiver) const;
+  // Fills facing_ and search_size_ (core/path_search.cpp); throws InputError for a search over
+  // kMaxPathSequences.
+  void BuildSearch();
   // Whether point p is in front of element e (reflector: the air side of its plane; edge: the
   // air around it), as Evaluate tests a path's neighbours.
   bool Faces(const Element& e, const Vec3& p) const;

@@ -66,7 +66,7 @@ std::complex<double> TabulatedTransitionFunction(double X) {
   }();
   if (!(X > 0)) return 0.0;
   const double position = (std::log10(X) - kLogMin) * kPerDecade;
-  if (position <= 0) return TransitionFunction(X);      // below 1e-6: the series is quick
+  if (position <= 0) return TransitionFunction(X);            // below 1e-6: the series is quick
   if (position >= kPoints - 1) return TransitionFunction(X);  // above 1e6: a dozen terms
   const int i = static_cast<int>(position);
   const double f = position - i;
@@ -93,8 +93,8 @@ UtdCoefficientAt::Term UtdCoefficientAt::MakeTerm(double n, double beta, int s) 
 cd UtdCoefficientAt::Value(const Term& t, double kL, bool tabulated) const {
   if (t.at_pole) {
     const double sign = t.eps > 0 ? 1.0 : (t.eps < 0 ? -1.0 : 0.0);
-    return n_ * (sign * std::sqrt(2.0 * kPi * kL) * std::polar(1.0, kPi / 4.0) -
-                 2.0 * kJ * kL * t.eps);
+    return n_ *
+           (sign * std::sqrt(2.0 * kPi * kL) * std::polar(1.0, kPi / 4.0) - 2.0 * kJ * kL * t.eps);
   }
   const cd F = tabulated ? TabulatedTransitionFunction(kL * t.a) : TransitionFunction(kL * t.a);
   return F / t.tan;

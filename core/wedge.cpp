@@ -15,25 +15,6 @@
 
 namespace diffloc {
 
-double Wedge::Azimuth(const Vec3& p) const {
-  const Vec3 r = p - a;
-  double phi = std::atan2(r.dot(n1), r.dot(t1));
-  if (phi < 0) phi += 2.0 * std::numbers::pi;
-  return phi;
-}
-
-Vec3 Wedge::ClosestPoint(const Vec3& p) const {
-  const Vec3 ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double s = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return a + s * ab;
-}
-
-Vec3 Wedge::Bisector() const {
-  const double half = 0.5 * n * std::numbers::pi;
-  return (std::cos(half) * t1 + std::sin(half) * n1).normalized();
-}
-
 bool WedgeOptions::IsValid(std::string* error) const {
   // Named as in a localizer parameter file (min_length_m is min_wedge_length_m there, merge_gap_m
   // wedge_merge_gap_m, merge_collinear_deg wedge_merge_collinear_deg, bevel_max_m

@@ -36,6 +36,9 @@ struct Wedge {
   Vec3 ClosestPoint(const Vec3& p) const;
   // Unit direction into the air halfway between the faces (azimuth nπ/2).
   Vec3 Bisector() const;
+  // Whether p lies in the air around the wedge, or within `slack_m` of it (grazing along a face
+  // counts as in the air: a leg across a face shared by two wedges).
+  bool InAir(const Vec3& p, double slack_m) const;
 };
 
 struct WedgeOptions {

@@ -86,9 +86,9 @@ int RunScenario(const RunArgs& args, CommandIo io) {
       const std::vector<double>& g = r.runs[m].forward_gaps;
       if (g.empty()) continue;
       gap.push_back(SpreadOf(g).median);
-      truth_above.push_back(static_cast<double>(std::count_if(
-                                g.begin(), g.end(), [](double v) { return v > 0; })) /
-                            static_cast<double>(g.size()));
+      truth_above.push_back(
+          static_cast<double>(std::count_if(g.begin(), g.end(), [](double v) { return v > 0; })) /
+          static_cast<double>(g.size()));
     }
     if (gap.empty()) continue;
     io.out << methods[m].name << ": forward score of the truth minus the estimate's "

@@ -1,6 +1,7 @@
 // Google Benchmark: the localizer per 200 ms window of static-clap-nlos (reported, not asserted).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <random>
 
@@ -120,17 +121,19 @@ void BM_WindowPerPreset(benchmark::State& state) {
 BENCHMARK(BM_WindowPerPreset)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 // Counters of a forward benchmark: the mesh's elements, the sequences prepared on the array's
-// side, and the valid paths and scored (predicted) arrivals per particle.
+// side, and the valid paths and scored (predicted) arrivals per particle (over the first 20
+// particles, outside the timed loop).
 void ReportForwardCounts(const ForwardModel& model, const Vec3& array,
                          const std::vector<Vec3>& particles,
                          const std::vector<ObservedArrival>& observed, benchmark::State& state) {
   const ForwardWindow window(model, array, observed, {});
+  const std::size_t counted = std::min<std::size_t>(particles.size(), 20);
   double paths = 0, arrivals = 0;
-  for (const Vec3& x : particles) {
-    paths += static_cast<double>(window.Paths(x).size());
-    arrivals += static_cast<double>(window.Predict(x).size());
+  for (std::size_t i = 0; i < counted; ++i) {
+    paths += static_cast<double>(window.Paths(particles[i]).size());
+    arrivals += static_cast<double>(window.Predict(particles[i]).size());
   }
-  const double n = static_cast<double>(particles.size());
+  const double n = static_cast<double>(counted);
   state.counters["reflectors"] = static_cast<double>(model.paths().polygons().size());
   state.counters["wedges"] = static_cast<double>(model.paths().wedges().size());
   state.counters["sequences"] = static_cast<double>(window.sequences());

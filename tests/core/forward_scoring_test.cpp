@@ -68,7 +68,8 @@ TEST(ForwardScoring, LCornerSourceOutscoresTheCornersEdgeFromDirectionsAlone) {
   const double per_arrival = std::log((1 + Constants().epsilon) / Constants().epsilon);
   EXPECT_GE(at_source - at_edge, 4 * per_arrival) << "source " << at_source << ", edge " << at_edge;
   // Over the corridor around the corner the best point of a 0.5 m grid lies near the source.
-  const auto [best, score] = GridBest(window, Box3(Vec3(6.25, 0.25, 0.25), Vec3(7.75, 7.75, 2.75)), 0.5);
+  const auto [best, score] =
+      GridBest(window, Box3(Vec3(6.25, 0.25, 0.25), Vec3(7.75, 7.75, 2.75)), 0.5);
   EXPECT_LT((best - S).norm(), 0.8) << "best " << best.transpose() << " scores " << score;
 }
 

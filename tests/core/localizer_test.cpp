@@ -8,8 +8,8 @@
 
 #include "core/error.h"
 #include "core/localizer_preset.h"
-#include "scenarios/room_builder.h"
 #include "core/propagation_paths.h"
+#include "scenarios/room_builder.h"
 
 namespace diffloc {
 namespace {

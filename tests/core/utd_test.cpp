@@ -7,8 +7,8 @@
 #include <complex>
 #include <numbers>
 
-#include "core/mesh.h"
 #include "core/bands.h"
+#include "core/mesh.h"
 
 namespace diffloc {
 namespace {
