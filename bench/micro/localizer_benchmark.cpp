@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <optional>
 #include <random>
 
 #include "bench/eval/experiment.h"
@@ -48,6 +49,33 @@ const Windows& ClapWindows() {
   return w;
 }
 
+// The copyroom scan from ../shared/data, normals into the air from `array`; nothing (and the
+// benchmark marked skipped) when the file is not there.
+std::optional<Mesh> CopyroomScan(benchmark::State& state, const Vec3& array) {
+  const auto path = std::filesystem::path(DIFFLOC_SHARED_DATA) / "copyroom_c2000_opt.ply";
+  if (!std::filesystem::exists(path)) {
+    state.SkipWithError(("missing " + path.string()).c_str());
+    return std::nullopt;
+  }
+  MeshLoadOptions load;
+  load.orientation.interior_point = array;
+  return LoadMesh(path, load);
+}
+
+// n points drawn uniformly in `box` (seed 1) that lie in the air and at least `min_distance` from
+// `away_from`: a window's particles for the forward benchmarks.
+std::vector<Vec3> ParticlesInAir(const RayCaster& caster, const Box3& box, std::size_t n,
+                                 const Vec3& away_from, double min_distance) {
+  std::vector<Vec3> particles;
+  std::mt19937_64 rng(1);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  while (particles.size() < n) {
+    const Vec3 x = box.min() + (box.max() - box.min()).cwiseProduct(Vec3(u(rng), u(rng), u(rng)));
+    if ((x - away_from).norm() >= min_distance && InFreeSpace(caster, x)) particles.push_back(x);
+  }
+  return particles;
+}
+
 void BM_TracePerWindow(benchmark::State& state) {
   const Windows& w = ClapWindows();
   TracerOptions options;
@@ -68,16 +96,11 @@ BENCHMARK(BM_TracePerWindow)->Arg(0)->Arg(5)->Unit(benchmark::kMicrosecond);
 // The same windows traced (N_d = 5) in the real copyroom scan from (0.5, 0.2, 0.3) — the cost of
 // a noisy scan's wedges (issue 13, item 8) beside BM_TracePerWindow/5 in the paper room.
 void BM_TracePerWindow_CopyroomScan(benchmark::State& state) {
-  const auto path = std::filesystem::path(DIFFLOC_SHARED_DATA) / "copyroom_c2000_opt.ply";
-  if (!std::filesystem::exists(path)) {
-    state.SkipWithError(("missing " + path.string()).c_str());
-    return;
-  }
-  const Windows& w = ClapWindows();
   const Vec3 array(0.5, 0.2, 0.3);
-  MeshLoadOptions load;
-  load.orientation.interior_point = array;
-  const Mesh mesh = LoadMesh(path, load);
+  const std::optional<Mesh> scan = CopyroomScan(state, array);
+  if (!scan) return;
+  const Mesh& mesh = *scan;
+  const Windows& w = ClapWindows();
   TracerOptions options;  // Arg 1: the defaults; 0: without the face-depth check
   if (state.range(0) == 0) options.wedges.min_face_depth_m = 0;
   const BackwardTracer tracer(mesh, options);
@@ -151,14 +174,9 @@ void BM_ForwardWindow(benchmark::State& state) {
   options.max_order = static_cast<int>(state.range(1));
   options.max_diffractions = static_cast<int>(state.range(2));
   const ForwardModel model(w.mesh, options, 343.0);
-  std::vector<Vec3> particles;
-  std::mt19937_64 rng(1);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  const Box3 box = w.mesh.Bounds();
-  while (particles.size() < static_cast<std::size_t>(state.range(0))) {
-    const Vec3 x = box.min() + (box.max() - box.min()).cwiseProduct(Vec3(u(rng), u(rng), u(rng)));
-    if (InFreeSpace(*tracer.shared_caster(), x)) particles.push_back(x);
-  }
+  const std::vector<Vec3> particles =
+      ParticlesInAir(*tracer.shared_caster(), w.mesh.Bounds(),
+                     static_cast<std::size_t>(state.range(0)), w.array, 0.0);
   std::size_t i = 0;
   for (auto _ : state) {
     std::vector<ObservedArrival> observed;
@@ -180,29 +198,17 @@ BENCHMARK(BM_ForwardWindow)
     ->Args({300, 3, 2})
     ->Unit(benchmark::kMillisecond);
 
-// The same on the copyroom scan from (0.5, 0.2, 0.3), 100 particles, order 3: one iteration
-// (about 36 s; the cost is linear in the particles, as BM_ForwardWindow shows).
+// The same on the copyroom scan from (0.5, 0.2, 0.3), 100 particles, order 3: one iteration per
+// repetition (seconds; the cost is linear in the particles, as BM_ForwardWindow shows).
 void BM_ForwardWindow_CopyroomScan(benchmark::State& state) {
-  const auto path = std::filesystem::path(DIFFLOC_SHARED_DATA) / "copyroom_c2000_opt.ply";
-  if (!std::filesystem::exists(path)) {
-    state.SkipWithError(("missing " + path.string()).c_str());
-    return;
-  }
-  const Windows& w = ClapWindows();
   const Vec3 array(0.5, 0.2, 0.3);
-  MeshLoadOptions load;
-  load.orientation.interior_point = array;
-  const Mesh mesh = LoadMesh(path, load);
+  const std::optional<Mesh> scan = CopyroomScan(state, array);
+  if (!scan) return;
+  const Mesh& mesh = *scan;
+  const Windows& w = ClapWindows();
   const ForwardModel model(mesh, {}, 343.0);
-  const RayCaster caster(mesh);
-  std::vector<Vec3> particles;
-  std::mt19937_64 rng(1);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  const Box3 box = mesh.Bounds();
-  while (particles.size() < static_cast<std::size_t>(state.range(0))) {
-    const Vec3 x = box.min() + (box.max() - box.min()).cwiseProduct(Vec3(u(rng), u(rng), u(rng)));
-    if ((x - array).norm() > 0.5 && InFreeSpace(caster, x)) particles.push_back(x);
-  }
+  const std::vector<Vec3> particles = ParticlesInAir(
+      RayCaster(mesh), mesh.Bounds(), static_cast<std::size_t>(state.range(0)), array, 0.5);
   std::vector<ObservedArrival> observed;
   for (const WorldDirection& d : w.windows.front()) observed.push_back({d.direction, d.energy, {}});
   for (auto _ : state) {

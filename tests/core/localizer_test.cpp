@@ -22,18 +22,34 @@ struct LosRun {
   int converged_from = -1;  // first window of an unbroken run of estimates to window 30
 };
 
-LosRun RunShoeboxLos(Preset preset, std::uint64_t seed,
-                     const std::vector<WorldDirection>& extra = {}) {
+// The shoebox scene: a 6 × 5 × 3 m room, source S, array R, and the exact directions of the direct
+// path and the six first-order reflections.
+struct ShoeboxScene {
+  Mesh mesh;
+  Vec3 S{4.5, 3.5, 1.2}, R{1.5, 1.5, 0.8};
+  std::vector<WorldDirection> directions;
+};
+
+ShoeboxScene ShoeboxLos() {
   BoxRoom room;
   room.size = Vec3(6, 5, 3);
-  const Mesh mesh = BuildRoomMesh(room);
-  const Vec3 S(4.5, 3.5, 1.2), R(1.5, 1.5, 0.8);
+  ShoeboxScene scene;
+  scene.mesh = BuildRoomMesh(room);
   PathOptions paths_options;
   paths_options.max_order = 1;
-  const auto paths = PathFinder(mesh, paths_options).Find(S, R);
+  const auto paths = PathFinder(scene.mesh, paths_options).Find(scene.S, scene.R);
   EXPECT_EQ(paths.size(), 7u);  // direct + 6 first-order reflections
+  for (const PropagationPath& p : paths) scene.directions.push_back({p.arrival_dir, 1.0});
+  return scene;
+}
+
+LosRun RunShoeboxLos(Preset preset, std::uint64_t seed,
+                     const std::vector<WorldDirection>& extra = {}) {
+  const ShoeboxScene scene = ShoeboxLos();
+  const Mesh& mesh = scene.mesh;
+  const Vec3 &S = scene.S, &R = scene.R;
   std::vector<WorldDirection> directions = extra;
-  for (const PropagationPath& p : paths) directions.push_back({p.arrival_dir, 1.0});
+  directions.insert(directions.end(), scene.directions.begin(), scene.directions.end());
   LocalizerOptions options = PresetOptions(preset);
   options.seed = seed;
   Localizer localizer(mesh, options);
@@ -170,15 +186,10 @@ TEST(Localizer, RunRejectsPosesThatDoNotCoverTheObservations) {
 // on the source, the window's forward scoring stays readable after the step (last_forward), and
 // Run reports every window to its observer.
 TEST(Localizer, ForwardLikelihoodSettlesOnTheShoeboxSource) {
-  BoxRoom room;
-  room.size = Vec3(6, 5, 3);
-  const Mesh mesh = BuildRoomMesh(room);
-  const Vec3 S(4.5, 3.5, 1.2), R(1.5, 1.5, 0.8);
-  PathOptions paths_options;
-  paths_options.max_order = 1;
-  std::vector<WorldDirection> directions;
-  for (const PropagationPath& p : PathFinder(mesh, paths_options).Find(S, R))
-    directions.push_back({p.arrival_dir, 1.0});
+  const ShoeboxScene scene = ShoeboxLos();
+  const Mesh& mesh = scene.mesh;
+  const Vec3 &S = scene.S, &R = scene.R;
+  const std::vector<WorldDirection>& directions = scene.directions;
   LocalizerOptions options = PresetOptions(Preset::kDiffloc);
   options.filter.likelihood = Likelihood::kForward;
   options.seed = 3;
