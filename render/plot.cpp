@@ -23,14 +23,14 @@ std::vector<double> NiceTicks(double lo, double hi, int target) {
   return ticks;
 }
 
-namespace {
-
 std::string TickLabel(double v, double step) {
   const int decimals = std::max(0, static_cast<int>(std::ceil(-std::log10(step) - 1e-9)));
   char s[64];
   std::snprintf(s, sizeof s, "%.*f", std::min(decimals, 6), v);
   return s;
 }
+
+namespace {
 
 // The data range of the series on one axis (x or y), including error bars.
 std::pair<double, double> Range(const PlotSpec& spec, bool x_axis, bool right) {

@@ -69,4 +69,7 @@ Image RenderPlot(const PlotSpec& spec, int width, int height, const Font& font,
 // Round tick values covering [lo, hi], about `target` of them.
 std::vector<double> NiceTicks(double lo, double hi, int target = 6);
 
+// A tick's label with as many decimals as the ticks' `step` needs (0.5 → "2.5", 2 → "4").
+std::string TickLabel(double value, double step);
+
 }  // namespace diffloc::render

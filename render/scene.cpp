@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "render/canvas.h"
+#include "render/plot.h"
 
 namespace diffloc::render {
 
@@ -47,6 +48,12 @@ Eigen::Matrix4d LookAt(const Vec3& eye, const Vec3& target, const Vec3& up) {
   return m;
 }
 
+// The layout both cameras share, in pixels of a width × height image: the title strip on top and
+// the legend's column on the right. `u` scales sizes drawn for 1600 × 1000.
+double LayoutUnit(int width, int height) { return std::min(width / 1600.0, height / 1000.0); }
+double TitleStripPx(int height) { return 0.09 * height; }
+double LegendLeftPx(int width) { return 0.76 * width; }
+
 }  // namespace
 
 Camera Camera::TopView(const Box3& bounds, int width, int height) {
@@ -55,15 +62,23 @@ Camera Camera::TopView(const Box3& bounds, int width, int height) {
   c.height = height;
   c.orthographic = true;
   c.forward = -Vec3::UnitZ();
-  // Fit the box's x-y extent into the image below a title strip, keeping the aspect ratio.
-  const double title = 0.09 * height;
-  const Vec3 size = bounds.sizes(), centre = bounds.center();
-  const double avail_w = 0.92 * width, avail_h = 0.90 * (height - title);
-  const double scale = std::min(avail_w / size.x(), avail_h / size.y());  // pixels per metre
-  const double half_w = 0.5 * width / scale, half_h = 0.5 * height / scale;
-  const double cy = centre.y() + 0.5 * title / scale;  // shift the box down, under the title
-  c.clip_from_world = Ortho(centre.x() - half_w, centre.x() + half_w, cy - half_h, cy + half_h,
-                            -bounds.max().z() - 1, -bounds.min().z() + 1);
+  c.legend_left_px = LegendLeftPx(width);
+  c.metre_axes = bounds;
+  // The box's x-y extent at one scale into the area the title, the axes' labels (left, below)
+  // and the legend leave.
+  const double u = LayoutUnit(width, height);
+  const double x0 = 130 * u, x1 = c.legend_left_px - 30 * u;
+  const double y0 = TitleStripPx(height) + 10 * u, y1 = height - 100 * u;
+  const Vec3 size = bounds.sizes().cwiseMax(1e-3), centre = bounds.center();
+  const double scale = std::min((x1 - x0) / size.x(), (y1 - y0) / size.y());  // pixels per metre
+  // A room narrower than the area: the room and the legend move together to the image's centre.
+  const double spare = (x1 - x0) - scale * size.x();
+  const double shift = 0.5 * spare;
+  c.legend_left_px -= shift;
+  const double l = centre.x() - (x0 + 0.5 * scale * size.x() + shift) / scale;
+  const double t = centre.y() + 0.5 * (y0 + y1) / scale;
+  c.clip_from_world = Ortho(l, l + width / scale, t - height / scale, t, -bounds.max().z() - 1,
+                            -bounds.min().z() + 1);
   return c;
 }
 
@@ -72,11 +87,12 @@ Camera Camera::Perspective(const Box3& bounds, int width, int height) {
   c.width = width;
   c.height = height;
   c.orthographic = false;
+  c.legend_left_px = LegendLeftPx(width);
   const Vec3 size = bounds.sizes(), centre = bounds.center();
   const double radius = 0.5 * size.norm();
-  c.eye = centre + Vec3(-0.9, -1.3, 1.1).normalized() * radius * 2.1;
+  c.eye = centre + Vec3(-0.9, -1.3, 1.1).normalized() * radius * 2.4;
   c.forward = (centre - c.eye).normalized();
-  const double fovy = 42.0 * std::numbers::pi / 180.0, aspect = static_cast<double>(width) / height;
+  const double fovy = 42.0 * std::numbers::pi / 180.0, aspect = c.legend_left_px / height;
   const double n = 0.1, f = 10 * radius + 10, t = n * std::tan(fovy / 2), r = t * aspect;
   Eigen::Matrix4d P = Eigen::Matrix4d::Zero();
   P(0, 0) = n / r;
@@ -84,7 +100,12 @@ Camera Camera::Perspective(const Box3& bounds, int width, int height) {
   P(2, 2) = -(f + n) / (f - n);
   P(2, 3) = -2 * f * n / (f - n);
   P(3, 2) = -1;
-  c.clip_from_world = P * LookAt(c.eye, centre - Vec3(0, 0, 0.1 * size.z()), Vec3::UnitZ());
+  // Clip x from [-1, 1] to the part of the image left of the legend's column.
+  const double squeeze = c.legend_left_px / width;
+  Eigen::Matrix4d S = Eigen::Matrix4d::Identity();
+  S(0, 0) = squeeze;
+  S(0, 3) = squeeze - 1;
+  c.clip_from_world = S * P * LookAt(c.eye, centre - Vec3(0, 0, 0.1 * size.z()), Vec3::UnitZ());
   return c;
 }
 
@@ -103,7 +124,7 @@ Rgb RayColour(RayKind kind) {
 Image RenderScene(const SceneContent& content, const Camera& camera, const Font& font) {
   Canvas canvas(camera.width, camera.height);
   canvas.Begin3D(camera.clip_from_world);
-  const double u = std::min(camera.width / 1600.0, camera.height / 1000.0);
+  const double u = LayoutUnit(camera.width, camera.height);
   if (content.mesh) {
     const Mesh& mesh = *content.mesh;
     const Box3 box = mesh.Bounds();
@@ -153,10 +174,14 @@ Image RenderScene(const SceneContent& content, const Camera& camera, const Font&
   // Markers in image space, over everything.
   canvas.Begin2D();
   auto at = [&](const Vec3& p) { return camera.Project(p); };
-  std::vector<Vec3> track;
-  for (const Vec3& p : content.source_track)
-    if (auto q = at(p)) track.push_back(Vec3(q->x(), q->y(), 0));
-  if (track.size() > 1) canvas.Polyline(track, {palette::kOrange, 1.0}, 3.0 * u);
+  auto polyline = [&](const std::vector<Vec3>& points, Rgb colour) {
+    std::vector<Vec3> pixels;
+    for (const Vec3& p : points)
+      if (auto q = at(p)) pixels.push_back(Vec3(q->x(), q->y(), 0));
+    if (pixels.size() > 1) canvas.Polyline(pixels, {colour, 1.0}, 3.0 * u);
+  };
+  polyline(content.source_track, palette::kOrange);
+  polyline(content.array_track, palette::kBlue);
   for (const Vec3& p : content.particles)
     if (auto q = at(p)) canvas.Disc(q->x(), q->y(), 3.5 * u, {palette::kPurple, 0.8});
   for (const Vec3& p : content.estimates)
@@ -176,29 +201,82 @@ Image RenderScene(const SceneContent& content, const Camera& camera, const Font&
       canvas.Disc(q->x(), q->y(), 13 * u, {palette::kBlack, 1.0});
       canvas.Disc(q->x(), q->y(), 10 * u, {palette::kOrange, 1.0});
     }
-  // Legend (bottom left).
+  const int text_px = std::max(8, static_cast<int>(std::lround(22 * u)));
+  // A top view's metre axes: ticks below the box's lower side and left of its left side.
+  struct Label {
+    std::string text;
+    double x, y;
+    HAlign h;
+    VAlign v;
+  };
+  std::vector<Label> labels;
+  if (camera.metre_axes) {
+    const Box3& box = *camera.metre_axes;
+    const double z = box.max().z(), gap = 6 * u, tick = 8 * u;
+    const auto corner = at(Vec3(box.min().x(), box.min().y(), z));
+    const auto far = at(Vec3(box.max().x(), box.max().y(), z));
+    if (corner && far) {
+      const double ax = corner->x() - gap, ay = corner->y() + gap;  // the axes' pixel lines
+      std::vector<Vec3> lines = {Vec3(ax, ay, 0), Vec3(far->x(), ay, 0), Vec3(ax, ay, 0),
+                                 Vec3(ax, far->y(), 0)};
+      const std::vector<double> xt = NiceTicks(box.min().x(), box.max().x(), 8),
+                                yt = NiceTicks(box.min().y(), box.max().y(), 6);
+      const double xstep = xt.size() > 1 ? xt[1] - xt[0] : 1,
+                   ystep = yt.size() > 1 ? yt[1] - yt[0] : 1;
+      for (double t : xt)
+        if (auto q = at(Vec3(t, box.min().y(), z))) {
+          lines.insert(lines.end(), {Vec3(q->x(), ay, 0), Vec3(q->x(), ay + tick, 0)});
+          labels.push_back(
+              {TickLabel(t, xstep), q->x(), ay + tick + 4 * u, HAlign::kCentre, VAlign::kTop});
+        }
+      for (double t : yt)
+        if (auto q = at(Vec3(box.min().x(), t, z))) {
+          lines.insert(lines.end(), {Vec3(ax, q->y(), 0), Vec3(ax - tick, q->y(), 0)});
+          labels.push_back(
+              {TickLabel(t, ystep), ax - tick - 6 * u, q->y(), HAlign::kRight, VAlign::kMiddle});
+        }
+      canvas.Segments(lines, {palette::kBlack, 1.0}, std::max(1.0, 2.0 * u));
+      labels.push_back({"x (m)", 0.5 * (ax + far->x()), ay + tick + 4 * u + 1.5 * text_px,
+                        HAlign::kCentre, VAlign::kTop});
+      labels.push_back(
+          {"y (m)", ax - tick - 6 * u, far->y() - 1.2 * text_px, HAlign::kRight, VAlign::kBottom});
+    }
+  }
+  // The legend, in the camera's column on the right: only what the scene shows.
   struct Entry {
     std::string label;
     Rgb colour;
     int shape;  // 0 line, 1 disc, 2 square
   };
-  std::vector<Entry> entries = {{"direct ray", RayColour(RayKind::kPrimary), 0},
-                                {"reflected ray", RayColour(RayKind::kReflection), 0},
-                                {"diffracted ray", RayColour(RayKind::kDiffraction), 0},
-                                {"wedge (edge)", palette::kBlack, 0},
-                                {"true source", palette::kOrange, 1},
-                                {"array", palette::kBlue, 2},
-                                {"particles", palette::kPurple, 1},
-                                {"estimates (all windows)", palette::kSkyBlue, 1}};
-  const int text_px = std::max(8, static_cast<int>(std::lround(22 * u)));
-  const double row = 1.5 * text_px, pad = 12 * u, sample = 40 * u;
+  std::vector<Entry> entries;
+  if (!content.trees.empty())
+    entries.insert(entries.end(), {{"direct ray", RayColour(RayKind::kPrimary), 0},
+                                   {"reflected ray", RayColour(RayKind::kReflection), 0},
+                                   {"diffracted ray", RayColour(RayKind::kDiffraction), 0}});
+  if (!content.wedges.empty()) entries.push_back({"wedge (edge)", palette::kBlack, 0});
+  if (content.source) entries.push_back({"true source", palette::kOrange, 1});
+  if (content.source_track.size() > 1) entries.push_back({"source's track", palette::kOrange, 0});
+  if (content.array) entries.push_back({"array", palette::kBlue, 2});
+  if (content.array_track.size() > 1) entries.push_back({"array's track", palette::kBlue, 0});
+  if (!content.particles.empty()) entries.push_back({"particles", palette::kPurple, 1});
+  if (!content.estimates.empty())
+    entries.push_back({"estimates (all windows)", palette::kSkyBlue, 1});
+  const double pad = 12 * u, sample = 40 * u;
+  const double bx0 = camera.legend_left_px + 10 * u, bx1 = camera.width - 10 * u;
   double text_w = 0;
   for (const Entry& e : entries) text_w = std::max(text_w, font.Width(e.label, text_px));
-  const double bx0 = 16 * u, by1 = camera.height - 16 * u;
-  const double bx1 = bx0 + 3 * pad + sample + text_w, by0 = by1 - 2 * pad - row * entries.size();
-  canvas.Rectangle(bx0, by0, bx1, by1, {palette::kGrey, 1.0});
-  canvas.Rectangle(bx0 + 1.5 * u, by0 + 1.5 * u, bx1 - 1.5 * u, by1 - 1.5 * u,
-                   {palette::kWhite, 0.92});
+  // Text that would overflow the column is set smaller.
+  const double room = bx1 - bx0 - 3 * pad - sample;
+  const int legend_px =
+      text_w > room ? std::max(6, static_cast<int>(text_px * room / text_w)) : text_px;
+  const double row = 1.5 * legend_px;
+  const double by0 = TitleStripPx(camera.height) + 10 * u,
+               by1 = by0 + 2 * pad + row * entries.size();
+  if (!entries.empty()) {
+    canvas.Rectangle(bx0, by0, bx1, by1, {palette::kGrey, 1.0});
+    canvas.Rectangle(bx0 + 1.5 * u, by0 + 1.5 * u, bx1 - 1.5 * u, by1 - 1.5 * u,
+                     {palette::kWhite, 1.0});
+  }
   for (std::size_t i = 0; i < entries.size(); ++i) {
     const double cy = by0 + pad + row * (i + 0.5), cx = bx0 + pad + 0.5 * sample;
     const Entry& e = entries[i];
@@ -213,7 +291,9 @@ Image RenderScene(const SceneContent& content, const Camera& camera, const Font&
   Image image = canvas.Read();
   for (std::size_t i = 0; i < entries.size(); ++i)
     font.Draw(&image, entries[i].label, bx0 + 2 * pad + sample, by0 + pad + row * (i + 0.5),
-              text_px, palette::kBlack, HAlign::kLeft, VAlign::kMiddle);
+              legend_px, palette::kBlack, HAlign::kLeft, VAlign::kMiddle);
+  for (const Label& l : labels)
+    font.Draw(&image, l.text, l.x, l.y, text_px, palette::kBlack, l.h, l.v);
   font.Draw(&image, content.title, 0.5 * camera.width, 24 * u,
             std::max(10, static_cast<int>(std::lround(34 * u))), palette::kBlack, HAlign::kCentre,
             VAlign::kTop);

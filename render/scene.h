@@ -17,38 +17,43 @@
 namespace diffloc::render {
 
 // A camera: world points to clip space (projection × view) and on to pixels of a width × height
-// image (x right, y down).
+// image (x right, y down). Both cameras keep a column on the right for the legend, so that it
+// never covers the room.
 struct Camera {
   Eigen::Matrix4d clip_from_world = Eigen::Matrix4d::Identity();
   Vec3 eye = Vec3::Zero();  // for perspective cameras; orthographic ones look along `forward`
   Vec3 forward = -Vec3::UnitZ();
   bool orthographic = true;
   int width = 0, height = 0;
+  double legend_left_px = 0;  // where the legend's column starts; the scene lies left of it
+  // A top view's fitted box: RenderScene draws metre axes along its lower and left sides.
+  std::optional<Box3> metre_axes;
 
   // The pixel a point lands on, or nullopt behind the camera.
   std::optional<Eigen::Vector2d> Project(const Vec3& p) const;
   // Whether a face with air-side normal n at point p faces the camera.
   bool Faces(const Vec3& p, const Vec3& n) const;
 
-  // Looking straight down on `bounds`, x right and y up on the image, the box fitted with a margin
-  // and room for the title and legend.
+  // Looking straight down on `bounds`, x right and y up on the image, the box fitted with equal
+  // scales between the title strip, the axes' labels and the legend's column.
   static Camera TopView(const Box3& bounds, int width, int height);
   // From above a corner of `bounds` (the one at min x, min y), looking at its centre.
   static Camera Perspective(const Box3& bounds, int width, int height);
 };
 
+// What a scene shows. Each part is optional; the legend lists only the parts present.
 struct SceneContent {
   const Mesh* mesh = nullptr;  // normals into the air
   std::vector<Wedge> wedges;
   std::vector<RayPathTree> trees;  // one window's, coloured by ray kind
   std::vector<Vec3> particles;
   std::vector<Vec3> source_track;  // the source's path (a moving source), may be empty
+  std::vector<Vec3> array_track;   // the array's path (a moving robot), may be empty
   std::optional<Vec3> source, array;
   std::vector<Vec3> estimates;
   std::string title;
 };
 
-// Colours by ray kind: direct (primary), reflection, diffraction.
 Rgb RayColour(RayKind kind);
 
 Image RenderScene(const SceneContent& content, const Camera& camera, const Font& font);

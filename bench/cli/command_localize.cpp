@@ -21,6 +21,7 @@ struct LocalizeArgs {
   std::optional<double> hop_s;
   std::optional<std::uint64_t> seed;
   double scale = 1.0;
+  std::string up = "z";
   bool json = false;
 };
 
@@ -52,6 +53,7 @@ int RunLocalize(const LocalizeArgs& args, CommandIo io) {
   const std::vector<OdasHop> hops = ReadOdasSsl(args.observations, odas);
   MeshLoadOptions mesh_options;
   mesh_options.scale = args.scale;
+  mesh_options.up_axis = args.up == "y" ? UpAxis::kY : UpAxis::kZ;
   mesh_options.orientation.interior_point =
       poses.At(poses.IsFixed() ? 0.0 : poses.Begin()).position;
   const Mesh mesh = LoadMesh(args.mesh, mesh_options);
@@ -107,6 +109,9 @@ void RegisterLocalizeCommand(CLI::App& app, CommandIo io, CommandAction* action)
   sub->add_option("--hop", args->hop_s, "ODAS hop length, s");
   sub->add_option("--seed", args->seed, "Particle filter seed");
   sub->add_option("--scale", args->scale, "Scale of the mesh file's coordinates")
+      ->capture_default_str();
+  sub->add_option("--up", args->up, "The mesh file's up axis")
+      ->check(CLI::IsMember({"z", "y"}))
       ->capture_default_str();
   sub->add_option("--out", args->out, "Write estimates.csv here (default: standard output)");
   sub->add_flag("--json", args->json,

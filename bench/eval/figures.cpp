@@ -9,6 +9,7 @@
 #include "bench/eval/arrival_classification.h"
 #include "bench/eval/experiment.h"
 #include "bench/eval/paper_numbers.h"
+#include "bench/eval/scoring.h"
 #include "bench/eval/suite.h"
 #include "core/csv.h"
 #include "core/error.h"
@@ -100,25 +101,71 @@ Image SceneFigure(const FigureRequest& r, bool top) {
   return render::RenderScene(content, camera, render::Font());
 }
 
-// Each method's L2 error per window against time, NLOS windows shaded, silent ones marked.
-Image ErrorTimeFigure(const FigureRequest& r) {
-  Scenario scenario = LoadScenario(r.scenario);
-  if (r.seed) scenario.seed = r.seed;
-  const PreparedScenario prepared = PrepareScenario(scenario);
-  std::vector<Method> methods;
-  for (const char* preset : {"paper", "diffloc"})
-    for (int N_d : {0, 5})
-      methods.push_back(MakeMethod(preset, PresetOptions(*ParsePreset(preset)), N_d));
-  const ExperimentResult run = RunSeed(prepared, scenario.seed, methods);
-  const std::vector<TruthSample>& truth = run.simulation.truth;
+// A user's mesh with what they have of the rest: the array (a pose or a track), the estimates
+// of the windows with one, the true source (a point, or a track when it moves).
+Image OwnSceneFigure(const FigureRequest& r, bool top) {
+  const OwnData& own = *r.own;
+  if (!own.mesh)
+    throw InputError("render " + r.kind +
+                     ": needs --scenario NAME, or --mesh FILE (with --poses/--pose, --estimates, "
+                     "--truth to draw on it)");
+  render::SceneContent content;
+  content.mesh = &*own.mesh;
+  content.wedges = ExtractWedges(*own.mesh, LocalizerOptions().tracer.wedges);
+  if (own.poses) {
+    // A track when the array moves more than 0.1 m (as `localize`'s answer tells them apart).
+    content.array = own.poses->At(own.poses->IsFixed() ? 0.0 : own.poses->Begin()).position;
+    bool moves = false;
+    if (!own.poses->IsFixed())
+      for (const TimedPose& p : own.poses->poses())
+        moves |= (p.pose.position - *content.array).norm() > 0.1;
+    if (moves) {
+      for (const TimedPose& p : own.poses->poses()) content.array_track.push_back(p.pose.position);
+      content.array = content.array_track.back();
+    }
+  }
+  int estimated = 0;
+  if (own.estimates)
+    for (const WindowEstimate& e : *own.estimates)
+      if (e.converged) {
+        content.estimates.push_back(e.position);
+        ++estimated;
+      }
+  if (own.truth && !own.truth->empty()) {
+    const std::vector<TruthSample>& truth = *own.truth;
+    bool moves = false;
+    for (const TruthSample& s : truth) moves |= (s.source - truth.front().source).norm() > 0.1;
+    if (moves)
+      for (const TruthSample& s : truth) content.source_track.push_back(s.source);
+    content.source = truth.back().source;
+  }
+  content.title = std::string(top ? "Top view" : "Perspective") + " — " + own.name;
+  if (own.estimates)
+    content.title += ": " + std::to_string(estimated) + " estimates of " +
+                     std::to_string(own.estimates->size()) + " windows";
+  const Box3 bounds = own.mesh->Bounds();
+  const render::Camera camera = top ? render::Camera::TopView(bounds, r.width, r.height)
+                                    : render::Camera::Perspective(bounds, r.width, r.height);
+  return render::RenderScene(content, camera, render::Font());
+}
+
+// One labelled run's estimates, for the error-time figure.
+struct LabelledEstimates {
+  std::string label;
+  const std::vector<WindowEstimate>* estimates;
+};
+
+// Each run's L2 error per window of length W against time, windows mostly out of line of sight
+// shaded, windows without sound marked; `duration_s` ends the x axis.
+PlotSpec ErrorTimeSpec(const std::vector<TruthSample>& truth,
+                       const std::vector<LabelledEstimates>& runs, double W, double duration_s) {
   PlotSpec spec;
-  spec.title = Title("L2 error per window", scenario, scenario.seed);
   spec.x_label = "time (s)";
   spec.y_label = "L2 error (m)";
-  const double W = methods.front().options.window_s;
   // Per window: active (any sample), out of line of sight (most samples), contiguous NLOS
   // windows merged into one band.
-  const std::size_t windows = run.runs.front().estimates.size();
+  std::size_t windows = static_cast<std::size_t>(std::ceil(duration_s / W - 1e-9));
+  for (const LabelledEstimates& run : runs) windows = std::max(windows, run.estimates->size());
   std::vector<bool> active(windows, false);
   std::vector<int> nlos(windows, 0), count(windows, 0);
   for (const TruthSample& s : truth) {
@@ -144,32 +191,60 @@ Image ErrorTimeFigure(const FigureRequest& r) {
   }
   spec.band_label = "out of line of sight";
   int colour = 0;
-  for (const MethodRun& m : run.runs) {
+  for (const LabelledEstimates& run : runs) {
     Series s;
-    s.label = m.preset + " " + m.method;
+    s.label = run.label;
     s.colour = palette::Series(colour++);
     s.style = SeriesStyle::kLineAndMarkers;
     s.width_px = 2.0;
     s.marker_px = 4;
     s.connect_gaps = true;
-    for (const WindowEstimate& e : m.estimates) {
+    for (const WindowEstimate& e : *run.estimates) {
       s.x.push_back(e.t);
       const std::size_t k = static_cast<std::size_t>(e.t / W);
-      double err = NAN;
-      if (e.converged && k < windows && active[k]) {
-        // The truth sample nearest the window's centre.
-        const auto it =
-            std::min_element(truth.begin(), truth.end(), [&](const auto& a, const auto& b) {
-              return std::abs(a.t - e.t) < std::abs(b.t - e.t);
-            });
-        err = (e.position - it->source).norm();
-      }
-      s.y.push_back(err);
+      const bool scored = e.converged && k < windows && active[k] && !truth.empty();
+      s.y.push_back(scored ? (e.position - NearestTruth(truth, e.t).source).norm() : NAN);
     }
     spec.series.push_back(std::move(s));
   }
   spec.series.push_back(silent);
-  spec.x_range = std::pair{0.0, scenario.duration_s};
+  spec.x_range = std::pair{0.0, duration_s};
+  return spec;
+}
+
+// Each method's L2 error per window against time on one seed of a scenario.
+Image ErrorTimeFigure(const FigureRequest& r) {
+  Scenario scenario = LoadScenario(r.scenario);
+  if (r.seed) scenario.seed = r.seed;
+  const PreparedScenario prepared = PrepareScenario(scenario);
+  std::vector<Method> methods;
+  for (const char* preset : {"paper", "diffloc"})
+    for (int N_d : {0, 5})
+      methods.push_back(MakeMethod(preset, PresetOptions(*ParsePreset(preset)), N_d));
+  const ExperimentResult run = RunSeed(prepared, scenario.seed, methods);
+  std::vector<LabelledEstimates> runs;
+  for (const MethodRun& m : run.runs) runs.push_back({m.preset + " " + m.method, &m.estimates});
+  PlotSpec spec = ErrorTimeSpec(run.simulation.truth, runs, methods.front().options.window_s,
+                                scenario.duration_s);
+  spec.title = Title("L2 error per window", scenario, scenario.seed);
+  return render::RenderPlot(spec, r.width, r.height, render::Font());
+}
+
+// The error-time figure of a user's estimates against their truth.
+Image OwnErrorTimeFigure(const FigureRequest& r) {
+  const OwnData& own = *r.own;
+  if (!own.estimates || !own.truth)
+    throw InputError("render error-time: needs --estimates FILE and --truth FILE (or --scenario)");
+  const std::vector<WindowEstimate>& estimates = *own.estimates;
+  const std::vector<TruthSample>& truth = *own.truth;
+  if (truth.empty()) throw InputError("render error-time: the --truth file has no rows");
+  // The windows' length from the estimates' centres (one row: the localizer's default).
+  const double W =
+      estimates.size() > 1 ? estimates[1].t - estimates[0].t : LocalizerOptions().window_s;
+  double end = truth.back().t;
+  if (!estimates.empty()) end = std::max(end, estimates.back().t + 0.5 * W);
+  PlotSpec spec = ErrorTimeSpec(truth, {{"estimates", &estimates}}, W, end);
+  spec.title = "L2 error per window — " + own.name;
   return render::RenderPlot(spec, r.width, r.height, render::Font());
 }
 
@@ -340,14 +415,37 @@ const std::vector<std::string>& FigureKinds() {
 
 bool FigureNeedsScenario(const std::string& kind) { return kind != "nd-sweep" && kind != "suite"; }
 
+bool FigureTakesOwnData(const std::string& kind) {
+  return kind == "scene-top" || kind == "scene-perspective" || kind == "error-time";
+}
+
 Image RenderFigure(const FigureRequest& r) {
   if (std::find(FigureKinds().begin(), FigureKinds().end(), r.kind) == FigureKinds().end()) {
     std::string all;
     for (const std::string& k : FigureKinds()) all += (all.empty() ? "" : ", ") + k;
     throw InputError("render: '" + r.kind + "' is not a figure (one of " + all + ")");
   }
+  if (r.own && !r.scenario.empty())
+    throw InputError("render " + r.kind +
+                     ": give --scenario or your own data (--mesh, --poses, "
+                     "--pose, --estimates, --truth), not both");
+  if (r.own) {
+    if (!FigureTakesOwnData(r.kind))
+      throw InputError("render " + r.kind + ": draws from " +
+                       (FigureNeedsScenario(r.kind) ? "--scenario" : "--results DIR") +
+                       " only, not from --mesh/--poses/--estimates/--truth");
+    if (r.kind == "error-time") return OwnErrorTimeFigure(r);
+    return OwnSceneFigure(r, r.kind == "scene-top");
+  }
   if (FigureNeedsScenario(r.kind) && r.scenario.empty())
-    throw InputError("render " + r.kind + ": needs --scenario");
+    throw InputError("render " + r.kind + ": needs --scenario" +
+                     (FigureTakesOwnData(r.kind)
+                          ? std::string(" NAME, or your own data (") +
+                                (r.kind == "error-time" ? "--estimates FILE --truth FILE"
+                                                        : "--mesh FILE [--poses/--pose, "
+                                                          "--estimates, --truth]") +
+                                ")"
+                          : std::string()));
   if (!FigureNeedsScenario(r.kind) && r.results.empty())
     throw InputError("render " + r.kind + ": needs --results DIR (a `diffloc bench` output)");
   if (r.kind == "scene-top") return SceneFigure(r, true);

@@ -12,7 +12,6 @@
 
 #include "core/odas_reader.h"
 #include "core/text_file.h"
-#include "render/image.h"
 #include "sim/mic_array.h"
 #include "sim/wav_writer.h"
 #include "tests/bench/cli/cli_test_util.h"
@@ -406,32 +405,6 @@ TEST(Cli, DoaOnSimulatesAudioReproducesItsObservationsExactly) {
                   "--temperature-c", "30", "--out", (dir / "warm.json").string()});
   ASSERT_EQ(warm.code, 0) << warm.err;
   EXPECT_FALSE(testing::ReadText(dir / "warm.json") == simulated);
-}
-
-// `render` refuses what it cannot draw, naming it, and writes a PNG of the asked size.
-TEST(Cli, RenderChecksItsInputAndWritesThePng) {
-  const testing::TempDir dir;
-  for (const auto& [args, message] : std::vector<std::pair<std::vector<std::string>, std::string>>{
-           {{"render", "bogus", "--results", "x"}, "'bogus' is not a figure"},
-           {{"render", "suite"}, "needs --results"},
-           {{"render", "scene-top"}, "needs --scenario"},
-           {{"render", "nd-sweep", "--results", (dir / "none").string()},
-            "nd_sweep.csv: no such file"},
-           {{"render", "onsets", "--scenario", "static-clap-nlos"}, "onset front end is off"},
-           {{"render", "scene-top", "--scenario", "static-clap-nlos", "--size", "10x10"},
-            "--size 10x10"},
-           {{"render", "scene-top", "--scenario", "static-clap-nlos", "--size", "wide"},
-            "WIDTHxHEIGHT"}}) {
-    const CliResult r = RunDiffloc(args);
-    EXPECT_EQ(r.code, 2) << message;
-    EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
-  }
-  const CliResult ok = RunDiffloc({"render", "scene-top", "--scenario", "static-clap-nlos",
-                                   "--size", "400x250", "--out", (dir / "s.png").string()});
-  ASSERT_EQ(ok.code, 0) << ok.err;
-  const render::Image image = render::ReadPng(dir / "s.png");
-  EXPECT_EQ(image.width(), 400);
-  EXPECT_EQ(image.height(), 250);
 }
 
 // The configuration for the 0.3 m cube equals the committed reference, regenerated with

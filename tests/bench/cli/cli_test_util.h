@@ -48,4 +48,24 @@ inline Channels TwoClapRecording(const MicArray& array, const Vec3& from, int fs
   return channels;
 }
 
+// A 7 x 7 x 3 m room with a 2 x 1 x 2 m box, as an OBJ whose coordinates are multiples of 0.5 m
+// times `unit` (1 for metres, 1000 for millimetres): multiples of 0.5 survive × 0.001 exactly.
+inline std::string RoomObj(double unit) {
+  std::ostringstream obj;
+  auto box = [&](double x0, double y0, double z0, double x1, double y1, double z1, int base) {
+    for (int i = 0; i < 8; ++i)
+      obj << "v " << unit * (i & 1 ? x1 : x0) << " " << unit * (i & 2 ? y1 : y0) << " "
+          << unit * (i & 4 ? z1 : z0) << "\n";
+    // Quads of the cube's six faces (vertex bits: x = 1, y = 2, z = 4), wound outwards.
+    const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                             {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+    for (const auto& f : faces)
+      obj << "f " << base + f[0] << " " << base + f[1] << " " << base + f[2] << " " << base + f[3]
+          << "\n";
+  };
+  box(0, 0, 0, 7, 7, 3, 1);
+  box(2.5, 3, 0, 4.5, 4, 2, 9);
+  return obj.str();
+}
+
 }  // namespace diffloc::testing

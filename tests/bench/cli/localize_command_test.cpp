@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -14,6 +15,7 @@ namespace diffloc {
 namespace {
 
 using testing::CliResult;
+using testing::RoomObj;
 using testing::RunDiffloc;
 
 // Simulates the built-in `name` shortened to `duration_s` into dir/sim.
@@ -25,26 +27,6 @@ std::string SimulateShort(const testing::TempDir& dir, const std::string& name, 
   const CliResult r = RunDiffloc({"simulate", (dir / "s.yaml").string(), "--out", out});
   EXPECT_EQ(r.code, 0) << r.err;
   return out;
-}
-
-// A 7 x 7 x 3 m room with a 2 x 1 x 2 m box, as an OBJ whose coordinates are multiples of 0.5 m
-// times `unit` (1 for metres, 1000 for millimetres): multiples of 0.5 survive × 0.001 exactly.
-std::string RoomObj(double unit) {
-  std::ostringstream obj;
-  auto box = [&](double x0, double y0, double z0, double x1, double y1, double z1, int base) {
-    for (int i = 0; i < 8; ++i)
-      obj << "v " << unit * (i & 1 ? x1 : x0) << " " << unit * (i & 2 ? y1 : y0) << " "
-          << unit * (i & 4 ? z1 : z0) << "\n";
-    // Quads of the cube's six faces (vertex bits: x = 1, y = 2, z = 4), wound outwards.
-    const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
-                             {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-    for (const auto& f : faces)
-      obj << "f " << base + f[0] << " " << base + f[1] << " " << base + f[2] << " " << base + f[3]
-          << "\n";
-  };
-  box(0, 0, 0, 7, 7, 3, 1);
-  box(2.5, 3, 0, 4.5, 4, 2, 9);
-  return obj.str();
 }
 
 TEST(LocalizeCommand, AMeshInMillimetresIsAnInputErrorNamingTheScale) {
@@ -92,6 +74,20 @@ TEST(LocalizeCommand, AMeshInMillimetresIsAnInputErrorNamingTheScale) {
   const auto m_rows = estimates("m.csv");
   EXPECT_GT(m_rows.size(), 10u);
   EXPECT_EQ(m_rows, estimates("scaled.csv"));
+  // The same room written Y-up (a file's (x, y, z) is the room's (x, z, -y)) with --up y.
+  std::ostringstream y_up;
+  std::istringstream z_up(RoomObj(1));
+  for (std::string line; std::getline(z_up, line);) {
+    double x, y, z;
+    if (std::sscanf(line.c_str(), "v %lf %lf %lf", &x, &y, &z) == 3)
+      y_up << "v " << x << " " << z << " " << -y << "\n";
+    else
+      y_up << line << "\n";
+  }
+  testing::WriteText(dir / "room_y.obj", y_up.str());
+  const CliResult y = localize("room_y.obj", "y.csv", {"--up", "y"});
+  ASSERT_EQ(y.code, 0) << y.err;
+  EXPECT_EQ(m_rows, estimates("y.csv"));
   // A mesh tens of metres across is only a note.
   testing::WriteText(dir / "room_dm.obj", RoomObj(10));
   const CliResult dm = localize("room_dm.obj", "dm.csv");
