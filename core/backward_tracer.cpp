@@ -42,7 +42,8 @@ std::vector<WorldDirection> BackwardTracer::MergeArrivals(
   struct Cluster {
     Vec3 sum = Vec3::Zero();  // energy-weighted sum of unit directions
     double energy = 0;
-    std::optional<double> delay_ms;  // its first delayed direction's delay
+    std::optional<double> delay_ms;            // its first delayed direction's delay
+    double spread_sum = 0, spread_energy = 0;  // Σ E·spread and Σ E over those with a spread
   };
   std::vector<Cluster> clusters;
   std::vector<int> cluster_of(directions.size(), -1);
@@ -64,6 +65,12 @@ std::vector<WorldDirection> BackwardTracer::MergeArrivals(
     if (d.delay_ms && !clusters[target].delay_ms) clusters[target].delay_ms = d.delay_ms;
     clusters[target].sum += d.energy * u;
     clusters[target].energy += d.energy;
+    if (d.spread_deg) {
+      // A zero energy still counts the spread (its weight is tiny, not nothing).
+      const double w = std::max(d.energy, 1e-9);
+      clusters[target].spread_sum += w * *d.spread_deg;
+      clusters[target].spread_energy += w;
+    }
     cluster_of[i] = target;
   }
   std::vector<std::size_t> by_energy(clusters.size());
@@ -78,6 +85,8 @@ std::vector<WorldDirection> BackwardTracer::MergeArrivals(
     if (clusters[c].sum.norm() < 1e-12) continue;  // opposite directions cancelled out (a sum)
     rank[c] = static_cast<int>(out.size());
     out.push_back({clusters[c].sum.normalized(), clusters[c].energy, std::nullopt, -1});
+    if (clusters[c].spread_energy > 0)
+      out.back().spread_deg = clusters[c].spread_sum / clusters[c].spread_energy;
   }
   if (arrival_of) {
     arrival_of->assign(directions.size(), -1);
@@ -277,6 +286,7 @@ std::vector<RayPathTree> BackwardTracer::Trace(const Vec3& array,
     RayPathTree tree;
     tree.direction = arrival.direction;
     tree.energy = arrival.energy;
+    tree.spread_deg = arrival.spread_deg;
     // This tree's share of what the window has left (at least its primary ray).
     const int left = options_.max_rays - local.total();
     const int share = std::max(1, left / static_cast<int>(arrivals.size() - k));

@@ -64,6 +64,9 @@ struct RaySegment {
 struct RayPathTree {
   Vec3 direction = Vec3::UnitX();  // world frame, towards where the sound came from
   double energy = 0;               // summed E of the merged directions
+  // The front end's spread of the direction (σ, degrees; DESIGN §6.6), when it reported one: the
+  // energy-weighted mean over the merged directions that carry one.
+  std::optional<double> spread_deg;
   std::vector<RaySegment> segments;
 };
 
@@ -87,6 +90,7 @@ struct WorldDirection {
   double energy = 1.0;
   std::optional<double> delay_ms;
   int burst = -1;
+  std::optional<double> spread_deg;  // the front end's σ of the direction, degrees, if reported
 };
 
 // A ray's diffraction at one wedge: where (m_d) and how well (v_d = cos θ_D).

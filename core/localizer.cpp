@@ -129,6 +129,7 @@ std::vector<WindowEstimate> Localizer::Run(
       for (const ArrayDirection& d : hops[h].directions) {
         directions.push_back(
             {pose.orientation * d.direction, d.energy, d.delay_ms, d.delay_ms ? burst : -1});
+        directions.back().spread_deg = d.spread_deg;
         delayed |= d.delay_ms.has_value();
       }
       burst += delayed;

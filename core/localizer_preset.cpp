@@ -25,11 +25,13 @@ void ApplyPreset(Preset preset, LocalizerOptions* options) {
     f.convergence = Convergence::kDet;
     f.draw = ParticleDraw::kUniform;
     f.delays = DelayUse::kOff;
+    f.direction_spread = DirectionSpread::kSigmaTheta;
   } else {
     f.likelihood = Likelihood::kProduct;
     f.convergence = Convergence::kAxis;
     f.draw = ParticleDraw::kRays;
     f.delays = DelayUse::kAuto;
+    f.direction_spread = defaults.direction_spread;
   }
 }
 

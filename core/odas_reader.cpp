@@ -126,9 +126,17 @@ std::vector<OdasHop> ParseOdasSsl(const std::string& text, const std::string& or
           throw InputError(where + "\"delay_ms\" " + std::to_string(*delay_ms) +
                            " must be in [0, 1000]");
       }
+      std::optional<double> spread_deg;
+      if (entry.contains("spread_deg")) {
+        spread_deg = Number(entry, "spread_deg", where);
+        if (!(*spread_deg > 0 && *spread_deg <= 90))
+          throw InputError(where + "\"spread_deg\" " + std::to_string(*spread_deg) +
+                           " must be in (0, 90]");
+      }
       const double threshold = delay_ms ? options.onset_energy_threshold : options.energy_threshold;
       if (v.norm() < 1e-9 || energy < threshold) continue;
       hop.directions.push_back({v.normalized(), energy, delay_ms});
+      hop.directions.back().spread_deg = spread_deg;
     }
     hops.push_back(std::move(hop));
     any = true;

@@ -22,8 +22,10 @@ struct OdasReadOptions {
 };
 
 // One direction of arrival in the array's frame (unit vector) with ODAS's energy E ∈ [0, 1] and,
-// for an onset's arrivals (DESIGN §6.5), its time after the first arrival of the same burst.
-// Both the readers and the simulator's front ends use this type.
+// for an onset's arrivals (DESIGN §6.5), its time after the first arrival of the same burst, and
+// the front end's angular spread of it (a standard deviation, degrees; DESIGN §6.6), when the
+// front end reports one (ODAS does not). Both the readers and the simulator's front ends use
+// this type.
 struct ArrayDirection {
   ArrayDirection() = default;
   ArrayDirection(const Vec3& direction_, double energy_,
@@ -32,7 +34,8 @@ struct ArrayDirection {
 
   Vec3 direction = Vec3::UnitX();
   double energy = 0;
-  std::optional<double> delay_ms;  // ms after the burst's first arrival; none for ODAS output
+  std::optional<double> delay_ms;    // ms after the burst's first arrival; none for ODAS output
+  std::optional<double> spread_deg;  // σ of the direction, degrees, in (0, 90]; none for ODAS
 };
 
 // One JSON object. The directions in it that carry a delay form one burst: their delays are

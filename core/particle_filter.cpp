@@ -33,12 +33,17 @@ bool ParticleFilterOptions::IsValid(std::string* error) const {
          c.InRange("speed_of_sound", speed_of_sound, 100, 2000);
 }
 
+double TreeTanSigma(const RayPathTree& tree, const ParticleFilterOptions& o) {
+  double deg = o.sigma_theta_deg;
+  if (tree.spread_deg && o.direction_spread == DirectionSpread::kObserved) deg = *tree.spread_deg;
+  if (tree.spread_deg && o.direction_spread == DirectionSpread::kWidened)
+    deg = std::max(deg, *tree.spread_deg);
+  return std::tan(deg * std::numbers::pi / 180.0);
+}
+
 ParticleFilter::ParticleFilter(const Box3& bounds, std::shared_ptr<const RayCaster> caster,
                                const ParticleFilterOptions& options, std::uint64_t seed)
-    : caster_(std::move(caster)),
-      options_(options),
-      tan_sigma_theta_(std::tan(options.sigma_theta_deg * std::numbers::pi / 180.0)),
-      rng_(seed) {
+    : caster_(std::move(caster)), options_(options), rng_(seed) {
   std::string why;
   if (!options.IsValid(&why)) throw InputError("particle filter options: " + why);
   if (!caster_) throw std::invalid_argument("ParticleFilter: no ray caster");
@@ -92,7 +97,7 @@ Vec3 ParticleFilter::DrawNearRays(const std::vector<RayPathTree>& trees, const V
     const double s = u(rng_);
     const Vec3 d = chosen->end - chosen->origin;
     const double sigma =
-        options_.sigma_w + (chosen->start_length + s * d.norm()) * tan_sigma_theta_;
+        options_.sigma_w + (chosen->start_length + s * d.norm()) * TreeTanSigma(tree, options_);
     const Vec3 foot = chosen->origin + s * d;  // on a ray segment: in the air
     const Vec3 x = foot + sigma * Vec3(gauss(rng_), gauss(rng_), gauss(rng_));
     if (!box_.contains(x) || (x - array).norm() < options_.r_0) continue;
@@ -129,16 +134,21 @@ namespace {
 struct PreparedSegment {
   Vec3 origin, d;
   double inv_len2, len, start_length;
+  double tan_sigma;  // tan σ_θ of its tree: the front end's spread, or the options' σ_θ
 };
 
-std::vector<std::vector<PreparedSegment>> Prepare(const std::vector<RayPathTree>& trees) {
+std::vector<std::vector<PreparedSegment>> Prepare(const std::vector<RayPathTree>& trees,
+                                                  const ParticleFilterOptions& o) {
   std::vector<std::vector<PreparedSegment>> out(trees.size());
-  for (std::size_t n = 0; n < trees.size(); ++n)
+  for (std::size_t n = 0; n < trees.size(); ++n) {
+    const double tan_sigma = TreeTanSigma(trees[n], o);
     for (const RaySegment& s : trees[n].segments) {
       const Vec3 d = s.end - s.origin;
       const double len2 = d.squaredNorm();
-      out[n].push_back({s.origin, d, len2 > 0 ? 1.0 / len2 : 0.0, std::sqrt(len2), s.start_length});
+      out[n].push_back(
+          {s.origin, d, len2 > 0 ? 1.0 / len2 : 0.0, std::sqrt(len2), s.start_length, tan_sigma});
     }
+  }
   return out;
 }
 
@@ -148,7 +158,7 @@ std::vector<std::vector<PreparedSegment>> Prepare(const std::vector<RayPathTree>
 // (GCC function multiversioning). `best` is trees × particles, row-major.
 __attribute__((target_clones("avx2", "default"))) void TreeExponents(
     const std::vector<Vec3>& particles, const std::vector<std::vector<PreparedSegment>>& trees,
-    double sigma_w, double tan_sigma_theta, std::vector<double>* best_out) {
+    double sigma_w, std::vector<double>* best_out) {
   const std::size_t n = particles.size();
   std::vector<double> px(n), py(n), pz(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -163,8 +173,8 @@ __attribute__((target_clones("avx2", "default"))) void TreeExponents(
       const double ox = s.origin.x(), oy = s.origin.y(), oz = s.origin.z();
       const double dx = s.d.x(), dy = s.d.y(), dz = s.d.z();
       const double inv_len2 = s.inv_len2;
-      const double sigma0 = sigma_w + s.start_length * tan_sigma_theta;
-      const double sigma_slope = s.len * tan_sigma_theta;
+      const double sigma0 = sigma_w + s.start_length * s.tan_sigma;
+      const double sigma_slope = s.len * s.tan_sigma;
       for (std::size_t i = 0; i < n; ++i) {
         const double rx = px[i] - ox, ry = py[i] - oy, rz = pz[i] - oz;
         double along = (rx * dx + ry * dy + rz * dz) * inv_len2;
@@ -237,8 +247,7 @@ using CandidateSet = std::array<Candidate, kCandidates>;  // sorted by e, unused
 // candidates[t * n + i]: tree t, particle i; only for the trees some burst uses.
 std::vector<CandidateSet> DelayCandidates(const std::vector<Vec3>& particles,
                                           const std::vector<std::vector<PreparedSegment>>& trees,
-                                          const std::vector<bool>& used, double sigma_w,
-                                          double tan_sigma_theta) {
+                                          const std::vector<bool>& used, double sigma_w) {
   const std::size_t n = particles.size();
   std::vector<CandidateSet> out(trees.size() * n);
   for (std::size_t t = 0; t < trees.size(); ++t) {
@@ -250,7 +259,7 @@ std::vector<CandidateSet> DelayCandidates(const std::vector<Vec3>& particles,
         const double along = std::clamp(r.dot(s.d) * s.inv_len2, 0.0, 1.0);
         const Vec3 offset = r - along * s.d;
         const double dist = offset.norm();
-        const double sigma = sigma_w + (s.start_length + along * s.len) * tan_sigma_theta;
+        const double sigma = sigma_w + (s.start_length + along * s.len) * s.tan_sigma;
         const double e = dist * dist / (2.0 * sigma * sigma);
         if (!(e < set.back().e) || e > set.front().e + kCandidateSpread) continue;
         Candidate c{e, s.start_length + (particles[i] - s.origin).norm()};
@@ -320,7 +329,7 @@ double DelayLog(std::size_t i, std::size_t n, const std::vector<CandidateSet>& c
 std::vector<double> DelayLogs(const std::vector<Vec3>& particles,
                               const std::vector<std::vector<PreparedSegment>>& trees,
                               const std::vector<BurstDelays>& bursts,
-                              const ParticleFilterOptions& o, double tan_sigma_theta) {
+                              const ParticleFilterOptions& o) {
   std::vector<double> out(particles.size(), 0.0);
   if (o.delays == DelayUse::kOff) return out;
   std::vector<bool> used(trees.size(), false);
@@ -335,8 +344,7 @@ std::vector<double> DelayLogs(const std::vector<Vec3>& particles,
     any = true;
   }
   if (!any) return out;
-  const std::vector<CandidateSet> candidates =
-      DelayCandidates(particles, trees, used, o.sigma_w, tan_sigma_theta);
+  const std::vector<CandidateSet> candidates = DelayCandidates(particles, trees, used, o.sigma_w);
   for (std::size_t i = 0; i < particles.size(); ++i)
     out[i] = DelayLog(i, particles.size(), candidates, bursts, o);
   return out;
@@ -346,13 +354,13 @@ std::vector<double> DelayLogs(const std::vector<Vec3>& particles,
 
 double ParticleFilter::DelayLogFactor(const Vec3& x, const std::vector<RayPathTree>& trees,
                                       const std::vector<BurstDelays>& bursts) const {
-  return DelayLogs({x}, Prepare(trees), bursts, options_, tan_sigma_theta_).front();
+  return DelayLogs({x}, Prepare(trees, options_), bursts, options_).front();
 }
 
 std::vector<double> ParticleFilter::TreeScores(const Vec3& x,
                                                const std::vector<RayPathTree>& trees) const {
   std::vector<double> best;
-  TreeExponents({x}, Prepare(trees), options_.sigma_w, tan_sigma_theta_, &best);
+  TreeExponents({x}, Prepare(trees, options_), options_.sigma_w, &best);
   for (double& b : best) b = std::exp(-b);
   return best;
 }
@@ -360,10 +368,10 @@ std::vector<double> ParticleFilter::TreeScores(const Vec3& x,
 double ParticleFilter::Weight(const Vec3& x, const std::vector<RayPathTree>& trees,
                               const std::vector<BurstDelays>& bursts) const {
   std::vector<double> best;
-  const auto prepared = Prepare(trees);
-  TreeExponents({x}, prepared, options_.sigma_w, tan_sigma_theta_, &best);
+  const auto prepared = Prepare(trees, options_);
+  TreeExponents({x}, prepared, options_.sigma_w, &best);
   return std::exp(LogWeights(best, 1, trees.size(), options_).front() +
-                  DelayLogs({x}, prepared, bursts, options_, tan_sigma_theta_).front());
+                  DelayLogs({x}, prepared, bursts, options_).front());
 }
 
 FilterEstimate ParticleFilter::Update(const std::vector<RayPathTree>& trees, const Vec3& array,
@@ -380,14 +388,13 @@ FilterEstimate ParticleFilter::Update(const std::vector<RayPathTree>& trees, con
   for (Vec3& x : particles_) Move(&x, array);
   // 2. Weigh, in log space; the maximum is subtracted before exponentiating.
   std::vector<double> best;
-  const auto prepared = Prepare(trees);
-  TreeExponents(particles_, prepared, options_.sigma_w, tan_sigma_theta_, &best);
+  const auto prepared = Prepare(trees, options_);
+  TreeExponents(particles_, prepared, options_.sigma_w, &best);
   std::vector<double> w = options_.likelihood == Likelihood::kForward
                               ? std::vector<double>(particles_.size(), 0.0)
                               : LogWeights(best, particles_.size(), trees.size(), options_);
   if (!bursts.empty() && options_.likelihood != Likelihood::kForward) {
-    const std::vector<double> delay =
-        DelayLogs(particles_, prepared, bursts, options_, tan_sigma_theta_);
+    const std::vector<double> delay = DelayLogs(particles_, prepared, bursts, options_);
     for (std::size_t i = 0; i < w.size(); ++i) w[i] += delay[i];
   }
   if (uses_forward)

@@ -23,7 +23,9 @@ enum class Likelihood {
 };
 
 // Whether the likelihood asks the forward model (DESIGN §5.6).
-inline bool UsesForward(Likelihood l) { return l == Likelihood::kForward || l == Likelihood::kHybrid; }
+inline bool UsesForward(Likelihood l) {
+  return l == Likelihood::kForward || l == Likelihood::kHybrid;
+}
 
 // Where new particles come from: the first window's and the recovery draws (DESIGN §5.2).
 enum class ParticleDraw {
@@ -49,6 +51,12 @@ struct BurstDelays {
   std::vector<Arrival> arrivals;
 };
 
+// Where each tree's σ_θ comes from (DESIGN §6.6): σ_θ for every tree (the paper's way); the
+// front end's spread of its direction when the observation carries one (`spread_deg`), else σ_θ;
+// or the larger of the two (a wide speech peak widens the ray, a sharp one keeps σ_θ, which also
+// stands for the mesh's and the model's errors).
+enum class DirectionSpread { kSigmaTheta, kObserved, kWidened };
+
 // When the cloud counts as an estimate (DESIGN §5.2, step 3).
 enum class Convergence {
   kAxis,  // √λ_max(Σ) < σ_axis: small in every direction (diffloc's default)
@@ -61,6 +69,7 @@ struct ParticleFilterOptions {
   double sigma_w = 0.3;   // σ_w: ray width at the array, m
   double sigma_theta_deg =
       5.0;  // σ_θ: angular spread of the front end; the width grows as ℓ·tan σ_θ
+  DirectionSpread direction_spread = DirectionSpread::kSigmaTheta;
   Likelihood likelihood = Likelihood::kProduct;
   double epsilon = 0.2;  // ε: the floor of each tree's factor under `product`
   Convergence convergence = Convergence::kAxis;
@@ -94,6 +103,10 @@ struct FilterEstimate {
   double ess = 0;     // effective sample size (Σw)² / Σw² before resampling
 };
 
+// tan σ_θ(n) of tree n under `o.direction_spread`, from its spread_deg (when reported) and
+// o.sigma_theta_deg.
+double TreeTanSigma(const RayPathTree& tree, const ParticleFilterOptions& o);
+
 class ParticleFilter {
  public:
   // `bounds`: the mesh's bounds (shrunk by the margin); `caster` tells free space from solids
@@ -112,7 +125,7 @@ class ParticleFilter {
                         const ForwardWindow* forward = nullptr);
 
   // g_n(x) = max_{s ∈ R_n} exp(−dist(x, s)² / (2σ(ℓ)²)) for every tree, with ℓ the path length
-  // from the array to the segment's foot and σ(ℓ) = σ_w + ℓ·tan σ_θ (DESIGN §5.2).
+  // from the array to the segment's foot and σ(ℓ) = σ_w + ℓ·tan σ_θ(n) (DESIGN §5.2, §6.6).
   std::vector<double> TreeScores(const Vec3& x, const std::vector<RayPathTree>& trees) const;
 
   // The unnormalised weight of a point: Σ_n g_n (sum) or Π_n (ε + g_n) (product), times the
@@ -139,7 +152,6 @@ class ParticleFilter {
   Box3 box_;
   std::shared_ptr<const RayCaster> caster_;
   ParticleFilterOptions options_;
-  double tan_sigma_theta_;
   std::mt19937_64 rng_;
   std::vector<Vec3> particles_;
 };

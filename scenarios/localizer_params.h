@@ -16,7 +16,8 @@ namespace diffloc {
 // energy_threshold, theta_merge_deg, max_arrivals, N_d, v_th, max_order, max_diffractions,
 // max_length_m, max_rays, theta_W_deg, min_wedge_length_m, wedge_merge_gap_m,
 // wedge_merge_collinear_deg, wedge_bevel_max_m, wedge_min_face_depth_m, wedge_face_normal_deg,
-// keller_cone (true; false is the ablation), N_p, sigma_m, sigma_w, sigma_theta_deg, likelihood
+// keller_cone (true; false is the ablation), N_p, sigma_m, sigma_w, sigma_theta_deg,
+// direction_spread (sigma_theta | observed | widened), likelihood
 // (product | sum), epsilon, convergence (axis | det), draw (rays | uniform), sigma_axis, sigma_c,
 // r_0, recovery_fraction, box_margin, motion_tries.
 const std::vector<std::string>& LocalizerParamNames();

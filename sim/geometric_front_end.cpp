@@ -129,9 +129,11 @@ std::vector<ObservedDirection> GeometricFrontEnd::Hop(const std::vector<Propagat
           masked |= std::acos(std::clamp(p.dot(path.arrival_dir), -1.0, 1.0)) < suppression;
         if (masked) continue;
         picked.push_back(path.arrival_dir);
-        const Vec3 world = Perturb(path.arrival_dir, PathSpreadRad(path), rng);
+        const double spread = PathSpreadRad(path);
+        const Vec3 world = Perturb(path.arrival_dir, spread, rng);
         out.push_back(
             {world_to_array * world, std::clamp(snr[i] / snr_max, 0.0, 1.0), std::nullopt});
+        out.back().spread_deg = spread * 180.0 / std::numbers::pi;
         if (options_.delays) out.back().delay_ms = arrival_ms[i] - first_ms;
       }
     }

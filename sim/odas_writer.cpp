@@ -33,6 +33,7 @@ std::string WriteOdasSsl(const std::vector<OdasFrame>& frames, int slots) {
         s["z"] = d.direction.z();
         s["E"] = d.energy;
         if (d.delay_ms) s["delay_ms"] = std::round(*d.delay_ms * 1000.0) / 1000.0;
+        if (d.spread_deg) s["spread_deg"] = std::round(*d.spread_deg * 100.0) / 100.0;
       } else {
         s["x"] = 0.0;
         s["y"] = 0.0;

@@ -19,7 +19,9 @@ struct OdasFrame {
 // One JSON object per hop, newline-separated, as ODAS's SSL sink writes them:
 // {"timeStamp": 12, "src": [{"x": …, "y": …, "z": …, "E": …}, …]}. Each frame lists exactly
 // `slots` entries; unused ones are zero vectors with E = 0, as ODAS writes them. An onset frame
-// lists its arrivals only, each with "delay_ms"; so does any direction that carries a delay.
+// lists its arrivals only, each with "delay_ms"; so does any direction that carries a delay, and
+// a direction with a spread carries "spread_deg" (an optional field: readers that do not know it
+// ignore it).
 // The hops and the onsets' objects (each in time order) as one stream: an onset's object right
 // after its hop's.
 std::vector<OdasFrame> InterleaveOnsetFrames(const std::vector<OdasFrame>& hops,

@@ -104,7 +104,6 @@ std::vector<ObservedDirection> SrpPhat::Hop(const Channels& channels, long long 
 
 void SrpPhat::Correlate(const Channels& channels, long long end) {
   const int N = options_.frame;
-  const int M = lag_fft_->size();
   if (static_cast<int>(channels.size()) != array_.size())
     throw InputError("srp-phat: " + std::to_string(channels.size()) + " channels for " +
                      std::to_string(array_.size()) + " microphones");
@@ -117,6 +116,11 @@ void SrpPhat::Correlate(const Channels& channels, long long end) {
     }
     frame_fft_->Forward(frame, &spectra_[m]);
   }
+  CrossCorrelate();
+}
+
+void SrpPhat::CrossCorrelate() {
+  const int M = lag_fft_->size();
   std::vector<std::complex<double>> cross(lag_fft_->bins());
   std::vector<double> correlation;
   for (std::size_t p = 0; p < pairs_.size(); ++p) {
@@ -155,6 +159,29 @@ std::vector<double> SrpPhat::ResponsesAt(const Channels& channels, long long end
   return out;
 }
 
+double SrpPhat::PeakSpreadDeg(const Vec3& u, double power, double baseline) const {
+  const double half = 0.5 * (power + baseline);
+  const Vec3 e1 = u.unitOrthogonal(), e2 = u.cross(e1);
+  constexpr int kAround = 8;
+  double previous = power;
+  for (int a = 1; a <= 60; ++a) {
+    const double alpha = a * kPi / 180.0;
+    double mean = 0;
+    for (int k = 0; k < kAround; ++k) {
+      const double phi = 2 * kPi * k / kAround;
+      mean += Response(std::cos(alpha) * u +
+                       std::sin(alpha) * (std::cos(phi) * e1 + std::sin(phi) * e2));
+    }
+    mean /= kAround;
+    if (mean <= half) {
+      const double hwhm = (a - 1) + (previous - half) / std::max(previous - mean, 1e-12);
+      return std::max(hwhm, 0.01) / std::sqrt(2 * std::log(2.0));
+    }
+    previous = mean;
+  }
+  return 60.0 / std::sqrt(2 * std::log(2.0));
+}
+
 std::vector<ObservedDirection> SrpPhat::FrameEndingAt(const Channels& channels, long long end) {
   const int M = lag_fft_->size();
   Correlate(channels, end);
@@ -191,6 +218,9 @@ std::vector<ObservedDirection> SrpPhat::FrameEndingAt(const Channels& channels, 
         }
     }
     found.push_back({u, std::clamp(power / pairs, 0.0, 1.0), std::nullopt});
+    std::vector<double> sorted = scan;
+    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+    found.back().spread_deg = std::min(90.0, PeakSpreadDeg(u, power, sorted[sorted.size() / 2]));
     // Suppress this peak's main lobe in every pair.
     for (std::size_t p = 0; p < pairs_.size(); ++p) {
       const int centre_lag = static_cast<int>(std::lround(baselines_[p].dot(u)));

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/array_signal.h"
 #include "core/bands.h"
+#include "sim/array_signal.h"
 #include "sim/fft.h"
 #include "sim/mic_array.h"
 #include "sim/odas_writer.h"
@@ -77,6 +77,11 @@ class SrpPhat {
 
  private:
   double Response(const Vec3& u) const;
+  // The spread of the peak at u of response `power` over the frame's `baseline` (the scan's
+  // median): the angle α at which the mean response on a ring of directions α from u falls to
+  // halfway between them (the half width at half maximum, rings every 1° up to 60°, linear
+  // between), as a Gaussian's σ = HWHM / √(2 ln 2), degrees.
+  double PeakSpreadDeg(const Vec3& u, double power, double baseline) const;
   // R_p linearly interpolated between lags `index` and `index + 1` (0 ≤ index < M).
   float Correlation(std::size_t p, int index, float fraction) const {
     const float* r = correlations_[p].data() + index;
@@ -85,6 +90,8 @@ class SrpPhat {
   void Scan(std::vector<double>* out) const;
   // The PHAT cross-correlations of every pair for the frame ending at `end`.
   void Correlate(const Channels& channels, long long end);
+  // The pairs' PHAT cross-correlations from the channels' spectra as they stand.
+  void CrossCorrelate();
 
   MicArray array_;
   double fs_;

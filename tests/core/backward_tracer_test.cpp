@@ -5,8 +5,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "scenarios/room_builder.h"
 #include "core/propagation_paths.h"
+#include "scenarios/room_builder.h"
 
 namespace diffloc {
 namespace {
@@ -115,6 +115,16 @@ TEST(BackwardTracer, MergesNearbyDirectionsStrongestFirst) {
   EXPECT_NEAR(merged[0].energy, 1.0, 1e-12);  // a + b outweigh c
   EXPECT_TRUE(merged[0].direction.isApprox((a + b).normalized(), 1e-12));
   EXPECT_TRUE(merged[1].direction.isApprox(c, 1e-12));
+  // Spreads (issue 24): the energy-weighted mean over the merged directions that report one; a
+  // direction without one leaves the arrival without one.
+  std::vector<WorldDirection> spread = {{a, 0.6}, {b, 0.2}, {c, 0.9}};
+  spread[0].spread_deg = 4.0;
+  spread[1].spread_deg = 12.0;
+  const auto with = tracer.MergeArrivals(spread);
+  ASSERT_EQ(with.size(), 2u);
+  ASSERT_TRUE(with[1].spread_deg);
+  EXPECT_NEAR(*with[1].spread_deg, (0.6 * 4 + 0.2 * 12) / 0.8, 1e-12);
+  EXPECT_FALSE(with[0].spread_deg);
 }
 
 // Noise-free inversion: the simulator's exact arrival directions, traced back on the true mesh.

@@ -104,6 +104,24 @@ TEST(OdasReader, ReadsOptionalDelaysAndAnyNumberOfEntries) {
   }
 }
 
+// A direction's spread (issue 24) is an optional field: read when there, absent otherwise, and a
+// value outside (0, 90] degrees is refused naming the key.
+TEST(OdasReader, ReadsTheOptionalSpreadAndRefusesABadOne) {
+  const auto hops = ParseOdasSsl(
+      R"({"timeStamp": 1, "src": [{"x": 0, "y": 1, "z": 0, "E": 0.5, "spread_deg": 12.5},
+                                 {"x": 1, "y": 0, "z": 0, "E": 0.4}]})",
+      "s.json");
+  ASSERT_EQ(hops.size(), 1u);
+  ASSERT_EQ(hops[0].directions.size(), 2u);
+  ASSERT_TRUE(hops[0].directions[0].spread_deg);
+  EXPECT_EQ(*hops[0].directions[0].spread_deg, 12.5);
+  EXPECT_FALSE(hops[0].directions[1].spread_deg);
+  for (const char* bad : {"0", "-3", "91", "\"wide\""})
+    ExpectOdasError(std::string(R"({"timeStamp": 1, "src": [{"x": 1, "y": 0, "z": 0, "E": 1, )") +
+                        "\"spread_deg\": " + bad + "}]}",
+                    "spread_deg");
+}
+
 TEST(OdasReader, DefaultOptionsAreValid) {
   std::string why;
   EXPECT_TRUE(OdasReadOptions{}.IsValid(&why)) << why;

@@ -10,8 +10,8 @@
 #include "core/error.h"
 #include "core/free_space.h"
 #include "core/localizer.h"
-#include "scenarios/room_builder.h"
 #include "core/propagation_paths.h"
+#include "scenarios/room_builder.h"
 
 namespace diffloc {
 namespace {
@@ -62,6 +62,32 @@ TEST(ParticleFilter, WeightsOfSumAndProduct) {
   const Vec3 meet = array + Vec3(2, 2, 0), one_only = array + Vec3(0, 3, 0);
   tree.segments.front().end = array + Vec3(2, 4, 0);  // passes the meeting point too
   EXPECT_GT(ours.Weight(meet, {tree, other}) / ours.Weight(one_only, {tree, other}), 4.0);
+}
+
+// σ_θ per tree (issue 24, DESIGN §6.6): under `observed` a tree's reported spread replaces σ_θ,
+// under `widened` only a wider one does, under `sigma_theta` (the paper's way) it is ignored.
+TEST(ParticleFilter, ATreesReportedSpreadSetsItsWidth) {
+  const Mesh mesh = BuildRoomMesh(PaperRoom());
+  const auto caster = std::make_shared<const RayCaster>(mesh);
+  const Vec3 array(3.5, 1.4, 0.6), x = array + Vec3(0.3, 2, 0);
+  RayPathTree tree;
+  tree.segments.push_back({array, array + Vec3(0, 4, 0), 0.0, RayKind::kPrimary, -1, -1});
+  auto score = [&](DirectionSpread use, std::optional<double> spread_deg) {
+    ParticleFilterOptions o;
+    o.direction_spread = use;
+    tree.spread_deg = spread_deg;
+    return ParticleFilter(mesh.Bounds(), caster, o, 3).TreeScores(x, {tree}).front();
+  };
+  auto expected = [](double deg) {
+    const double sigma = 0.3 + 2 * std::tan(deg * std::numbers::pi / 180);
+    return std::exp(-0.09 / (2 * sigma * sigma));
+  };
+  EXPECT_NEAR(score(DirectionSpread::kObserved, 20.0), expected(20), 1e-12);
+  EXPECT_NEAR(score(DirectionSpread::kObserved, 2.0), expected(2), 1e-12);
+  EXPECT_NEAR(score(DirectionSpread::kObserved, std::nullopt), expected(5), 1e-12);
+  EXPECT_NEAR(score(DirectionSpread::kWidened, 20.0), expected(20), 1e-12);
+  EXPECT_NEAR(score(DirectionSpread::kWidened, 2.0), expected(5), 1e-12);
+  EXPECT_NEAR(score(DirectionSpread::kSigmaTheta, 20.0), expected(5), 1e-12);
 }
 
 // Motion never enters a solid and never clamps into the r_0 ball: after 100 windows in the paper

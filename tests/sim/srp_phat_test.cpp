@@ -4,10 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <complex>
+#include <cstdio>
 #include <numbers>
 #include <random>
 
 #include "sim/array_signal.h"
+#include "sim/fft.h"
 #include "sim/impulse_response.h"
 #include "sim/mic_array.h"
 #include "sim/source_signal.h"
@@ -117,6 +120,47 @@ TEST(SrpPhat, PhatMergesTwoSimultaneousArrivalsWhereBetaZeroSeparatesThem) {
   EXPECT_EQ(merged, frames);
   EXPECT_EQ(phat_on_one, 0);
   EXPECT_GE(separated, frames * 3 / 4);
+}
+
+// Issue 24's known answer: a peak's spread follows the wavelength over the aperture — a plane
+// wave of noise a third of an octave wide at 2 kHz gives a narrower peak than one at 400 Hz on
+// the 0.3 m cube (λ/D 0.57 against 2.9: the low one's main lobe is as wide as the array allows).
+TEST(SrpPhat, APeakAtTwoKilohertzIsNarrowerThanAtFourHundredHertz) {
+  const MicArray array = MicArray::Cube(0.3);
+  const Vec3 from = Vec3(0.4, 0.7, 0.3).normalized();
+  std::vector<double> spread;
+  for (const double f : {2000.0, 400.0}) {
+    // 0.1 s of white noise, band-limited in one transform to f·2^(±1/6).
+    const int n = 1600;
+    std::mt19937_64 rng(5);
+    std::normal_distribution<double> g(0.0, 1.0);
+    std::vector<double> noise(n);
+    for (double& v : noise) v = g(rng);
+    RealFft fft(n * 2);
+    std::vector<std::complex<double>> X;
+    fft.Forward(noise, &X);
+    for (int k = 0; k < fft.bins(); ++k) {
+      const double fk = k * kFs / fft.size();
+      if (fk < f * std::pow(2.0, -1.0 / 6) || fk > f * std::pow(2.0, 1.0 / 6)) X[k] = 0;
+    }
+    std::vector<double> band;
+    fft.Inverse(X, &band);
+    band.resize(n);
+    Channels channels(array.size(), std::vector<double>(4000, 0.0));
+    testing::AddPlaneWave(band, from, 1000, 1.0, array, &channels);
+    SrpPhatOptions options;  // PHAT over the band the wave fills
+    options.min_frequency_hz = f * std::pow(2.0, -1.0 / 6);
+    options.max_frequency_hz = f * std::pow(2.0, 1.0 / 6);
+    SrpPhat srp(array, kFs, options);
+    const std::vector<ObservedDirection> d = srp.FrameEndingAt(channels, 2200);
+    ASSERT_FALSE(d.empty());
+    EXPECT_LT(AngleDeg(d.front().direction, from), f > 1000 ? 3.0 : 10.0) << f;
+    ASSERT_TRUE(d.front().spread_deg) << f;
+    std::printf("%.0f Hz: spread %.1f deg, E %.2f\n", f, *d.front().spread_deg, d.front().energy);
+    spread.push_back(*d.front().spread_deg);
+  }
+  EXPECT_LT(spread[0], spread[1]);
+  EXPECT_GT(spread[0], 1.0);  // not a point: the 2 kHz lobe is some degrees wide
 }
 
 TEST(SrpPhat, DefaultOptionsAreValidAndMessagesNameTheKeyAndValue) {
