@@ -18,6 +18,7 @@ add_library(diffloc_bench STATIC
   cli/array_spec.cpp
   cli/localize_answer.cpp
   cli/mesh_source.cpp
+  eval/error_time_figure.cpp
   eval/figures.cpp
   eval/arrival_classification.cpp
   eval/experiment.cpp

@@ -11,6 +11,7 @@ add_library(diffloc_core STATIC
   localizer_preset.cpp
   free_space.cpp
   particle_filter.cpp
+  particle_weights.cpp
   backward_tracer.cpp
   wedge_index.cpp
   odas_reader.cpp
@@ -32,7 +33,7 @@ target_link_libraries(diffloc_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE embree assimp::assimp diffloc::warnings)
 
-# The particle weights loop is vectorised across particles; comparisons on doubles may only be
-# turned into vector min/max when floating-point exceptions are not observed (diffloc never
-# reads them).
-set_source_files_properties(particle_filter.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math")
+# The particle weights loop (particle_weights.cpp) is vectorised across particles; comparisons
+# on doubles may only be turned into vector min/max when floating-point exceptions are not
+# observed (diffloc never reads them).
+set_source_files_properties(particle_weights.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math")

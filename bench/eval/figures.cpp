@@ -7,9 +7,9 @@
 #include <sstream>
 
 #include "bench/eval/arrival_classification.h"
+#include "bench/eval/error_time_figure.h"
 #include "bench/eval/experiment.h"
 #include "bench/eval/paper_numbers.h"
-#include "bench/eval/scoring.h"
 #include "bench/eval/suite.h"
 #include "core/csv.h"
 #include "core/error.h"
@@ -147,105 +147,6 @@ Image OwnSceneFigure(const FigureRequest& r, bool top) {
   const render::Camera camera = top ? render::Camera::TopView(bounds, r.width, r.height)
                                     : render::Camera::Perspective(bounds, r.width, r.height);
   return render::RenderScene(content, camera, render::Font());
-}
-
-// One labelled run's estimates, for the error-time figure.
-struct LabelledEstimates {
-  std::string label;
-  const std::vector<WindowEstimate>* estimates;
-};
-
-// Each run's L2 error per window of length W against time, windows mostly out of line of sight
-// shaded, windows without sound marked; `duration_s` ends the x axis.
-PlotSpec ErrorTimeSpec(const std::vector<TruthSample>& truth,
-                       const std::vector<LabelledEstimates>& runs, double W, double duration_s) {
-  PlotSpec spec;
-  spec.x_label = "time (s)";
-  spec.y_label = "L2 error (m)";
-  // Per window: active (any sample), out of line of sight (most samples), contiguous NLOS
-  // windows merged into one band.
-  std::size_t windows = static_cast<std::size_t>(std::ceil(duration_s / W - 1e-9));
-  for (const LabelledEstimates& run : runs) windows = std::max(windows, run.estimates->size());
-  std::vector<bool> active(windows, false);
-  std::vector<int> nlos(windows, 0), count(windows, 0);
-  for (const TruthSample& s : truth) {
-    const std::size_t k = static_cast<std::size_t>(s.t / W);
-    if (k >= windows) continue;
-    active[k] = active[k] || s.active;
-    ++count[k];
-    nlos[k] += !s.los;
-  }
-  Series silent{"silent window", {}, {}, {}, {}, palette::kGrey, SeriesStyle::kMarkers};
-  silent.marker_px = 2.5;
-  for (std::size_t k = 0; k < windows; ++k) {
-    if (2 * nlos[k] > count[k]) {
-      if (!spec.bands.empty() && std::abs(spec.bands.back().x1 - k * W) < 1e-9)
-        spec.bands.back().x1 = (k + 1) * W;
-      else
-        spec.bands.push_back({k * W, (k + 1) * W, {{226, 226, 240}, 1.0}});
-    }
-    if (!active[k]) {
-      silent.x.push_back((k + 0.5) * W);
-      silent.y.push_back(0.0);
-    }
-  }
-  spec.band_label = "out of line of sight";
-  int colour = 0;
-  for (const LabelledEstimates& run : runs) {
-    Series s;
-    s.label = run.label;
-    s.colour = palette::Series(colour++);
-    s.style = SeriesStyle::kLineAndMarkers;
-    s.width_px = 2.0;
-    s.marker_px = 4;
-    s.connect_gaps = true;
-    for (const WindowEstimate& e : *run.estimates) {
-      s.x.push_back(e.t);
-      const std::size_t k = static_cast<std::size_t>(e.t / W);
-      const bool scored = e.converged && k < windows && active[k] && !truth.empty();
-      s.y.push_back(scored ? (e.position - NearestTruth(truth, e.t).source).norm() : NAN);
-    }
-    spec.series.push_back(std::move(s));
-  }
-  spec.series.push_back(silent);
-  spec.x_range = std::pair{0.0, duration_s};
-  return spec;
-}
-
-// Each method's L2 error per window against time on one seed of a scenario.
-Image ErrorTimeFigure(const FigureRequest& r) {
-  Scenario scenario = LoadScenario(r.scenario);
-  if (r.seed) scenario.seed = r.seed;
-  const PreparedScenario prepared = PrepareScenario(scenario);
-  std::vector<Method> methods;
-  for (const char* preset : {"paper", "diffloc"})
-    for (int N_d : {0, 5})
-      methods.push_back(MakeMethod(preset, PresetOptions(*ParsePreset(preset)), N_d));
-  const ExperimentResult run = RunSeed(prepared, scenario.seed, methods);
-  std::vector<LabelledEstimates> runs;
-  for (const MethodRun& m : run.runs) runs.push_back({m.preset + " " + m.method, &m.estimates});
-  PlotSpec spec = ErrorTimeSpec(run.simulation.truth, runs, methods.front().options.window_s,
-                                scenario.duration_s);
-  spec.title = Title("L2 error per window", scenario, scenario.seed);
-  return render::RenderPlot(spec, r.width, r.height, render::Font());
-}
-
-// The error-time figure of a user's estimates against their truth.
-Image OwnErrorTimeFigure(const FigureRequest& r) {
-  const OwnData& own = *r.own;
-  if (!own.estimates || !own.truth)
-    throw InputError("render error-time: needs --estimates FILE and --truth FILE (or --scenario)");
-  const std::vector<WindowEstimate>& estimates = *own.estimates;
-  const std::vector<TruthSample>& truth = *own.truth;
-  if (truth.empty()) throw InputError("render error-time: the --truth file has no rows");
-  // The windows' length from the estimates' centres (one row: the localizer's default).
-  const double W =
-      estimates.size() > 1 ? estimates[1].t - estimates[0].t : LocalizerOptions().window_s;
-  double end = truth.back().t;
-  if (!estimates.empty()) end = std::max(end, estimates.back().t + 0.5 * W);
-  PlotSpec spec = ErrorTimeSpec(truth, {{"estimates", &estimates}}, W, end);
-  spec.title = "L2 error per window — " + own.name;
-  return render::RenderPlot(spec, r.width, r.height, render::Font());
 }
 
 // The N_d sweep (the paper's Fig. 7): error with its IQR and per-window time against N_d.
