@@ -14,6 +14,7 @@
 #include "core/mesh_export.h"
 #include "core/ray_caster.h"
 #include "core/seed.h"
+#include "sim/audio_observations.h"
 #include "sim/source_waveform.h"
 #include "sim/wav_source.h"
 #include "sim/wav_writer.h"
@@ -183,17 +184,15 @@ void SimulateSignal(const Scenario& scenario, const Mesh& true_mesh, const Sourc
   const auto synthesized = Clock::now();
   result->synthesis_s = std::chrono::duration<double>(synthesized - start).count();
 
-  SrpPhat srp(scenario.signal.array, result->sample_rate_hz, scenario.signal.srp);
+  AudioObservations observed =
+      ObserveAudio(result->audio, result->sample_rate_hz, scenario.signal.array,
+                   scenario.signal.srp, scenario.signal.onset, HopCount(scenario));
+  result->frames = std::move(observed.hops);
+  result->onsets = std::move(observed.onsets);
+  result->onset_frames = std::move(observed.onset_frames);
   for (long long h = 0; h < HopCount(scenario); ++h) {
-    result->frames.push_back({h, srp.Hop(result->audio, h)});
     const double t = h * scenario.frontend_common.hop_s;
     result->truth.push_back({t, scenario.source.track.At(t), source.activity->Active(t), false});
-  }
-  if (scenario.signal.onset.enabled) {
-    OnsetFrontEnd onsets(scenario.signal.array, result->sample_rate_hz, scenario.signal.onset,
-                         scenario.signal.srp);
-    result->onsets = onsets.Process(result->audio);
-    result->onset_frames = OnsetFrontEnd::ToFrames(result->onsets, scenario.signal.srp.hop);
   }
   result->doa_s = std::chrono::duration<double>(Clock::now() - synthesized).count();
 }

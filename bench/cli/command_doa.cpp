@@ -12,8 +12,7 @@
 #include "core/atomic_file.h"
 #include "scenarios/scenario.h"
 #include "sim/array_recording.h"
-#include "sim/onset_front_end.h"
-#include "sim/srp_phat.h"
+#include "sim/audio_observations.h"
 
 namespace diffloc {
 namespace {
@@ -29,12 +28,9 @@ int RunDoa(const DoaArgs& args, CommandIo io) {
   const RecordedChannels rec = ReadArrayRecording(args.audio, array.size());
   SrpPhatOptions srp_options;  // ODAS's: 512-sample frames every 128 (8 ms), 4 peaks
   srp_options.speed_of_sound = SpeedOfSound(args.temperature_c);  // as a scenario's simulation
-  SrpPhat srp(array, rec.sample_rate_hz, srp_options);
-  const std::vector<OdasFrame> hops = srp.Process(rec.channels);
-  std::vector<OdasFrame> frames;
-  std::size_t onsets = 0, arrivals = 0;
+  OnsetOptions options;
+  std::size_t arrivals = 0;
   if (args.onset) {
-    OnsetOptions options;
     options.enabled = true;
     // The short frame must hold twice the array's largest inter-microphone delay and be a power
     // of two: a larger array gets the next power of two instead of an error it cannot fix.
@@ -47,16 +43,17 @@ int RunDoa(const DoaArgs& args, CommandIo io) {
              << FormatNumber(largest_delay, "%.1f") << " samples\n";
       options.frame = frame;
     }
-    OnsetFrontEnd front_end(array, rec.sample_rate_hz, options, srp_options);
-    const std::vector<Onset> found = front_end.Process(rec.channels);
-    onsets = found.size();
-    for (const Onset& o : found) arrivals += o.arrivals.size();
-    const std::vector<OdasFrame> onset_frames = OnsetFrontEnd::ToFrames(found, srp_options.hop);
-    frames = InterleaveOnsetFrames(hops, onset_frames);
-  } else {
-    frames = hops;
   }
-  const std::string text = WriteOdasSsl(frames, srp_options.max_directions);
+  // Every hop whose frame ends within the recording.
+  const long long hop_count =
+      rec.channels.empty() ? 0
+                           : static_cast<long long>(rec.channels.front().size()) / srp_options.hop;
+  const AudioObservations observed =
+      ObserveAudio(rec.channels, rec.sample_rate_hz, array, srp_options, options, hop_count);
+  for (const Onset& o : observed.onsets) arrivals += o.arrivals.size();
+  const std::size_t onsets = observed.onsets.size();
+  const std::vector<OdasFrame>& hops = observed.hops;
+  const std::string text = WriteOdasSsl(observed.Frames(), srp_options.max_directions);
   WriteOutput(io, args.out, text);
   char line[320];
   std::snprintf(line, sizeof line, "doa: %zu channels, %.0f Hz%s, %zu hops of %d samples%s",
