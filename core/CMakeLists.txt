@@ -1,5 +1,6 @@
 add_library(diffloc_core STATIC
   atomic_file.cpp
+  string_format.cpp
   text_file.cpp
   csv.cpp
   mesh.cpp

@@ -10,6 +10,7 @@
 #include "core/csv.h"
 #include "core/error.h"
 #include "core/option_check.h"
+#include "core/string_format.h"
 
 namespace diffloc {
 
@@ -145,18 +146,13 @@ std::vector<WindowEstimate> Localizer::Run(
 
 std::string EstimatesToCsv(const std::vector<WindowEstimate>& estimates) {
   std::string csv = std::string(kEstimatesCsvHeader) + "\n";
-  char position[160], line[400];
   for (const WindowEstimate& e : estimates) {
-    if (e.converged) {
-      std::snprintf(position, sizeof position, "%.4f,%.4f,%.4f,1", e.position.x(), e.position.y(),
-                    e.position.z());
-    } else {
-      std::snprintf(position, sizeof position, ",,,0");
-    }
-    std::snprintf(line, sizeof line, "%.3f,%s,%.6g,%.4g,%.4g,%d,%d,%d,%.4f,%.4f,%d\n", e.t,
-                  position, e.gv, e.axis_m, e.ess, e.counts.direct, e.counts.reflection,
-                  e.counts.diffraction, e.trace_ms, e.filter_ms, e.counts.cut);
-    csv += line;
+    const std::string position = e.converged ? StringPrintf("%.4f,%.4f,%.4f,1", e.position.x(),
+                                                            e.position.y(), e.position.z())
+                                             : std::string(",,,0");
+    csv += StringPrintf("%.3f,%s,%.6g,%.4g,%.4g,%d,%d,%d,%.4f,%.4f,%d\n", e.t, position.c_str(),
+                        e.gv, e.axis_m, e.ess, e.counts.direct, e.counts.reflection,
+                        e.counts.diffraction, e.trace_ms, e.filter_ms, e.counts.cut);
   }
   return csv;
 }

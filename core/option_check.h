@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/string_format.h"
 
 namespace diffloc {
 
@@ -54,8 +55,7 @@ class OptionCheck {
 
  private:
   static std::string Number(double v) {
-    char s[32];
-    std::snprintf(s, sizeof s, "%g", v);
+    std::string s = StringPrintf("%g", v);
     return s;
   }
   bool Fail(const char* key, double v, const std::string& what) const {

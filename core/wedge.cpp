@@ -340,8 +340,6 @@ std::vector<std::vector<Piece>> CollapseBevels(
   return out;
 }
 
-}  // namespace
-
 // How deep each of a wedge's two faces is: how far the face's planar region reaches from the
 // edge, measured in the face perpendicular to the edge (along t). The region grows from the
 // chain's triangles whose normal is within face_normal_deg of the face's normal n[s], across
@@ -380,6 +378,8 @@ std::array<double, 2> FaceDepths(const Mesh& mesh, const std::vector<std::array<
   }
   return depth;
 }
+
+}  // namespace
 
 std::vector<Wedge> ExtractWedges(const Mesh& mesh, const WedgeOptions& options) {
   std::string why;

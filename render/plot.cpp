@@ -1,4 +1,5 @@
 #include "render/plot.h"
+#include "core/string_format.h"
 
 #include <algorithm>
 #include <cmath>
@@ -25,8 +26,7 @@ std::vector<double> NiceTicks(double lo, double hi, int target) {
 
 std::string TickLabel(double v, double step) {
   const int decimals = std::max(0, static_cast<int>(std::ceil(-std::log10(step) - 1e-9)));
-  char s[64];
-  std::snprintf(s, sizeof s, "%.*f", std::min(decimals, 6), v);
+  std::string s = StringPrintf("%.*f", std::min(decimals, 6), v);
   return s;
 }
 

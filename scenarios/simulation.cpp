@@ -14,6 +14,7 @@
 #include "core/mesh_export.h"
 #include "core/ray_caster.h"
 #include "core/seed.h"
+#include "core/string_format.h"
 #include "sim/audio_observations.h"
 #include "sim/source_waveform.h"
 #include "sim/wav_source.h"
@@ -239,10 +240,10 @@ std::vector<OdasFrame> ObservationFrames(const SimulationResult& result) {
 
 std::string TruthToCsv(const std::vector<TruthSample>& truth) {
   std::string csv = "t,x,y,z,active,los\n";
-  char line[256];
+  std::string line;
   for (const TruthSample& s : truth) {
-    std::snprintf(line, sizeof line, "%.6f,%.6f,%.6f,%.6f,%d,%d\n", s.t, s.source.x(), s.source.y(),
-                  s.source.z(), s.active ? 1 : 0, s.los ? 1 : 0);
+    line = StringPrintf("%.6f,%.6f,%.6f,%.6f,%d,%d\n", s.t, s.source.x(), s.source.y(),
+                        s.source.z(), s.active ? 1 : 0, s.los ? 1 : 0);
     csv += line;
   }
   return csv;
@@ -276,11 +277,11 @@ void WriteSimulation(const SimulationResult& result, const Scenario& scenario,
       WriteOdasSsl(ObservationFrames(result), scenario.frontend_common.max_directions));
   std::string poses =
       "# diffloc robot (array) poses, TUM RGB-D format: timestamp tx ty tz qx qy qz qw\n";
-  char line[256];
+  std::string line;
   for (const auto& [t, p] : result.poses) {
     const Eigen::Quaterniond& q = p.orientation;
-    std::snprintf(line, sizeof line, "%.6f %.6f %.6f %.6f %.9f %.9f %.9f %.9f\n", t, p.position.x(),
-                  p.position.y(), p.position.z(), q.x(), q.y(), q.z(), q.w());
+    line = StringPrintf("%.6f %.6f %.6f %.6f %.9f %.9f %.9f %.9f\n", t, p.position.x(),
+                        p.position.y(), p.position.z(), q.x(), q.y(), q.z(), q.w());
     poses += line;
   }
   WriteFileAtomically(dir / "poses.txt", poses);

@@ -33,6 +33,7 @@ add_executable(diffloc_tests
   core/particle_filter_test.cpp
   core/ray_caster_test.cpp
   core/seed_test.cpp
+  core/string_format_test.cpp
   core/text_file_test.cpp
   core/trajectory_test.cpp
   core/wedge_index_test.cpp

@@ -10,6 +10,7 @@
 #include "bench/cli/command.h"
 #include "bench/eval/statistics.h"
 #include "core/atomic_file.h"
+#include "core/string_format.h"
 #include "scenarios/scenario.h"
 #include "sim/array_recording.h"
 #include "sim/audio_observations.h"
@@ -55,11 +56,11 @@ int RunDoa(const DoaArgs& args, CommandIo io) {
   const std::vector<OdasFrame>& hops = observed.hops;
   const std::string text = WriteOdasSsl(observed.Frames(), srp_options.max_directions);
   WriteOutput(io, args.out, text);
-  char line[320];
-  std::snprintf(line, sizeof line, "doa: %zu channels, %.0f Hz%s, %zu hops of %d samples%s",
-                rec.channels.size(), rec.original_rate_hz,
-                rec.original_rate_hz != rec.sample_rate_hz ? " (resampled to 16000 Hz)" : "",
-                hops.size(), srp_options.hop, args.onset ? "" : "\n");
+  std::string line =
+      StringPrintf("doa: %zu channels, %.0f Hz%s, %zu hops of %d samples%s", rec.channels.size(),
+                   rec.original_rate_hz,
+                   rec.original_rate_hz != rec.sample_rate_hz ? " (resampled to 16000 Hz)" : "",
+                   hops.size(), srp_options.hop, args.onset ? "" : "\n");
   io.err << line;
   if (args.onset) io.err << ", " << onsets << " onsets with " << arrivals << " arrivals\n";
   return 0;

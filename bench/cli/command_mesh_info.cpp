@@ -4,6 +4,7 @@
 
 #include "bench/cli/command.h"
 #include "bench/cli/mesh_source.h"
+#include "core/string_format.h"
 #include "core/wedge.h"
 
 namespace diffloc {
@@ -15,17 +16,16 @@ int RunMeshInfo(const MeshSourceArgs& args, CommandIo io) {
   const Mesh mesh = ResolveMesh(args, &summary, &source, &io.err);
   const Box3 box = mesh.Bounds();
   const Vec3 size = box.sizes();
-  char buf[256];
+  std::string buf;
   io.out << "mesh:               " << source << "\n";
   io.out << "triangles:          " << mesh.NumTriangles() << " (" << summary.triangles_in_file
          << " read, " << summary.clean.degenerate_triangles_dropped << " degenerate dropped)\n";
   io.out << "vertices:           " << mesh.vertices.size() << "\n";
-  std::snprintf(buf, sizeof buf, "bounds:             (%.3f, %.3f, %.3f) .. (%.3f, %.3f, %.3f) m\n",
-                box.min().x(), box.min().y(), box.min().z(), box.max().x(), box.max().y(),
-                box.max().z());
+  buf = StringPrintf("bounds:             (%.3f, %.3f, %.3f) .. (%.3f, %.3f, %.3f) m\n",
+                     box.min().x(), box.min().y(), box.min().z(), box.max().x(), box.max().y(),
+                     box.max().z());
   io.out << buf;
-  std::snprintf(buf, sizeof buf, "size:               %.3f x %.3f x %.3f m\n", size.x(), size.y(),
-                size.z());
+  buf = StringPrintf("size:               %.3f x %.3f x %.3f m\n", size.x(), size.y(), size.z());
   io.out << buf;
   io.out << "boundary edges:     " << summary.boundary_edges << "\n";
   io.out << "non-manifold edges: " << summary.non_manifold_edges << "\n";

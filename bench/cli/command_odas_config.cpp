@@ -9,6 +9,7 @@
 #include "bench/cli/array_spec.h"
 #include "bench/cli/command.h"
 #include "core/atomic_file.h"
+#include "core/string_format.h"
 
 namespace diffloc {
 namespace {
@@ -20,8 +21,7 @@ struct OdasConfigArgs {
 };
 
 std::string Triple(double a, double b, double c) {
-  char s[96];
-  std::snprintf(s, sizeof s, "( %+.4f, %+.4f, %+.4f )", a, b, c);
+  std::string s = StringPrintf("( %+.4f, %+.4f, %+.4f )", a, b, c);
   return s;
 }
 

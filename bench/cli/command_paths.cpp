@@ -7,8 +7,9 @@
 #include "bench/cli/mesh_source.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
-#include "scenarios/simulation.h"
 #include "core/materials.h"
+#include "core/string_format.h"
+#include "scenarios/simulation.h"
 #include "sim/paths_json.h"
 
 namespace diffloc {
@@ -73,7 +74,8 @@ int RunPaths(const PathsArgs& args, CommandIo io) {
   if (args.max_order) options.max_order = *args.max_order;
   if (args.max_diffractions) options.max_diffractions = *args.max_diffractions;
   std::string why;
-  if (!options.IsValid(&why)) throw InputError("--max-order/--max-diffractions/--surface-tolerance: " + why);
+  if (!options.IsValid(&why))
+    throw InputError("--max-order/--max-diffractions/--surface-tolerance: " + why);
   const PathFinder finder(mesh, options);
   const std::vector<PropagationPath> paths = finder.Find(source, receiver);
   io.out << paths.size() << " paths (max order " << options.max_order << ", up to "
@@ -88,10 +90,10 @@ int RunPaths(const PathsArgs& args, CommandIo io) {
   io.out << "  delay(ms)  length(m)  order  kind                                   250Hz(dB) "
             "2kHz(dB)\n";
   for (const PropagationPath& p : paths) {
-    char line[200];
+    std::string line;
     const BandArray db = p.GainDb();
-    std::snprintf(line, sizeof line, "  %9.3f  %9.3f  %5d  %-38s %9.1f %8.1f\n", p.delay_s * 1e3,
-                  p.length_m, p.order, p.kind.c_str(), db[2], db[5]);
+    line = StringPrintf("  %9.3f  %9.3f  %5d  %-38s %9.1f %8.1f\n", p.delay_s * 1e3, p.length_m,
+                        p.order, p.kind.c_str(), db[2], db[5]);
     io.out << line;
   }
   if (!args.out.empty()) {

@@ -5,6 +5,7 @@
 
 #include "bench/cli/command.h"
 #include "bench/eval/arrival_classification.h"
+#include "core/string_format.h"
 #include "scenarios/simulation.h"
 
 namespace diffloc {
@@ -35,13 +36,12 @@ int RunSimulate(const SimulateArgs& args, CommandIo io) {
          << result.path_computations << " path computations (" << result.paths_last
          << " paths at the last), " << seconds << " s\n";
   if (!result.audio.empty()) {
-    char line[256];
-    std::snprintf(line, sizeof line,
-                  "signal-level front end: %zu microphones at %.0f Hz, SNR %.1f dB over the active "
-                  "samples, T60 (Eyring) %.2f s at 500 Hz / %.2f s at 2 kHz; synthesis %.2f s, "
-                  "SRP-PHAT %.2f s\n",
-                  result.audio.size(), result.sample_rate_hz, result.snr_db, result.room.t60_s[3],
-                  result.room.t60_s[5], result.synthesis_s, result.doa_s);
+    std::string line = StringPrintf(
+        "signal-level front end: %zu microphones at %.0f Hz, SNR %.1f dB over the active "
+        "samples, T60 (Eyring) %.2f s at 500 Hz / %.2f s at 2 kHz; synthesis %.2f s, "
+        "SRP-PHAT %.2f s\n",
+        result.audio.size(), result.sample_rate_hz, result.snr_db, result.room.t60_s[3],
+        result.room.t60_s[5], result.synthesis_s, result.doa_s);
     io.out << line;
   }
   if (scenario.signal.onset.enabled) {
@@ -53,13 +53,12 @@ int RunSimulate(const SimulateArgs& args, CommandIo io) {
       const PathFinder finder(true_mesh, scenario.MakePathOptions());
       const OnsetClasses c = ClassifyOnsets(
           result, finder.Find(scenario.source.track.At(0), scenario.robot.track.At(0)));
-      char line[320];
-      std::snprintf(line, sizeof line,
-                    "onsets' first arrival (within 10 deg of a true path): %d via an edge, %d off "
-                    "a surface, %d neither, of %d with arrivals; %.2f distinct paths and %.2f "
-                    "arrivals per onset; delay error median %.2f ms\n",
-                    c.first_edge, c.first_surface, c.first_unexplained, c.with_arrivals,
-                    c.distinct_paths_mean, c.arrivals_mean, c.delay_error_median_ms);
+      std::string line = StringPrintf(
+          "onsets' first arrival (within 10 deg of a true path): %d via an edge, %d off "
+          "a surface, %d neither, of %d with arrivals; %.2f distinct paths and %.2f "
+          "arrivals per onset; delay error median %.2f ms\n",
+          c.first_edge, c.first_surface, c.first_unexplained, c.with_arrivals,
+          c.distinct_paths_mean, c.arrivals_mean, c.delay_error_median_ms);
       io.out << line;
     }
   }

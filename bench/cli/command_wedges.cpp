@@ -7,6 +7,7 @@
 #include "bench/cli/mesh_source.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/string_format.h"
 #include "core/wedge.h"
 #include "core/wedge_json.h"
 
@@ -20,8 +21,7 @@ struct WedgesArgs {
 };
 
 std::string Format(const char* fmt, double a, double b, double c) {
-  char buf[96];
-  std::snprintf(buf, sizeof buf, fmt, a, b, c);
+  std::string buf = StringPrintf(fmt, a, b, c);
   return buf;
 }
 
@@ -41,8 +41,7 @@ int RunWedges(const WedgesArgs& args, CommandIo io) {
       << "   #  a (m)                     b (m)                     length(m)  theta_w(deg)  n\n";
   for (std::size_t i = 0; i < wedges.size(); ++i) {
     const Wedge& w = wedges[i];
-    char line[64];
-    std::snprintf(line, sizeof line, "%4zu  ", i);
+    std::string line = StringPrintf("%4zu  ", i);
     io.out << line << Format("(%6.3f, %6.3f, %6.3f)  ", w.a.x(), w.a.y(), w.a.z())
            << Format("(%6.3f, %6.3f, %6.3f)  ", w.b.x(), w.b.y(), w.b.z())
            << Format("%9.3f  %12.1f  %5.3f\n", w.Length(), w.theta_w * 180 / std::numbers::pi, w.n);

@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "core/mesh_topology.h"
+#include "core/string_format.h"
 #include "scenarios/room_builder.h"
 
 namespace diffloc {
@@ -98,8 +99,7 @@ Mesh ResolveMesh(const MeshSourceArgs& args, MeshLoadSummary* summary, std::stri
   if (notes) *notes << MeshUnitsNote(mesh, args.mesh_path, false);
   if (notes && summary->orientation.chosen_interior) {
     const Vec3& p = *summary->orientation.chosen_interior;
-    char point[96];
-    std::snprintf(point, sizeof point, "(%.2f, %.2f, %.2f)", p.x(), p.y(), p.z());
+    std::string point = StringPrintf("(%.2f, %.2f, %.2f)", p.x(), p.y(), p.z());
     if (summary->orientation.free_space) {
       *notes << "diffloc: note: " << args.mesh_path
              << ": no room encloses the mesh; its closed parts are taken as obstacles in free "
@@ -118,8 +118,7 @@ std::string MeshUnitsNote(const Mesh& mesh, const std::string& path, bool fail_w
   const Vec3 size = mesh.Bounds().sizes();
   const double extent = size.maxCoeff();
   if (!(extent > kLargeMeshExtentM)) return "";
-  char text[160];
-  std::snprintf(text, sizeof text, "%.1f x %.1f x %.1f", size.x(), size.y(), size.z());
+  std::string text = StringPrintf("%.1f x %.1f x %.1f", size.x(), size.y(), size.z());
   // The scale that brings the largest extent to room size: millimetres, else centimetres.
   const char* hint = extent / 1000.0 >= 1.0 ? "--scale 0.001 if it is in millimetres"
                                             : "--scale 0.01 if it is in centimetres";

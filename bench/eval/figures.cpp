@@ -14,6 +14,7 @@
 #include "core/csv.h"
 #include "core/error.h"
 #include "core/localizer_preset.h"
+#include "core/string_format.h"
 #include "core/text_file.h"
 #include "core/wedge.h"
 #include "render/plot.h"
@@ -91,8 +92,7 @@ Image SceneFigure(const FigureRequest& r, bool top) {
   if (!scenario.source.track.IsStatic())
     for (double s = 0; s <= std::min(t, scenario.duration_s); s += 0.2)
       content.source_track.push_back(scenario.source.track.At(s));
-  char when[64];
-  std::snprintf(when, sizeof when, " at t = %.1f s", t);
+  std::string when = StringPrintf(" at t = %.1f s", t);
   content.title = Title(std::string(top ? "Top view" : "Perspective") + when + ", DA-SSL (N_d = 5)",
                         scenario, scenario.seed);
   const Box3 bounds = prepared.localizer_mesh.Bounds();

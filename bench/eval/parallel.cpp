@@ -1,4 +1,5 @@
 #include "bench/eval/parallel.h"
+#include "core/string_format.h"
 
 #include <unistd.h>
 
@@ -85,14 +86,13 @@ Progress::Progress(std::ostream& out, std::string label, bool enabled)
 void Progress::Update(std::size_t done, std::size_t total) {
   if (!enabled_ || total == 0) return;
   const double elapsed = NowS() - start_s_;
-  char line[200];
+  std::string line;
   if (done > 0 && done < total) {
     const int eta = static_cast<int>(std::lround(elapsed / done * (total - done)));
-    std::snprintf(line, sizeof line, "\r%s: %zu/%zu done, ETA %dm%02ds   ", label_.c_str(), done,
-                  total, eta / 60, eta % 60);
+    line = StringPrintf("\r%s: %zu/%zu done, ETA %dm%02ds   ", label_.c_str(), done, total,
+                        eta / 60, eta % 60);
   } else {
-    std::snprintf(line, sizeof line, "\r%s: %zu/%zu done, %.0f s   ", label_.c_str(), done, total,
-                  elapsed);
+    line = StringPrintf("\r%s: %zu/%zu done, %.0f s   ", label_.c_str(), done, total, elapsed);
   }
   out_ << line << std::flush;
   printed_ = true;

@@ -6,6 +6,7 @@
 #include <variant>
 
 #include "core/error.h"
+#include "core/string_format.h"
 
 namespace diffloc {
 namespace {
@@ -51,8 +52,7 @@ long long WholeNumber(const std::string& text, const std::string& where, const c
 }  // namespace
 
 std::string FormatField(double v, const char* format) {
-  char text[64];
-  std::snprintf(text, sizeof text, format, v);
+  std::string text = StringPrintf(format, v);
   return text;
 }
 

@@ -1,4 +1,5 @@
 #include "bench/eval/statistics.h"
+#include "core/string_format.h"
 
 #include <algorithm>
 #include <cmath>
@@ -32,8 +33,7 @@ Spread SpreadOf(std::vector<double> values) {
 
 std::string FormatNumber(double v, const char* format) {
   if (!std::isfinite(v)) return "–";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, v);
+  std::string buf = StringPrintf(format, v);
   return buf;
 }
 
