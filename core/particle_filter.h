@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/backward_tracer.h"
+#include "core/bands.h"
 #include "core/forward_scoring.h"
 #include "core/ray_caster.h"
 
@@ -90,7 +91,9 @@ struct ParticleFilterOptions {
   DelayUse delays = DelayUse::kAuto;
   double sigma_tau_ms = 0.5;      // σ_τ: 0.5 ms ≈ 17 cm of path
   double epsilon_tau = 0.2;       // ε_τ: the floor of each arrival's delay factor
-  double speed_of_sound = 343.0;  // c, m/s, turns path lengths into delays
+  // c, m/s, turns path lengths into delays: dry air near 20 °C (the localizer does not know the
+  // room's temperature; a parameter file can say it).
+  double speed_of_sound = kDefaultSpeedOfSound;
 
   bool IsValid(std::string* error) const;
 };
@@ -115,8 +118,9 @@ class ParticleFilter {
                  const ParticleFilterOptions& options, std::uint64_t seed);
 
   // One window with observations: move, weigh by the trees, estimate, resample and inject.
-  // Particles are drawn the first time (uniform in free space, away from the array). Throws
-  // InputError when no point of free space is found in `uniform_tries` draws.
+  // Particles are drawn the first time (by options.draw: near the trees' rays, or uniform in free
+  // space; away from the array either way). Throws InputError when no point of free space is
+  // found in `uniform_tries` draws.
   // `bursts` (may be empty) add the delay term of DESIGN §5.5 unless options.delays is off.
   // `forward` scores the particles under the forward and hybrid likelihoods (DESIGN §5.6); it is
   // required for them and ignored otherwise.

@@ -58,8 +58,8 @@ struct WedgeOptions {
   double straightness_fraction = 0.02;
   // Merged wedges shorter than this are dropped: an edge much shorter than the wavelengths that
   // matter (0.17 m at 2 kHz; 0.1 m is about half of it) diffracts little, and a scan's noise
-  // makes thousands of them: on the copyroom scan 6,189 wedges become 698, and a window of
-  // static-clap-nlos traces in 2.7 ms instead of 36 ms. No built-in room has a shorter wedge.
+  // makes thousands of them, each a cone of rays per hop: most of a scan's merged wedges are
+  // shorter than this. No built-in room has a shorter wedge.
   double min_length_m = 0.1;
   // Chains that continue one another without sharing a vertex (a scan's edge broken by holes,
   // non-manifold or flat pieces) join when their lines agree within merge_collinear_deg, each

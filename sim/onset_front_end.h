@@ -43,7 +43,8 @@ struct OnsetOptions {
   double phat_beta = 1.0;
   // A peak counts when its E is at least threshold_factor times the frames' noise floor: the
   // 90th percentile of the strongest E of noise_frames short frames spread over the quiet
-  // history before the onset (short frames of diffuse sound reach E 0.06–0.08 on the cube).
+  // history before the onset (short frames of diffuse sound have peaks of their own, well above
+  // zero on the cube).
   double threshold_factor = 1.3;
   int noise_frames = 12;
   // An arrival's time: the earliest frame, going back from the one where it first peaked, from
