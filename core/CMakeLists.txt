@@ -19,6 +19,7 @@ add_library(diffloc_core STATIC
   trajectory.cpp
   ray_caster.cpp
   wedge.cpp
+  wedge_chains.cpp
   wedge_geometry.cpp
   wedge_json.cpp
   materials.cpp
