@@ -28,6 +28,7 @@ add_library(diffloc_bench STATIC
   eval/sweep.cpp
   eval/paper_numbers.cpp
   eval/run_metrics.cpp
+  eval/suite_files.cpp
   eval/suite_tables.cpp
   eval/scoring.cpp
 )

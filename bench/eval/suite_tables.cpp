@@ -9,106 +9,13 @@
 #include "bench/eval/paper_numbers.h"
 #include "bench/eval/statistics.h"
 #include "bench/eval/suite.h"
+#include "bench/eval/suite_view.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/odas_reader.h"
 
-namespace diffloc {
+namespace diffloc::suite_internal {
 namespace {
-
-double Cutoff(const SuiteRow& r) { return r.metrics.score.cutoff_error_m; }
-double L2(const SuiteRow& r) { return r.metrics.score.mean_l2_m; }
-double L2Nlos(const SuiteRow& r) { return r.metrics.score.mean_l2_nlos_m; }
-double Fraction(const SuiteRow& r) { return r.metrics.score.fraction_estimated; }
-double Direct(const SuiteRow& r) { return r.metrics.mean_direct; }
-double Reflection(const SuiteRow& r) { return r.metrics.mean_reflection; }
-double Diffraction(const SuiteRow& r) { return r.metrics.mean_diffraction; }
-double TraceMs(const SuiteRow& r) { return r.trace_ms_median; }
-double FilterMs(const SuiteRow& r) { return r.filter_ms_median; }
-
-std::string Pct(double v) { return FormatNumber(100 * v, "%.0f %%"); }
-
-// The rows of one (scenario, preset, method, N_d, sweep or not): one per seed.
-struct Group {
-  std::vector<const SuiteRow*> rows;
-  Spread Of(double (*get)(const SuiteRow&)) const {
-    std::vector<double> v;
-    for (const SuiteRow* r : rows) v.push_back(get(*r));
-    return SpreadOf(v);
-  }
-};
-
-// The suite's rows grouped by what the tables show.
-class SuiteView {
- public:
-  SuiteView(const SuiteResults& results, const SuiteOptions& options)
-      : seeds(options.seeds), N_d(options.N_d), cutoff_m(options.cutoff_m), results_(results) {
-    for (const SuiteRow& r : results.rows)
-      groups_[{r.scenario, r.preset, r.metrics.method, r.metrics.N_d, r.nd_sweep}].rows.push_back(
-          &r);
-  }
-  const Group* Find(const std::string& scenario, const std::string& preset,
-                    const std::string& method, int nd, bool nd_sweep = false) const {
-    const auto it = groups_.find({scenario, preset, method, nd, nd_sweep});
-    return it == groups_.end() ? nullptr : &it->second;
-  }
-  // The suite's own methods: RA-SSL (N_d = 0) or DA-SSL (N_d).
-  const Group* Find(const std::string& scenario, const std::string& preset, bool da) const {
-    return Find(scenario, preset, da ? "DA-SSL" : "RA-SSL", da ? N_d : 0);
-  }
-  const std::vector<Scenario>& scenarios() const { return results_.scenarios; }
-  const SuiteResults& results() const { return results_; }
-
-  const int seeds, N_d;
-  const double cutoff_m;
-
- private:
-  const SuiteResults& results_;
-  std::map<std::tuple<std::string, std::string, std::string, int, bool>, Group> groups_;
-};
-
-// "median [q25, q75]" with "(k/n)" when only k seeds gave a value.
-std::string SpreadCell(const Spread& s, int seeds) {
-  std::string cell = FormatSpread(s);
-  if (s.n > 0 && s.n < seeds)
-    cell += " (" + std::to_string(s.n) + "/" + std::to_string(seeds) + ")";
-  return cell;
-}
-
-// The four method columns of one scenario: paper RA, paper DA, diffloc RA, diffloc DA.
-template <typename CellOf>
-void MethodCells(std::ostream& md, const SuiteView& view, const std::string& scenario,
-                 CellOf cell) {
-  for (const std::string& preset : PresetNames())
-    for (const bool da : {false, true}) {
-      const Group* g = view.Find(scenario, preset, da);
-      md << " | " << (g ? cell(*g) : "–");
-    }
-}
-
-const char* const kMethodHeader =
-    " | paper RA-SSL | paper DA-SSL | diffloc RA-SSL | diffloc DA-SSL |";
-
-// e_RA / e_DA − 1 of the medians of `get` under `preset`.
-std::string Improvement(const SuiteView& view, const std::string& scenario,
-                        const std::string& preset, double (*get)(const SuiteRow&)) {
-  const Group* ra = view.Find(scenario, preset, false);
-  const Group* da = view.Find(scenario, preset, true);
-  if (!ra || !da) return "–";
-  return FormatNumber(100 * (ra->Of(get).median / da->Of(get).median - 1), "%.0f %%");
-}
-
-// "A" when a's median is lower than b's by more than 0.005 m, "B" when b's is, "=" otherwise;
-// "–" when either has none.
-std::string Better(const Group* a, const Group* b, double (*get)(const SuiteRow&),
-                   const char* name_a, const char* name_b) {
-  if (!a || !b) return "–";
-  const double x = a->Of(get).median, y = b->Of(get).median;
-  if (!std::isfinite(x) || !std::isfinite(y)) return "–";
-  if (x < y - 0.005) return name_a;
-  if (y < x - 0.005) return name_b;
-  return "=";
-}
 
 std::string CutoffTable(const SuiteView& view) {
   std::ostringstream md;
@@ -287,6 +194,8 @@ std::string OnsetTable(const SuiteView& view) {
   return md.str();
 }
 
+}  // namespace
+
 std::string SuiteMarkdown(const SuiteView& view) {
   std::ostringstream md;
   md << "# diffloc paper suite\n\n"
@@ -304,57 +213,6 @@ std::string SuiteMarkdown(const SuiteView& view) {
   return md.str();
 }
 
-nlohmann::ordered_json SpreadJson(const Spread& s) {
-  auto num = [](double v) {
-    return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json();
-  };
-  return {{"median", num(s.median)}, {"q25", num(s.q25)}, {"q75", num(s.q75)}};
-}
-
-// paper_suite.csv and paper_suite.json: the aggregates over seeds.
-std::pair<std::string, std::string> Aggregates(const SuiteView& view) {
-  std::ostringstream csv;
-  csv << "scenario,frontend,preset,method,N_d,seeds,seeds_with_estimate,cutoff_m,"
-         "median_cutoff_error_m,q25_cutoff_error_m,q75_cutoff_error_m,median_l2_m,q25_l2_m,"
-         "q75_l2_m,median_l2_nlos_m,q25_l2_nlos_m,q75_l2_nlos_m,median_fraction_estimated,"
-         "median_direct_rays,median_reflection_rays,median_diffraction_rays\n";
-  nlohmann::ordered_json json = nlohmann::ordered_json::array();
-  auto f = [](double v, const char* format = "%.4f") { return "," + FormatField(v, format); };
-  for (const Scenario& s : view.scenarios())
-    for (const std::string& preset : PresetNames())
-      for (const bool da : {false, true}) {
-        const Group* g = view.Find(s.name, preset, da);
-        if (!g) continue;
-        const char* method = da ? "DA-SSL" : "RA-SSL";
-        const int nd = da ? view.N_d : 0;
-        const Spread cut = g->Of(Cutoff), l2 = g->Of(L2), nlos = g->Of(L2Nlos);
-        csv << s.name << ',' << FrontEndName(s.frontend) << ',' << preset << ',' << method << ','
-            << nd << ',' << g->rows.size() << ',' << l2.n << f(view.cutoff_m, "%.2f")
-            << f(cut.median) << f(cut.q25) << f(cut.q75) << f(l2.median) << f(l2.q25) << f(l2.q75)
-            << f(nlos.median) << f(nlos.q25) << f(nlos.q75) << f(g->Of(Fraction).median)
-            << f(g->Of(Direct).median, "%.2f") << f(g->Of(Reflection).median, "%.2f")
-            << f(g->Of(Diffraction).median, "%.2f") << "\n";
-        json.push_back({{"scenario", s.name},
-                        {"frontend", FrontEndName(s.frontend)},
-                        {"preset", preset},
-                        {"method", method},
-                        {"N_d", nd},
-                        {"seeds", g->rows.size()},
-                        {"seeds_with_estimate", l2.n},
-                        {"cutoff_m", view.cutoff_m},
-                        {"cutoff_error_m", SpreadJson(cut)},
-                        {"l2_m", SpreadJson(l2)},
-                        {"l2_nlos_m", SpreadJson(nlos)},
-                        {"fraction_estimated", SpreadJson(g->Of(Fraction))["median"]},
-                        {"mean_rays",
-                         {{"direct", SpreadJson(g->Of(Direct))["median"]},
-                          {"reflection", SpreadJson(g->Of(Reflection))["median"]},
-                          {"diffraction", SpreadJson(g->Of(Diffraction))["median"]}}}});
-      }
-  return {csv.str(), json.dump(2) + "\n"};
-}
-
-// paper_table.md: the paper's Table I with our rows beside it.
 std::string PaperTable(const SuiteView& view) {
   std::ostringstream table;
   table << "# Table I of An et al. beside diffloc\n\n"
@@ -404,125 +262,4 @@ std::string PaperTable(const SuiteView& view) {
   return table.str();
 }
 
-struct NdSweepFiles {
-  std::string md, csv, timing;
-};
-
-// nd_sweep.md / .csv / _timing.csv: the paper's Fig. 7, for the swept scenarios that ran.
-NdSweepFiles NdSweep(const SuiteView& view, const SuiteOptions& options,
-                     const std::vector<std::string>& swept) {
-  std::ostringstream md, csv, timing;
-  md << "# N_d sweep (the paper's Fig. 7)\n\n"
-     << "Generated by `diffloc bench`; do not edit by hand. Median [IQR] over " << view.seeds
-     << " seeds of the cut-off error (m; c = " << FormatNumber(view.cutoff_m)
-     << " m) and of the mean\nL2 error over windows with an estimate, for N_d = 0 (RA-SSL) … "
-     << options.nd_sweep_max
-     << ". Per-window trace and filter times: nd_sweep_timing.csv\n(measured while the suite "
-        "ran on every core: they vary between runs).\n\n";
-  csv << "scenario,preset,N_d,seeds,seeds_with_estimate,median_cutoff_error_m,"
-         "q25_cutoff_error_m,q75_cutoff_error_m,median_l2_m,q25_l2_m,q75_l2_m,"
-         "median_fraction_estimated,median_diffraction_rays\n";
-  timing << "scenario,preset,N_d,median_trace_ms,median_filter_ms\n";
-  auto group = [&](const std::string& s, const std::string& preset, int nd) {
-    return view.Find(s, preset, nd == 0 ? "RA-SSL" : "DA-SSL", nd, true);
-  };
-  using Get = double (*)(const SuiteRow&);
-  for (const auto& [title, get] :
-       {std::pair<const char*, Get>{"Cut-off error", Cutoff}, {"Mean error", L2}}) {
-    md << "## " << title << "\n\n| N_d";
-    for (const std::string& s : swept)
-      for (const std::string& preset : PresetNames()) md << " | " << s << " " << preset;
-    md << " |\n|---";
-    for (std::size_t k = 0; k < swept.size() * PresetNames().size(); ++k) md << "|---";
-    md << "|\n";
-    for (int nd = 0; nd <= options.nd_sweep_max; ++nd) {
-      md << "| " << nd;
-      for (const std::string& s : swept)
-        for (const std::string& preset : PresetNames()) {
-          const Group* g = group(s, preset, nd);
-          md << " | " << (g ? SpreadCell(g->Of(get), view.seeds) : "–");
-        }
-      md << " |\n";
-    }
-    md << "\n";
-  }
-  auto f = [](double v, const char* format = "%.4f") { return "," + FormatField(v, format); };
-  for (const std::string& s : swept)
-    for (const std::string& preset : PresetNames())
-      for (int nd = 0; nd <= options.nd_sweep_max; ++nd) {
-        const Group* g = group(s, preset, nd);
-        if (!g) continue;
-        const Spread cut = g->Of(Cutoff), l2 = g->Of(L2);
-        csv << s << ',' << preset << ',' << nd << ',' << g->rows.size() << ',' << l2.n
-            << f(cut.median) << f(cut.q25) << f(cut.q75) << f(l2.median) << f(l2.q25) << f(l2.q75)
-            << f(g->Of(Fraction).median) << f(g->Of(Diffraction).median, "%.2f") << "\n";
-        timing << s << ',' << preset << ',' << nd << f(g->Of(TraceMs).median)
-               << f(g->Of(FilterMs).median) << "\n";
-      }
-  return {md.str(), csv.str(), timing.str()};
-}
-
-std::string RowsCsv(const std::vector<SuiteRow>& rows, bool nd_sweep) {
-  std::ostringstream csv;
-  csv << "scenario,frontend,preset,seed," << MetricsCsvHeader() << "\n";
-  for (const SuiteRow& r : rows)
-    if (r.nd_sweep == nd_sweep)
-      csv << r.scenario << ',' << r.frontend << ',' << r.preset << ',' << r.seed << ','
-          << MetricsCsvRow(r.metrics) << '\n';
-  return csv.str();
-}
-
-// paper_suite_onsets_seeds.csv: each onset scenario's classes per seed (the onset table's rows).
-std::string OnsetsCsv(const SuiteResults& results) {
-  std::ostringstream csv;
-  csv << "scenario,seed,onsets,with_arrivals,first_edge,first_surface,first_unexplained,"
-         "arrivals_mean,distinct_paths_mean,delay_error_median_ms\n";
-  for (const Scenario& s : results.scenarios) {
-    const auto it = results.onsets.find(s.name);
-    if (it == results.onsets.end()) continue;
-    for (std::size_t k = 0; k < it->second.size(); ++k) {
-      const OnsetClasses& c = it->second[k];
-      csv << s.name << ',' << s.seed + k << ',' << c.onsets << ',' << c.with_arrivals << ','
-          << c.first_edge << ',' << c.first_surface << ',' << c.first_unexplained << ','
-          << FormatField(c.arrivals_mean, "%.4f") << ','
-          << FormatField(c.distinct_paths_mean, "%.4f") << ','
-          << (std::isfinite(c.delay_error_median_ms) ? FormatField(c.delay_error_median_ms, "%.4f")
-                                                     : "")
-          << "\n";
-    }
-  }
-  return csv.str();
-}
-
-}  // namespace
-
-std::string WriteSuite(const SuiteResults& results, const SuiteOptions& options,
-                       const std::filesystem::path& dir) {
-  const SuiteView view(results, options);
-  std::vector<std::string> swept;
-  for (const Scenario& s : results.scenarios)
-    for (const std::string& name : options.nd_sweep_scenarios)
-      if (s.name == name) swept.push_back(name);
-  const std::string md = SuiteMarkdown(view);
-  const auto [csv, json] = Aggregates(view);
-  const NdSweepFiles nd = NdSweep(view, options, swept);
-
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw InputError(dir.string() + ": cannot create folder: " + ec.message());
-  WriteFileAtomically(dir / "paper_suite.md", md);
-  WriteFileAtomically(dir / "paper_suite.csv", csv);
-  WriteFileAtomically(dir / "paper_suite.json", json);
-  WriteFileAtomically(dir / "paper_suite_seeds.csv", RowsCsv(results.rows, false));
-  WriteFileAtomically(dir / "paper_suite_onsets_seeds.csv", OnsetsCsv(results));
-  WriteFileAtomically(dir / "paper_table.md", PaperTable(view));
-  if (!swept.empty()) {
-    WriteFileAtomically(dir / "nd_sweep.md", nd.md);
-    WriteFileAtomically(dir / "nd_sweep.csv", nd.csv);
-    WriteFileAtomically(dir / "nd_sweep_seeds.csv", RowsCsv(results.rows, true));
-    WriteFileAtomically(dir / "nd_sweep_timing.csv", nd.timing);
-  }
-  return md;
-}
-
-}  // namespace diffloc
+}  // namespace diffloc::suite_internal
