@@ -12,12 +12,6 @@
 namespace diffloc {
 namespace {
 
-using render::Image;
-using render::PlotSpec;
-using render::Series;
-using render::SeriesStyle;
-namespace palette = render::palette;
-
 // One labelled run's estimates, for the error-time figure.
 struct LabelledEstimates {
   std::string label;
@@ -26,9 +20,10 @@ struct LabelledEstimates {
 
 // Each run's L2 error per window of length W against time, windows mostly out of line of sight
 // shaded, windows without sound marked; `duration_s` ends the x axis.
-PlotSpec ErrorTimeSpec(const std::vector<TruthSample>& truth,
-                       const std::vector<LabelledEstimates>& runs, double W, double duration_s) {
-  PlotSpec spec;
+render::PlotSpec ErrorTimeSpec(const std::vector<TruthSample>& truth,
+                               const std::vector<LabelledEstimates>& runs, double W,
+                               double duration_s) {
+  render::PlotSpec spec;
   spec.x_label = "time (s)";
   spec.y_label = "L2 error (m)";
   // Per window: active (any sample), out of line of sight (most samples), contiguous NLOS
@@ -44,7 +39,8 @@ PlotSpec ErrorTimeSpec(const std::vector<TruthSample>& truth,
     ++count[k];
     nlos[k] += !s.los;
   }
-  Series silent{"silent window", {}, {}, {}, {}, palette::kGrey, SeriesStyle::kMarkers};
+  render::Series silent{
+      "silent window", {}, {}, {}, {}, render::palette::kGrey, render::SeriesStyle::kMarkers};
   silent.marker_px = 2.5;
   for (std::size_t k = 0; k < windows; ++k) {
     if (2 * nlos[k] > count[k]) {
@@ -61,10 +57,10 @@ PlotSpec ErrorTimeSpec(const std::vector<TruthSample>& truth,
   spec.band_label = "out of line of sight";
   int colour = 0;
   for (const LabelledEstimates& run : runs) {
-    Series s;
+    render::Series s;
     s.label = run.label;
-    s.colour = palette::Series(colour++);
-    s.style = SeriesStyle::kLineAndMarkers;
+    s.colour = render::palette::Series(colour++);
+    s.style = render::SeriesStyle::kLineAndMarkers;
     s.width_px = 2.0;
     s.marker_px = 4;
     s.connect_gaps = true;
@@ -84,7 +80,7 @@ PlotSpec ErrorTimeSpec(const std::vector<TruthSample>& truth,
 }  // namespace
 
 // Each method's L2 error per window against time on one seed of a scenario.
-Image ErrorTimeFigure(const FigureRequest& r) {
+render::Image ErrorTimeFigure(const FigureRequest& r) {
   Scenario scenario = LoadScenario(r.scenario);
   if (r.seed) scenario.seed = r.seed;
   const PreparedScenario prepared = PrepareScenario(scenario);
@@ -95,15 +91,15 @@ Image ErrorTimeFigure(const FigureRequest& r) {
   const ExperimentResult run = RunSeed(prepared, scenario.seed, methods);
   std::vector<LabelledEstimates> runs;
   for (const MethodRun& m : run.runs) runs.push_back({m.preset + " " + m.method, &m.estimates});
-  PlotSpec spec = ErrorTimeSpec(run.simulation.truth, runs, methods.front().options.window_s,
-                                scenario.duration_s);
+  render::PlotSpec spec = ErrorTimeSpec(run.simulation.truth, runs,
+                                        methods.front().options.window_s, scenario.duration_s);
   spec.title =
       "L2 error per window — " + scenario.name + " (seed " + std::to_string(scenario.seed) + ")";
   return render::RenderPlot(spec, r.width, r.height, render::Font());
 }
 
 // The error-time figure of a user's estimates against their truth.
-Image OwnErrorTimeFigure(const FigureRequest& r) {
+render::Image OwnErrorTimeFigure(const FigureRequest& r) {
   const OwnData& own = *r.own;
   if (!own.estimates || !own.truth)
     throw InputError("render error-time: needs --estimates FILE and --truth FILE (or --scenario)");
@@ -115,7 +111,7 @@ Image OwnErrorTimeFigure(const FigureRequest& r) {
       estimates.size() > 1 ? estimates[1].t - estimates[0].t : LocalizerOptions().window_s;
   double end = truth.back().t;
   if (!estimates.empty()) end = std::max(end, estimates.back().t + 0.5 * W);
-  PlotSpec spec = ErrorTimeSpec(truth, {{"estimates", &estimates}}, W, end);
+  render::PlotSpec spec = ErrorTimeSpec(truth, {{"estimates", &estimates}}, W, end);
   spec.title = "L2 error per window — " + own.name;
   return render::RenderPlot(spec, r.width, r.height, render::Font());
 }
