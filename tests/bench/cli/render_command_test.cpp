@@ -74,9 +74,11 @@ TEST(RenderCommand, DrawsYourOwnEstimatesWhereTheCameraProjectsThemWithAxes) {
   std::vector<TruthSample> truth;
   for (int i = 0; i < 7; ++i) truth.push_back({0.1 * i, Vec3(3.5, 5.4, 1.2), true, false});
   testing::WriteText(dir / "truth.csv", TruthToCsv(truth));
+  // A robot that stood still: TUM poses at one position.
+  testing::WriteText(dir / "poses.txt", "0.0 3.5 1.4 0.6 0 0 0 1\n1.0 3.5 1.4 0.6 0 0 0 1\n");
   const std::string png = (dir / "top.png").string();
   const CliResult r = RunDiffloc({"render", "scene-top", "--mesh", (dir / "room.obj").string(),
-                                  "--pose", "3.5,1.4,0.6", "--estimates",
+                                  "--poses", (dir / "poses.txt").string(), "--estimates",
                                   (dir / "est.csv").string(), "--size", "800x500", "--out", png});
   ASSERT_EQ(r.code, 0) << r.err;
   const render::Image image = render::ReadPng(png);
