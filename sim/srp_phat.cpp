@@ -116,10 +116,6 @@ void SrpPhat::Correlate(const Channels& channels, long long end) {
     }
     frame_fft_->Forward(frame, &spectra_[m]);
   }
-  CrossCorrelate();
-}
-
-void SrpPhat::CrossCorrelate() {
   const int M = lag_fft_->size();
   std::vector<std::complex<double>> cross(lag_fft_->bins());
   std::vector<double> correlation;
@@ -159,27 +155,47 @@ std::vector<double> SrpPhat::ResponsesAt(const Channels& channels, long long end
   return out;
 }
 
+double SrpPhat::RingMean(const Vec3& u, const Vec3& e1, const Vec3& e2, double alpha) const {
+  // Eight directions α from u, every 45° around it.
+  constexpr double r = 0.70710678118654752;
+  static constexpr double kCos[8] = {1, r, 0, -r, -1, -r, 0, r};
+  static constexpr double kSin[8] = {0, r, 1, r, 0, -r, -1, -r};
+  const Vec3 axis = std::cos(alpha) * u;
+  const double s = std::sin(alpha);
+  double sum = 0;
+  for (int k = 0; k < 8; ++k) sum += Response(axis + s * (kCos[k] * e1 + kSin[k] * e2));
+  return sum / 8;
+}
+
 double SrpPhat::PeakSpreadDeg(const Vec3& u, double power, double baseline) const {
+  constexpr double kDeg = kPi / 180.0;
   const double half = 0.5 * (power + baseline);
   const Vec3 e1 = u.unitOrthogonal(), e2 = u.cross(e1);
-  constexpr int kAround = 8;
-  double previous = power;
-  for (int a = 1; a <= 60; ++a) {
-    const double alpha = a * kPi / 180.0;
-    double mean = 0;
-    for (int k = 0; k < kAround; ++k) {
-      const double phi = 2 * kPi * k / kAround;
-      mean += Response(std::cos(alpha) * u +
-                       std::sin(alpha) * (std::cos(phi) * e1 + std::sin(phi) * e2));
-    }
-    mean /= kAround;
+  // Bracket the first fall below `half`: rings at 2°, 4°, 8°, … up to 60°, inside the last ring
+  // above it (0° is the peak itself) ...
+  double inner = 0, inner_mean = power, outer = 0, outer_mean = 0;
+  for (double alpha : {2.0, 4.0, 8.0, 16.0, 32.0, 60.0}) {
+    const double mean = RingMean(u, e1, e2, alpha * kDeg);
     if (mean <= half) {
-      const double hwhm = (a - 1) + (previous - half) / std::max(previous - mean, 1e-12);
-      return std::max(hwhm, 0.01) / std::sqrt(2 * std::log(2.0));
+      outer = alpha;
+      outer_mean = mean;
+      break;
     }
-    previous = mean;
+    inner = alpha;
+    inner_mean = mean;
   }
-  return 60.0 / std::sqrt(2 * std::log(2.0));
+  const double kSigmaPerHwhm = 1.0 / std::sqrt(2 * std::log(2.0));
+  if (outer == 0) return 60.0 * kSigmaPerHwhm;
+  // ... then halve the bracket down to 1° and interpolate linearly inside it.
+  while (outer - inner > 1.0) {
+    const double mid = 0.5 * (inner + outer);
+    const double mean = RingMean(u, e1, e2, mid * kDeg);
+    (mean <= half ? outer : inner) = mid;
+    (mean <= half ? outer_mean : inner_mean) = mean;
+  }
+  const double hwhm =
+      inner + (outer - inner) * (inner_mean - half) / std::max(inner_mean - outer_mean, 1e-12);
+  return std::max(hwhm, 0.01) * kSigmaPerHwhm;
 }
 
 std::vector<ObservedDirection> SrpPhat::FrameEndingAt(const Channels& channels, long long end) {
@@ -193,6 +209,7 @@ std::vector<ObservedDirection> SrpPhat::FrameEndingAt(const Channels& channels, 
   const double pairs = static_cast<double>(pairs_.size());
   const int width =
       static_cast<int>(std::ceil(options_.suppression_samples * options_.interpolation));
+  double median = 0;
   for (int d = 0; d < options_.max_directions; ++d) {
     Scan(&scan);
     const std::size_t best = std::max_element(scan.begin(), scan.end()) - scan.begin();
@@ -217,10 +234,13 @@ std::vector<ObservedDirection> SrpPhat::FrameEndingAt(const Channels& channels, 
           }
         }
     }
-    found.push_back({u, std::clamp(power / pairs, 0.0, 1.0), std::nullopt});
-    std::vector<double> sorted = scan;
-    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-    found.back().spread_deg = std::min(90.0, PeakSpreadDeg(u, power, sorted[sorted.size() / 2]));
+    if (d == 0) {  // the frame's baseline: the median of its first scan
+      std::vector<double> sorted = scan;
+      std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+      median = sorted[sorted.size() / 2];
+    }
+    found.emplace_back(u, std::clamp(power / pairs, 0.0, 1.0));
+    found.back().spread_deg = std::min(90.0, PeakSpreadDeg(u, power, median));
     // Suppress this peak's main lobe in every pair.
     for (std::size_t p = 0; p < pairs_.size(); ++p) {
       const int centre_lag = static_cast<int>(std::lround(baselines_[p].dot(u)));

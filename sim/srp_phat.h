@@ -77,11 +77,15 @@ class SrpPhat {
 
  private:
   double Response(const Vec3& u) const;
-  // The spread of the peak at u of response `power` over the frame's `baseline` (the scan's
-  // median): the angle α at which the mean response on a ring of directions α from u falls to
-  // halfway between them (the half width at half maximum, rings every 1° up to 60°, linear
-  // between), as a Gaussian's σ = HWHM / √(2 ln 2), degrees.
+  // The spread of the peak at u of response `power` over the frame's `baseline` (the median of
+  // the frame's first scan): the angle α at which the mean response on a ring of directions α
+  // from u first falls to halfway between them (the half width at half maximum, bracketed by
+  // rings at 2°, 4°, 8°, … 60°, the bracket halved to 1°, linear inside), as a Gaussian's
+  // σ = HWHM / √(2 ln 2), degrees; 60° / √(2 ln 2) when no ring up to 60° falls that far.
   double PeakSpreadDeg(const Vec3& u, double power, double baseline) const;
+  // The mean response on eight directions α (radians) from u, every 45° in the plane of the
+  // unit vectors e1, e2 ⟂ u.
+  double RingMean(const Vec3& u, const Vec3& e1, const Vec3& e2, double alpha) const;
   // R_p linearly interpolated between lags `index` and `index + 1` (0 ≤ index < M).
   float Correlation(std::size_t p, int index, float fraction) const {
     const float* r = correlations_[p].data() + index;
@@ -90,8 +94,6 @@ class SrpPhat {
   void Scan(std::vector<double>* out) const;
   // The PHAT cross-correlations of every pair for the frame ending at `end`.
   void Correlate(const Channels& channels, long long end);
-  // The pairs' PHAT cross-correlations from the channels' spectra as they stand.
-  void CrossCorrelate();
 
   MicArray array_;
   double fs_;
