@@ -3,22 +3,36 @@
 #include <memory>
 #include <sstream>
 
+#include "core/bands.h"
 #include "core/error.h"
 #include "core/free_space.h"
 #include "core/ray_caster.h"
 #include "scenarios/scenario.h"
-#include "core/bands.h"
 
 namespace diffloc {
 
 // Defined in the generated builtin_scenarios.cpp (scenarios/builtin/*.yaml).
 const std::vector<std::pair<std::string, std::string>>& BuiltinScenarioFiles();
 
-const char* FrontEndName(FrontEndKind kind) {
-  return kind == FrontEndKind::kSrpPhat ? "srp-phat" : "geometric";
+double Scenario::SpeedOfSound() const { return diffloc::SpeedOfSound(simulation.temperature_c); }
+
+bool Scenario::HearsAudio() const {
+  const FrontEndType* type = FindFrontEndType(frontend);
+  return type && type->input == FrontEndInput::kAudio;
 }
 
-double Scenario::SpeedOfSound() const { return diffloc::SpeedOfSound(simulation.temperature_c); }
+FrontEndContext Scenario::MakeFrontEndContext(const SignalClass& source) const {
+  FrontEndContext c;
+  c.common = frontend_common;
+  c.speed_of_sound = SpeedOfSound();
+  c.geometric = geometric;
+  c.source = source;
+  c.array = signal.array;
+  c.sample_rate_hz = signal.audio.sample_rate_hz;
+  c.srp = signal.srp;
+  c.onset = signal.onset;
+  return c;
+}
 
 PathOptions Scenario::MakePathOptions() const {
   PathOptions options;

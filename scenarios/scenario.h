@@ -12,6 +12,7 @@
 #include "core/mesh.h"
 #include "core/mesh_loader.h"
 #include "scenarios/room_builder.h"
+#include "sim/front_end.h"
 #include "sim/front_end_common.h"
 #include "sim/geometric_front_end.h"
 #include "sim/impulse_response.h"
@@ -57,18 +58,11 @@ struct SignalFrontEndSpec {
   MicArray array = MicArray::Cube(0.3);
   ImpulseResponseOptions audio;  // speed_of_sound is set from the scenario's temperature
   SrpPhatOptions srp;            // hop and max_directions are set from the shared keys
-  OnsetOptions onset;            // srp.onset: the onset front end (DESIGN §6.5), off by default
+  OnsetOptions onset;            // frontend.onset: the onset kind's own settings (DESIGN §6.5)
   // Sensor noise at this SNR (dB, over the active samples of all microphones) instead of at
   // noise_level_db.
   std::optional<double> snr_db;
 };
-
-// Which front end turns the sound field into directions (DESIGN §6): the geometric one (paths
-// to directions with a DoA error model) or the signal-level one (audio and SRP-PHAT).
-enum class FrontEndKind { kGeometric, kSrpPhat };
-
-// "geometric" or "srp-phat", as the scenario YAML's frontend.kind says it.
-const char* FrontEndName(FrontEndKind kind);
 
 struct Scenario {
   std::string name;
@@ -87,12 +81,18 @@ struct Scenario {
   SourceSpec source;
   RobotSpec robot;
   SimulationSpec simulation;
-  FrontEndKind frontend = FrontEndKind::kGeometric;
+  // Which front end turns the sound field into directions (DESIGN §6): a name in
+  // FrontEndTypes() (sim/front_end.h), as frontend.kind gives it.
+  std::string frontend = "geometric";
   FrontEndCommon frontend_common;  // hop, directions per hop, noise level: both kinds
   GeometricFrontEndOptions geometric;
   SignalFrontEndSpec signal;
 
   double SpeedOfSound() const;
+  // Whether the front end hears the array's audio (which `simulate` then renders).
+  bool HearsAudio() const;
+  // What the front end is built from, for a source of band profile `source`.
+  FrontEndContext MakeFrontEndContext(const SignalClass& source) const;
   PathOptions MakePathOptions() const;
 };
 

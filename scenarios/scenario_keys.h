@@ -58,7 +58,7 @@ const KeyTable<SimulationSpec>& SimulationKeys();
 // frontend: the keys both kinds share, and those of kind: geometric only
 const KeyTable<FrontEndCommon>& SharedFrontEndKeys();
 const KeyTable<GeometricFrontEndOptions>& GeometricFrontEndKeys();
-// frontend.audio (besides snr_db), frontend.srp (besides onset), frontend.srp.onset
+// frontend.audio (besides snr_db), frontend.srp, frontend.onset
 const KeyTable<ImpulseResponseOptions>& AudioKeys();
 const KeyTable<SrpPhatOptions>& SrpKeys();
 const KeyTable<OnsetOptions>& OnsetKeys();

@@ -171,27 +171,29 @@ Scenario ParseScenario(const std::string& text, const std::string& origin,
     sim.Require(spec.path_update_s > 0, "path_update_s", "must be positive");
     sim.Finish();
   }
-  // The front end's kind by its YAML name (the choices are checked by the reader).
+  // The front end's kind: a name in FrontEndTypes() (the choices are checked by the reader).
+  std::vector<std::string> kinds;
+  for (const FrontEndType& t : FrontEndTypes()) kinds.push_back(t.name);
   auto read_kind = [&](YamlMap& map, const std::string& key) {
-    const std::string name =
-        map.String(key, FrontEndName(s.frontend),
-                   {FrontEndName(FrontEndKind::kGeometric), FrontEndName(FrontEndKind::kSrpPhat)});
-    return name == FrontEndName(FrontEndKind::kSrpPhat) ? FrontEndKind::kSrpPhat
-                                                        : FrontEndKind::kGeometric;
+    return map.String(key, s.frontend, kinds);
   };
   if (top.IsScalar("frontend")) {
     s.frontend = read_kind(top, "frontend");
   } else {
     YamlMap fe = top.Map("frontend");
     s.frontend = read_kind(fe, "kind");
-    const bool geometric = s.frontend == FrontEndKind::kGeometric;
+    const bool geometric = !s.HearsAudio();
+    const bool onset = s.frontend == "onset";
     GeometricFrontEndOptions& g = s.geometric;
     ReadKeys(fe, SharedFrontEndKeys(), &s.frontend_common);
     // Keys of one kind only: given for the other, they would be silently ignored.
     for (const auto& field : GeometricFrontEndKeys())
-      fe.Require(geometric || !fe.Has(field.key), field.key, "only for kind: geometric");
+      fe.Require(geometric || !fe.Has(field.key), field.key,
+                 "only for the kinds that hear paths (" + FrontEndNames(FrontEndInput::kPaths) + ")");
     for (const char* key : {"array", "audio", "srp"})
-      fe.Require(!geometric || !fe.Has(key), key, "only for kind: srp-phat");
+      fe.Require(!geometric || !fe.Has(key), key,
+                 "only for the kinds that hear audio (" + FrontEndNames(FrontEndInput::kAudio) + ")");
+    fe.Require(onset || !fe.Has("onset"), "onset", "only for kind: onset");
     ReadKeys(fe, GeometricFrontEndKeys(), &g);
     std::string why;
     fe.Require(s.frontend_common.IsValid(&why), "", why);
@@ -229,21 +231,19 @@ Scenario ParseScenario(const std::string& text, const std::string& origin,
       ReadKeys(srp, SrpKeys(), &o);
       srp.Require(o.max_frequency_hz <= 0.5 * sig.audio.sample_rate_hz, "max_frequency_hz",
                   "must not exceed half the sample rate");
-      // onset: true | false, or a map of the onset front end's settings (given: on).
-      OnsetOptions& on = sig.onset;
-      if (srp.IsScalar("onset")) {
-        on.enabled = srp.Boolean("onset", on.enabled);
-      } else if (srp.Has("onset")) {
-        YamlMap m = srp.Map("onset");
-        on.enabled = m.Boolean("enabled", true);
-        ReadKeys(m, OnsetKeys(), &on);
-        std::string onset_why;
-        m.Require(on.IsValid(&onset_why), "", onset_why);
-        m.Require(on.max_frequency_hz <= 0.5 * sig.audio.sample_rate_hz, "max_frequency_hz",
-                  "must not exceed half the sample rate");
-        m.Finish();
-      }
+      srp.Require(!srp.Has("onset"), "onset",
+                  "the onset front end is a kind of its own: frontend.kind: onset, its settings "
+                  "under frontend.onset");
       srp.Finish();
+    }
+    {
+      YamlMap m = fe.Map("onset");
+      OnsetOptions& on = sig.onset;
+      ReadKeys(m, OnsetKeys(), &on);
+      m.Require(on.IsValid(&why), "", why);
+      m.Require(on.max_frequency_hz <= 0.5 * sig.audio.sample_rate_hz, "max_frequency_hz",
+                "must not exceed half the sample rate");
+      m.Finish();
     }
     const double hop = s.frontend_common.hop_s * sig.audio.sample_rate_hz;
     fe.Require(geometric || std::abs(hop - std::round(hop)) < 1e-6, "hop_s",
@@ -258,7 +258,7 @@ Scenario ParseScenario(const std::string& text, const std::string& origin,
     sig.srp.max_directions = s.frontend_common.max_directions;
     sig.audio.speed_of_sound = sig.srp.speed_of_sound = s.SpeedOfSound();
     std::string why;
-    if (s.frontend == FrontEndKind::kSrpPhat && !sig.srp.IsValid(&why))
+    if (s.HearsAudio() && !sig.srp.IsValid(&why))
       throw InputError(s.file.string() + ": frontend.srp: " + why);
   }
   top.Finish();
@@ -351,9 +351,9 @@ std::string ScenarioToYaml(const Scenario& s) {
   out << YAML::EndMap;
   const GeometricFrontEndOptions& g = s.geometric;
   out << YAML::Key << "frontend" << YAML::Value << YAML::BeginMap << YAML::Key << "kind"
-      << YAML::Value << FrontEndName(s.frontend);
+      << YAML::Value << s.frontend;
   WriteKeys(out, SharedFrontEndKeys(), s.frontend_common);
-  if (s.frontend == FrontEndKind::kGeometric) {
+  if (!s.HearsAudio()) {
     WriteKeys(out, GeometricFrontEndKeys(), g);
   } else {
     const SignalFrontEndSpec& sig = s.signal;
@@ -368,13 +368,12 @@ std::string ScenarioToYaml(const Scenario& s) {
     out << YAML::EndMap;
     out << YAML::Key << "srp" << YAML::Value << YAML::BeginMap;
     WriteKeys(out, SrpKeys(), sig.srp);
-    const OnsetOptions& on = sig.onset;
-    if (on.enabled) {
+    out << YAML::EndMap;
+    if (s.frontend == "onset") {
       out << YAML::Key << "onset" << YAML::Value << YAML::BeginMap;
-      WriteKeys(out, OnsetKeys(), on);
+      WriteKeys(out, OnsetKeys(), sig.onset);
       out << YAML::EndMap;
     }
-    out << YAML::EndMap;
   }
   out << YAML::EndMap;
   out << YAML::EndMap;

@@ -15,7 +15,7 @@
 #include "core/ray_caster.h"
 #include "core/seed.h"
 #include "core/string_format.h"
-#include "sim/audio_observations.h"
+#include "sim/front_end.h"
 #include "sim/source_waveform.h"
 #include "sim/wav_source.h"
 #include "sim/wav_writer.h"
@@ -68,10 +68,10 @@ long long HopCount(const Scenario& scenario) {
   return static_cast<long long>(std::floor(scenario.duration_s / scenario.frontend_common.hop_s));
 }
 
-void SimulateGeometric(const Scenario& scenario, const SourceModel& source,
-                       const PathFinder& finder, SimulationResult* result) {
-  const GeometricFrontEnd front_end(scenario.geometric, source.signal, scenario.SpeedOfSound(),
-                                    scenario.frontend_common);
+// A front end that hears paths, hop by hop.
+void SimulateFromPaths(const Scenario& scenario, const SourceModel& source,
+                       const PathFinder& finder, const FrontEnd& front_end,
+                       SimulationResult* result) {
   std::mt19937_64 rng(DeriveSeed(scenario.seed, SeedStream::kFrontEnd));
   const double hop = scenario.frontend_common.hop_s;
   const bool moving = IsMoving(scenario);
@@ -93,7 +93,7 @@ void SimulateGeometric(const Scenario& scenario, const SourceModel& source,
     }
     OdasFrame frame;
     frame.time_stamp = h;
-    frame.sources = front_end.Hop(paths, active, pose.orientation.inverse(), rng);
+    frame.sources = front_end.HearPaths(paths, active, pose.orientation.inverse(), rng);
     result->frames.push_back(std::move(frame));
     result->truth.push_back({t, position, active, false});
   }
@@ -171,8 +171,10 @@ ArrayRecording Synthesize(const Scenario& scenario, const Mesh& true_mesh,
   return rec;
 }
 
-void SimulateSignal(const Scenario& scenario, const Mesh& true_mesh, const SourceModel& source,
-                    const PathFinder& finder, SimulationResult* result) {
+// A front end that hears audio: the recording rendered, then heard.
+void SimulateFromAudio(const Scenario& scenario, const Mesh& true_mesh, const SourceModel& source,
+                       const PathFinder& finder, const FrontEnd& front_end,
+                       SimulationResult* result) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   ArrayRecording rec = Synthesize(scenario, true_mesh, source, finder);
@@ -185,9 +187,7 @@ void SimulateSignal(const Scenario& scenario, const Mesh& true_mesh, const Sourc
   const auto synthesized = Clock::now();
   result->synthesis_s = std::chrono::duration<double>(synthesized - start).count();
 
-  AudioObservations observed =
-      ObserveAudio(result->audio, result->sample_rate_hz, scenario.signal.array,
-                   scenario.signal.srp, scenario.signal.onset, HopCount(scenario));
+  Observations observed = front_end.HearAudio(result->audio, HopCount(scenario));
   result->frames = std::move(observed.hops);
   result->onsets = std::move(observed.onsets);
   result->onset_frames = std::move(observed.onset_frames);
@@ -209,14 +209,16 @@ ArrayRecording SynthesizeRecording(const Scenario& scenario, const Mesh& true_me
 
 SimulationResult Simulate(const Scenario& scenario, const Mesh& true_mesh) {
   ValidateScenarioGeometry(scenario, true_mesh);
-  const bool signal_level = scenario.frontend == FrontEndKind::kSrpPhat;
-  const SourceModel source = MakeSource(scenario, signal_level);
+  const bool hears_audio = scenario.HearsAudio();
+  const SourceModel source = MakeSource(scenario, hears_audio);
+  const std::unique_ptr<FrontEnd> front_end =
+      MakeFrontEnd(scenario.frontend, scenario.MakeFrontEndContext(source.signal));
   const PathFinder finder(true_mesh, scenario.MakePathOptions());
   SimulationResult result;
-  if (signal_level) {
-    SimulateSignal(scenario, true_mesh, source, finder, &result);
+  if (hears_audio) {
+    SimulateFromAudio(scenario, true_mesh, source, finder, *front_end, &result);
   } else {
-    SimulateGeometric(scenario, source, finder, &result);
+    SimulateFromPaths(scenario, source, finder, *front_end, &result);
   }
   // Line of sight, sampled every 0.1 s and held (it changes slowly).
   const RayCaster caster(true_mesh);

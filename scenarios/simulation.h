@@ -23,7 +23,7 @@ struct TruthSample {
 
 struct SimulationResult {
   std::vector<OdasFrame> frames;  // one per hop, directions in the array's frame
-  // The onset front end (DESIGN §6.5), when on: every onset found and its arrivals, and one ODAS
+  // Kind onset (DESIGN §6.5): every onset found and its arrivals, and one ODAS
   // object per onset with arrivals (OdasFrame::onset), at the hop holding the onset.
   std::vector<Onset> onsets;
   std::vector<OdasFrame> onset_frames;
@@ -31,7 +31,7 @@ struct SimulationResult {
   std::vector<TruthSample> truth;  // one per hop
   std::size_t path_computations = 0;
   std::size_t paths_last = 0;  // paths found at the last computation
-  // The signal-level front end only: the microphones' recording (Pa), its sample rate, the SNR
+  // Front ends that hear audio only: the microphones' recording (Pa), its sample rate, the SNR
   // over the active samples, the room's acoustics, and the time spent on synthesis (paths,
   // impulse responses, convolution, noise) and on SRP-PHAT.
   Channels audio;
@@ -58,9 +58,9 @@ struct ArrayRecording {
 // The robot's pose at t: position from its track, yaw along its direction of travel.
 TimedPose RobotPoseAt(const Scenario& scenario, double t);
 
-// Simulates the whole scenario on its true mesh with its front end: the geometric one draws
-// directions from the paths; the signal-level one (srp-phat) renders the array's audio and runs
-// SRP-PHAT on it. Deterministic for the scenario's seed.
+// Simulates the whole scenario on its true mesh with its front end: one that hears paths gets
+// each hop's paths; for one that hears audio, the array's recording is rendered
+// (SynthesizeRecording) and heard. Deterministic for the scenario's seed.
 SimulationResult Simulate(const Scenario& scenario, const Mesh& true_mesh);
 
 // Renders the scenario's audio at its array (signal-level front end settings, whatever the
@@ -76,7 +76,7 @@ std::string TruthToCsv(const std::vector<TruthSample>& truth);
 std::vector<TruthSample> ReadTruthCsv(const std::filesystem::path& path);
 
 // Writes observations.json (ODAS SSL), poses.txt (TUM), truth.csv, localizer_mesh.ply, the
-// resolved scenario.yaml and, for the signal-level front end, audio.wav (one float channel per
+// resolved scenario.yaml and, for a front end that hears audio, audio.wav (one float channel per
 // microphone, pascals) into `dir` (created if needed); each file atomically.
 void WriteSimulation(const SimulationResult& result, const Scenario& scenario,
                      const Mesh& localizer_mesh, const std::filesystem::path& dir);

@@ -8,7 +8,7 @@ add_library(diffloc_sim STATIC
   source_waveform.cpp
   sphere_grid.cpp
   srp_phat.cpp
-  audio_observations.cpp
+  front_end.cpp
   onset_front_end.cpp
   beam_arrival_timer.cpp
   wav_writer.cpp

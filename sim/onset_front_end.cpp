@@ -11,7 +11,7 @@
 namespace diffloc {
 
 bool OnsetOptions::IsValid(std::string* error) const {
-  // Named as in a scenario's frontend.srp.onset.
+  // Named as in a scenario's frontend.onset.
   const OptionCheck c(error);
   return c.InRange("energy_window_ms", energy_window_ms, 0, 100, true) &&
          c.InRange("energy_step_ms", energy_step_ms, 0, energy_window_ms, true) &&
@@ -49,10 +49,10 @@ SrpPhatOptions ShortFrameOptions(const OnsetOptions& o, SrpPhatOptions base) {
 const OnsetOptions& Checked(const OnsetOptions& o, const MicArray& array, double fs,
                             const SrpPhatOptions& base) {
   std::string why;
-  if (!o.IsValid(&why)) throw InputError("frontend.srp.onset: " + why);
+  if (!o.IsValid(&why)) throw InputError("frontend.onset: " + why);
   const double delay_samples = array.Aperture() / base.speed_of_sound * fs;
   if (o.frame < 2 * delay_samples)
-    throw InputError("frontend.srp.onset.frame = " + std::to_string(o.frame) +
+    throw InputError("frontend.onset.frame = " + std::to_string(o.frame) +
                      ": must be at least twice the array's largest delay (" +
                      std::to_string(delay_samples) + " samples)");
   return o;

@@ -15,7 +15,6 @@
 namespace diffloc {
 
 struct OnsetOptions {
-  bool enabled = false;  // off: the ordinary hops only
   // Onset detection on the mean over microphones of the energy in energy_window_ms, every
   // energy_step_ms: a rise of rise_db over the median of the preceding history_ms, at least
   // floor_margin_db above the recording's noise floor (its 10th percentile of that energy), at

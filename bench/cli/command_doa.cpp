@@ -1,7 +1,8 @@
-// `diffloc doa --audio REC.wav (--array cube[:SIDE] | --mics mics.yaml) [--onset] [--out FILE]`:
-// the signal-level front end on a robot's own recording (DESIGN §6.4, §6.5) — SRP-PHAT hops as
-// ODAS reports them and, with --onset, each onset's arrivals with their delays — written as ODAS
-// SSL JSON for `diffloc localize`.
+// `diffloc doa --audio REC.wav (--array cube[:SIDE] | --mics mics.yaml) [--frontend KIND |
+// --onset] [--out FILE]`: a front end that hears audio (sim/front_end.h) on a robot's own
+// recording (DESIGN §6.4, §6.5) — by default SRP-PHAT hops as ODAS reports them; with --onset
+// (kind onset) also each onset's arrivals with their delays — written as ODAS SSL JSON for
+// `diffloc localize`.
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -10,29 +11,41 @@
 #include "bench/cli/command.h"
 #include "bench/eval/statistics.h"
 #include "core/atomic_file.h"
+#include "core/error.h"
 #include "core/string_format.h"
 #include "scenarios/scenario.h"
 #include "sim/array_recording.h"
-#include "sim/audio_observations.h"
+#include "sim/front_end.h"
 
 namespace diffloc {
 namespace {
 
+std::vector<std::string> AudioKinds() {
+  std::vector<std::string> kinds;
+  for (const FrontEndType& t : FrontEndTypes())
+    if (t.input == FrontEndInput::kAudio) kinds.push_back(t.name);
+  return kinds;
+}
+
 struct DoaArgs {
   std::string audio, array, mics, out;
-  bool onset = false;
+  std::string frontend = "srp-phat";
+  bool onset = false;                                     // --frontend onset
   double temperature_c = SimulationSpec{}.temperature_c;  // the scenarios' default
 };
 
 int RunDoa(const DoaArgs& args, CommandIo io) {
+  if (args.onset && args.frontend != "srp-phat" && args.frontend != "onset")
+    throw InputError("doa: --onset is --frontend onset: not with --frontend " + args.frontend);
+  const std::string kind = args.onset ? "onset" : args.frontend;
   const MicArray array = ArrayFromCommandLine(args.array, args.mics);
   const RecordedChannels rec = ReadArrayRecording(args.audio, array.size());
   SrpPhatOptions srp_options;  // ODAS's: 512-sample frames every 128 (8 ms), 4 peaks
   srp_options.speed_of_sound = SpeedOfSound(args.temperature_c);  // as a scenario's simulation
   OnsetOptions options;
   std::size_t arrivals = 0;
-  if (args.onset) {
-    options.enabled = true;
+  const bool onset = kind == "onset";
+  if (onset) {
     // The short frame must hold twice the array's largest inter-microphone delay and be a power
     // of two: a larger array gets the next power of two instead of an error it cannot fix.
     const double largest_delay = array.Aperture() / srp_options.speed_of_sound * rec.sample_rate_hz;
@@ -49,8 +62,13 @@ int RunDoa(const DoaArgs& args, CommandIo io) {
   const long long hop_count =
       rec.channels.empty() ? 0
                            : static_cast<long long>(rec.channels.front().size()) / srp_options.hop;
-  const AudioObservations observed =
-      ObserveAudio(rec.channels, rec.sample_rate_hz, array, srp_options, options, hop_count);
+  FrontEndContext context;
+  context.speed_of_sound = srp_options.speed_of_sound;
+  context.array = array;
+  context.sample_rate_hz = rec.sample_rate_hz;
+  context.srp = srp_options;
+  context.onset = options;
+  const Observations observed = MakeFrontEnd(kind, context)->HearAudio(rec.channels, hop_count);
   for (const Onset& o : observed.onsets) arrivals += o.arrivals.size();
   const std::size_t onsets = observed.onsets.size();
   const std::vector<OdasFrame>& hops = observed.hops;
@@ -60,9 +78,9 @@ int RunDoa(const DoaArgs& args, CommandIo io) {
       StringPrintf("doa: %zu channels, %.0f Hz%s, %zu hops of %d samples%s", rec.channels.size(),
                    rec.original_rate_hz,
                    rec.original_rate_hz != rec.sample_rate_hz ? " (resampled to 16000 Hz)" : "",
-                   hops.size(), srp_options.hop, args.onset ? "" : "\n");
+                   hops.size(), srp_options.hop, onset ? "" : "\n");
   io.err << line;
-  if (args.onset) io.err << ", " << onsets << " onsets with " << arrivals << " arrivals\n";
+  if (onset) io.err << ", " << onsets << " onsets with " << arrivals << " arrivals\n";
   return 0;
 }
 
@@ -80,8 +98,13 @@ void RegisterDoaCommand(CLI::App& app, CommandIo io, CommandAction* action) {
                   "channel 0 at (-,-,-), 1 (+,-,-), 2 (-,+,-), 3 (+,+,-), 4 (-,-,+) … 7 (+,+,+), "
                   "in the array frame of the poses");
   sub->add_option("--mics", args->mics, "YAML: microphones: [[x, y, z], ...] in channel order");
+  sub->add_option("--frontend", args->frontend,
+                  "The front end that hears the recording: " + FrontEndNames(FrontEndInput::kAudio))
+      ->capture_default_str()
+      ->check(CLI::IsMember(AudioKinds()));
   sub->add_flag("--onset", args->onset,
-                "Add each onset's arrivals with delay_ms: the first milliseconds after a clap or a "
+                "--frontend onset: add each onset's arrivals with delay_ms: the first milliseconds "
+                "after a clap or a "
                 "syllable hold the sound round an obstacle's edge before the reflections bury it. "
                 "Out of line of sight the localizer needs them: plain hops give one direction per "
                 "window and no range");

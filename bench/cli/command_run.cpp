@@ -49,7 +49,7 @@ int RunScenario(const RunArgs& args, CommandIo io) {
   progress.Finish();
 
   // The summary: one line per seed, then the median and interquartile range.
-  io.out << s.name << " (" << FrontEndName(s.frontend) << " front end, " << s.duration_s
+  io.out << s.name << " (" << s.frontend << " front end, " << s.duration_s
          << " s), preset " << args.preset << ", " << args.seeds
          << " seed(s); cut-off error c = " << FormatNumber(args.cutoff_m) << " m\n";
   io.out << "  seed";

@@ -44,7 +44,7 @@ int RunSimulate(const SimulateArgs& args, CommandIo io) {
         result.room.t60_s[5], result.synthesis_s, result.doa_s);
     io.out << line;
   }
-  if (scenario.signal.onset.enabled) {
+  if ((scenario.frontend == "onset")) {
     std::size_t arrivals = 0;
     for (const Onset& o : result.onsets) arrivals += o.arrivals.size();
     io.out << "onset front end: " << result.onsets.size() << " onsets, " << arrivals

@@ -272,8 +272,8 @@ Image SuiteFigure(const FigureRequest& r) {
 Image OnsetFigure(const FigureRequest& r) {
   Scenario scenario = LoadScenario(r.scenario);
   if (r.seed) scenario.seed = r.seed;
-  if (!scenario.signal.onset.enabled)
-    throw InputError(scenario.name + ": the onset front end is off (frontend.srp.onset)");
+  if (!(scenario.frontend == "onset"))
+    throw InputError(scenario.name + ": its front end is not kind onset (frontend.kind)");
   const Mesh mesh = TrueMesh(scenario);
   const SimulationResult sim = Simulate(scenario, mesh);
   const PathFinder finder(mesh, scenario.MakePathOptions());

@@ -105,13 +105,13 @@ SuiteResults RunSuite(const SuiteOptions& options, std::ostream& progress_out) {
         const ExperimentResult r = RunSeed(p, seed, methods, false, options.cutoff_m);
         for (std::size_t m = 0; m < r.runs.size(); ++m) {
           const MethodRun& run = r.runs[m];
-          slots[task].push_back({p.scenario.name, FrontEndName(p.scenario.frontend), run.preset,
+          slots[task].push_back({p.scenario.name, p.scenario.frontend, run.preset,
                                  seed, is_sweep[m], MetricsOf(run), run.trace_ms_median,
                                  run.filter_ms_median});
         }
         // What the front end reports out of sight: every hop's directions (issue 5's measure)
         // on the first seed, the onsets' arrivals (issue 11's) on every seed.
-        const bool onsets = p.scenario.signal.onset.enabled;
+        const bool onsets = p.scenario.frontend == "onset";
         if ((k == 0 || onsets) && IsStaticOutOfSight(p.scenario, r.simulation)) {
           const PathFinder finder(p.true_mesh, p.scenario.MakePathOptions());
           const auto paths =

@@ -53,14 +53,14 @@ std::pair<std::string, std::string> Aggregates(const SuiteView& view) {
         const char* method = da ? "DA-SSL" : "RA-SSL";
         const int nd = da ? view.N_d : 0;
         const Spread cut = g->Of(Cutoff), l2 = g->Of(L2), nlos = g->Of(L2Nlos);
-        csv << s.name << ',' << FrontEndName(s.frontend) << ',' << preset << ',' << method << ','
+        csv << s.name << ',' << s.frontend << ',' << preset << ',' << method << ','
             << nd << ',' << g->rows.size() << ',' << l2.n << f(view.cutoff_m, "%.2f")
             << f(cut.median) << f(cut.q25) << f(cut.q75) << f(l2.median) << f(l2.q25) << f(l2.q75)
             << f(nlos.median) << f(nlos.q25) << f(nlos.q75) << f(g->Of(Fraction).median)
             << f(g->Of(Direct).median, "%.2f") << f(g->Of(Reflection).median, "%.2f")
             << f(g->Of(Diffraction).median, "%.2f") << "\n";
         json.push_back({{"scenario", s.name},
-                        {"frontend", FrontEndName(s.frontend)},
+                        {"frontend", s.frontend},
                         {"preset", preset},
                         {"method", method},
                         {"N_d", nd},

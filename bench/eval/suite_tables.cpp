@@ -29,7 +29,7 @@ std::string CutoffTable(const SuiteView& view) {
      << "| scenario | front end" << kMethodHeader << " improvement paper / diffloc |\n"
      << "|---|---|---|---|---|---|---|\n";
   for (const Scenario& s : view.scenarios()) {
-    md << "| " << s.name << " | " << FrontEndName(s.frontend);
+    md << "| " << s.name << " | " << s.frontend;
     MethodCells(md, view, s.name,
                 [&](const Group& g) { return SpreadCell(g.Of(Cutoff), view.seeds); });
     md << " | " << Improvement(view, s.name, "paper", Cutoff) << " / "
@@ -74,7 +74,7 @@ std::string MeanErrorTable(const SuiteView& view) {
      << " improvement paper / diffloc | An et al. RA / DA (NLOS part) |\n"
      << "|---|---|---|---|---|---|---|---|\n";
   for (const Scenario& s : view.scenarios()) {
-    md << "| " << s.name << " | " << FrontEndName(s.frontend);
+    md << "| " << s.name << " | " << s.frontend;
     MethodCells(md, view, s.name, [&](const Group& g) { return SpreadCell(g.Of(L2), view.seeds); });
     md << " | " << Improvement(view, s.name, "paper", L2) << " / "
        << Improvement(view, s.name, "diffloc", L2);
@@ -145,7 +145,7 @@ std::string ArrivalsTable(const SuiteView& view) {
     const auto it = results.arrivals.find(s.name);
     if (it == results.arrivals.end()) continue;
     for (const auto& [e, a] : {std::pair{threshold, it->second.first}, {0.0, it->second.second}})
-      md << "| " << s.name << " | " << FrontEndName(s.frontend) << " | " << FormatNumber(e) << " | "
+      md << "| " << s.name << " | " << s.frontend << " | " << FormatNumber(e) << " | "
          << a.claps << " | " << pct(a.first_edge, a.claps) << " / " << pct(a.first_surface, a.claps)
          << " / " << pct(a.first_unexplained, a.claps) << " | " << pct(a.any_edge, a.claps) << " | "
          << pct(a.edge, a.directions) << " / " << pct(a.surface, a.directions) << " / "
@@ -247,7 +247,7 @@ std::string PaperTable(const SuiteView& view) {
         const Group* da = view.Find(s.name, preset, true);
         if (!ra || !da) continue;
         const Spread sra = ra->Of(c.nlos ? L2Nlos : L2), sda = da->Of(c.nlos ? L2Nlos : L2);
-        table << "| | " << s.name << " (" << FrontEndName(s.frontend) << "), " << preset << " | "
+        table << "| | " << s.name << " (" << s.frontend << "), " << preset << " | "
               << SpreadCell(sra, view.seeds) << " | " << SpreadCell(sda, view.seeds) << " | "
               << FormatNumber(100 * (sra.median / sda.median - 1), "%.0f %%");
         if (c.nlos)

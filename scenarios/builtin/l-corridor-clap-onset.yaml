@@ -12,6 +12,4 @@ source:
 robot:
   position: [1.5, 1.0, 0.6]
 frontend:
-  kind: srp-phat
-  srp:
-    onset: true
+  kind: onset

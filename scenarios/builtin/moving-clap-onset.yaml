@@ -22,6 +22,4 @@ source:
 robot:
   position: [3.5, 1.4, 0.6]
 frontend:
-  kind: srp-phat
-  srp:
-    onset: true
+  kind: onset

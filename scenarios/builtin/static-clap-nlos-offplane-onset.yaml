@@ -17,6 +17,4 @@ source:
 robot:
   position: [3.5, 1.4, 0.6]
 frontend:
-  kind: srp-phat
-  srp:
-    onset: true
+  kind: onset

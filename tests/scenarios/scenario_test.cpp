@@ -57,7 +57,7 @@ TEST(Scenarios, OffPlaneOnsetScenesHaveOneFirstArrivalAroundAnEdge) {
     const Scenario s = LoadScenario(name);
     EXPECT_TRUE(s.source.track.At(0).isApprox(Vec3(3.1, 5.4, 1.2)));
     EXPECT_TRUE(s.robot.track.At(0).isApprox(Vec3(3.5, 1.4, 0.6)));
-    EXPECT_TRUE(s.signal.onset.enabled);
+    EXPECT_EQ(s.frontend, "onset");
     const PathFinder finder(TrueMesh(s), s.MakePathOptions());
     std::vector<PropagationPath> paths = finder.Find(s.source.track.At(0), s.robot.track.At(0));
     ASSERT_GE(paths.size(), 2u);

@@ -89,7 +89,7 @@ TEST(ScenarioYaml, EveryGeometricKeySurvivesReadWriteRead) {
   // The keys written by hand.
   EXPECT_EQ(b.name, "every-key");
   EXPECT_EQ(b.duration_s, 2);
-  EXPECT_EQ(b.frontend, FrontEndKind::kGeometric);
+  EXPECT_EQ(b.frontend, "geometric");
   EXPECT_TRUE(b.source.track.At(0).isApprox(Vec3(3.5, 5.4, 1.2)));
   EXPECT_TRUE(b.robot.track.At(0).isApprox(Vec3(3.5, 1.4, 0.6)));
   ASSERT_TRUE(b.room);
@@ -102,7 +102,7 @@ TEST(ScenarioYaml, EverySignalLevelKeySurvivesReadWriteRead) {
   // A hop of 512 samples at 32 kHz: the hop must be a whole number of samples.
   std::string yaml =
       std::string(kBase) + "source:\n  position: [3.5, 5.4, 1.2]\n  signal: speech_male\n" +
-      "frontend:\n  kind: srp-phat\n" +
+      "frontend:\n  kind: onset\n" +
       NonDefaultKeys(SharedFrontEndKeys(), defaults.frontend_common, 2, {{"hop_s", "0.016"}}) +
       "  array:\n    side_m: 0.25\n  audio:\n    snr_db: 40\n" +
       NonDefaultKeys(AudioKeys(), defaults.signal.audio, 4,
@@ -110,8 +110,8 @@ TEST(ScenarioYaml, EverySignalLevelKeySurvivesReadWriteRead) {
       "  srp:\n" +
       NonDefaultKeys(SrpKeys(), defaults.signal.srp, 4,
                      {{"frame", "1024"}, {"grid_level", "3"}, {"phat_beta", "0.5"}}) +
-      "    onset:\n" +
-      NonDefaultKeys(OnsetKeys(), defaults.signal.onset, 6,
+      "  onset:\n" +
+      NonDefaultKeys(OnsetKeys(), defaults.signal.onset, 4,
                      {{"frame", "128"}, {"step", "32"}, {"phat_beta", "0.7"}});
   const Scenario a = ParseScenario(yaml, "every-signal-key.yaml", ".");
   const Scenario b = ParseScenario(ScenarioToYaml(a), "resolved.yaml", ".");
@@ -121,12 +121,11 @@ TEST(ScenarioYaml, EverySignalLevelKeySurvivesReadWriteRead) {
                        "frontend.audio");
   ExpectSameNonDefault(SrpKeys(), a.signal.srp, b.signal.srp, defaults.signal.srp, "frontend.srp");
   ExpectSameNonDefault(OnsetKeys(), a.signal.onset, b.signal.onset, defaults.signal.onset,
-                       "frontend.srp.onset");
-  EXPECT_TRUE(b.signal.onset.enabled);
+                       "frontend.onset");
   ASSERT_TRUE(b.signal.snr_db);
   EXPECT_EQ(*b.signal.snr_db, 40);
   EXPECT_EQ(b.source.signal, "speech_male");
-  EXPECT_EQ(b.frontend, FrontEndKind::kSrpPhat);
+  EXPECT_EQ(b.frontend, "onset");
   ASSERT_EQ(b.signal.array.positions.size(), 8u);
   EXPECT_NEAR(b.signal.array.positions[0].norm(), 0.125 * std::sqrt(3.0), 1e-12);
   // The hop in samples follows the shared hop and the sample rate.
@@ -156,7 +155,7 @@ TEST(ScenarioYaml, AGeometricKeyOnTheSignalFrontEndIsAnError) {
   ExpectBad(std::string(kBase) +
                 "source:\n  position: [3.5, 5.4, 1.2]\nfrontend:\n  kind: srp-phat\n"
                 "  spread_fraction: 0.2\n",
-            "frontend.spread_fraction", "only for kind: geometric");
+            "frontend.spread_fraction", "only for the kinds that hear paths (geometric)");
 }
 
 // A struct's range check names the key as written and its value.
@@ -177,8 +176,7 @@ TEST(ScenarioYaml, OverlappingObstaclesAreNamedByIndex) {
 
 TEST(ScenarioYaml, FrontendSwitchAndItsKeys) {
   const std::string base = kPaperPair;
-  EXPECT_EQ(ParseScenario(base + "frontend: srp-phat\n", "a.yaml", ".").frontend,
-            FrontEndKind::kSrpPhat);
+  EXPECT_EQ(ParseScenario(base + "frontend: srp-phat\n", "a.yaml", ".").frontend, "srp-phat");
   const Scenario s = ParseScenario(
       base +
           "frontend:\n  kind: srp-phat\n  array:\n    microphones: [[0, 0, 0], [0.2, 0, 0], "
@@ -193,9 +191,9 @@ TEST(ScenarioYaml, FrontendSwitchAndItsKeys) {
 
   ExpectBad(base + "frontend: srp\n", "bad.yaml:8: frontend", "not one of geometric, srp-phat");
   ExpectBad(base + "frontend:\n  kind: srp-phat\n  spread_fraction: 0.2\n",
-            "frontend.spread_fraction", "only for kind: geometric");
+            "frontend.spread_fraction", "only for the kinds that hear paths (geometric)");
   ExpectBad(base + "frontend:\n  array:\n    side_m: 0.3\n", "frontend.array",
-            "only for kind: srp-phat");
+            "only for the kinds that hear audio (srp-phat, onset");
   ExpectBad(base +
                 "frontend:\n  kind: srp-phat\n  array:\n    side_m: 0.3\n    microphones: "
                 "[[0, 0, 0], [1, 0, 0]]\n",
@@ -210,8 +208,14 @@ TEST(ScenarioYaml, FrontendSwitchAndItsKeys) {
             "frontend.srp.max_frequency_hz", "half the sample rate");
   ExpectBad(base + "frontend:\n  kind: srp-phat\n  srp:\n    phat_beta: 1.5\n", "frontend.srp",
             "phat_beta = 1.5");
-  ExpectBad(base + "frontend:\n  kind: srp-phat\n  srp:\n    onset:\n      phat_beta: -0.5\n",
-            "frontend.srp.onset", "phat_beta = -0.5");
+  ExpectBad(base + "frontend:\n  kind: onset\n  onset:\n    phat_beta: -0.5\n",
+            "frontend.onset", "phat_beta = -0.5");
+  // The onset front end is a kind of its own; its old place says where it went.
+  ExpectBad(base + "frontend:\n  kind: srp-phat\n  srp:\n    onset: true\n",
+            "frontend.srp.onset", "kind: onset");
+  ExpectBad(base + "frontend:\n  kind: srp-phat\n  onset:\n    frame: 128\n", "frontend.onset",
+            "only for kind: onset");
+  ExpectBad(base + "frontend:\n  kind: music\n", "frontend.kind", "not one of geometric, srp-phat, onset");
   ExpectBad(base + "frontend:\n  kind: srp-phat\n  audio:\n    filter_taps: 7\n", "frontend.audio",
             "filter_taps = 7: must be even and in [16, 8192]");
   ExpectBad(base + "frontend:\n  kind: srp-phat\n  srp:\n    frames: 512\n", "frontend.srp.frames",

@@ -30,7 +30,6 @@ TEST(OnsetFrontEnd, WeakFirstArrivalLeadsAndTheDelayIsMeasured) {
       SCOPED_TRACE(beam_timing ? "beam timing" : "frame times");
       const TwoArrivals t = MakeTwoArrivals(seed);
       OnsetOptions options;
-      options.enabled = true;
       options.beam_timing = beam_timing;
       OnsetFrontEnd front_end(t.array, kFs, options, SrpPhatOptions{});
       const std::vector<Onset> onsets = front_end.Process(t.channels);
@@ -79,7 +78,6 @@ TEST(OnsetFrontEnd, ThirtySecondsOfNoiseHaveNoOnsetAndAHeldToneHasOne) {
   for (auto& c : channels)
     for (double& v : c) v = g(rng);
   OnsetOptions options;
-  options.enabled = true;
   OnsetFrontEnd front_end(array, kFs, options, SrpPhatOptions{});
   EXPECT_TRUE(front_end.Process(channels).empty());
   // A 1 kHz tone 30 dB over the noise from 12.5 s on, reaching every microphone at once.
@@ -95,7 +93,6 @@ TEST(OnsetFrontEnd, ThirtySecondsOfNoiseHaveNoOnsetAndAHeldToneHasOne) {
 TEST(OnsetFrontEnd, BadOptionsNameTheKey) {
   MicArray array = MicArray::Cube(0.3);
   OnsetOptions options;
-  options.enabled = true;
   options.frame = 32;  // shorter than twice the cube's 24-sample diagonal delay
   try {
     OnsetFrontEnd bad(array, kFs, options, SrpPhatOptions{});

@@ -389,7 +389,7 @@ TEST(Cli, DoaOnSimulatesAudioReproducesItsObservationsExactly) {
   testing::WriteText(dir / "srp.yaml",
                      "name: srp\nduration_s: 3\nroom:\n  builtin: paper\nsource:\n"
                      "  position: [3.5, 5.4, 1.2]\nrobot:\n  position: [3.5, 1.4, 0.6]\n"
-                     "frontend:\n  kind: srp-phat\n  srp:\n    onset: true\n");
+                     "frontend:\n  kind: onset\n");
   const std::string out = (dir / "out").string();
   const CliResult sim = RunDiffloc({"simulate", (dir / "srp.yaml").string(), "--out", out});
   ASSERT_EQ(sim.code, 0) << sim.err;

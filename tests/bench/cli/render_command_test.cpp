@@ -42,7 +42,7 @@ TEST(RenderCommand, RefusesWhatItCannotDrawNamingTheInput) {
             "none.txt"},
            {{"render", "nd-sweep", "--results", (dir / "none").string()},
             "nd_sweep.csv: no such file"},
-           {{"render", "onsets", "--scenario", "static-clap-nlos"}, "onset front end is off"},
+           {{"render", "onsets", "--scenario", "static-clap-nlos"}, "not kind onset"},
            {{"render", "scene-top", "--scenario", "static-clap-nlos", "--size", "10x10"},
             "--size 10x10"},
            {{"render", "scene-top", "--scenario", "static-clap-nlos", "--size", "wide"},
