@@ -9,6 +9,7 @@ add_library(diffloc_sim STATIC
   sphere_grid.cpp
   srp_phat.cpp
   front_end.cpp
+  gcc_phat.cpp
   onset_front_end.cpp
   beam_arrival_timer.cpp
   wav_writer.cpp

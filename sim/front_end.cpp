@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "core/error.h"
+#include "sim/gcc_phat.h"
 
 namespace diffloc {
 
@@ -81,6 +82,24 @@ class OnsetKind : public FrontEnd {
   FrontEndContext context_;
 };
 
+// gcc-phat (sim/gcc_phat.h): one direction per hop from the pairs' GCC-PHAT delays.
+class GccPhatKind : public FrontEnd {
+ public:
+  explicit GccPhatKind(const FrontEndContext& c) : context_(c) {
+    GccPhat check(c.array, c.sample_rate_hz, c.srp);
+  }
+  FrontEndInput input() const override { return FrontEndInput::kAudio; }
+  Observations HearAudio(const Channels& audio, long long hop_count) const override {
+    Observations out;
+    GccPhat gcc(context_.array, context_.sample_rate_hz, context_.srp);
+    for (long long h = 0; h < hop_count; ++h) out.hops.push_back({h, gcc.Hop(audio, h)});
+    return out;
+  }
+
+ private:
+  FrontEndContext context_;
+};
+
 template <typename Kind>
 std::unique_ptr<FrontEnd> Make(const FrontEndContext& context) {
   return std::make_unique<Kind>(context);
@@ -98,6 +117,10 @@ const std::vector<FrontEndType>& FrontEndTypes() {
        Make<SrpPhatKind>},
       {"onset", FrontEndInput::kAudio,
        "srp-phat's hops plus each sound onset's first arrivals with their delays", Make<OnsetKind>},
+      {"gcc-phat", FrontEndInput::kAudio,
+       "one direction per hop fitted to the microphone pairs' GCC-PHAT delays (the textbook "
+       "baseline)",
+       Make<GccPhatKind>},
   };
   return types;
 }

@@ -75,15 +75,20 @@ SrpPhat::SrpPhat(const MicArray& array, double sample_rate_hz, const SrpPhatOpti
 
 SrpPhat::~SrpPhat() = default;
 
-double SrpPhat::Response(const Vec3& u) const {
+double SrpPhat::CorrelationAt(std::size_t p, double lag) const {
   const int M = lag_fft_->size();
+  const double floor = std::floor(lag);
+  return Correlation(p, ((static_cast<int>(floor) % M) + M) % M, static_cast<float>(lag - floor));
+}
+
+double SrpPhat::Response(const Vec3& u) const {
   double sum = 0;
-  for (std::size_t p = 0; p < pairs_.size(); ++p) {
-    const double lag = baselines_[p].dot(u);
-    const double floor = std::floor(lag);
-    sum += Correlation(p, ((static_cast<int>(floor) % M) + M) % M, static_cast<float>(lag - floor));
-  }
+  for (std::size_t p = 0; p < pairs_.size(); ++p) sum += CorrelationAt(p, baselines_[p].dot(u));
   return sum;
+}
+
+double SrpPhat::EnergyAt(const Vec3& u) const {
+  return std::clamp(Response(u) / static_cast<double>(pairs_.size()), 0.0, 1.0);
 }
 
 void SrpPhat::Scan(std::vector<double>* out) const {
@@ -150,8 +155,7 @@ std::vector<double> SrpPhat::ResponsesAt(const Channels& channels, long long end
                                          const std::vector<Vec3>& directions) {
   Correlate(channels, end);
   std::vector<double> out;
-  for (const Vec3& u : directions)
-    out.push_back(std::clamp(Response(u) / static_cast<double>(pairs_.size()), 0.0, 1.0));
+  for (const Vec3& u : directions) out.push_back(EnergyAt(u));
   return out;
 }
 

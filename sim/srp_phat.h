@@ -75,6 +75,17 @@ class SrpPhat {
 
   const SphereGrid& grid() const { return grid_; }
 
+  // The PHAT cross-correlations themselves, for estimators built on them (sim/gcc_phat.h).
+  // Correlate computes them for the frame ending at `end` (as FrameEndingAt does); then pair p
+  // of pairs(), microphones (i, j), has R_p(ℓ) at lag ℓ in 1/interpolation samples, τ_ij(u) of
+  // the class comment at ℓ = baseline(p)·u, and E(u) as FrameEndingAt reports it.
+  void Correlate(const Channels& channels, long long end);
+  const std::vector<std::pair<int, int>>& pairs() const { return pairs_; }
+  const Vec3& baseline(std::size_t p) const { return baselines_[p]; }
+  // R_p at any real lag ℓ: circular, linear between lags.
+  double CorrelationAt(std::size_t p, double lag) const;
+  double EnergyAt(const Vec3& u) const;
+
  private:
   double Response(const Vec3& u) const;
   // The spread of the peak at u of response `power` over the frame's `baseline` (the median of
@@ -92,8 +103,6 @@ class SrpPhat {
     return r[0] + fraction * (r[1] - r[0]);
   }
   void Scan(std::vector<double>* out) const;
-  // The PHAT cross-correlations of every pair for the frame ending at `end`.
-  void Correlate(const Channels& channels, long long end);
 
   MicArray array_;
   double fs_;

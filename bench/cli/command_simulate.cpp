@@ -37,11 +37,12 @@ int RunSimulate(const SimulateArgs& args, CommandIo io) {
          << " paths at the last), " << seconds << " s\n";
   if (!result.audio.empty()) {
     std::string line = StringPrintf(
-        "signal-level front end: %zu microphones at %.0f Hz, SNR %.1f dB over the active "
+        "%s front end on the audio: %zu microphones at %.0f Hz, SNR %.1f dB over the active "
         "samples, T60 (Eyring) %.2f s at 500 Hz / %.2f s at 2 kHz; synthesis %.2f s, "
-        "SRP-PHAT %.2f s\n",
-        result.audio.size(), result.sample_rate_hz, result.snr_db, result.room.t60_s[3],
-        result.room.t60_s[5], result.synthesis_s, result.doa_s);
+        "%s %.2f s\n",
+        scenario.frontend.c_str(), result.audio.size(), result.sample_rate_hz, result.snr_db,
+        result.room.t60_s[3], result.room.t60_s[5], result.synthesis_s, scenario.frontend.c_str(),
+        result.doa_s);
     io.out << line;
   }
   if ((scenario.frontend == "onset")) {
