@@ -94,7 +94,7 @@ void SimulateFromPaths(const Scenario& scenario, const SourceModel& source,
     OdasFrame frame;
     frame.time_stamp = h;
     frame.sources = front_end.HearPaths(paths, active, pose.orientation.inverse(), rng);
-    result->frames.push_back(std::move(frame));
+    result->observed.hops.push_back(std::move(frame));
     result->truth.push_back({t, position, active, false});
   }
 }
@@ -177,25 +177,18 @@ void SimulateFromAudio(const Scenario& scenario, const Mesh& true_mesh, const So
                        SimulationResult* result) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
-  ArrayRecording rec = Synthesize(scenario, true_mesh, source, finder);
-  result->path_computations = rec.path_computations;
-  result->paths_last = rec.paths_last;
-  result->sample_rate_hz = rec.sample_rate_hz;
-  result->snr_db = rec.snr_db;
-  result->room = rec.room;
-  result->audio = std::move(rec.audio);
+  result->recording = Synthesize(scenario, true_mesh, source, finder);
+  result->path_computations = result->recording.path_computations;
+  result->paths_last = result->recording.paths_last;
   const auto synthesized = Clock::now();
   result->synthesis_s = std::chrono::duration<double>(synthesized - start).count();
 
-  Observations observed = front_end.HearAudio(result->audio, HopCount(scenario));
-  result->frames = std::move(observed.hops);
-  result->onsets = std::move(observed.onsets);
-  result->onset_frames = std::move(observed.onset_frames);
+  result->observed = front_end.HearAudio(result->recording.audio, HopCount(scenario));
   for (long long h = 0; h < HopCount(scenario); ++h) {
     const double t = h * scenario.frontend_common.hop_s;
     result->truth.push_back({t, scenario.source.track.At(t), source.activity->Active(t), false});
   }
-  result->doa_s = std::chrono::duration<double>(Clock::now() - synthesized).count();
+  result->hearing_s = std::chrono::duration<double>(Clock::now() - synthesized).count();
 }
 
 }  // namespace
@@ -236,10 +229,6 @@ SimulationResult Simulate(const Scenario& scenario, const Mesh& true_mesh) {
   return result;
 }
 
-std::vector<OdasFrame> ObservationFrames(const SimulationResult& result) {
-  return InterleaveOnsetFrames(result.frames, result.onset_frames);
-}
-
 std::string TruthToCsv(const std::vector<TruthSample>& truth) {
   std::string csv = "t,x,y,z,active,los\n";
   std::string line;
@@ -276,7 +265,7 @@ void WriteSimulation(const SimulationResult& result, const Scenario& scenario,
   if (ec) throw InputError(dir.string() + ": cannot create folder: " + ec.message());
   WriteFileAtomically(
       dir / "observations.json",
-      WriteOdasSsl(ObservationFrames(result), scenario.frontend_common.max_directions));
+      WriteOdasSsl(result.observed.Frames(), scenario.frontend_common.max_directions));
   std::string poses =
       "# diffloc robot (array) poses, TUM RGB-D format: timestamp tx ty tz qx qy qz qw\n";
   std::string line;
@@ -290,9 +279,10 @@ void WriteSimulation(const SimulationResult& result, const Scenario& scenario,
   WriteFileAtomically(dir / "truth.csv", TruthToCsv(result.truth));
   ExportMesh(localizer_mesh, dir / "localizer_mesh.ply");
   WriteFileAtomically(dir / "scenario.yaml", ScenarioToYaml(scenario));
-  if (!result.audio.empty())
-    WriteMultichannelWav(dir / "audio.wav", result.audio,
-                         static_cast<int>(std::lround(result.sample_rate_hz)));
+  const ArrayRecording& rec = result.recording;
+  if (!rec.audio.empty())
+    WriteMultichannelWav(dir / "audio.wav", rec.audio,
+                         static_cast<int>(std::lround(rec.sample_rate_hz)));
 }
 
 }  // namespace diffloc

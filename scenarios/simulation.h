@@ -21,31 +21,7 @@ struct TruthSample {
   bool los = false;  // the direct path from source to array is unoccluded
 };
 
-struct SimulationResult {
-  std::vector<OdasFrame> frames;  // one per hop, directions in the array's frame
-  // Kind onset (DESIGN §6.5): every onset found and its arrivals, and one ODAS
-  // object per onset with arrivals (OdasFrame::onset), at the hop holding the onset.
-  std::vector<Onset> onsets;
-  std::vector<OdasFrame> onset_frames;
-  std::vector<TimedPose> poses;    // the array's, every 0.1 s
-  std::vector<TruthSample> truth;  // one per hop
-  std::size_t path_computations = 0;
-  std::size_t paths_last = 0;  // paths found at the last computation
-  // Front ends that hear audio only: the microphones' recording (Pa), its sample rate, the SNR
-  // over the active samples, the room's acoustics, and the time spent on synthesis (paths,
-  // impulse responses, convolution, noise) and on SRP-PHAT.
-  Channels audio;
-  double sample_rate_hz = 0;
-  double snr_db = 0;
-  RoomAcoustics room;
-  double synthesis_s = 0, doa_s = 0;
-};
-
-// What the localizer reads: the hops and the onsets' objects in time order (an onset's object
-// after its hop's).
-std::vector<OdasFrame> ObservationFrames(const SimulationResult& result);
-
-// What the array records in a scenario (the signal-level front end's first half).
+// What the array records in a scenario (the first half of a front end that hears audio).
 struct ArrayRecording {
   Channels audio;  // per microphone, pascals, the scenario's duration
   double sample_rate_hz = 0;
@@ -53,6 +29,20 @@ struct ArrayRecording {
   RoomAcoustics room;
   std::size_t path_computations = 0;
   std::size_t paths_last = 0;
+};
+
+struct SimulationResult {
+  // What the front end reported: its hops (directions in the array's frame) and, for kind
+  // onset, the onsets; observed.Frames() is what the localizer reads.
+  Observations observed;
+  std::vector<TimedPose> poses;    // the array's, every 0.1 s
+  std::vector<TruthSample> truth;  // one per hop
+  std::size_t path_computations = 0;
+  std::size_t paths_last = 0;  // paths found at the last computation
+  // A front end that hears audio: the recording it heard (audio empty otherwise), and the time
+  // spent on synthesis (paths, impulse responses, convolution, noise) and on hearing it.
+  ArrayRecording recording;
+  double synthesis_s = 0, hearing_s = 0;
 };
 
 // The robot's pose at t: position from its track, yaw along its direction of travel.

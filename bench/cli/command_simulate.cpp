@@ -30,25 +30,25 @@ int RunSimulate(const SimulateArgs& args, CommandIo io) {
     active += s.active;
     los += s.active && s.los;
   }
-  for (const OdasFrame& f : result.frames) directions += f.sources.size();
-  io.out << "scenario " << scenario.name << ": " << result.frames.size() << " hops (" << active
-         << " active, " << los << " of them in line of sight), " << directions << " directions, "
-         << result.path_computations << " path computations (" << result.paths_last
-         << " paths at the last), " << seconds << " s\n";
-  if (!result.audio.empty()) {
+  for (const OdasFrame& f : result.observed.hops) directions += f.sources.size();
+  io.out << "scenario " << scenario.name << ": " << result.observed.hops.size() << " hops ("
+         << active << " active, " << los << " of them in line of sight), " << directions
+         << " directions, " << result.path_computations << " path computations ("
+         << result.paths_last << " paths at the last), " << seconds << " s\n";
+  if (!result.recording.audio.empty()) {
     std::string line = StringPrintf(
         "%s front end on the audio: %zu microphones at %.0f Hz, SNR %.1f dB over the active "
         "samples, T60 (Eyring) %.2f s at 500 Hz / %.2f s at 2 kHz; synthesis %.2f s, "
         "%s %.2f s\n",
-        scenario.frontend.c_str(), result.audio.size(), result.sample_rate_hz, result.snr_db,
-        result.room.t60_s[3], result.room.t60_s[5], result.synthesis_s, scenario.frontend.c_str(),
-        result.doa_s);
+        scenario.frontend.c_str(), result.recording.audio.size(), result.recording.sample_rate_hz,
+        result.recording.snr_db, result.recording.room.t60_s[3], result.recording.room.t60_s[5],
+        result.synthesis_s, scenario.frontend.c_str(), result.hearing_s);
     io.out << line;
   }
   if ((scenario.frontend == "onset")) {
     std::size_t arrivals = 0;
-    for (const Onset& o : result.onsets) arrivals += o.arrivals.size();
-    io.out << "onset front end: " << result.onsets.size() << " onsets, " << arrivals
+    for (const Onset& o : result.observed.onsets) arrivals += o.arrivals.size();
+    io.out << "onset front end: " << result.observed.onsets.size() << " onsets, " << arrivals
            << " arrivals\n";
     if (scenario.source.track.IsStatic() && scenario.robot.track.IsStatic()) {
       const PathFinder finder(true_mesh, scenario.MakePathOptions());
@@ -64,7 +64,7 @@ int RunSimulate(const SimulateArgs& args, CommandIo io) {
     }
   }
   io.out << "wrote observations.json, poses.txt, truth.csv, localizer_mesh.ply, scenario.yaml"
-         << (result.audio.empty() ? "" : ", audio.wav") << " in " << args.out << "\n";
+         << (result.recording.audio.empty() ? "" : ", audio.wav") << " in " << args.out << "\n";
   return 0;
 }
 

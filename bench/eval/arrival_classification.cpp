@@ -43,10 +43,11 @@ OnsetClasses ClassifyOnsets(const SimulationResult& simulation,
                             const std::vector<PropagationPath>& paths, double tolerance_deg) {
   OnsetClasses out;
   const double cos_tolerance = std::cos(tolerance_deg * std::numbers::pi / 180.0);
-  const double fs = simulation.sample_rate_hz > 0 ? simulation.sample_rate_hz : 16000.0;
+  const double fs =
+      simulation.recording.sample_rate_hz > 0 ? simulation.recording.sample_rate_hz : 16000.0;
   std::vector<double> delay_errors;
   double distinct_sum = 0, arrivals_sum = 0;
-  for (const Onset& onset : simulation.onsets) {
+  for (const Onset& onset : simulation.observed.onsets) {
     ++out.onsets;
     if (onset.arrivals.empty()) continue;
     ++out.with_arrivals;
@@ -94,7 +95,7 @@ ArrivalClasses ClassifyArrivals(const SimulationResult& simulation,
                                 double tolerance_deg, double tail_s) {
   ArrivalClasses out;
   const double cos_tolerance = std::cos(tolerance_deg * std::numbers::pi / 180.0);
-  const std::size_t n = std::min(simulation.frames.size(), simulation.truth.size());
+  const std::size_t n = std::min(simulation.observed.hops.size(), simulation.truth.size());
   const double hop = n > 1 ? simulation.truth[1].t - simulation.truth[0].t : 0.008;
   const long long tail_hops = static_cast<long long>(std::ceil(tail_s / hop));
   // Bursts: [first active hop, last active hop + tail].
@@ -114,7 +115,8 @@ ArrivalClasses ClassifyArrivals(const SimulationResult& simulation,
     for (std::size_t h = first; h <= last; ++h) in_burst[h] = true;
   auto strongest_of = [&](std::size_t h) {
     double e = 0;
-    for (const ObservedDirection& d : simulation.frames[h].sources) e = std::max(e, d.energy);
+    for (const ObservedDirection& d : simulation.observed.hops[h].sources)
+      e = std::max(e, d.energy);
     return e;
   };
   std::vector<double> burst_energy, silent_energy;
@@ -139,7 +141,7 @@ ArrivalClasses ClassifyArrivals(const SimulationResult& simulation,
     for (std::size_t h = first; h <= last; ++h) {
       const Eigen::Quaterniond q = orientation(simulation.truth[h].t);
       const ObservedDirection* top = nullptr;
-      for (const ObservedDirection& d : simulation.frames[h].sources) {
+      for (const ObservedDirection& d : simulation.observed.hops[h].sources) {
         if (!top || d.energy > top->energy) top = &d;
         if (d.energy < energy_threshold || d.direction.norm() < 1e-9) continue;
         const Class c = Classify(q * d.direction.normalized(), paths, cos_tolerance);

@@ -78,10 +78,10 @@ ExperimentResult RunSeed(const PreparedScenario& prepared, std::uint64_t seed,
   result.simulation = Simulate(scenario, prepared.true_mesh);
   result.simulate_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (!keep_audio) Channels().swap(result.simulation.audio);
+  if (!keep_audio) Channels().swap(result.simulation.recording.audio);
   // The localizer reads the ODAS text, as it would a real robot's.
   const std::string text =
-      WriteOdasSsl(ObservationFrames(result.simulation), scenario.frontend_common.max_directions);
+      WriteOdasSsl(result.simulation.observed.Frames(), scenario.frontend_common.max_directions);
   std::map<double, std::vector<OdasHop>> hops_by_threshold;
   const Trajectory poses = TrajectoryOf(result.simulation);
   for (const Method& method : methods) {

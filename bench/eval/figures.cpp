@@ -62,7 +62,7 @@ Image SceneFigure(const FigureRequest& r, bool top) {
   OdasReadOptions odas;
   odas.hop_s = scenario.frontend_common.hop_s;
   std::vector<OdasHop> hops =
-      ParseOdasSsl(WriteOdasSsl(ObservationFrames(sim), scenario.frontend_common.max_directions),
+      ParseOdasSsl(WriteOdasSsl(sim.observed.Frames(), scenario.frontend_common.max_directions),
                    scenario.name, odas);
   const Trajectory poses = TrajectoryOf(sim);
   LocalizerOptions options = PresetOptions(Preset::kDiffloc);
@@ -288,8 +288,8 @@ Image OnsetFigure(const FigureRequest& r) {
   Series none{"no path within 10°", {}, {}, {}, {}, palette::kGrey, SeriesStyle::kMarkers};
   for (Series* s : {&edge, &surface, &none}) s->marker_px = 7;
   const double cos_tol = std::cos(10.0 * std::numbers::pi / 180.0);
-  const double fs = sim.sample_rate_hz;
-  for (const Onset& o : sim.onsets) {
+  const double fs = sim.recording.sample_rate_hz;
+  for (const Onset& o : sim.observed.onsets) {
     const double t = o.sample / fs;
     const Pose pose = RobotPoseAt(scenario, t).pose;
     const auto paths = finder.Find(scenario.source.track.At(t), pose.position);

@@ -29,7 +29,7 @@ const Windows& ClapWindows() {
     Windows out;
     const Scenario s = LoadScenario("static-clap-nlos");
     const SimulationResult sim = Simulate(s, TrueMesh(s));
-    const auto hops = ParseOdasSsl(WriteOdasSsl(sim.frames, 4), "bench", {});
+    const auto hops = ParseOdasSsl(WriteOdasSsl(sim.observed.hops, 4), "bench", {});
     out.mesh = LocalizerMesh(s);
     out.array = sim.poses.front().pose.position;
     std::vector<WorldDirection> current;

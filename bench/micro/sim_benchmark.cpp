@@ -3,12 +3,12 @@
 
 #include <chrono>
 
+#include "core/propagation_paths.h"
 #include "scenarios/room_builder.h"
 #include "scenarios/scenario.h"
 #include "scenarios/simulation.h"
 #include "sim/impulse_response.h"
 #include "sim/onset_front_end.h"
-#include "core/propagation_paths.h"
 #include "sim/room_acoustics.h"
 #include "sim/srp_phat.h"
 
@@ -30,7 +30,7 @@ BENCHMARK(BM_PathsPaperRoomOrder3)->Unit(benchmark::kMillisecond);
 void BM_SimulateMovingClap(benchmark::State& state) {
   const Scenario scenario = LoadScenario("moving-clap");
   const Mesh mesh = TrueMesh(scenario);
-  for (auto _ : state) benchmark::DoNotOptimize(Simulate(scenario, mesh).frames.size());
+  for (auto _ : state) benchmark::DoNotOptimize(Simulate(scenario, mesh).observed.hops.size());
 }
 BENCHMARK(BM_SimulateMovingClap)->Unit(benchmark::kSecond)->Iterations(1);
 

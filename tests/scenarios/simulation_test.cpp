@@ -20,10 +20,10 @@ TEST(Simulation, SameSeedSameBytesOtherSeedOtherBytes) {
   Scenario s = LoadScenario("static-clap-nlos");
   s.duration_s = 5;
   const Mesh mesh = TrueMesh(s);
-  const std::string a = WriteOdasSsl(Simulate(s, mesh).frames, 4);
-  const std::string b = WriteOdasSsl(Simulate(s, mesh).frames, 4);
+  const std::string a = WriteOdasSsl(Simulate(s, mesh).observed.hops, 4);
+  const std::string b = WriteOdasSsl(Simulate(s, mesh).observed.hops, 4);
   s.seed = 77;
-  const std::string c = WriteOdasSsl(Simulate(s, mesh).frames, 4);
+  const std::string c = WriteOdasSsl(Simulate(s, mesh).observed.hops, 4);
   EXPECT_EQ(a, b);
   EXPECT_NE(a, c);
 }
@@ -68,10 +68,10 @@ TEST(Simulation, SignalLevelWritesEightChannelAudioAndSrpFindsThePaths) {
   s.duration_s = 3;
   const Mesh mesh = TrueMesh(s);
   const SimulationResult r = Simulate(s, mesh);
-  ASSERT_EQ(r.audio.size(), 8u);
-  EXPECT_EQ(r.audio[0].size(), 48000u);
-  EXPECT_GT(r.snr_db, 30);
-  EXPECT_GT(r.room.t60_s[5], 1.0);  // concrete and plaster: a live room
+  ASSERT_EQ(r.recording.audio.size(), 8u);
+  EXPECT_EQ(r.recording.audio[0].size(), 48000u);
+  EXPECT_GT(r.recording.snr_db, 30);
+  EXPECT_GT(r.recording.room.t60_s[5], 1.0);  // concrete and plaster: a live room
   WriteSimulation(r, s, LocalizerMesh(s), dir.path());
   SF_INFO info{};
   SNDFILE* f = sf_open((dir / "audio.wav").string().c_str(), SFM_READ, &info);
@@ -83,17 +83,18 @@ TEST(Simulation, SignalLevelWritesEightChannelAudioAndSrpFindsThePaths) {
   EXPECT_EQ(sf_readf_float(f, first.data(), 48000), 48000);
   sf_close(f);
   const std::size_t i = 8500;  // during the first clap's reverberation
-  EXPECT_NEAR(first[i * 8 + 3], r.audio[3][i], 1e-6 * std::abs(r.audio[3][i]) + 1e-9);
+  EXPECT_NEAR(first[i * 8 + 3], r.recording.audio[3][i],
+              1e-6 * std::abs(r.recording.audio[3][i]) + 1e-9);
 
   // The observations read back; before the first clap only noise: nothing at E >= 0.3.
   OdasReadOptions read;
   const auto hops = ReadOdasSsl(dir / "observations.json", read);
-  EXPECT_EQ(hops.size(), r.frames.size());
+  EXPECT_EQ(hops.size(), r.observed.hops.size());
   const PathFinder finder(mesh, s.MakePathOptions());
   const auto paths = finder.Find(s.source.track.At(0), s.robot.track.At(0));
   int reported = 0, on_a_path = 0;
-  for (std::size_t h = 0; h < r.frames.size(); ++h) {
-    for (const ObservedDirection& d : r.frames[h].sources) {
+  for (std::size_t h = 0; h < r.observed.hops.size(); ++h) {
+    for (const ObservedDirection& d : r.observed.hops[h].sources) {
       if (d.energy < read.energy_threshold) continue;
       ASSERT_GE(r.truth[h].t, 0.4) << "a noise peak above the threshold";
       ++reported;
@@ -105,7 +106,7 @@ TEST(Simulation, SignalLevelWritesEightChannelAudioAndSrpFindsThePaths) {
   EXPECT_GE(reported, 6);  // several hops per clap
   EXPECT_GE(on_a_path, 0.9 * reported);
   // Deterministic for the seed.
-  EXPECT_EQ(SynthesizeRecording(s, mesh).audio, r.audio);
+  EXPECT_EQ(SynthesizeRecording(s, mesh).audio, r.recording.audio);
 }
 
 }  // namespace

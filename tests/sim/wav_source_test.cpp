@@ -111,11 +111,11 @@ TEST(WavSource, RecordingIsResampledAndPlayedThroughTheArray) {
   // In line of sight here: the strongest direction of a strong hop is the direct one.
   const Scenario s = LoadScenario((dir / "wav.yaml").string());
   const SimulationResult r = Simulate(s, TrueMesh(s));
-  ASSERT_EQ(r.audio.size(), 8u);
-  EXPECT_GT(r.snr_db, 20);
+  ASSERT_EQ(r.recording.audio.size(), 8u);
+  EXPECT_GT(r.recording.snr_db, 20);
   const Vec3 direct = (Vec3(3.5, 5.4, 1.2) - Vec3(3.5, 1.4, 0.6)).normalized();
   int strong = 0, towards = 0;
-  for (const OdasFrame& f : r.frames) {
+  for (const OdasFrame& f : r.observed.hops) {
     if (f.sources.front().energy < 0.3) continue;
     ++strong;
     towards += f.sources.front().direction.dot(direct) > std::cos(5 * std::numbers::pi / 180);

@@ -18,8 +18,8 @@ TEST(ArrivalClassification, CountsFirstAnyAndAllAgainstTheNearestPath) {
   SimulationResult sim;
   const Vec3 off = Vec3(1, 0, 0);  // 90° from both paths
   auto hop = [&](bool active, std::vector<ObservedDirection> d) {
-    const long long h = static_cast<long long>(sim.frames.size());
-    sim.frames.push_back({h, std::move(d)});
+    const long long h = static_cast<long long>(sim.observed.hops.size());
+    sim.observed.hops.push_back({h, std::move(d)});
     sim.truth.push_back({h * 0.008, Vec3::Zero(), active, false});
   };
   for (int i = 0; i < 20; ++i) hop(false, {{off, 0.05}});  // silence: noise peaks only
