@@ -230,15 +230,16 @@ std::vector<Vec3> BackwardTracer::ConeDirections(const Wedge& wedge, const Vec3&
   return out;
 }
 
-void BackwardTracer::TraceRay(const Vec3& origin, const Vec3& direction, double start_length,
-                              int order, int diffractions, RayKind kind, int parent, int wedge,
-                              int ray_limit, RayPathTree* tree, TraceCounts* counts) const {
+void BackwardTracer::TraceRay(const Ray& ray, const RaySink& sink) const {
+  const auto& [origin, direction, start_length, order, diffractions, kind, parent, wedge] = ray;
+  RayPathTree* tree = sink.tree;
+  TraceCounts* counts = sink.counts;
   DIFFLOC_ASSERT(std::abs(direction.squaredNorm() - 1.0) < kUnitTolerance,
                  "ray directions are unit");
   DIFFLOC_ASSERT(origin.allFinite() && std::isfinite(start_length), "rays start somewhere finite");
   const double remaining = options_.max_length_m - start_length;
   if (!(remaining > 0)) return;
-  if (counts->total() >= ray_limit) {
+  if (counts->total() >= sink.ray_limit) {
     ++counts->cut;
     return;
   }
@@ -261,14 +262,16 @@ void BackwardTracer::TraceRay(const Vec3& origin, const Vec3& direction, double 
       // Children start 1 mm off the edge, into the air, so they do not hit its own faces.
       const Vec3 start = dp.m_d + kDiffractionStart * w.Bisector();
       for (const Vec3& d_out : ConeDirections(w, origin, dp.m_d))
-        TraceRay(start, d_out, length, order + 1, diffractions + 1, RayKind::kDiffraction, index,
-                 dp.wedge, ray_limit, tree, counts);
+        TraceRay({start, d_out, length, order + 1, diffractions + 1, RayKind::kDiffraction, index,
+                  dp.wedge},
+                 sink);
     }
   }
   if (hit) {
     const Vec3 reflected = direction - 2.0 * direction.dot(hit->normal) * hit->normal;
-    TraceRay(hit->point + kSurfaceOffset * hit->normal, reflected, start_length + t, order + 1,
-             diffractions, RayKind::kReflection, index, -1, ray_limit, tree, counts);
+    TraceRay({hit->point + kSurfaceOffset * hit->normal, reflected, start_length + t, order + 1,
+              diffractions, RayKind::kReflection, index, -1},
+             sink);
   }
 }
 
@@ -290,8 +293,10 @@ std::vector<RayPathTree> BackwardTracer::Trace(const Vec3& array,
     // This tree's share of what the window has left (at least its primary ray).
     const int left = options_.max_rays - local.total();
     const int share = std::max(1, left / static_cast<int>(arrivals.size() - k));
-    TraceRay(array, arrival.direction, 0.0, 0, 0, RayKind::kPrimary, -1, -1,
-             std::min(options_.max_rays, local.total() + share), &tree, &local);
+    Ray primary;
+    primary.origin = array;
+    primary.direction = arrival.direction;
+    TraceRay(primary, {&tree, &local, std::min(options_.max_rays, local.total() + share)});
     if (!tree.segments.empty()) {
       tree_of_arrival[k] = static_cast<int>(trees.size());
       trees.push_back(std::move(tree));

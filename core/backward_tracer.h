@@ -142,9 +142,24 @@ class BackwardTracer {
   std::shared_ptr<const RayCaster> shared_caster() const { return caster_; }
 
  private:
-  void TraceRay(const Vec3& origin, const Vec3& direction, double start_length, int order,
-                int diffractions, RayKind kind, int parent, int wedge, int ray_limit,
-                RayPathTree* tree, TraceCounts* counts) const;  // counts: never null
+  // One ray to trace: where it starts, how long the path is there, and what it continues.
+  struct Ray {
+    Vec3 origin, direction;   // direction: unit
+    double start_length = 0;  // the path's length at origin, m
+    int order = 0;            // reflections and diffractions before it
+    int diffractions = 0;     // diffractions before it
+    RayKind kind = RayKind::kPrimary;
+    int parent = -1;  // the segment it continues, in the tree (−1 for a primary ray)
+    int wedge = -1;   // the wedge it leaves (diffraction rays), else −1
+  };
+  // Where a tree's rays go: its segments, the window's counts, and the count the tree stops at.
+  struct RaySink {
+    RayPathTree* tree;    // never null
+    TraceCounts* counts;  // never null
+    int ray_limit;
+  };
+  // Traces `ray` and, depth first, its reflections and diffractions (DESIGN §5.1).
+  void TraceRay(const Ray& ray, const RaySink& sink) const;
 
   TracerOptions options_;
   std::vector<Wedge> wedges_;
