@@ -15,6 +15,7 @@ add_library(diffloc_bench STATIC
   cli/command_doa.cpp
   cli/command_odas_config.cpp
   cli/command_render.cpp
+  cli/command_keys.cpp
   cli/array_spec.cpp
   cli/localize_answer.cpp
   cli/mesh_source.cpp

@@ -1,6 +1,7 @@
 #include "scenarios/localizer_params.h"
 #include "core/text_file.h"
 
+#include <charconv>
 #include <fstream>
 #include <functional>
 #include <sstream>
@@ -12,27 +13,59 @@ namespace {
 
 using Reader =
     std::function<void(YamlMap&, const std::string&, LocalizerOptions*, OdasReadOptions*)>;
+// The key's value as the YAML scalar a parameter file holds.
+using Writer = std::function<std::string(const LocalizerOptions&, const OdasReadOptions&)>;
 
-// Member readers for the table below.
+// How one key is read and written.
+struct Access {
+  Reader read;
+  Writer write;
+};
+
+// The shortest text that reads back as the same double.
+std::string Shortest(double v) {
+  char text[32];
+  const auto end = std::to_chars(text, text + sizeof text, v).ptr;
+  return std::string(text, end);
+}
+
+// A number or a flag, through `field`, which points into the options.
 template <typename T>
-Reader Num(T* (*field)(LocalizerOptions*, OdasReadOptions*)) {
-  return [field](YamlMap& m, const std::string& key, LocalizerOptions* o, OdasReadOptions* d) {
+Access Num(T* (*field)(LocalizerOptions*, OdasReadOptions*)) {
+  Access a;
+  a.read = [field](YamlMap& m, const std::string& key, LocalizerOptions* o, OdasReadOptions* d) {
     T* v = field(o, d);
     if constexpr (std::is_same_v<T, int>) {
       *v = m.Integer(key, *v);
     } else if constexpr (std::is_same_v<T, std::uint64_t>) {
       *v = m.Unsigned(key, *v);
+    } else if constexpr (std::is_same_v<T, bool>) {
+      *v = m.Boolean(key, *v);
     } else {
       *v = m.Number(key, *v);
     }
   };
+  a.write = [field](const LocalizerOptions& o, const OdasReadOptions& d) {
+    LocalizerOptions oc = o;
+    OdasReadOptions dc = d;
+    const T v = *field(&oc, &dc);
+    if constexpr (std::is_same_v<T, bool>) {
+      return std::string(v ? "true" : "false");
+    } else if constexpr (std::is_same_v<T, double>) {
+      return Shortest(v);
+    } else {
+      return std::to_string(v);
+    }
+  };
+  return a;
 }
 
 // A key whose value is one of a few names, each naming a value of the enum `field` of `group`.
 template <typename Group, typename Enum>
-Reader Choice(Group LocalizerOptions::*group, Enum Group::*field,
+Access Choice(Group LocalizerOptions::*group, Enum Group::*field,
               std::vector<std::pair<std::string, Enum>> names) {
-  return [=](YamlMap& m, const std::string& key, LocalizerOptions* o, OdasReadOptions*) {
+  Access a;
+  a.read = [=](YamlMap& m, const std::string& key, LocalizerOptions* o, OdasReadOptions*) {
     Enum& value = (o->*group).*field;
     std::vector<std::string> allowed;
     std::string current;
@@ -44,6 +77,12 @@ Reader Choice(Group LocalizerOptions::*group, Enum Group::*field,
     for (const auto& [name, v] : names)
       if (name == chosen) value = v;
   };
+  a.write = [=](const LocalizerOptions& o, const OdasReadOptions&) {
+    for (const auto& [name, v] : names)
+      if (v == (o.*group).*field) return name;
+    return std::string("?");
+  };
+  return a;
 }
 
 #define DIFFLOC_FIELD(T, expr)                               \
@@ -53,79 +92,134 @@ Reader Choice(Group LocalizerOptions::*group, Enum Group::*field,
     return &(expr);                                          \
   })
 
-// Every key of a parameter file, once: its name and how it is read.
-const std::vector<std::pair<std::string, Reader>>& KeyTable() {
-  static const std::vector<std::pair<std::string, Reader>> kKeys = {
-      {"window_s", DIFFLOC_FIELD(double, o->window_s)},
-      {"seed", DIFFLOC_FIELD(std::uint64_t, o->seed)},
-      {"hop_s", DIFFLOC_FIELD(double, d->hop_s)},
-      {"energy_threshold", DIFFLOC_FIELD(double, d->energy_threshold)},
-      {"onset_energy_threshold", DIFFLOC_FIELD(double, d->onset_energy_threshold)},
-      {"theta_merge_deg", DIFFLOC_FIELD(double, o->tracer.theta_merge_deg)},
-      {"delay_merge_ms", DIFFLOC_FIELD(double, o->tracer.delay_merge_ms)},
-      {"max_arrivals", DIFFLOC_FIELD(int, o->tracer.max_arrivals)},
-      {"N_d", DIFFLOC_FIELD(int, o->tracer.N_d)},
-      {"v_th", DIFFLOC_FIELD(double, o->tracer.v_th)},
-      {"edge_reach_m", DIFFLOC_FIELD(double, o->tracer.edge_reach_m)},
-      {"max_order", DIFFLOC_FIELD(int, o->tracer.max_order)},
-      {"max_diffractions", DIFFLOC_FIELD(int, o->tracer.max_diffractions)},
-      {"max_length_m", DIFFLOC_FIELD(double, o->tracer.max_length_m)},
-      {"max_rays", DIFFLOC_FIELD(int, o->tracer.max_rays)},
-      {"theta_W_deg", DIFFLOC_FIELD(double, o->tracer.wedges.theta_W_deg)},
-      {"min_wedge_length_m", DIFFLOC_FIELD(double, o->tracer.wedges.min_length_m)},
-      {"wedge_merge_gap_m", DIFFLOC_FIELD(double, o->tracer.wedges.merge_gap_m)},
-      {"wedge_merge_collinear_deg", DIFFLOC_FIELD(double, o->tracer.wedges.merge_collinear_deg)},
-      {"wedge_bevel_max_m", DIFFLOC_FIELD(double, o->tracer.wedges.bevel_max_m)},
-      {"wedge_min_face_depth_m", DIFFLOC_FIELD(double, o->tracer.wedges.min_face_depth_m)},
-      {"wedge_face_normal_deg", DIFFLOC_FIELD(double, o->tracer.wedges.face_normal_deg)},
-      {"keller_cone",
-       [](YamlMap& m, const std::string& key, LocalizerOptions* o, OdasReadOptions*) {
-         o->tracer.keller_cone = m.Boolean(key, o->tracer.keller_cone);
-       }},
-      {"N_p", DIFFLOC_FIELD(int, o->filter.N_p)},
-      {"sigma_m", DIFFLOC_FIELD(double, o->filter.sigma_m)},
-      {"sigma_w", DIFFLOC_FIELD(double, o->filter.sigma_w)},
-      {"sigma_theta_deg", DIFFLOC_FIELD(double, o->filter.sigma_theta_deg)},
+struct LocalizerKey {
+  std::string name;
+  Access access;
+  const char* meaning;  // one line, with its unit
+};
+
+// Every key of a parameter file, once: its name, how it is read and written, what it means.
+const std::vector<LocalizerKey>& KeyTable() {
+  static const std::vector<LocalizerKey> kKeys = {
+      {"window_s", DIFFLOC_FIELD(double, o->window_s), "observations integrated per estimate, s"},
+      {"seed", DIFFLOC_FIELD(std::uint64_t, o->seed), "the particle filter's seed"},
+      {"hop_s", DIFFLOC_FIELD(double, d->hop_s),
+       "the ODAS hop the observations' timeStamp counts, s"},
+      {"energy_threshold", DIFFLOC_FIELD(double, d->energy_threshold),
+       "directions with a lower E are dropped"},
+      {"onset_energy_threshold", DIFFLOC_FIELD(double, d->onset_energy_threshold),
+       "onset arrivals (with delay_ms) with a lower E are dropped"},
+      {"theta_merge_deg", DIFFLOC_FIELD(double, o->tracer.theta_merge_deg),
+       "θ_merge: directions of a window closer than this form one arrival, degrees"},
+      {"delay_merge_ms", DIFFLOC_FIELD(double, o->tracer.delay_merge_ms),
+       "... unless both carry delays further apart than this, ms"},
+      {"max_arrivals", DIFFLOC_FIELD(int, o->tracer.max_arrivals),
+       "the strongest arrivals kept per window"},
+      {"N_d", DIFFLOC_FIELD(int, o->tracer.N_d),
+       "N_d: diffraction rays per diffraction (0: RA-SSL)"},
+      {"v_th", DIFFLOC_FIELD(double, o->tracer.v_th),
+       "v_th: a ray diffracts at an edge when v_d = cos θ_D reaches this"},
+      {"edge_reach_m", DIFFLOC_FIELD(double, o->tracer.edge_reach_m),
+       "an edge this far past the ray's hit point still diffracts it, m"},
+      {"max_order", DIFFLOC_FIELD(int, o->tracer.max_order),
+       "reflections + diffractions per traced path, at most"},
+      {"max_diffractions", DIFFLOC_FIELD(int, o->tracer.max_diffractions),
+       "diffractions per traced path, at most"},
+      {"max_length_m", DIFFLOC_FIELD(double, o->tracer.max_length_m),
+       "traced path length budget, m"},
+      {"max_rays", DIFFLOC_FIELD(int, o->tracer.max_rays), "rays traced per window, at most"},
+      {"theta_W_deg", DIFFLOC_FIELD(double, o->tracer.wedges.theta_W_deg),
+       "θ_W: an edge is a wedge when its face normals differ by more, degrees"},
+      {"min_wedge_length_m", DIFFLOC_FIELD(double, o->tracer.wedges.min_length_m),
+       "merged wedges shorter than this are dropped, m"},
+      {"wedge_merge_gap_m", DIFFLOC_FIELD(double, o->tracer.wedges.merge_gap_m),
+       "collinear wedge pieces across a gap up to this join, m (0: off)"},
+      {"wedge_merge_collinear_deg", DIFFLOC_FIELD(double, o->tracer.wedges.merge_collinear_deg),
+       "... when their lines agree within this, degrees"},
+      {"wedge_bevel_max_m", DIFFLOC_FIELD(double, o->tracer.wedges.bevel_max_m),
+       "two parallel convex edges at most this apart are one bevelled edge, m"},
+      {"wedge_min_face_depth_m", DIFFLOC_FIELD(double, o->tracer.wedges.min_face_depth_m),
+       "a wedge whose shallower face is narrower than this is dropped, m"},
+      {"wedge_face_normal_deg", DIFFLOC_FIELD(double, o->tracer.wedges.face_normal_deg),
+       "a face's extent follows neighbours within this of its normal, degrees"},
+      {"keller_cone", DIFFLOC_FIELD(bool, o->tracer.keller_cone),
+       "diffraction rays on Keller's cone (false: the perpendicular-plane ablation)"},
+      {"N_p", DIFFLOC_FIELD(int, o->filter.N_p), "N_p: particles"},
+      {"sigma_m", DIFFLOC_FIELD(double, o->filter.sigma_m), "σ_m: motion noise per window, m"},
+      {"sigma_w", DIFFLOC_FIELD(double, o->filter.sigma_w), "σ_w: a ray's width at the array, m"},
+      {"sigma_theta_deg", DIFFLOC_FIELD(double, o->filter.sigma_theta_deg),
+       "σ_θ: a direction's angular spread, degrees"},
       {"direction_spread",
        Choice(&LocalizerOptions::filter, &ParticleFilterOptions::direction_spread,
               {{"sigma_theta", DirectionSpread::kSigmaTheta},
                {"observed", DirectionSpread::kObserved},
-               {"widened", DirectionSpread::kWidened}})},
-      {"likelihood", Choice(&LocalizerOptions::filter, &ParticleFilterOptions::likelihood,
-                            {{"product", Likelihood::kProduct},
-                             {"sum", Likelihood::kSum},
-                             {"forward", Likelihood::kForward},
-                             {"hybrid", Likelihood::kHybrid}})},
-      {"epsilon", DIFFLOC_FIELD(double, o->filter.epsilon)},
-      {"convergence", Choice(&LocalizerOptions::filter, &ParticleFilterOptions::convergence,
-                             {{"axis", Convergence::kAxis}, {"det", Convergence::kDet}})},
-      {"draw", Choice(&LocalizerOptions::filter, &ParticleFilterOptions::draw,
-                      {{"rays", ParticleDraw::kRays}, {"uniform", ParticleDraw::kUniform}})},
-      {"sigma_axis", DIFFLOC_FIELD(double, o->filter.sigma_axis)},
-      {"sigma_c", DIFFLOC_FIELD(double, o->filter.sigma_c)},
-      {"r_0", DIFFLOC_FIELD(double, o->filter.r_0)},
-      {"recovery_fraction", DIFFLOC_FIELD(double, o->filter.recovery_fraction)},
-      {"box_margin", DIFFLOC_FIELD(double, o->filter.box_margin)},
-      {"motion_tries", DIFFLOC_FIELD(int, o->filter.motion_tries)},
-      {"delays", Choice(&LocalizerOptions::filter, &ParticleFilterOptions::delays,
-                        {{"auto", DelayUse::kAuto}, {"off", DelayUse::kOff}})},
-      {"sigma_tau_ms", DIFFLOC_FIELD(double, o->filter.sigma_tau_ms)},
-      {"epsilon_tau", DIFFLOC_FIELD(double, o->filter.epsilon_tau)},
-      {"speed_of_sound", DIFFLOC_FIELD(double, o->filter.speed_of_sound)},
-      {"forward_max_order", DIFFLOC_FIELD(int, o->forward.max_order)},
-      {"forward_max_reflections", DIFFLOC_FIELD(int, o->forward.max_reflections)},
-      {"forward_max_diffractions", DIFFLOC_FIELD(int, o->forward.max_diffractions)},
-      {"forward_surface_tolerance_m", DIFFLOC_FIELD(double, o->forward.surface_tolerance_m)},
-      {"forward_dynamic_range_db", DIFFLOC_FIELD(double, o->forward.dynamic_range_db)},
-      {"forward_hop_frame_ms", DIFFLOC_FIELD(double, o->forward.hop_frame_ms)},
-      {"forward_onset_frame_ms", DIFFLOC_FIELD(double, o->forward.onset_frame_ms)},
-      {"forward_merge_db", DIFFLOC_FIELD(double, o->forward.merge_db)},
-      {"forward_strong_db", DIFFLOC_FIELD(double, o->forward.strong_db)},
-      {"forward_heard_count", DIFFLOC_FIELD(int, o->forward.heard_count)},
-      {"forward_epsilon_miss", DIFFLOC_FIELD(double, o->forward.epsilon_miss)},
+               {"widened", DirectionSpread::kWidened}}),
+       "each ray's spread: σ_θ, the front end's spread_deg, or the wider of both"},
+      {"likelihood",
+       Choice(&LocalizerOptions::filter, &ParticleFilterOptions::likelihood,
+              {{"product", Likelihood::kProduct},
+               {"sum", Likelihood::kSum},
+               {"forward", Likelihood::kForward},
+               {"hybrid", Likelihood::kHybrid}}),
+       "the weight: product or sum of the trees' factors, forward scoring, or both"},
+      {"epsilon", DIFFLOC_FIELD(double, o->filter.epsilon),
+       "ε: the floor of each tree's factor under product"},
+      {"convergence",
+       Choice(&LocalizerOptions::filter, &ParticleFilterOptions::convergence,
+              {{"axis", Convergence::kAxis}, {"det", Convergence::kDet}}),
+       "when an estimate is reported: the cloud's largest axis, or det Σ"},
+      {"draw",
+       Choice(&LocalizerOptions::filter, &ParticleFilterOptions::draw,
+              {{"rays", ParticleDraw::kRays}, {"uniform", ParticleDraw::kUniform}}),
+       "new particles near the rays, or uniform in the room"},
+      {"sigma_axis", DIFFLOC_FIELD(double, o->filter.sigma_axis),
+       "axis: report when the cloud's largest standard deviation is below this, m"},
+      {"sigma_c", DIFFLOC_FIELD(double, o->filter.sigma_c),
+       "σ_c: det: report when det Σ is below this"},
+      {"r_0", DIFFLOC_FIELD(double, o->filter.r_0), "no particle within this of the array, m"},
+      {"recovery_fraction", DIFFLOC_FIELD(double, o->filter.recovery_fraction),
+       "share of particles redrawn after each resampling"},
+      {"box_margin", DIFFLOC_FIELD(double, o->filter.box_margin),
+       "particles stay this far inside the mesh's bounds, m"},
+      {"motion_tries", DIFFLOC_FIELD(int, o->filter.motion_tries),
+       "a move into a solid or out of bounds is redrawn up to this often"},
+      {"delays",
+       Choice(&LocalizerOptions::filter, &ParticleFilterOptions::delays,
+              {{"auto", DelayUse::kAuto}, {"off", DelayUse::kOff}}),
+       "use the arrivals' delay_ms when they carry one (auto) or never (off)"},
+      {"sigma_tau_ms", DIFFLOC_FIELD(double, o->filter.sigma_tau_ms),
+       "σ_τ: the delay term's spread, ms"},
+      {"epsilon_tau", DIFFLOC_FIELD(double, o->filter.epsilon_tau),
+       "ε_τ: the floor of each arrival's delay factor"},
+      {"speed_of_sound", DIFFLOC_FIELD(double, o->filter.speed_of_sound),
+       "speed of sound for delays and forward scoring, m/s"},
+      {"forward_max_order", DIFFLOC_FIELD(int, o->forward.max_order),
+       "forward scoring: reflections + diffractions per predicted path"},
+      {"forward_max_reflections", DIFFLOC_FIELD(int, o->forward.max_reflections),
+       "forward scoring: reflections per predicted path"},
+      {"forward_max_diffractions", DIFFLOC_FIELD(int, o->forward.max_diffractions),
+       "forward scoring: diffractions per predicted path"},
+      {"forward_surface_tolerance_m", DIFFLOC_FIELD(double, o->forward.surface_tolerance_m),
+       "forward scoring: reflectors fitted to the mesh within this, m"},
+      {"forward_dynamic_range_db", DIFFLOC_FIELD(double, o->forward.dynamic_range_db),
+       "forward scoring: arrivals this far below the strongest are not predicted, dB"},
+      {"forward_hop_frame_ms", DIFFLOC_FIELD(double, o->forward.hop_frame_ms),
+       "forward scoring: an ordinary hop's frame, ms"},
+      {"forward_onset_frame_ms", DIFFLOC_FIELD(double, o->forward.onset_frame_ms),
+       "forward scoring: an onset's short frame, ms"},
+      {"forward_merge_db", DIFFLOC_FIELD(double, o->forward.merge_db),
+       "forward scoring: arrivals within one frame and this level merge, dB"},
+      {"forward_strong_db", DIFFLOC_FIELD(double, o->forward.strong_db),
+       "forward scoring: predicted arrivals within this of the strongest must be heard, dB"},
+      {"forward_heard_count", DIFFLOC_FIELD(int, o->forward.heard_count),
+       "forward scoring: ... and among this many strongest"},
+      {"forward_epsilon_miss", DIFFLOC_FIELD(double, o->forward.epsilon_miss),
+       "forward scoring: ε_miss, the cost of a strong arrival not heard"},
       {"forward_delay_reference",
        Choice(&LocalizerOptions::forward, &ForwardOptions::reference_heard_first,
-              std::vector<std::pair<std::string, bool>>{{"heard", true}, {"first", false}})},
+              std::vector<std::pair<std::string, bool>>{{"heard", true}, {"first", false}}),
+       "forward scoring: delays count from the heard-first match or the first predicted"},
+
   };
   return kKeys;
 }
@@ -137,10 +231,27 @@ const std::vector<std::pair<std::string, Reader>>& KeyTable() {
 const std::vector<std::string>& LocalizerParamNames() {
   static const std::vector<std::string> kNames = [] {
     std::vector<std::string> names{"preset"};
-    for (const auto& [name, reader] : KeyTable()) names.push_back(name);
+    for (const LocalizerKey& k : KeyTable()) names.push_back(k.name);
     return names;
   }();
   return kNames;
+}
+
+std::vector<LocalizerParamDoc> LocalizerParamDocs(const LocalizerOptions& options,
+                                                  const OdasReadOptions& odas) {
+  std::vector<LocalizerParamDoc> docs;
+  for (const LocalizerKey& k : KeyTable())
+    docs.push_back({k.name, k.access.write(options, odas), k.meaning});
+  return docs;
+}
+
+std::string LocalizerParamsToYaml(const LocalizerOptions& options, const OdasReadOptions& odas) {
+  std::string yaml =
+      "# diffloc localizer parameters, resolved: every key with the value that ran (diffloc "
+      "keys explains them)\n";
+  for (const LocalizerParamDoc& d : LocalizerParamDocs(options, odas))
+    yaml += d.name + ": " + d.value + "\n";
+  return yaml;
 }
 
 Preset PresetFromName(const std::string& name, const std::string& what) {
@@ -167,7 +278,7 @@ void ParseLocalizerParams(const std::string& text, const std::string& origin, Lo
   } else if (!file_preset.empty()) {
     ApplyPreset(*ParsePreset(file_preset), o);
   }
-  for (const auto& [name, read] : KeyTable()) read(m, name, o, odas);
+  for (const LocalizerKey& k : KeyTable()) k.access.read(m, k.name, o, odas);
   m.Finish();
   std::string why;
   if (!o->IsValid(&why)) throw InputError(origin + ": " + why);

@@ -12,15 +12,22 @@
 
 namespace diffloc {
 
-// The keys a parameter file may hold, besides `preset` (paper | diffloc): window_s, seed, hop_s,
-// energy_threshold, theta_merge_deg, max_arrivals, N_d, v_th, max_order, max_diffractions,
-// max_length_m, max_rays, theta_W_deg, min_wedge_length_m, wedge_merge_gap_m,
-// wedge_merge_collinear_deg, wedge_bevel_max_m, wedge_min_face_depth_m, wedge_face_normal_deg,
-// keller_cone (true; false is the ablation), N_p, sigma_m, sigma_w, sigma_theta_deg,
-// direction_spread (sigma_theta | observed | widened), likelihood
-// (product | sum), epsilon, convergence (axis | det), draw (rays | uniform), sigma_axis, sigma_c,
-// r_0, recovery_fraction, box_margin, motion_tries.
+// The keys a parameter file may hold: `preset` (paper | diffloc), then every key of the table in
+// localizer_params.cpp, the one place they are named (`diffloc keys` lists them with their
+// meanings and the presets' values).
 const std::vector<std::string>& LocalizerParamNames();
+
+// One key: its name, its value in the given options (as the YAML scalar a file holds), and one
+// line of what it means, with its unit.
+struct LocalizerParamDoc {
+  std::string name, value, meaning;
+};
+std::vector<LocalizerParamDoc> LocalizerParamDocs(const LocalizerOptions& options,
+                                                  const OdasReadOptions& odas);
+
+// A parameter file with every key at its value in the options (no preset: it stands alone);
+// ParseLocalizerParams reads it back to the same options.
+std::string LocalizerParamsToYaml(const LocalizerOptions& options, const OdasReadOptions& odas);
 
 // Reads a parameter file's YAML text into *options and *odas: first the preset (`preset_override`
 // when given, else the file's `preset:` key, else the options are left as they are), then every

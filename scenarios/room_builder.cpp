@@ -115,9 +115,9 @@ std::vector<std::string> BuiltinRoomNames() {
 }
 
 bool ReconstructionOptions::IsValid(std::string* error) const {
-  // Named as in a scenario's localizer_mesh (jitter_sigma_m is jitter_m there).
+  // Named as in a scenario's localizer_mesh.
   const OptionCheck c(error);
-  return c.Positive("grid_m", grid_m) && c.NonNegative("jitter_m", jitter_sigma_m) &&
+  return c.Positive("grid_m", grid_m) && c.NonNegative("jitter_m", jitter_m) &&
          c.NonNegative("holes", holes) && c.NonNegative("hole_radius_m", hole_radius_m);
 }
 
@@ -282,8 +282,8 @@ Mesh BuildReconstructedRoomMesh(const BoxRoom& room, const ReconstructionOptions
   if (!options.IsValid(&why)) throw InputError("reconstruction: " + why);
   Mesh mesh = BuildTessellated(room, options.grid_m);
   std::mt19937_64 rng(options.seed);
-  std::normal_distribution<double> jitter(0.0, options.jitter_sigma_m);
-  if (options.jitter_sigma_m > 0)
+  std::normal_distribution<double> jitter(0.0, options.jitter_m);
+  if (options.jitter_m > 0)
     for (Vec3& v : mesh.vertices) v += Vec3(jitter(rng), jitter(rng), jitter(rng));
   if (options.holes > 0) {
     std::uniform_int_distribution<std::size_t> pick(0, mesh.NumTriangles() - 1);

@@ -67,10 +67,10 @@ Mesh BuildRoomMesh(const BoxRoom& room);
 
 // What a SLAM reconstruction gives instead (DESIGN §5.4).
 struct ReconstructionOptions {
-  double grid_m = 0.25;          // every face re-tessellated to cells no larger than this
-  double jitter_sigma_m = 0.01;  // isotropic Gaussian vertex noise
-  int holes = 0;                 // small holes punched into the surfaces
-  double hole_radius_m = 0.15;   // triangles with a centroid this close to a hole centre go
+  double grid_m = 0.25;         // every face re-tessellated to cells no larger than this
+  double jitter_m = 0.01;       // isotropic Gaussian vertex noise
+  int holes = 0;                // small holes punched into the surfaces
+  double hole_radius_m = 0.15;  // triangles with a centroid this close to a hole centre go
   std::uint64_t seed = 1;
 
   bool IsValid(std::string* error) const;

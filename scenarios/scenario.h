@@ -11,6 +11,7 @@
 
 #include "core/mesh.h"
 #include "core/mesh_loader.h"
+#include "core/propagation_paths.h"
 #include "scenarios/room_builder.h"
 #include "sim/front_end.h"
 #include "sim/front_end_common.h"
@@ -18,7 +19,6 @@
 #include "sim/impulse_response.h"
 #include "sim/mic_array.h"
 #include "sim/onset_front_end.h"
-#include "core/propagation_paths.h"
 #include "sim/source_signal.h"
 #include "sim/srp_phat.h"
 #include "sim/track.h"
@@ -120,5 +120,13 @@ void ValidateScenarioGeometry(const Scenario& scenario, const Mesh& true_mesh);
 
 // The scenario written back as YAML with every default filled in (the "resolved" copy).
 std::string ScenarioToYaml(const Scenario& scenario);
+
+// Every plain key of the scenario YAML (numbers and flags, from the tables that read and write
+// them) as "section.key", with its default as YAML writes it and one line of what it means.
+// Tracks, rooms, files and choices are not in it (a resolved scenario.yaml shows them).
+struct ScenarioKeyDoc {
+  std::string key, value, meaning;
+};
+std::vector<ScenarioKeyDoc> ScenarioKeyDocs();
 
 }  // namespace diffloc

@@ -21,6 +21,7 @@ template <class T>
 struct KeyField {
   const char* key;
   std::variant<double T::*, int T::*, bool T::*> member;
+  const char* meaning;  // one line, with its unit, for `diffloc keys`
 };
 
 template <class T>

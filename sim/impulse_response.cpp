@@ -32,12 +32,12 @@ void BandResponse(const PropagationPath& path, double speed_of_sound, BandArray*
 }  // namespace
 
 bool ImpulseResponseOptions::IsValid(std::string* error) const {
-  // Named as in a scenario's frontend.audio (max_length_s is max_ir_length_s there).
+  // Named as in a scenario's frontend.audio.
   const OptionCheck c(error);
   return c.InRange("sample_rate_hz", sample_rate_hz, 8000, 192000) &&
          c.That(filter_taps >= 16 && filter_taps <= 8192 && filter_taps % 2 == 0, "filter_taps",
                 filter_taps, "must be even and in [16, 8192]") &&
-         c.InRange("max_ir_length_s", max_length_s, 0, 20, true) &&
+         c.InRange("max_ir_length_s", max_ir_length_s, 0, 20, true) &&
          c.Positive("speed_of_sound", speed_of_sound);
 }
 
@@ -138,7 +138,7 @@ RoomImpulseResponder::RoomImpulseResponder(const MicArray& array, const RoomAcou
   if (!options.diffuse_tail) return;
   double t60 = 0;
   for (double t : room.t60_s) t60 = std::max(t60, t);
-  const double seconds = std::min(t60, options.max_length_s);
+  const double seconds = std::min(t60, options.max_ir_length_s);
   const std::size_t length = static_cast<std::size_t>(std::ceil(seconds * options.sample_rate_hz));
   // One independent stream per microphone (all 64 bits of `seed` count).
   for (int m = 0; m < array.size(); ++m)

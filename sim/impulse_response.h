@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/mic_array.h"
 #include "core/propagation_paths.h"
+#include "sim/mic_array.h"
 #include "sim/room_acoustics.h"
 
 namespace diffloc {
@@ -21,7 +21,7 @@ struct ImpulseResponseOptions {
   int filter_taps = 1024;
   bool diffuse_tail = true;
   // The response stops here (the tail of a very live room would otherwise run on).
-  double max_length_s = 2.0;
+  double max_ir_length_s = 2.0;
   double speed_of_sound = kDefaultSpeedOfSound;
 
   bool IsValid(std::string* error) const;
@@ -71,7 +71,7 @@ class RoomImpulseResponder {
                        const ImpulseResponseOptions& options, std::uint64_t seed);
 
   // Length: up to the last path, and with the tail until every band has decayed by 60 dB (at
-  // most max_length_s).
+  // most max_ir_length_s).
   ArrayImpulseResponse operator()(const std::vector<PropagationPath>& paths,
                                   const Eigen::Quaterniond& array_to_world) const;
 

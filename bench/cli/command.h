@@ -44,5 +44,6 @@ void RegisterSweepCommand(CLI::App& app, CommandIo io, CommandAction* action);
 void RegisterDoaCommand(CLI::App& app, CommandIo io, CommandAction* action);
 void RegisterOdasConfigCommand(CLI::App& app, CommandIo io, CommandAction* action);
 void RegisterRenderCommand(CLI::App& app, CommandIo io, CommandAction* action);
+void RegisterKeysCommand(CLI::App& app, CommandIo io, CommandAction* action);
 
 }  // namespace diffloc

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/localizer_preset.h"
 
 namespace diffloc {
 namespace {
@@ -73,6 +74,33 @@ TEST(LocalizerParams, KeysOverrideThePresetAndUnknownKeysNameTheirLine) {
     FAIL() << "accepted an unknown key";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("p.yaml:2: frobnicate"), std::string::npos) << e.what();
+  }
+}
+
+// The resolved parameter file stands alone: read over the other preset, it gives the same options
+// back (every key written, each in a form that reads back exactly), with non-default values too.
+TEST(LocalizerParams, TheResolvedFileReadsBackToTheSameOptionsOverEitherPreset) {
+  for (const Preset preset : {Preset::kDiffloc, Preset::kPaper}) {
+    LocalizerOptions o;
+    OdasReadOptions odas;
+    ApplyPreset(preset, &o);
+    ParseLocalizerParams(
+        "sigma_axis: 0.7\ndirection_spread: widened\nkeller_cone: false\n"
+        "speed_of_sound: 343.7\nforward_delay_reference: heard\n",
+        "p.yaml", &o, &odas);
+    const std::string yaml = LocalizerParamsToYaml(o, odas);
+    for (const std::string& name : LocalizerParamNames())
+      if (name != "preset") EXPECT_NE(yaml.find("\n" + name + ": "), std::string::npos) << name;
+    LocalizerOptions back;
+    OdasReadOptions odas_back;
+    ApplyPreset(preset == Preset::kPaper ? Preset::kDiffloc : Preset::kPaper, &back);
+    ParseLocalizerParams(yaml, "resolved.yaml", &back, &odas_back);
+    EXPECT_EQ(LocalizerParamsToYaml(back, odas_back), yaml);
+    EXPECT_EQ(back.filter.sigma_axis, 0.7);
+    EXPECT_EQ(back.filter.speed_of_sound, 343.7);
+    EXPECT_FALSE(back.tracer.keller_cone);
+    EXPECT_EQ(back.filter.likelihood, o.filter.likelihood);
+    EXPECT_EQ(back.tracer.edge_reach_m, o.tracer.edge_reach_m);
   }
 }
 

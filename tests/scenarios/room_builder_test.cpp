@@ -55,8 +55,8 @@ TEST(RoomBuilder, ReconstructionIsFineJitteredAndStillClosed) {
     max_off = std::max(max_off, off);
     mean_sq += off * off;
   }
-  EXPECT_LT(max_off, 6 * options.jitter_sigma_m);
-  EXPECT_GT(std::sqrt(mean_sq / mesh.vertices.size()), 0.3 * options.jitter_sigma_m);
+  EXPECT_LT(max_off, 6 * options.jitter_m);
+  EXPECT_GT(std::sqrt(mean_sq / mesh.vertices.size()), 0.3 * options.jitter_m);
   // Same seed, same mesh; another seed, another mesh.
   const Mesh again = BuildReconstructedRoomMesh(room, options);
   EXPECT_EQ(again.vertices, mesh.vertices);

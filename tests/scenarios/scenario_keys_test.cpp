@@ -55,5 +55,38 @@ TEST(ScenarioKeys, ATableWritesWhatItReads) {
   EXPECT_EQ(back["max_directions"].as<int>(), 2);
 }
 
+// `diffloc keys` lists what the resolved scenario.yaml holds: each documented key with a meaning,
+// found at its section in the resolved YAML of a default scenario (geometric, or an onset one for
+// the audio kinds' keys), with the same default.
+TEST(ScenarioKeys, EveryDocumentedKeyIsWhereTheResolvedYamlPutsItWithItsDefault) {
+  Scenario geometric;
+  Scenario onset;
+  onset.frontend = "onset";
+  const YAML::Node resolved[] = {YAML::Load(ScenarioToYaml(geometric)),
+                                 YAML::Load(ScenarioToYaml(onset))};
+  const std::vector<ScenarioKeyDoc> docs = ScenarioKeyDocs();
+  EXPECT_GT(docs.size(), 60u);
+  for (const ScenarioKeyDoc& d : docs) {
+    SCOPED_TRACE(d.key);
+    EXPECT_GT(std::string(d.meaning).size(), 5u);
+    bool found = false;
+    for (const YAML::Node& root : resolved) {
+      YAML::Node node = YAML::Clone(root);
+      std::string rest = d.key;
+      for (std::size_t dot; node && (dot = rest.find('.')) != std::string::npos;
+           rest = rest.substr(dot + 1))
+        node = node[rest.substr(0, dot)];
+      if (!node || !node[rest]) continue;
+      found = true;
+      if (d.value == "true" || d.value == "false") {
+        EXPECT_EQ(node[rest].as<bool>(), d.value == "true");
+      } else {
+        EXPECT_EQ(node[rest].as<double>(), std::stod(d.value));
+      }
+    }
+    EXPECT_TRUE(found);
+  }
+}
+
 }  // namespace
 }  // namespace diffloc
