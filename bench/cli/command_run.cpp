@@ -49,8 +49,8 @@ int RunScenario(const RunArgs& args, CommandIo io) {
   progress.Finish();
 
   // The summary: one line per seed, then the median and interquartile range.
-  io.out << s.name << " (" << s.frontend << " front end, " << s.duration_s
-         << " s), preset " << args.preset << ", " << args.seeds
+  io.out << s.name << " (" << s.frontend << " front end, " << s.duration_s << " s), preset "
+         << args.preset << ", " << args.seeds
          << " seed(s); cut-off error c = " << FormatNumber(args.cutoff_m) << " m\n";
   io.out << "  seed";
   for (const Method& m : methods)
@@ -123,7 +123,17 @@ int RunScenario(const RunArgs& args, CommandIo io) {
       }
     }
     WriteFileAtomically(dir / "summary.csv", summary);
-    io.out << "wrote " << dir.string() << "/summary.csv and seed-*/{truth,estimates-*}.csv\n";
+    // What ran, resolved: the scenario and each method's parameter file (its seed is the
+    // filter's base; each run draws its own stream from the scenario's seed).
+    WriteFileAtomically(dir / "scenario.yaml", ScenarioToYaml(s));
+    OdasReadOptions method_odas = odas;
+    for (const Method& m : methods) {
+      method_odas.energy_threshold = m.energy_threshold;
+      WriteFileAtomically(dir / ("params-" + m.name + ".yaml"),
+                          LocalizerParamsToYaml(m.options, method_odas));
+    }
+    io.out << "wrote " << dir.string()
+           << "/summary.csv, scenario.yaml, params-*.yaml and seed-*/{truth,estimates-*}.csv\n";
   }
   return 0;
 }
