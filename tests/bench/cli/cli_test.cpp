@@ -10,11 +10,8 @@
 #include <sstream>
 #include <vector>
 
-#include "core/localizer.h"
 #include "core/odas_reader.h"
 #include "core/text_file.h"
-#include "scenarios/localizer_params.h"
-#include "scenarios/scenario.h"
 #include "sim/mic_array.h"
 #include "sim/wav_writer.h"
 #include "tests/bench/cli/cli_test_util.h"
@@ -319,15 +316,6 @@ TEST(Cli, RunSummarisesOneScenarioOverSeeds) {
   EXPECT_NE(r.out.find("improvement"), std::string::npos);
   for (const char* f : {"summary.csv", "seed-1/truth.csv", "seed-2/estimates-DA-SSL.csv"})
     EXPECT_TRUE(std::filesystem::exists(dir / "run" / f)) << f;
-  // What ran, resolved beside it: each method's parameter file reads back to its options.
-  for (const auto& [method, N_d] : {std::pair{"RA-SSL", 0}, std::pair{"DA-SSL", 5}}) {
-    LocalizerOptions o;
-    OdasReadOptions odas;
-    LoadLocalizerParams(dir / "run" / ("params-" + std::string(method) + ".yaml"), &o, &odas);
-    EXPECT_EQ(o.tracer.N_d, N_d) << method;
-    EXPECT_EQ(o.filter.likelihood, Likelihood::kSum) << method;  // the paper preset's
-  }
-  EXPECT_EQ(LoadScenario((dir / "run" / "scenario.yaml").string()).name, "static-clap-nlos");
   const CliResult one = RunDiffloc({"run", "static-clap-nlos", "--seeds", "1", "--nd", "3"});
   ASSERT_EQ(one.code, 0) << one.err;
   EXPECT_NE(one.out.find("DA-SSL (N_d=3)"), std::string::npos) << one.out;

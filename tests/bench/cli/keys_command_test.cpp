@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
 
 #include "core/localizer.h"
 #include "scenarios/localizer_params.h"
+#include "scenarios/scenario.h"
 #include "tests/bench/cli/cli_test_util.h"
 #include "tests/test_util.h"
 
@@ -37,6 +39,23 @@ TEST(KeysCommand, TheResolvedFileIsWhatParamsReadsAndABadPresetIsNamed) {
   const CliResult bad = RunDiffloc({"keys", "--preset", "nope"});
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.err.find("one of paper, diffloc"), std::string::npos) << bad.err;
+}
+
+// `run --out` writes what ran beside the per-seed files: the resolved scenario and each method's
+// parameter file, which read back to the scenario and to that method's options.
+TEST(KeysCommand, RunWritesTheResolvedScenarioAndEachMethodsParameters) {
+  const testing::TempDir dir;
+  const CliResult r = RunDiffloc({"run", "static-clap-nlos", "--seeds", "1", "--preset", "paper",
+                                  "--out", (dir / "run").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const auto& [method, N_d] : {std::pair{"RA-SSL", 0}, std::pair{"DA-SSL", 5}}) {
+    LocalizerOptions o;
+    OdasReadOptions odas;
+    LoadLocalizerParams(dir / "run" / ("params-" + std::string(method) + ".yaml"), &o, &odas);
+    EXPECT_EQ(o.tracer.N_d, N_d) << method;
+    EXPECT_EQ(o.filter.likelihood, Likelihood::kSum) << method;  // the paper preset's
+  }
+  EXPECT_EQ(LoadScenario((dir / "run" / "scenario.yaml").string()).name, "static-clap-nlos");
 }
 
 }  // namespace
