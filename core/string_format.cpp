@@ -1,5 +1,6 @@
 #include "core/string_format.h"
 
+#include <charconv>
 #include <cstdarg>
 #include <cstdio>
 
@@ -15,6 +16,11 @@ std::string StringPrintf(const char* format, ...) {
   if (length > 0) std::vsnprintf(text.data(), text.size() + 1, format, again);
   va_end(again);
   return text;
+}
+
+std::string ShortestNumber(double value) {
+  char text[32];
+  return std::string(text, std::to_chars(text, text + sizeof text, value).ptr);
 }
 
 }  // namespace diffloc

@@ -1,7 +1,7 @@
 #include "scenarios/localizer_params.h"
+#include "core/string_format.h"
 #include "core/text_file.h"
 
-#include <charconv>
 #include <fstream>
 #include <functional>
 #include <sstream>
@@ -21,13 +21,6 @@ struct Access {
   Reader read;
   Writer write;
 };
-
-// The shortest text that reads back as the same double.
-std::string Shortest(double v) {
-  char text[32];
-  const auto end = std::to_chars(text, text + sizeof text, v).ptr;
-  return std::string(text, end);
-}
 
 // A number or a flag, through `field`, which points into the options.
 template <typename T>
@@ -52,7 +45,7 @@ Access Num(T* (*field)(LocalizerOptions*, OdasReadOptions*)) {
     if constexpr (std::is_same_v<T, bool>) {
       return std::string(v ? "true" : "false");
     } else if constexpr (std::is_same_v<T, double>) {
-      return Shortest(v);
+      return ShortestNumber(v);
     } else {
       return std::to_string(v);
     }

@@ -1,6 +1,6 @@
 #include "scenarios/scenario_keys.h"
 
-#include <charconv>
+#include "core/string_format.h"
 
 namespace diffloc {
 
@@ -153,8 +153,7 @@ void AddDocs(const std::string& section, const KeyTable<T>& table, const T& defa
           if constexpr (std::is_same_v<decltype(v), const bool>) {
             value = v ? "true" : "false";
           } else {
-            char text[32];  // the shortest text that reads back as the same number
-            value.assign(text, std::to_chars(text, text + sizeof text, v).ptr);
+            value = ShortestNumber(v);
           }
         },
         f.member);

@@ -34,8 +34,14 @@ std::vector<ObservedDirection> GccPhat::FrameEndingAt(const Channels& channels, 
     const double reach = srp_.baseline(p).norm();
     const int L = static_cast<int>(std::ceil(reach));
     int best = -L;
-    for (int l = -L + 1; l <= L; ++l)
-      if (srp_.CorrelationAt(p, l) > srp_.CorrelationAt(p, best)) best = l;
+    double peak = srp_.CorrelationAt(p, best);
+    for (int l = -L + 1; l <= L; ++l) {
+      const double r = srp_.CorrelationAt(p, l);
+      if (r > peak) {
+        best = l;
+        peak = r;
+      }
+    }
     const double r0 = srp_.CorrelationAt(p, best - 1), r1 = srp_.CorrelationAt(p, best),
                  r2 = srp_.CorrelationAt(p, best + 1);
     const double curvature = r0 - 2 * r1 + r2;
