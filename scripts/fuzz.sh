@@ -4,15 +4,15 @@
 # fuzz/corpus/TARGET (the project's own outputs) for DIFFLOC_FUZZ_SECONDS (default 20) seconds.
 # Exits non-zero on the first crash, leak, sanitizer report or timeout; libFuzzer writes the input
 # as crash-*/leak-*/timeout-* in build/fuzz/findings. Leaks inside system libraries listed in
-# fuzz/lsan.supp are suppressed.
+# scripts/lsan.supp are suppressed.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 seconds=${DIFFLOC_FUZZ_SECONDS:-20}
 findings="$root/build/fuzz/findings"
 mkdir -p "$findings"
-# Leaks inside system libraries the project cannot free are suppressed (fuzz/lsan.supp says
-# which and why); everything else still fails the run.
-export LSAN_OPTIONS="suppressions=$root/fuzz/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
+# Leaks inside system libraries the project cannot free are suppressed (scripts/lsan.supp, the
+# same list as the sanitizer tests, says which and why); everything else still fails the run.
+export LSAN_OPTIONS="suppressions=$root/scripts/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 for target in odas tum scenario params wav mesh; do
   exe="$root/build/fuzz/fuzz/fuzz_$target"
   work="$root/build/fuzz/corpus/$target"
