@@ -12,6 +12,15 @@ option(DIFFLOC_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(DIFFLOC_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
 option(DIFFLOC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(DIFFLOC_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
+option(DIFFLOC_BUILD_PYTHON "Build the Python module (python/, pybind11)" OFF)
+if(DIFFLOC_BUILD_PYTHON)
+  # The module links the static libraries into a shared object. Nothing interposes their symbols,
+  # so GCC may still inline across them as it does in the executables.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-fno-semantic-interposition)
+  endif()
+endif()
 
 # Every dependency comes from Debian's packages (scripts/install-deps.sh installs them).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -59,4 +68,7 @@ if(DIFFLOC_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+if(DIFFLOC_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()

@@ -18,7 +18,7 @@ build() {  # build DIR [cmake options…]
 
 case "${1:-}" in
   main)
-    build build/release -DCMAKE_BUILD_TYPE=Release -DDIFFLOC_BUILD_TESTS=OFF
+    build build/release -DCMAKE_BUILD_TYPE=Release -DDIFFLOC_BUILD_TESTS=OFF -DDIFFLOC_BUILD_PYTHON=ON
     # The paper suite: every built-in scenario over 10 seeds, RA-SSL and DA-SSL under both
     # presets, the N_d sweep and Table I; tables in results/.
     build/release/bench/diffloc bench --out results
@@ -43,7 +43,8 @@ case "${1:-}" in
     mv results/microbench.json.tmp results/microbench.json
     ;;
   test)
-    build build/test -DCMAKE_BUILD_TYPE=Release -DDIFFLOC_BUILD_TESTS=ON
+    # With the Python module, whose pytest suite ctest runs beside the GoogleTest one.
+    build build/test -DCMAKE_BUILD_TYPE=Release -DDIFFLOC_BUILD_TESTS=ON -DDIFFLOC_BUILD_PYTHON=ON
     (cd build/test && ctest --output-on-failure -j "$jobs")
     # The same tests under AddressSanitizer + UndefinedBehaviorSanitizer (DESIGN §11), but for the
     # accuracy gates (label "slow": whole scenarios over seeds, which the Release pass has run).

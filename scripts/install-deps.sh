@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libbenchmark-dev
   libosmesa6-dev libpng-dev libfreetype-dev fonts-dejavu-core
   clang libclang-rt-14-dev
+  python3 python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest
 )
 
 missing=()

@@ -5,7 +5,9 @@
 #include <numeric>
 #include <string>
 
+#include "core/bands.h"
 #include "core/error.h"
+#include "core/string_format.h"
 #include "sim/fft.h"
 #include "sim/wav_source.h"
 
@@ -36,35 +38,91 @@ std::vector<double> Resample(const std::vector<double>& x, int from, int to) {
 
 }  // namespace
 
+RecordedChannels PrepareArrayRecording(Channels channels, double rate_hz, int expected_channels,
+                                       const std::string& origin, double sample_rate_hz) {
+  if (static_cast<int>(channels.size()) != expected_channels)
+    throw InputError(origin + ": " + std::to_string(channels.size()) +
+                     " channels, but the array has " + std::to_string(expected_channels) +
+                     " microphones");
+  if (!(rate_hz >= 8000 && rate_hz <= 384000))
+    throw InputError(origin + ": sample rate " + ShortestNumber(rate_hz) +
+                     " Hz is outside [8000, 384000]");
+  if (rate_hz != std::round(rate_hz))
+    throw InputError(origin + ": sample rate " + ShortestNumber(rate_hz) +
+                     " Hz is not a whole number of hertz");
+  const std::size_t frames = channels.empty() ? 0 : channels.front().size();
+  for (std::size_t c = 1; c < channels.size(); ++c)
+    if (channels[c].size() != frames)
+      throw InputError(origin + ": channel " + std::to_string(c) + " has " +
+                       std::to_string(channels[c].size()) + " samples, channel 0 " +
+                       std::to_string(frames));
+  bool sound = false;
+  for (std::size_t i = 0; i < frames; ++i)
+    for (const std::vector<double>& channel : channels) {
+      if (!std::isfinite(channel[i]))
+        throw InputError(origin + ": non-finite sample at frame " + std::to_string(i));
+      sound |= channel[i] != 0.0;
+    }
+  if (!sound) throw InputError(origin + ": the recording is silent (every sample is zero)");
+  RecordedChannels out;
+  out.original_rate_hz = rate_hz;
+  out.sample_rate_hz = sample_rate_hz;
+  out.channels = std::move(channels);
+  const int from = static_cast<int>(std::lround(rate_hz));
+  const int to = static_cast<int>(std::lround(sample_rate_hz));
+  if (from != to)
+    for (std::vector<double>& channel : out.channels) channel = Resample(channel, from, to);
+  return out;
+}
+
 RecordedChannels ReadArrayRecording(const std::filesystem::path& path, int expected_channels,
                                     double sample_rate_hz) {
   const std::string name = path.string();
   const SoundFile file = ReadSoundFile(path);
+  // The channel count first: a file with the wrong count is not worth de-interleaving.
   if (file.channels != expected_channels)
     throw InputError(name + ": " + std::to_string(file.channels) + " channels, but the array has " +
                      std::to_string(expected_channels) + " microphones");
-  if (file.sample_rate < 8000 || file.sample_rate > 384000)
-    throw InputError(name + ": sample rate " + std::to_string(file.sample_rate) +
-                     " Hz is outside [8000, 384000]");
-  RecordedChannels out;
-  out.original_rate_hz = file.sample_rate;
-  out.sample_rate_hz = sample_rate_hz;
-  out.channels.assign(file.channels, std::vector<double>(static_cast<std::size_t>(file.frames)));
-  bool sound = false;
+  Channels channels(file.channels, std::vector<double>(static_cast<std::size_t>(file.frames)));
   for (long long i = 0; i < file.frames; ++i)
-    for (int c = 0; c < file.channels; ++c) {
-      const double v = file.interleaved[static_cast<std::size_t>(i) * file.channels + c];
-      if (!std::isfinite(v))
-        throw InputError(name + ": non-finite sample at frame " + std::to_string(i));
-      sound |= v != 0.0;
-      out.channels[c][static_cast<std::size_t>(i)] = v;
-    }
-  if (!sound) throw InputError(name + ": the recording is silent (every sample is zero)");
-  const int rate = static_cast<int>(std::lround(sample_rate_hz));
-  if (file.sample_rate != rate)
-    for (std::vector<double>& channel : out.channels)
-      channel = Resample(channel, file.sample_rate, rate);
-  return out;
+    for (int c = 0; c < file.channels; ++c)
+      channels[c][static_cast<std::size_t>(i)] =
+          file.interleaved[static_cast<std::size_t>(i) * file.channels + c];
+  return PrepareArrayRecording(std::move(channels), file.sample_rate, expected_channels, name,
+                               sample_rate_hz);
+}
+
+Observations HearRecording(const std::string& kind, const MicArray& array,
+                           const RecordedChannels& recording, double temperature_c,
+                           std::string* note) {
+  const FrontEndType* type = FindFrontEndType(kind);
+  if (type == nullptr || type->input != FrontEndInput::kAudio)
+    throw InputError("front end '" + kind + "' does not hear audio (" +
+                     FrontEndNames(FrontEndInput::kAudio) + ")");
+  FrontEndContext context;
+  context.speed_of_sound = SpeedOfSound(temperature_c);  // as a scenario's simulation
+  context.array = array;
+  context.sample_rate_hz = recording.sample_rate_hz;
+  context.srp.speed_of_sound = context.speed_of_sound;  // ODAS's frames, hop and peaks otherwise
+  if (kind == "onset") {
+    // The short frame must hold twice the array's largest inter-microphone delay and be a power
+    // of two: a larger array gets the next power of two instead of an error it cannot fix.
+    const double largest_delay =
+        array.Aperture() / context.speed_of_sound * recording.sample_rate_hz;
+    int frame = context.onset.frame;
+    while (frame < 2 * largest_delay && frame < (1 << 20)) frame *= 2;
+    if (frame != context.onset.frame && note != nullptr)
+      *note = "onset frames of " + std::to_string(frame) + " samples (default " +
+              std::to_string(context.onset.frame) + "): at least twice the array's largest " +
+              "delay, " + StringPrintf("%.1f", largest_delay) + " samples";
+    context.onset.frame = frame;
+  }
+  // Every hop whose frame ends within the recording.
+  const long long hop_count =
+      recording.channels.empty()
+          ? 0
+          : static_cast<long long>(recording.channels.front().size()) / context.srp.hop;
+  return type->make(context)->HearAudio(recording.channels, hop_count);
 }
 
 }  // namespace diffloc

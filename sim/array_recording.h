@@ -1,10 +1,13 @@
-// diffloc: reading a microphone array's own recording for the front end (`diffloc doa`): every
-// channel, at the front end's sample rate.
+// diffloc: a microphone array's own recording for the front end (`diffloc doa`): every channel,
+// at the front end's sample rate, and what an audio front end hears in it.
 #pragma once
 
 #include <filesystem>
+#include <string>
 
 #include "sim/array_signal.h"
+#include "sim/front_end.h"
+#include "sim/mic_array.h"
 
 namespace diffloc {
 
@@ -21,5 +24,20 @@ struct RecordedChannels {
 // non-finite sample, or silence (every sample zero).
 RecordedChannels ReadArrayRecording(const std::filesystem::path& path, int expected_channels,
                                     double sample_rate_hz = 16000.0);
+
+// The same checks and resampling for a recording already in memory (one vector per channel, all
+// of one length, at `rate_hz`, a whole number of hertz): what the Python module's `doa` hears.
+// `origin` names the recording in the messages, which are ReadArrayRecording's.
+RecordedChannels PrepareArrayRecording(Channels channels, double rate_hz, int expected_channels,
+                                       const std::string& origin, double sample_rate_hz = 16000.0);
+
+// A robot's recording heard by the audio front end `kind` (a kAudio row of FrontEndTypes()) with
+// ODAS's frames, hop and peaks and the speed of sound at `temperature_c`: what `diffloc doa`
+// writes. Every hop whose frame ends within the recording. The onset kind's short frame grows to
+// the next power of two that holds twice the array's largest delay; `note`, when given, then says
+// so. Throws InputError for a kind that does not hear audio.
+Observations HearRecording(const std::string& kind, const MicArray& array,
+                           const RecordedChannels& recording, double temperature_c,
+                           std::string* note = nullptr);
 
 }  // namespace diffloc

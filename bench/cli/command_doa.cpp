@@ -40,35 +40,12 @@ int RunDoa(const DoaArgs& args, CommandIo io) {
   const std::string kind = args.onset ? "onset" : args.frontend;
   const MicArray array = ArrayFromCommandLine(args.array, args.mics);
   const RecordedChannels rec = ReadArrayRecording(args.audio, array.size());
-  SrpPhatOptions srp_options;  // ODAS's: 512-sample frames every 128 (8 ms), 4 peaks
-  srp_options.speed_of_sound = SpeedOfSound(args.temperature_c);  // as a scenario's simulation
-  OnsetOptions options;
-  std::size_t arrivals = 0;
+  std::string note;
+  const Observations observed = HearRecording(kind, array, rec, args.temperature_c, &note);
+  if (!note.empty()) io.err << "doa: " << note << "\n";
+  const SrpPhatOptions srp_options;  // the hop and peaks HearRecording used (ODAS's)
   const bool onset = kind == "onset";
-  if (onset) {
-    // The short frame must hold twice the array's largest inter-microphone delay and be a power
-    // of two: a larger array gets the next power of two instead of an error it cannot fix.
-    const double largest_delay = array.Aperture() / srp_options.speed_of_sound * rec.sample_rate_hz;
-    int frame = options.frame;
-    while (frame < 2 * largest_delay && frame < (1 << 20)) frame *= 2;
-    if (frame != options.frame) {
-      io.err << "doa: onset frames of " << frame << " samples (default " << options.frame
-             << "): at least twice the array's largest delay, "
-             << FormatNumber(largest_delay, "%.1f") << " samples\n";
-      options.frame = frame;
-    }
-  }
-  // Every hop whose frame ends within the recording.
-  const long long hop_count =
-      rec.channels.empty() ? 0
-                           : static_cast<long long>(rec.channels.front().size()) / srp_options.hop;
-  FrontEndContext context;
-  context.speed_of_sound = srp_options.speed_of_sound;
-  context.array = array;
-  context.sample_rate_hz = rec.sample_rate_hz;
-  context.srp = srp_options;
-  context.onset = options;
-  const Observations observed = MakeFrontEnd(kind, context)->HearAudio(rec.channels, hop_count);
+  std::size_t arrivals = 0;
   for (const Onset& o : observed.onsets) arrivals += o.arrivals.size();
   const std::size_t onsets = observed.onsets.size();
   const std::vector<OdasFrame>& hops = observed.hops;

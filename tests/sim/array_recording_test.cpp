@@ -57,5 +57,43 @@ TEST(ArrayRecording, WrongChannelsSilenceOrNoFileAreInputErrorsNamingTheFile) {
   }
 }
 
+// A recording in memory gets the file's checks and the file's resampling, its name in the messages.
+TEST(ArrayRecording, InMemoryRecordingIsCheckedAndResampledAsAFileIs) {
+  const TempDir dir;
+  const Channels tone = Tone(2, 48000, 1000, 0.5);
+  WriteMultichannelWav(dir / "a.wav", tone, 48000);
+  const RecordedChannels from_file = ReadArrayRecording(dir / "a.wav", 2);
+  // The file holds 32-bit floats: compare against what it holds.
+  Channels held = tone;
+  for (std::vector<double>& c : held)
+    for (double& v : c) v = static_cast<float>(v);
+  const RecordedChannels in_memory = PrepareArrayRecording(held, 48000, 2, "audio");
+  EXPECT_EQ(in_memory.channels, from_file.channels);
+  EXPECT_EQ(in_memory.original_rate_hz, 48000);
+
+  const auto message = [](Channels channels, double rate, int expected) -> std::string {
+    try {
+      PrepareArrayRecording(std::move(channels), rate, expected, "audio");
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "accepted";
+  };
+  EXPECT_EQ(message(Tone(2, 16000, 500, 0.1), 16000, 8),
+            "audio: 2 channels, but the array has 8 microphones");
+  EXPECT_EQ(message(Tone(2, 16000, 500, 0.1), 16000.5, 2),
+            "audio: sample rate 16000.5 Hz is not a whole number of hertz");
+  EXPECT_EQ(message(Tone(2, 4000, 500, 0.1), 4000, 2),
+            "audio: sample rate 4000 Hz is outside [8000, 384000]");
+  Channels ragged = Tone(2, 16000, 500, 0.1);
+  ragged[1].pop_back();
+  EXPECT_EQ(message(ragged, 16000, 2), "audio: channel 1 has 1599 samples, channel 0 1600");
+  Channels bad = Tone(2, 16000, 500, 0.1);
+  bad[1][7] = std::nan("");
+  EXPECT_EQ(message(bad, 16000, 2), "audio: non-finite sample at frame 7");
+  EXPECT_EQ(message(Channels(2, std::vector<double>(100, 0.0)), 16000, 2),
+            "audio: the recording is silent (every sample is zero)");
+}
+
 }  // namespace
 }  // namespace diffloc
