@@ -12,6 +12,7 @@
 #include "core/odas_reader.h"
 #include "python/bindings.h"
 #include "python/tables.h"
+#include "scenarios/recording_front_end.h"
 #include "scenarios/scenario.h"
 #include "scenarios/simulation.h"
 #include "sim/array_recording.h"
@@ -71,13 +72,32 @@ Channels ChannelsOf(const py::array& audio) {
 }
 
 PyObservations Doa(const py::array& audio, double fs, const py::object& mics, bool onset,
-                   const std::string& frontend, double temperature_c) {
-  if (onset && frontend != "srp-phat" && frontend != "onset")
-    throw InputError("doa: onset=True is frontend='onset': not with frontend='" + frontend + "'");
-  const std::string kind = onset ? "onset" : frontend;
+                   const std::optional<std::string>& frontend, const py::object& settings,
+                   double temperature_c) {
+  if (onset && frontend && *frontend != "onset")
+    throw InputError("doa: onset=True is frontend='onset': not with frontend='" + *frontend + "'");
   if (!(temperature_c >= -49 && temperature_c <= 59))
     throw InputError("temperature_c: must be in [-49, 59] °C");
-  const MicArray array = MicsFromPython(mics);
+  // settings: the `frontend:` section as a dict (JSON is YAML), or YAML text holding it.
+  std::string text;
+  if (py::isinstance<py::dict>(settings)) {
+    py::dict wrapped;
+    wrapped["frontend"] = settings;
+    text = py::module_::import("json").attr("dumps")(wrapped).cast<std::string>();
+  } else if (!settings.is_none()) {
+    text = settings.cast<std::string>();
+  }
+  const RecordingFrontEnd front_end = ResolveRecordingFrontEnd(
+      text, settings.is_none() ? "" : "settings", {},
+      onset ? std::optional<std::string>("onset") : frontend, temperature_c);
+  FrontEndContext context = front_end.context;
+  if (front_end.array_given && !mics.is_none())
+    throw InputError("mics: the settings name frontend.array: give the array once");
+  if (!front_end.array_given) {
+    if (mics.is_none()) throw InputError("mics: required ('cube', 'cube:SIDE' or 3 × M)");
+    context.array = MicsFromPython(mics);
+  }
+  const MicArray& array = context.array;
   if (audio.ndim() != 2)
     throw InputError("audio: expected an M × N array (one row per microphone), got " +
                      std::to_string(audio.ndim()) + " dimension(s)");
@@ -92,10 +112,9 @@ PyObservations Doa(const py::array& audio, double fs, const py::object& mics, bo
     channels = ChannelsOf<double>(py::array_t<double, py::array::forcecast>::ensure(audio));
   py::gil_scoped_release release;
   const RecordedChannels rec =
-      PrepareArrayRecording(std::move(channels), fs, array.size(), "audio");
-  const Observations observed = HearRecording(kind, array, rec, temperature_c);
-  const SrpPhatOptions srp;  // HearRecording's hop and peaks
-  return FromFrames(observed, srp.hop / rec.sample_rate_hz, srp.max_directions);
+      PrepareArrayRecording(std::move(channels), fs, array.size(), "audio", context.sample_rate_hz);
+  const Observations observed = HearRecording(front_end.kind, context, rec);
+  return FromFrames(observed, context.srp.hop / rec.sample_rate_hz, context.srp.max_directions);
 }
 
 Scenario ScenarioFromYaml(const py::object& path_or_text) {
@@ -194,12 +213,15 @@ void BindScenario(py::module_& m) {
            "Runs the simulator (the GIL released): `diffloc simulate`'s outputs, in memory. "
            "`seed` replaces the scenario's.");
 
-  m.def("doa", &Doa, py::arg("audio"), py::arg("fs"), py::arg("mics"), py::arg("onset") = false,
-        py::arg("frontend") = "srp-phat", py::arg("temperature_c") = 20.0,
+  m.def("doa", &Doa, py::arg("audio"), py::arg("fs"), py::arg("mics") = py::none(),
+        py::arg("onset") = false, py::arg("frontend") = py::none(),
+        py::arg("settings") = py::none(), py::arg("temperature_c") = 20.0,
         "Directions of arrival from an M × N recording (float32 or float64, any rate from 8 to "
         "384 kHz, resampled to 16 kHz) — the same as `diffloc doa`: SRP-PHAT hops as ODAS "
         "reports them, with onset=True also each onset's arrivals with delay_ms. `mics`: "
-        "'cube', 'cube:SIDE' or a 3 × M array in the array frame, channel order.");
+        "'cube', 'cube:SIDE' or a 3 × M array in the array frame, channel order. `settings`: the "
+        "front end's keys as a scenario's `frontend:` section has them, a dict (e.g. {'srp': "
+        "{'min_frequency_hz': 300}}) or YAML text with that section, as `doa --settings`.");
 }
 
 }  // namespace diffloc::python

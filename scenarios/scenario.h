@@ -106,6 +106,12 @@ std::vector<std::string> BuiltinScenarioNames();
 Scenario ParseScenario(const std::string& text, const std::string& origin,
                        const std::filesystem::path& base_dir);
 
+// The front-end settings `diffloc doa --settings` reads: YAML holding one `frontend:` section in
+// a scenario's form (kind, hop_s, max_directions, array, srp, onset, …), read into *s's front-end
+// fields as ParseScenario reads them, the kind defaulting to s->frontend. *s's other fields stay
+// as they are (its temperature sets the speed of sound); an empty text changes nothing but the
+// derived fields; any other top-level key is refused. Throws InputError "ORIGIN:LINE: KEY: …".
+void ParseFrontEndSettings(const std::string& text, const std::string& origin, Scenario* s);
 // A built-in scenario's name or a YAML file's path. Throws InputError.
 Scenario LoadScenario(const std::string& name_or_path);
 

@@ -77,16 +77,131 @@ BoxRoom ReadRoom(YamlMap m) {
   return room;
 }
 
-}  // namespace
+// The `frontend:` section (DESIGN §7): a kind's name alone or a mapping with its settings; the
+// kind defaults to s->frontend. Keys of another kind than the one named are refused.
+void ReadFrontEnd(YamlMap& top, Scenario* scenario) {
+  Scenario& s = *scenario;
+  // The front end's kind: a name in FrontEndTypes() (the choices are checked by the reader).
+  std::vector<std::string> kinds;
+  for (const FrontEndType& t : FrontEndTypes()) kinds.push_back(t.name);
+  auto read_kind = [&](YamlMap& map, const std::string& key) {
+    return map.String(key, s.frontend, kinds);
+  };
+  if (top.IsScalar("frontend")) {
+    s.frontend = read_kind(top, "frontend");
+  } else {
+    YamlMap fe = top.Map("frontend");
+    s.frontend = read_kind(fe, "kind");
+    const bool geometric = !s.HearsAudio();
+    const bool onset = s.frontend == "onset";
+    GeometricFrontEndOptions& g = s.geometric;
+    ReadKeys(fe, SharedFrontEndKeys(), &s.frontend_common);
+    // Keys of one kind only: given for the other, they would be silently ignored.
+    for (const auto& field : GeometricFrontEndKeys())
+      fe.Require(
+          geometric || !fe.Has(field.key), field.key,
+          "only for the kinds that hear paths (" + FrontEndNames(FrontEndInput::kPaths) + ")");
+    for (const char* key : {"array", "audio", "srp"})
+      fe.Require(
+          !geometric || !fe.Has(key), key,
+          "only for the kinds that hear audio (" + FrontEndNames(FrontEndInput::kAudio) + ")");
+    fe.Require(onset || !fe.Has("onset"), "onset", "only for kind: onset");
+    ReadKeys(fe, GeometricFrontEndKeys(), &g);
+    std::string why;
+    fe.Require(s.frontend_common.IsValid(&why), "", why);
+    fe.Require(g.IsValid(&why), "", why);
 
-Scenario ParseScenario(const std::string& text, const std::string& origin,
-                       const std::filesystem::path& base_dir) {
-  YAML::Node root;
+    SignalFrontEndSpec& sig = s.signal;
+    {
+      YamlMap array = fe.Map("array");
+      array.Require(!(array.Has("side_m") && array.Has("microphones")), "",
+                    "give side_m (a cube) or microphones, not both");
+      if (array.Has("microphones")) {
+        sig.array.positions = array.Vector3List("microphones");
+      } else {
+        const double side = array.Number("side_m", 0.3);
+        array.Require(side >= 0.02 && side <= 5, "side_m", "must be in [0.02, 5] m");
+        sig.array = MicArray::Cube(side);
+      }
+      array.Require(sig.array.IsValid(&why), "microphones", why);
+      array.Finish();
+    }
+    {
+      YamlMap audio = fe.Map("audio");
+      ImpulseResponseOptions& a = sig.audio;
+      ReadKeys(audio, AudioKeys(), &a);
+      if (audio.Has("snr_db")) {
+        sig.snr_db = audio.Number("snr_db", 0);
+        audio.Require(*sig.snr_db > -30 && *sig.snr_db < 120, "snr_db", "must be in (-30, 120) dB");
+      }
+      audio.Require(a.IsValid(&why), "", why);
+      audio.Finish();
+    }
+    {
+      YamlMap srp = fe.Map("srp");
+      SrpPhatOptions& o = sig.srp;
+      ReadKeys(srp, SrpKeys(), &o);
+      srp.Require(o.max_frequency_hz <= 0.5 * sig.audio.sample_rate_hz, "max_frequency_hz",
+                  "must not exceed half the sample rate");
+      srp.Require(!srp.Has("onset"), "onset",
+                  "the onset front end is a kind of its own: frontend.kind: onset, its settings "
+                  "under frontend.onset");
+      srp.Finish();
+    }
+    {
+      YamlMap m = fe.Map("onset");
+      OnsetOptions& on = sig.onset;
+      ReadKeys(m, OnsetKeys(), &on);
+      m.Require(on.IsValid(&why), "", why);
+      m.Require(on.max_frequency_hz <= 0.5 * sig.audio.sample_rate_hz, "max_frequency_hz",
+                "must not exceed half the sample rate");
+      m.Finish();
+    }
+    const double hop = s.frontend_common.hop_s * sig.audio.sample_rate_hz;
+    fe.Require(geometric || std::abs(hop - std::round(hop)) < 1e-6, "hop_s",
+               "must be a whole number of samples at the sample rate");
+    fe.Finish();
+  }
+}
+
+// What the audio front ends derive from the shared keys and the temperature: the hop in samples,
+// the directions per hop and the speed of sound.
+void FinishSignalFrontEnd(Scenario* scenario) {
+  Scenario& s = *scenario;
+  // The signal front end's hop is the shared hop in samples.
+  SignalFrontEndSpec& sig = s.signal;
+  sig.srp.hop = std::max(
+      1, static_cast<int>(std::lround(s.frontend_common.hop_s * sig.audio.sample_rate_hz)));
+  sig.srp.max_directions = s.frontend_common.max_directions;
+  sig.audio.speed_of_sound = sig.srp.speed_of_sound = s.SpeedOfSound();
+  std::string why;
+  if (s.HearsAudio() && !sig.srp.IsValid(&why))
+    throw InputError(s.file.string() + ": frontend.srp: " + why);
+}
+
+YAML::Node LoadYamlText(const std::string& text, const std::string& origin) {
   try {
-    root = YAML::Load(text);
+    return YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw InputError(origin + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
   }
+}
+
+}  // namespace
+
+void ParseFrontEndSettings(const std::string& text, const std::string& origin, Scenario* s) {
+  const YAML::Node root = LoadYamlText(text, origin);
+  if (root && !root.IsNull()) {  // an empty file: every setting at its default
+    YamlMap top(root, origin, "");
+    ReadFrontEnd(top, s);
+    top.Finish();
+  }
+  FinishSignalFrontEnd(s);
+}
+
+Scenario ParseScenario(const std::string& text, const std::string& origin,
+                       const std::filesystem::path& base_dir) {
+  const YAML::Node root = LoadYamlText(text, origin);
   if (!root || root.IsNull()) throw InputError(origin + ": empty scenario");
   YamlMap top(root, origin, "");
   Scenario s;
@@ -171,96 +286,8 @@ Scenario ParseScenario(const std::string& text, const std::string& origin,
     sim.Require(spec.path_update_s > 0, "path_update_s", "must be positive");
     sim.Finish();
   }
-  // The front end's kind: a name in FrontEndTypes() (the choices are checked by the reader).
-  std::vector<std::string> kinds;
-  for (const FrontEndType& t : FrontEndTypes()) kinds.push_back(t.name);
-  auto read_kind = [&](YamlMap& map, const std::string& key) {
-    return map.String(key, s.frontend, kinds);
-  };
-  if (top.IsScalar("frontend")) {
-    s.frontend = read_kind(top, "frontend");
-  } else {
-    YamlMap fe = top.Map("frontend");
-    s.frontend = read_kind(fe, "kind");
-    const bool geometric = !s.HearsAudio();
-    const bool onset = s.frontend == "onset";
-    GeometricFrontEndOptions& g = s.geometric;
-    ReadKeys(fe, SharedFrontEndKeys(), &s.frontend_common);
-    // Keys of one kind only: given for the other, they would be silently ignored.
-    for (const auto& field : GeometricFrontEndKeys())
-      fe.Require(geometric || !fe.Has(field.key), field.key,
-                 "only for the kinds that hear paths (" + FrontEndNames(FrontEndInput::kPaths) + ")");
-    for (const char* key : {"array", "audio", "srp"})
-      fe.Require(!geometric || !fe.Has(key), key,
-                 "only for the kinds that hear audio (" + FrontEndNames(FrontEndInput::kAudio) + ")");
-    fe.Require(onset || !fe.Has("onset"), "onset", "only for kind: onset");
-    ReadKeys(fe, GeometricFrontEndKeys(), &g);
-    std::string why;
-    fe.Require(s.frontend_common.IsValid(&why), "", why);
-    fe.Require(g.IsValid(&why), "", why);
-
-    SignalFrontEndSpec& sig = s.signal;
-    {
-      YamlMap array = fe.Map("array");
-      array.Require(!(array.Has("side_m") && array.Has("microphones")), "",
-                    "give side_m (a cube) or microphones, not both");
-      if (array.Has("microphones")) {
-        sig.array.positions = array.Vector3List("microphones");
-      } else {
-        const double side = array.Number("side_m", 0.3);
-        array.Require(side >= 0.02 && side <= 5, "side_m", "must be in [0.02, 5] m");
-        sig.array = MicArray::Cube(side);
-      }
-      array.Require(sig.array.IsValid(&why), "microphones", why);
-      array.Finish();
-    }
-    {
-      YamlMap audio = fe.Map("audio");
-      ImpulseResponseOptions& a = sig.audio;
-      ReadKeys(audio, AudioKeys(), &a);
-      if (audio.Has("snr_db")) {
-        sig.snr_db = audio.Number("snr_db", 0);
-        audio.Require(*sig.snr_db > -30 && *sig.snr_db < 120, "snr_db", "must be in (-30, 120) dB");
-      }
-      audio.Require(a.IsValid(&why), "", why);
-      audio.Finish();
-    }
-    {
-      YamlMap srp = fe.Map("srp");
-      SrpPhatOptions& o = sig.srp;
-      ReadKeys(srp, SrpKeys(), &o);
-      srp.Require(o.max_frequency_hz <= 0.5 * sig.audio.sample_rate_hz, "max_frequency_hz",
-                  "must not exceed half the sample rate");
-      srp.Require(!srp.Has("onset"), "onset",
-                  "the onset front end is a kind of its own: frontend.kind: onset, its settings "
-                  "under frontend.onset");
-      srp.Finish();
-    }
-    {
-      YamlMap m = fe.Map("onset");
-      OnsetOptions& on = sig.onset;
-      ReadKeys(m, OnsetKeys(), &on);
-      m.Require(on.IsValid(&why), "", why);
-      m.Require(on.max_frequency_hz <= 0.5 * sig.audio.sample_rate_hz, "max_frequency_hz",
-                "must not exceed half the sample rate");
-      m.Finish();
-    }
-    const double hop = s.frontend_common.hop_s * sig.audio.sample_rate_hz;
-    fe.Require(geometric || std::abs(hop - std::round(hop)) < 1e-6, "hop_s",
-               "must be a whole number of samples at the sample rate");
-    fe.Finish();
-  }
-  {
-    // The signal front end's hop is the shared hop in samples.
-    SignalFrontEndSpec& sig = s.signal;
-    sig.srp.hop = std::max(
-        1, static_cast<int>(std::lround(s.frontend_common.hop_s * sig.audio.sample_rate_hz)));
-    sig.srp.max_directions = s.frontend_common.max_directions;
-    sig.audio.speed_of_sound = sig.srp.speed_of_sound = s.SpeedOfSound();
-    std::string why;
-    if (s.HearsAudio() && !sig.srp.IsValid(&why))
-      throw InputError(s.file.string() + ": frontend.srp: " + why);
-  }
+  ReadFrontEnd(top, &s);
+  FinishSignalFrontEnd(&s);
   top.Finish();
   return s;
 }

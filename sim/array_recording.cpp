@@ -5,7 +5,6 @@
 #include <numeric>
 #include <string>
 
-#include "core/bands.h"
 #include "core/error.h"
 #include "core/string_format.h"
 #include "sim/fft.h"
@@ -92,27 +91,22 @@ RecordedChannels ReadArrayRecording(const std::filesystem::path& path, int expec
                                sample_rate_hz);
 }
 
-Observations HearRecording(const std::string& kind, const MicArray& array,
-                           const RecordedChannels& recording, double temperature_c,
-                           std::string* note) {
+Observations HearRecording(const std::string& kind, FrontEndContext context,
+                           const RecordedChannels& recording, std::string* note) {
   const FrontEndType* type = FindFrontEndType(kind);
   if (type == nullptr || type->input != FrontEndInput::kAudio)
     throw InputError("front end '" + kind + "' does not hear audio (" +
                      FrontEndNames(FrontEndInput::kAudio) + ")");
-  FrontEndContext context;
-  context.speed_of_sound = SpeedOfSound(temperature_c);  // as a scenario's simulation
-  context.array = array;
   context.sample_rate_hz = recording.sample_rate_hz;
-  context.srp.speed_of_sound = context.speed_of_sound;  // ODAS's frames, hop and peaks otherwise
   if (kind == "onset") {
     // The short frame must hold twice the array's largest inter-microphone delay and be a power
     // of two: a larger array gets the next power of two instead of an error it cannot fix.
     const double largest_delay =
-        array.Aperture() / context.speed_of_sound * recording.sample_rate_hz;
+        context.array.Aperture() / context.speed_of_sound * recording.sample_rate_hz;
     int frame = context.onset.frame;
     while (frame < 2 * largest_delay && frame < (1 << 20)) frame *= 2;
     if (frame != context.onset.frame && note != nullptr)
-      *note = "onset frames of " + std::to_string(frame) + " samples (default " +
+      *note = "onset frames of " + std::to_string(frame) + " samples (asked " +
               std::to_string(context.onset.frame) + "): at least twice the array's largest " +
               "delay, " + StringPrintf("%.1f", largest_delay) + " samples";
     context.onset.frame = frame;

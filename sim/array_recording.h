@@ -7,7 +7,6 @@
 
 #include "sim/array_signal.h"
 #include "sim/front_end.h"
-#include "sim/mic_array.h"
 
 namespace diffloc {
 
@@ -31,13 +30,12 @@ RecordedChannels ReadArrayRecording(const std::filesystem::path& path, int expec
 RecordedChannels PrepareArrayRecording(Channels channels, double rate_hz, int expected_channels,
                                        const std::string& origin, double sample_rate_hz = 16000.0);
 
-// A robot's recording heard by the audio front end `kind` (a kAudio row of FrontEndTypes()) with
-// ODAS's frames, hop and peaks and the speed of sound at `temperature_c`: what `diffloc doa`
-// writes. Every hop whose frame ends within the recording. The onset kind's short frame grows to
-// the next power of two that holds twice the array's largest delay; `note`, when given, then says
-// so. Throws InputError for a kind that does not hear audio.
-Observations HearRecording(const std::string& kind, const MicArray& array,
-                           const RecordedChannels& recording, double temperature_c,
-                           std::string* note = nullptr);
+// A robot's recording heard by the audio front end `kind` (a kAudio row of FrontEndTypes()) built
+// from `context` (its array, speed of sound, SRP-PHAT and onset settings; the sample rate is the
+// recording's): what `diffloc doa` writes. Every hop whose frame ends within the recording. The
+// onset kind's short frame grows to the next power of two that holds twice the array's largest
+// delay; `note`, when given, then says so. Throws InputError for a kind that does not hear audio.
+Observations HearRecording(const std::string& kind, FrontEndContext context,
+                           const RecordedChannels& recording, std::string* note = nullptr);
 
 }  // namespace diffloc

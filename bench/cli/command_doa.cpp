@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
+#include <vector>
 
 #include "bench/cli/array_spec.h"
 #include "bench/cli/command.h"
@@ -13,6 +15,8 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/string_format.h"
+#include "core/text_file.h"
+#include "scenarios/recording_front_end.h"
 #include "scenarios/scenario.h"
 #include "sim/array_recording.h"
 #include "sim/front_end.h"
@@ -28,23 +32,33 @@ std::vector<std::string> AudioKinds() {
 }
 
 struct DoaArgs {
-  std::string audio, array, mics, out;
-  std::string frontend = "srp-phat";
+  std::string audio, array, mics, out, settings;
+  std::vector<std::string> overrides;                     // --set KEY=VALUE
+  std::optional<std::string> frontend;                    // srp-phat unless --settings names a kind
   bool onset = false;                                     // --frontend onset
   double temperature_c = SimulationSpec{}.temperature_c;  // the scenarios' default
 };
 
 int RunDoa(const DoaArgs& args, CommandIo io) {
-  if (args.onset && args.frontend != "srp-phat" && args.frontend != "onset")
-    throw InputError("doa: --onset is --frontend onset: not with --frontend " + args.frontend);
-  const std::string kind = args.onset ? "onset" : args.frontend;
-  const MicArray array = ArrayFromCommandLine(args.array, args.mics);
-  const RecordedChannels rec = ReadArrayRecording(args.audio, array.size());
+  if (args.onset && args.frontend && *args.frontend != "onset")
+    throw InputError("doa: --onset is --frontend onset: not with --frontend " + *args.frontend);
+  const std::optional<std::string> kind = args.onset ? "onset" : args.frontend;
+  const RecordingFrontEnd front_end =
+      ResolveRecordingFrontEnd(args.settings.empty() ? "" : ReadTextFile(args.settings),
+                               args.settings, args.overrides, kind, args.temperature_c);
+  FrontEndContext context = front_end.context;
+  if (!front_end.array_given || !args.array.empty() || !args.mics.empty()) {
+    if (front_end.array_given)
+      throw InputError("doa: the settings name frontend.array: not with --array or --mics");
+    context.array = ArrayFromCommandLine(args.array, args.mics);
+  }
+  const RecordedChannels rec =
+      ReadArrayRecording(args.audio, context.array.size(), context.sample_rate_hz);
   std::string note;
-  const Observations observed = HearRecording(kind, array, rec, args.temperature_c, &note);
+  const Observations observed = HearRecording(front_end.kind, context, rec, &note);
   if (!note.empty()) io.err << "doa: " << note << "\n";
-  const SrpPhatOptions srp_options;  // the hop and peaks HearRecording used (ODAS's)
-  const bool onset = kind == "onset";
+  const SrpPhatOptions& srp_options = context.srp;
+  const bool onset = front_end.kind == "onset";
   std::size_t arrivals = 0;
   for (const Onset& o : observed.onsets) arrivals += o.arrivals.size();
   const std::size_t onsets = observed.onsets.size();
@@ -54,7 +68,9 @@ int RunDoa(const DoaArgs& args, CommandIo io) {
   std::string line =
       StringPrintf("doa: %zu channels, %.0f Hz%s, %zu hops of %d samples%s", rec.channels.size(),
                    rec.original_rate_hz,
-                   rec.original_rate_hz != rec.sample_rate_hz ? " (resampled to 16000 Hz)" : "",
+                   rec.original_rate_hz != rec.sample_rate_hz
+                       ? (" (resampled to " + ShortestNumber(rec.sample_rate_hz) + " Hz)").c_str()
+                       : "",
                    hops.size(), srp_options.hop, onset ? "" : "\n");
   io.err << line;
   if (onset) io.err << ", " << onsets << " onsets with " << arrivals << " arrivals\n";
@@ -75,10 +91,19 @@ void RegisterDoaCommand(CLI::App& app, CommandIo io, CommandAction* action) {
                   "channel 0 at (-,-,-), 1 (+,-,-), 2 (-,+,-), 3 (+,+,-), 4 (-,-,+) … 7 (+,+,+), "
                   "in the array frame of the poses");
   sub->add_option("--mics", args->mics, "YAML: microphones: [[x, y, z], ...] in channel order");
-  sub->add_option("--frontend", args->frontend,
-                  "The front end that hears the recording: " + FrontEndNames(FrontEndInput::kAudio))
-      ->capture_default_str()
+  sub->add_option(
+         "--frontend", args->frontend,
+         "The front end that hears the recording: " + FrontEndNames(FrontEndInput::kAudio) +
+             " (default srp-phat, or the kind --settings names)")
       ->check(CLI::IsMember(AudioKinds()));
+  sub->add_option("--settings", args->settings,
+                  "YAML with a `frontend:` section as a scenario has it (kind, hop_s, "
+                  "max_directions, array, srp: {min_frequency_hz, max_frequency_hz, grid_level, "
+                  "phat_beta, frame, …}, onset: {…}; `diffloc keys` lists them): hear the "
+                  "recording as a scenario's simulation was heard");
+  sub->add_option("--set", args->overrides,
+                  "KEY=VALUE, one front-end key over the settings (repeatable), e.g. --set "
+                  "srp.min_frequency_hz=300 --set srp.max_frequency_hz=4000");
   sub->add_flag("--onset", args->onset,
                 "--frontend onset: add each onset's arrivals with delay_ms: the first milliseconds "
                 "after a clap or a "

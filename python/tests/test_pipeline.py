@@ -89,6 +89,16 @@ def test_doa_hears_what_the_command_line_hears(cli, tmp_path):
     # float64 audio is heard the same as the float32 it holds.
     assert (diffloc.doa(sim.audio.astype(np.float64), sim.fs, "cube").to_odas_json() ==
             diffloc.doa(sim.audio, sim.fs, "cube").to_odas_json())
+    # The front end's settings, as a scenario's `frontend:` section or `doa --set` gives them.
+    banded = cli("doa", "--audio", out / "audio.wav", "--array", "cube",
+                 "--set", "srp.min_frequency_hz=300", "--set", "srp.grid_level=3").stdout
+    settings = {"srp": {"min_frequency_hz": 300, "grid_level": 3}}
+    assert diffloc.doa(sim.audio, sim.fs, "cube", settings=settings).to_odas_json() == banded
+    text = "frontend:\n  srp:\n    min_frequency_hz: 300\n    grid_level: 3\n"
+    assert diffloc.doa(sim.audio, sim.fs, "cube", settings=text).to_odas_json() == banded
+    assert banded != diffloc.doa(sim.audio, sim.fs, "cube").to_odas_json()
+    with pytest.raises(ValueError, match="frontend.srp.bogus"):
+        diffloc.doa(sim.audio, sim.fs, "cube", settings={"srp": {"bogus": 1}})
     columns = sim.observations.columns()
     assert np.any(~np.isnan(columns["delay_ms"]))  # the onsets' arrivals carry their delays
 

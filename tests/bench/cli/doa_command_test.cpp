@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "core/odas_reader.h"
 #include "core/text_file.h"
@@ -28,7 +31,7 @@ TEST(DoaCommand, AHalfMetreCubeGetsLongerOnsetFramesAndFindsTheClaps) {
   const CliResult r = RunDiffloc({"doa", "--audio", (dir / "rec.wav").string(), "--array",
                                   "cube:0.5", "--onset", "--out", (dir / "obs.json").string()});
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.err.find("onset frames of 128 samples (default 64)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("onset frames of 128 samples (asked 64)"), std::string::npos) << r.err;
   int onsets = 0;
   for (const OdasHop& h : ParseOdasSsl(ReadTextFile(dir / "obs.json"), "obs.json")) {
     if (h.directions.empty() || !h.directions.front().delay_ms) continue;
@@ -44,6 +47,71 @@ TEST(DoaCommand, AHalfMetreCubeGetsLongerOnsetFramesAndFindsTheClaps) {
                                       "cube", "--onset", "--out", (dir / "o2.json").string()});
   ASSERT_EQ(small.code, 0) << small.err;
   EXPECT_EQ(small.err.find("onset frames of"), std::string::npos) << small.err;
+}
+
+// Issue 27's Deliver 5: a recording heard with the front-end settings of the scenario that made
+// it (its `frontend:` section, non-default band, grid and PHAT-β) gives that simulation's
+// observations byte for byte, from a file or from --set; the defaults then do not.
+TEST(DoaCommand, TheScenariosFrontEndSettingsReproduceItsObservations) {
+  const testing::TempDir dir;
+  const std::string frontend =
+      "frontend:\n  kind: srp-phat\n  srp:\n    min_frequency_hz: 300\n"
+      "    max_frequency_hz: 4000\n    grid_level: 3\n    phat_beta: 0.8\n";
+  testing::WriteText(dir / "scene.yaml",
+                     "name: band\nduration_s: 2\nroom:\n  builtin: paper\nsource:\n"
+                     "  position: [1.5, 5.0, 1.2]\nrobot:\n  position: [3.5, 1.4, 0.6]\n" +
+                         frontend);
+  testing::WriteText(dir / "frontend.yaml", frontend);
+  const std::string out = (dir / "sim").string();
+  ASSERT_EQ(RunDiffloc({"simulate", (dir / "scene.yaml").string(), "--out", out}).code, 0);
+  const std::string simulated = testing::ReadText(out + "/observations.json");
+  const auto heard = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = {"doa", "--audio", out + "/audio.wav", "--array", "cube"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const CliResult r = RunDiffloc(args);
+    EXPECT_EQ(r.code, 0) << r.err;
+    return r.out;
+  };
+  EXPECT_TRUE(heard({"--settings", (dir / "frontend.yaml").string()}) == simulated);
+  EXPECT_TRUE(heard({"--set", "srp.min_frequency_hz=300", "--set", "srp.max_frequency_hz=4000",
+                     "--set", "frontend.srp.grid_level=3", "--set", "srp.phat_beta=0.8"}) ==
+              simulated);
+  EXPECT_FALSE(heard({}) == simulated);
+  EXPECT_FALSE(heard({"--settings", (dir / "frontend.yaml").string(), "--set",
+                      "srp.max_frequency_hz=8000"}) == simulated);
+}
+
+TEST(DoaCommand, BadFrontEndSettingsNameTheFileLineAndKey) {
+  const testing::TempDir dir;
+  WriteMultichannelWav(dir / "rec.wav",
+                       testing::TwoClapRecording(MicArray::Cube(0.3), Vec3::UnitX(), 16000), 16000);
+  testing::WriteText(dir / "typo.yaml", "frontend:\n  kind: srp-phat\n  srp:\n    bnad: 3\n");
+  testing::WriteText(dir / "room.yaml", "room:\n  builtin: paper\n");
+  testing::WriteText(dir / "geo.yaml", "frontend: geometric\n");
+  testing::WriteText(dir / "onset.yaml", "frontend:\n  kind: onset\n");
+  testing::WriteText(dir / "array.yaml", "frontend:\n  array:\n    side_m: 0.3\n");
+  const std::string rec = (dir / "rec.wav").string();
+  const auto file = [&](const char* name) { return (dir / name).string(); };
+  for (const auto& [args, message] : std::vector<std::pair<std::vector<std::string>, std::string>>{
+           {{"--array", "cube", "--settings", file("typo.yaml")}, "typo.yaml:4: frontend.srp.bnad"},
+           {{"--array", "cube", "--settings", file("room.yaml")}, "room.yaml:1: room"},
+           {{"--array", "cube", "--settings", file("geo.yaml")}, "does not hear audio"},
+           {{"--array", "cube", "--settings", file("onset.yaml"), "--frontend", "gcc-phat"},
+            "frontend.kind: onset, but the command line asks for gcc-phat"},
+           {{"--array", "cube", "--settings", file("array.yaml")}, "not with --array"},
+           {{"--array", "cube", "--set", "srp.grid_level"}, "expected KEY=VALUE"},
+           {{"--array", "cube", "--set", "srp.grid_level=99"}, "--set"},
+           {{"--array", "cube", "--set", "srp=3", "--set", "srp.grid_level=3"}, "not a section"},
+           {{"--array", "cube", "--settings", file("none.yaml")}, "none.yaml"}}) {
+    std::vector<std::string> full = {"doa", "--audio", rec};
+    full.insert(full.end(), args.begin(), args.end());
+    const CliResult bad = RunDiffloc(full);
+    EXPECT_EQ(bad.code, 2) << message << "\n" << bad.err;
+    EXPECT_NE(bad.err.find(message), std::string::npos) << bad.err;
+  }
+  // The settings' own array is the array when the command line names none.
+  const CliResult own = RunDiffloc({"doa", "--audio", rec, "--settings", file("array.yaml")});
+  EXPECT_EQ(own.code, 0) << own.err;
 }
 
 }  // namespace
