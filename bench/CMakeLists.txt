@@ -18,6 +18,8 @@ add_library(diffloc_bench STATIC
   cli/command_keys.cpp
   cli/array_spec.cpp
   cli/localize_answer.cpp
+  cli/localizer_inputs.cpp
+  cli/command_live.cpp
   cli/mesh_source.cpp
   eval/error_time_figure.cpp
   eval/figures.cpp

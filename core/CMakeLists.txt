@@ -16,6 +16,7 @@ add_library(diffloc_core STATIC
   backward_tracer.cpp
   wedge_index.cpp
   odas_reader.cpp
+  odas_stream.cpp
   trajectory.cpp
   ray_caster.cpp
   wedge.cpp

@@ -116,32 +116,56 @@ std::vector<WindowEstimate> Localizer::Run(
         << hops.back().time_s << " s)";
     throw InputError(msg.str());
   }
-  const double W = options_.window_s;
-  const long long windows = static_cast<long long>(std::floor(hops.back().time_s / W)) + 1;
-  std::size_t h = 0;
-  for (long long k = 0; k < windows; ++k) {
-    const double begin = k * W, end = (k + 1) * W;
-    std::vector<WorldDirection> directions;
-    int burst = 0;  // each object's delayed directions are one burst
-    for (; h < hops.size() && hops[h].time_s < end - 1e-12; ++h) {
-      if (hops[h].time_s < begin - 1e-12) continue;
-      const Pose pose = poses.At(hops[h].time_s, 0.05);
-      bool delayed = false;
-      for (const ArrayDirection& d : hops[h].directions) {
-        directions.push_back(
-            {pose.orientation * d.direction, d.energy, d.delay_ms, d.delay_ms ? burst : -1});
-        directions.back().spread_deg = d.spread_deg;
-        delayed |= d.delay_ms.has_value();
-      }
-      burst += delayed;
-    }
-    const double centre = begin + 0.5 * W;
-    const double clamped =
-        poses.IsFixed() ? centre : std::clamp(centre, poses.Begin(), poses.End());
-    out.push_back(Step(centre, poses.At(clamped).position, directions));
+  LocalizerStream stream(this, &poses, [&](const WindowEstimate& e) {
+    out.push_back(e);
     if (after_each) after_each(out.back());
-  }
+  });
+  for (const OdasHop& hop : hops) stream.Add(hop);
+  stream.Finish();
   return out;
+}
+
+LocalizerStream::LocalizerStream(Localizer* localizer, const Trajectory* poses, Sink sink)
+    : localizer_(localizer), poses_(poses), sink_(std::move(sink)) {}
+
+void LocalizerStream::Add(const OdasHop& hop) {
+  if (!(hop.time_s >= last_t_))
+    throw InputError("a hop at " + std::to_string(hop.time_s) + " s after one at " +
+                     std::to_string(last_t_) + " s: hops must come in time order");
+  const Pose pose = poses_->At(hop.time_s, 0.05);  // throws outside the poses
+  const double W = localizer_->options().window_s;
+  while (hop.time_s >= (k_ + 1) * W - 1e-12) Close();
+  last_t_ = hop.time_s;
+  added_ = true;
+  bool delayed = false;
+  for (const ArrayDirection& d : hop.directions) {
+    directions_.push_back(
+        {pose.orientation * d.direction, d.energy, d.delay_ms, d.delay_ms ? burst_ : -1});
+    directions_.back().spread_deg = d.spread_deg;
+    delayed |= d.delay_ms.has_value();
+  }
+  burst_ += delayed;  // each object's delayed directions are one burst
+}
+
+void LocalizerStream::Finish() {
+  if (!added_) return;
+  // Every window up to the one the last hop's time falls in, as Run has always counted them.
+  const long long windows =
+      static_cast<long long>(std::floor(last_t_ / localizer_->options().window_s)) + 1;
+  while (k_ < windows) Close();
+}
+
+void LocalizerStream::Close() {
+  const double W = localizer_->options().window_s;
+  const double centre = (k_ + 0.5) * W;
+  const double clamped =
+      poses_->IsFixed() ? centre : std::clamp(centre, poses_->Begin(), poses_->End());
+  const WindowEstimate estimate =
+      localizer_->Step(centre, poses_->At(clamped).position, directions_);
+  directions_.clear();
+  burst_ = 0;
+  ++k_;
+  sink_(estimate);
 }
 
 std::string EstimatesToCsv(const std::vector<WindowEstimate>& estimates) {

@@ -56,6 +56,7 @@ class Localizer {
       const std::vector<OdasHop>& hops, const Trajectory& poses,
       const std::function<void(const WindowEstimate&)>& after_each = {});
 
+  const LocalizerOptions& options() const { return options_; }
   const BackwardTracer& tracer() const { return tracer_; }
   const ParticleFilter& filter() const { return filter_; }
   // The forward model (nullptr unless the likelihood is forward or hybrid).
@@ -73,6 +74,36 @@ class Localizer {
   std::unique_ptr<ForwardModel> forward_;  // built when the likelihood uses it
   std::vector<RayPathTree> last_trees_;
   std::optional<ForwardWindow> last_forward_;
+};
+
+// The localizer fed one hop at a time, as a robot's stream brings them (`diffloc live`): each
+// window is stepped as soon as a hop at or past its end arrives, and the last one at Finish, with
+// the directions, poses and window centres Localizer::Run uses (Run is this stream over a file's
+// hops), so that a stream gives Run's estimates row for row.
+class LocalizerStream {
+ public:
+  using Sink = std::function<void(const WindowEstimate&)>;
+  // `localizer` and `poses` must outlive the stream; `sink` gets every window's estimate in order.
+  LocalizerStream(Localizer* localizer, const Trajectory* poses, Sink sink);
+  // One hop (array-frame directions). Throws InputError, adding nothing, when it comes before the
+  // previous hop or the poses do not cover its time (within 50 ms).
+  void Add(const OdasHop& hop);
+  // Steps the windows up to the last hop's (nothing when no hop came).
+  void Finish();
+  // Windows stepped so far.
+  long long windows() const { return k_; }
+
+ private:
+  void Close();  // steps window k_ with the directions gathered for it
+
+  Localizer* localizer_;
+  const Trajectory* poses_;
+  Sink sink_;
+  long long k_ = 0;  // the open window
+  std::vector<WorldDirection> directions_;
+  int burst_ = 0;  // bursts (objects with delayed directions) in the open window
+  double last_t_ = -1e300;
+  bool added_ = false;
 };
 
 // estimates.csv (DESIGN §8): t,x,y,z,converged,gv,axis_m,ess,n_direct,n_reflection,

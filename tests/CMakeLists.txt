@@ -4,6 +4,7 @@ add_executable(diffloc_tests
   bench/cli/array_spec_test.cpp
   bench/cli/cli_test.cpp
   bench/cli/doa_command_test.cpp
+  bench/cli/live_command_test.cpp
   bench/cli/localize_command_test.cpp
   bench/cli/mesh_source_test.cpp
   bench/cli/render_command_test.cpp
@@ -21,6 +22,7 @@ add_executable(diffloc_tests
   core/backward_tracer_test.cpp
   core/check_test.cpp
   core/csv_test.cpp
+  core/odas_stream_test.cpp
   core/free_space_test.cpp
   core/localizer_preset_test.cpp
   core/localizer_test.cpp

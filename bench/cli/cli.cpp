@@ -25,6 +25,7 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
   RegisterOdasConfigCommand(app, io, &action);
   RegisterRenderCommand(app, io, &action);
   RegisterKeysCommand(app, io, &action);
+  RegisterLiveCommand(app, io, &action);
 
   // CLI11 reports a mistyped command only as "a subcommand is required"; name it instead.
   bool known = argc < 2 || argv[1][0] == '-';

@@ -45,5 +45,6 @@ void RegisterDoaCommand(CLI::App& app, CommandIo io, CommandAction* action);
 void RegisterOdasConfigCommand(CLI::App& app, CommandIo io, CommandAction* action);
 void RegisterRenderCommand(CLI::App& app, CommandIo io, CommandAction* action);
 void RegisterKeysCommand(CLI::App& app, CommandIo io, CommandAction* action);
+void RegisterLiveCommand(CLI::App& app, CommandIo io, CommandAction* action);
 
 }  // namespace diffloc

@@ -4,6 +4,7 @@
 
 #include "bench/cli/command.h"
 #include "bench/cli/localize_answer.h"
+#include "bench/cli/localizer_inputs.h"
 #include "bench/cli/mesh_source.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -15,49 +16,17 @@ namespace diffloc {
 namespace {
 
 struct LocalizeArgs {
-  std::string mesh, observations, poses, pose, params, out;
-  std::optional<std::string> preset;
-  std::optional<int> N_d;
-  std::optional<double> hop_s;
-  std::optional<std::uint64_t> seed;
-  double scale = 1.0;
-  std::string up = "z";
+  LocalizerInputArgs inputs;
+  std::string observations, out;
   bool json = false;
 };
 
 int RunLocalize(const LocalizeArgs& args, CommandIo io) {
-  if (args.poses.empty() == args.pose.empty())
-    throw InputError("give exactly one of --poses FILE and --pose x,y,z[,qx,qy,qz,qw]");
-  LocalizerOptions options;
-  OdasReadOptions odas;
-  std::optional<Preset> preset;
-  if (args.preset) preset = PresetFromName(*args.preset, "--preset");
-  if (!args.params.empty()) {
-    LoadLocalizerParams(args.params, &options, &odas, preset);
-  } else if (preset) {
-    ApplyPreset(*preset, &options);
-  }
-  if (args.N_d) options.tracer.N_d = *args.N_d;
-  if (args.hop_s) odas.hop_s = *args.hop_s;
-  if (args.seed) options.seed = *args.seed;
-  std::string why;
-  if (!options.IsValid(&why)) throw InputError("--nd/--params: " + why);
-  if (!odas.IsValid(&why)) throw InputError("--hop: " + why);
-
-  TumReadSummary tum;
-  const Trajectory poses = args.poses.empty() ? Trajectory::Fixed(ParsePose(args.pose, "--pose"))
-                                              : ReadTumTrajectory(args.poses, &tum);
-  if (tum.normalised_quaternions > 0)
-    io.err << "diffloc: note: " << args.poses << ": normalised " << tum.normalised_quaternions
-           << " non-unit quaternion(s)\n";
-  const std::vector<OdasHop> hops = ReadOdasSsl(args.observations, odas);
-  MeshLoadOptions mesh_options;
-  mesh_options.scale = args.scale;
-  mesh_options.up_axis = args.up == "y" ? UpAxis::kY : UpAxis::kZ;
-  mesh_options.orientation.interior_point =
-      poses.At(poses.IsFixed() ? 0.0 : poses.Begin()).position;
-  const Mesh mesh = LoadMesh(args.mesh, mesh_options);
-  io.err << MeshUnitsNote(mesh, args.mesh, /*fail_when_unusable=*/true);
+  const LocalizerInputs in = LoadLocalizerInputs(args.inputs, io.err);
+  const LocalizerOptions& options = in.options;
+  const Trajectory& poses = in.poses;
+  const Mesh& mesh = in.mesh;
+  const std::vector<OdasHop> hops = ReadOdasSsl(args.observations, in.odas);
   Localizer localizer(mesh, options);
   const std::vector<WindowEstimate> estimates = localizer.Run(hops, poses);
   int converged = 0, heard = 0;
@@ -98,21 +67,8 @@ void RegisterLocalizeCommand(CLI::App& app, CommandIo io, CommandAction* action)
   auto args = std::make_shared<LocalizeArgs>();
   CLI::App* sub =
       app.add_subcommand("localize", "Localize a source from a mesh, ODAS output and poses");
-  sub->add_option("--mesh", args->mesh, "The robot's mesh of the room")->required();
+  AddLocalizerInputOptions(sub, &args->inputs);
   sub->add_option("--observations", args->observations, "ODAS SSL JSON")->required();
-  sub->add_option("--poses", args->poses, "TUM trajectory of the array");
-  sub->add_option("--pose", args->pose, "A fixed array pose x,y,z[,qx,qy,qz,qw]");
-  sub->add_option("--params", args->params, "Localizer parameters (YAML)");
-  sub->add_option("--preset", args->preset,
-                  "paper (sum + det, as published) or diffloc (product + axis, the default)");
-  sub->add_option("--nd", args->N_d, "N_d, diffraction rays per diffraction (0 = RA-SSL)");
-  sub->add_option("--hop", args->hop_s, "ODAS hop length, s");
-  sub->add_option("--seed", args->seed, "Particle filter seed");
-  sub->add_option("--scale", args->scale, "Scale of the mesh file's coordinates")
-      ->capture_default_str();
-  sub->add_option("--up", args->up, "The mesh file's up axis")
-      ->check(CLI::IsMember({"z", "y"}))
-      ->capture_default_str();
   sub->add_option("--out", args->out, "Write estimates.csv here (default: standard output)");
   sub->add_flag("--json", args->json,
                 "Print the answer as one JSON object (position, spread or track, counts, or the "

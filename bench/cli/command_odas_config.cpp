@@ -9,6 +9,7 @@
 #include "bench/cli/array_spec.h"
 #include "bench/cli/command.h"
 #include "core/atomic_file.h"
+#include "core/error.h"
 #include "core/string_format.h"
 
 namespace diffloc {
@@ -18,7 +19,22 @@ struct OdasConfigArgs {
   std::string array, mics, out;
   std::string input = "audio.raw";  // 16-bit little-endian interleaved samples
   std::string ssl = "ssl.json";
+  std::string ssl_socket;  // HOST:PORT: odaslive connects there (diffloc live --odas tcp://…)
 };
+
+// The SSL sink's interface: a file, or a socket odaslive connects to.
+std::string SslInterface(const OdasConfigArgs& args) {
+  if (args.ssl_socket.empty()) return "type = \"file\"; path = \"" + args.ssl + "\";";
+  const std::size_t colon = args.ssl_socket.rfind(':');
+  const std::string host = colon == std::string::npos ? "" : args.ssl_socket.substr(0, colon);
+  const std::string port = colon == std::string::npos ? "" : args.ssl_socket.substr(colon + 1);
+  const bool digits = !port.empty() && port.size() <= 5 &&
+                      port.find_first_not_of("0123456789") == std::string::npos;
+  if (host.empty() || !digits || std::stoi(port) < 1 || std::stoi(port) > 65535)
+    throw InputError("--ssl-socket " + args.ssl_socket +
+                     ": expected HOST:PORT with a port in 1..65535");
+  return "type = \"socket\"; ip = \"" + host + "\"; port = " + port + ";";
+}
 
 std::string Triple(double a, double b, double c) {
   std::string s = StringPrintf("( %+.4f, %+.4f, %+.4f )", a, b, c);
@@ -54,8 +70,7 @@ std::string OdasConfig(const MicArray& array, const OdasConfigArgs& args) {
     << "sne: { b = 3; alphaS = 0.1; L = 150; delta = 3.0; alphaD = 0.1; };\n\n"
     << "ssl: {\n  nPots = 4;\n  nMatches = 10;\n  probMin = 0.5;\n  nRefinedLevels = 1;\n"
     << "  interpRate = 4;\n  scans = ( { level = 2; delta = -1; }, { level = 4; delta = -1; } );\n"
-    << "  potential: { format = \"json\"; interface: { type = \"file\"; path = \"" << args.ssl
-    << "\"; }; };\n};\n\n"
+    << "  potential: { format = \"json\"; interface: { " << SslInterface(args) << " }; };\n};\n\n"
     << "sst: {\n  mode = \"kalman\";\n  add = \"dynamic\";\n"
     << "  active = ( { weight = 1.0; mu = 0.3; sigma2 = 0.0025 } );\n"
     << "  inactive = ( { weight = 1.0; mu = 0.15; sigma2 = 0.0025 } );\n"
@@ -101,6 +116,10 @@ void RegisterOdasConfigCommand(CLI::App& app, CommandIo io, CommandAction* actio
   sub->add_option("--input", args->input, "The raw 16-bit interleaved input odaslive reads")
       ->capture_default_str();
   sub->add_option("--ssl", args->ssl, "Where odaslive writes the SSL JSON")->capture_default_str();
+  sub->add_option("--ssl-socket", args->ssl_socket,
+                  "HOST:PORT: odaslive sends the SSL JSON to this socket instead (diffloc live "
+                  "--odas tcp://HOST:PORT listens there)")
+      ->excludes(sub->get_option("--ssl"));
   sub->add_option("--out", args->out, "Write here (default: standard output)");
   sub->callback([=] { *action = [=] { return RunOdasConfig(*args, io); }; });
 }
