@@ -20,6 +20,8 @@ add_library(diffloc_bench STATIC
   cli/localize_answer.cpp
   cli/localizer_inputs.cpp
   cli/command_live.cpp
+  cli/byte_stream.cpp
+  cli/doa_stream.cpp
   cli/mesh_source.cpp
   eval/error_time_figure.cpp
   eval/figures.cpp

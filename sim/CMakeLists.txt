@@ -10,6 +10,7 @@ add_library(diffloc_sim STATIC
   srp_phat.cpp
   front_end.cpp
   gcc_phat.cpp
+  hop_stream.cpp
   onset_front_end.cpp
   beam_arrival_timer.cpp
   wav_writer.cpp

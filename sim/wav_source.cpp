@@ -30,6 +30,35 @@ SoundFile ReadSoundFile(const std::filesystem::path& path) {
   return out;
 }
 
+SoundFileReader::SoundFileReader(const std::filesystem::path& path) {
+  const std::string name = path.string();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(name + ": no such file");
+  SF_INFO info{};
+  file_ = sf_open(name.c_str(), SFM_READ, &info);
+  if (!file_) throw InputError(name + ": cannot read audio: " + sf_strerror(nullptr));
+  channels_ = info.channels;
+  sample_rate_ = info.samplerate;
+  if (info.frames <= 0 || channels_ < 1 || sample_rate_ <= 0) {
+    sf_close(static_cast<SNDFILE*>(file_));
+    file_ = nullptr;
+    throw InputError(name + ": no audio samples");
+  }
+}
+
+SoundFileReader::~SoundFileReader() {
+  if (file_) sf_close(static_cast<SNDFILE*>(file_));
+}
+
+std::size_t SoundFileReader::Read(std::size_t frames, std::vector<double>* out) {
+  out->resize(frames * static_cast<std::size_t>(channels_));
+  const sf_count_t n =
+      sf_readf_double(static_cast<SNDFILE*>(file_), out->data(), static_cast<sf_count_t>(frames));
+  const std::size_t got = n > 0 ? static_cast<std::size_t>(n) : 0;
+  out->resize(got * static_cast<std::size_t>(channels_));
+  return got;
+}
+
 MonoAudio ReadMonoAudio(const std::filesystem::path& path) {
   const std::string name = path.string();
   const SoundFile file = ReadSoundFile(path);

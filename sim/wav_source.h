@@ -29,6 +29,25 @@ struct SoundFile {
 // or empty file.
 SoundFile ReadSoundFile(const std::filesystem::path& path);
 
+// A sound file read in blocks, for recordings too long to hold (`diffloc doa` on an hour of a
+// robot's log). Throws InputError naming the file for a missing or unreadable one.
+class SoundFileReader {
+ public:
+  explicit SoundFileReader(const std::filesystem::path& path);
+  ~SoundFileReader();
+  SoundFileReader(const SoundFileReader&) = delete;
+  SoundFileReader& operator=(const SoundFileReader&) = delete;
+
+  int channels() const { return channels_; }
+  int sample_rate() const { return sample_rate_; }
+  // Up to `frames` frames, interleaved, into *out (resized); 0 at the end.
+  std::size_t Read(std::size_t frames, std::vector<double>* out);
+
+ private:
+  void* file_ = nullptr;  // SNDFILE
+  int channels_ = 0, sample_rate_ = 0;
+};
+
 // Reads any format libsndfile reads. Throws InputError naming the file for a missing,
 // unreadable or empty file, or a non-finite sample.
 MonoAudio ReadMonoAudio(const std::filesystem::path& path);

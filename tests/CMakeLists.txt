@@ -69,6 +69,7 @@ add_executable(diffloc_tests
   sim/fft_test.cpp
   sim/front_end_common_test.cpp
   sim/gcc_phat_test.cpp
+  sim/hop_stream_test.cpp
   sim/geometric_front_end_test.cpp
   sim/impulse_response_test.cpp
   sim/mic_array_test.cpp

@@ -5,12 +5,14 @@
 // `diffloc localize`.
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <memory>
 #include <optional>
 #include <vector>
 
 #include "bench/cli/array_spec.h"
 #include "bench/cli/command.h"
+#include "bench/cli/doa_stream.h"
 #include "bench/eval/statistics.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -20,6 +22,7 @@
 #include "scenarios/scenario.h"
 #include "sim/array_recording.h"
 #include "sim/front_end.h"
+#include "sim/wav_source.h"
 
 namespace diffloc {
 namespace {
@@ -37,7 +40,57 @@ struct DoaArgs {
   std::optional<std::string> frontend;                    // srp-phat unless --settings names a kind
   bool onset = false;                                     // --frontend onset
   double temperature_c = SimulationSpec{}.temperature_c;  // the scenarios' default
+  // --stream: raw interleaved PCM from --audio (-, a growing file, tcp://HOST:PORT).
+  bool stream = false;
+  std::string format = "s16";
+  std::optional<int> channels;
+  double rate_hz = 16000;
+  double idle_s = 0;
 };
+
+// srp-phat and gcc-phat hear each hop from its own frame: they can hear in blocks.
+bool HearsHopByHop(const std::string& kind) { return kind == "srp-phat" || kind == "gcc-phat"; }
+
+int RunDoaStream(const DoaArgs& args, const std::string& kind, const FrontEndContext& context,
+                 CommandIo io) {
+  if (!HearsHopByHop(kind))
+    throw InputError("--stream: the " + kind +
+                     " front end needs the whole recording (its noise floor); --stream hears "
+                     "srp-phat and gcc-phat");
+  if (!args.out.empty())
+    throw InputError("--stream writes each hop to standard output as it is known: not with --out");
+  if (args.rate_hz != context.sample_rate_hz)
+    throw InputError("--rate " + ShortestNumber(args.rate_hz) +
+                     ": --stream hears at the front end's rate, " +
+                     ShortestNumber(context.sample_rate_hz) +
+                     " Hz (resample the stream, or give a file to --audio without --stream)");
+  const long long hops = HearRawStream(
+      args.audio, args.format, args.channels.value_or(context.array.size()), args.idle_s, kind,
+      context, [&](const std::string& text) { io.out << text << std::flush; }, io.err);
+  io.err << "doa: " << hops << " hops of " << context.srp.hop << " samples from the stream\n";
+  return 0;
+}
+
+// A file at the front end's rate, heard in blocks; the output written as it goes (atomically
+// into --out).
+int RunDoaInBlocks(const DoaArgs& args, const std::string& kind, const FrontEndContext& context,
+                   CommandIo io) {
+  long long hops = 0;
+  if (args.out.empty()) {
+    HearSoundFileInBlocks(
+        args.audio, kind, context, [&](const std::string& t) { io.out << t; }, &hops);
+  } else {
+    WriteFileAtomically(args.out, [&](const std::filesystem::path& tmp) {
+      std::ofstream file(tmp, std::ios::binary);
+      HearSoundFileInBlocks(
+          args.audio, kind, context, [&](const std::string& t) { file << t; }, &hops);
+      if (!file.flush()) throw InputError(args.out + ": cannot write");
+    });
+  }
+  io.err << StringPrintf("doa: %d channels, %.0f Hz, %lld hops of %d samples\n",
+                         context.array.size(), context.sample_rate_hz, hops, context.srp.hop);
+  return 0;
+}
 
 int RunDoa(const DoaArgs& args, CommandIo io) {
   if (args.onset && args.frontend && *args.frontend != "onset")
@@ -52,6 +105,10 @@ int RunDoa(const DoaArgs& args, CommandIo io) {
       throw InputError("doa: the settings name frontend.array: not with --array or --mics");
     context.array = ArrayFromCommandLine(args.array, args.mics);
   }
+  if (args.stream) return RunDoaStream(args, front_end.kind, context, io);
+  if (HearsHopByHop(front_end.kind) &&
+      SoundFileReader(args.audio).sample_rate() == std::lround(context.sample_rate_hz))
+    return RunDoaInBlocks(args, front_end.kind, context, io);
   const RecordedChannels rec =
       ReadArrayRecording(args.audio, context.array.size(), context.sample_rate_hz);
   std::string note;
@@ -114,6 +171,20 @@ void RegisterDoaCommand(CLI::App& app, CommandIo io, CommandAction* action) {
                   "Air temperature (°C), for the speed of sound")
       ->capture_default_str()
       ->check(CLI::Range(-49.0, 59.0));
+  sub->add_flag("--stream", args->stream,
+                "--audio is raw interleaved PCM (- for standard input, a file followed as it "
+                "grows, or tcp://HOST:PORT): each hop's object is written to standard output as "
+                "soon as it is known (srp-phat, gcc-phat)");
+  sub->add_option("--format", args->format, "--stream's samples: s16, s32 or f32 (little-endian)")
+      ->check(CLI::IsMember({"s16", "s32", "f32"}))
+      ->capture_default_str();
+  sub->add_option("--channels", args->channels,
+                  "--stream's channels per frame (default: the array's microphones)");
+  sub->add_option("--rate", args->rate_hz, "--stream's sample rate, Hz")->capture_default_str();
+  sub->add_option("--idle-s", args->idle_s,
+                  "--stream ends after this many seconds without a byte (0: at the end of "
+                  "standard input, or on SIGINT/SIGTERM)")
+      ->capture_default_str();
   sub->add_option("--out", args->out, "Write here (default: standard output)");
   sub->callback([=] { *action = [=] { return RunDoa(*args, io); }; });
 }

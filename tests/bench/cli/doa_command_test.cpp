@@ -9,8 +9,15 @@
 #include <utility>
 #include <vector>
 
+#include <chrono>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
 #include "core/odas_reader.h"
 #include "core/text_file.h"
+#include "sim/wav_source.h"
 #include "sim/wav_writer.h"
 #include "tests/bench/cli/cli_test_util.h"
 #include "tests/test_util.h"
@@ -112,6 +119,63 @@ TEST(DoaCommand, BadFrontEndSettingsNameTheFileLineAndKey) {
   // The settings' own array is the array when the command line names none.
   const CliResult own = RunDiffloc({"doa", "--audio", rec, "--settings", file("array.yaml")});
   EXPECT_EQ(own.code, 0) << own.err;
+}
+
+// Issue 27's known answer: srp-phat heard hop by hop — a file in blocks, and raw f32 bytes of the
+// same audio arriving as a growing file in pieces of one frame, one hop and one second — gives
+// the simulation's observations byte for byte.
+TEST(DoaCommand, AFileInBlocksAndARawStreamHearWhatTheSimulationHeard) {
+  const testing::TempDir dir;
+  testing::WriteText(dir / "scene.yaml",
+                     "name: stream\nduration_s: 3\nroom:\n  builtin: paper\nsource:\n"
+                     "  position: [1.5, 5.0, 1.2]\nrobot:\n  position: [3.5, 1.4, 0.6]\n"
+                     "frontend: srp-phat\n");
+  const std::string out = (dir / "sim").string();
+  ASSERT_EQ(RunDiffloc({"simulate", (dir / "scene.yaml").string(), "--out", out}).code, 0);
+  const std::string simulated = testing::ReadText(out + "/observations.json");
+  const CliResult blocks = RunDiffloc({"doa", "--audio", out + "/audio.wav", "--array", "cube"});
+  ASSERT_EQ(blocks.code, 0) << blocks.err;
+  EXPECT_TRUE(blocks.out == simulated);
+  EXPECT_NE(blocks.err.find("375 hops of 128 samples"), std::string::npos) << blocks.err;
+
+  // The raw bytes, written while `doa --stream` follows the file.
+  const SoundFile wav = ReadSoundFile(out + "/audio.wav");
+  std::string raw(wav.interleaved.size() * sizeof(float), '\0');
+  for (std::size_t i = 0; i < wav.interleaved.size(); ++i) {
+    const float v = static_cast<float>(wav.interleaved[i]);
+    std::memcpy(raw.data() + i * sizeof(float), &v, sizeof v);
+  }
+  const std::filesystem::path growing = dir / "growing.f32";
+  testing::WriteText(growing, "");
+  std::thread writer([&] {
+    std::ofstream f(growing, std::ios::binary | std::ios::app);
+    const std::size_t frame = 8 * sizeof(float);
+    std::size_t at = 0;
+    for (const std::size_t piece : {frame, 128 * frame, 16000 * frame, raw.size()}) {
+      const std::size_t n = std::min(piece, raw.size() - at);
+      f.write(raw.data() + at, static_cast<std::streamsize>(n));
+      f.flush();
+      at += n;
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+  });
+  const CliResult stream = RunDiffloc({"doa", "--stream", "--audio", growing.string(), "--format",
+                                       "f32", "--array", "cube", "--idle-s", "0.5"});
+  writer.join();
+  ASSERT_EQ(stream.code, 0) << stream.err;
+  EXPECT_TRUE(stream.out == simulated);
+  for (const auto& [args, message] : std::vector<std::pair<std::vector<std::string>, std::string>>{
+           {{"--channels", "6"}, "--channels: 6 channels, but the array has 8"},
+           {{"--rate", "48000"}, "--rate 48000"},
+           {{"--onset"}, "needs the whole recording"},
+           {{"--out", (dir / "x.json").string()}, "not with --out"}}) {
+    std::vector<std::string> full = {"doa",     "--stream", "--audio",  growing.string(),
+                                     "--array", "cube",     "--idle-s", "0.1"};
+    full.insert(full.end(), args.begin(), args.end());
+    const CliResult bad = RunDiffloc(full);
+    EXPECT_EQ(bad.code, 2) << message;
+    EXPECT_NE(bad.err.find(message), std::string::npos) << bad.err;
+  }
 }
 
 }  // namespace
