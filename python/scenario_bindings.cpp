@@ -16,6 +16,7 @@
 #include "scenarios/scenario.h"
 #include "scenarios/simulation.h"
 #include "sim/array_recording.h"
+#include "sim/hop_stream.h"
 #include "sim/odas_writer.h"
 
 namespace diffloc::python {
@@ -71,6 +72,43 @@ Channels ChannelsOf(const py::array& audio) {
   return channels;
 }
 
+// srp-phat or gcc-phat on an M × N array at the front end's rate, hop by hop (sim/hop_stream.h),
+// with PrepareArrayRecording's checks: what the whole recording would give, byte for byte. Only
+// a block of the array is converted to double at a time, whatever its dtype.
+PyObservations HearInBlocks(const py::array& audio, const std::string& kind,
+                            const FrontEndContext& context) {
+  const py::ssize_t m = audio.shape(0), n = audio.shape(1);
+  if (m != context.array.size())
+    throw InputError("audio: " + std::to_string(m) + " channels, but the array has " +
+                     std::to_string(context.array.size()) + " microphones");
+  std::string text;
+  const int slots = context.srp.max_directions;
+  HopStream stream(kind, context, [&](const OdasFrame& f) { text += WriteOdasSsl({f}, slots); });
+  std::vector<double> block;
+  bool sound = false;
+  constexpr py::ssize_t kBlock = 1 << 14;
+  for (py::ssize_t at = 0; at < n; at += kBlock) {
+    const py::ssize_t frames = std::min(kBlock, n - at);
+    const py::slice columns(at, at + frames, 1);
+    const auto part = py::array_t<double, py::array::forcecast>::ensure(
+        audio[py::make_tuple(py::slice(0, m, 1), columns)]);
+    const auto a = part.unchecked<2>();
+    block.resize(static_cast<std::size_t>(frames * m));
+    for (py::ssize_t i = 0; i < frames; ++i)
+      for (py::ssize_t c = 0; c < m; ++c) {
+        const double v = a(c, i);
+        if (!std::isfinite(v))
+          throw InputError("audio: non-finite sample at frame " + std::to_string(at + i));
+        sound |= v != 0.0;
+        block[static_cast<std::size_t>(i * m + c)] = v;
+      }
+    py::gil_scoped_release release;
+    stream.Feed(block.data(), static_cast<std::size_t>(frames));
+  }
+  if (!sound) throw InputError("audio: the recording is silent (every sample is zero)");
+  return PyObservations{text, context.srp.hop / context.sample_rate_hz};
+}
+
 PyObservations Doa(const py::array& audio, double fs, const py::object& mics, bool onset,
                    const std::optional<std::string>& frontend, const py::object& settings,
                    double temperature_c) {
@@ -105,6 +143,11 @@ PyObservations Doa(const py::array& audio, double fs, const py::object& mics, bo
     throw InputError("audio: " + std::to_string(audio.shape(0)) + " channels, but the array has " +
                      std::to_string(array.size()) +
                      " microphones (rows are microphones: pass audio.T)");
+  const bool at_rate = fs == context.sample_rate_hz;
+  if (at_rate && (front_end.kind == "srp-phat" || front_end.kind == "gcc-phat")) {
+    // Hop by hop from the array itself (a block of it converted at a time, no copy of the whole).
+    return HearInBlocks(audio, front_end.kind, context);
+  }
   Channels channels;
   if (py::isinstance<py::array_t<float>>(audio))
     channels = ChannelsOf<float>(audio);
