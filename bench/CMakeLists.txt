@@ -1,5 +1,5 @@
 # cli/: the `diffloc` command line (one file per subcommand); eval/: the evaluation
-# (experiments, scoring, arrival classification, suite, sweeps, statistics, figures);
+# (experiments, scoring, arrival classification, suite, sweeps, figures);
 # micro/: Google Benchmark.
 add_library(diffloc_bench STATIC
   cli/cli.cpp
@@ -28,7 +28,6 @@ add_library(diffloc_bench STATIC
   eval/arrival_classification.cpp
   eval/experiment.cpp
   eval/parallel.cpp
-  eval/statistics.cpp
   eval/suite.cpp
   eval/sweep.cpp
   eval/paper_numbers.cpp

@@ -29,6 +29,7 @@ add_library(diffloc_core STATIC
   propagation_paths.cpp
   utd.cpp
   forward_scoring.cpp
+  statistics.cpp
 )
 add_library(diffloc::core ALIAS diffloc_core)
 target_include_directories(diffloc_core PUBLIC ${PROJECT_SOURCE_DIR})

@@ -6,8 +6,8 @@
 #include "bench/cli/command.h"
 #include "bench/eval/parallel.h"
 #include "bench/eval/scoring.h"
-#include "bench/eval/statistics.h"
 #include "bench/eval/suite.h"
+#include "core/statistics.h"
 
 namespace diffloc {
 namespace {

@@ -13,7 +13,6 @@
 #include "bench/cli/array_spec.h"
 #include "bench/cli/command.h"
 #include "bench/cli/doa_stream.h"
-#include "bench/eval/statistics.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/string_format.h"

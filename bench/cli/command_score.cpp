@@ -4,7 +4,7 @@
 
 #include "bench/cli/command.h"
 #include "bench/eval/scoring.h"
-#include "bench/eval/statistics.h"
+#include "core/statistics.h"
 
 namespace diffloc {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "bench/eval/statistics.h"
+#include "core/statistics.h"
 
 namespace diffloc {
 namespace {

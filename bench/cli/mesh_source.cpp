@@ -1,6 +1,6 @@
 #include "bench/cli/mesh_source.h"
 
-#include "bench/eval/statistics.h"
+#include "core/statistics.h"
 
 #include <cmath>
 #include <cstdio>

@@ -4,9 +4,9 @@
 #include <chrono>
 #include <map>
 
-#include "bench/eval/statistics.h"
 #include "core/mesh_loader.h"
 #include "core/seed.h"
+#include "core/statistics.h"
 #include "sim/odas_writer.h"
 
 namespace diffloc {

@@ -10,10 +10,10 @@
 #include <tuple>
 
 #include "bench/eval/parallel.h"
-#include "bench/eval/statistics.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/odas_reader.h"
+#include "core/statistics.h"
 
 namespace diffloc {
 namespace {
@@ -105,8 +105,8 @@ SuiteResults RunSuite(const SuiteOptions& options, std::ostream& progress_out) {
         const ExperimentResult r = RunSeed(p, seed, methods, false, options.cutoff_m);
         for (std::size_t m = 0; m < r.runs.size(); ++m) {
           const MethodRun& run = r.runs[m];
-          slots[task].push_back({p.scenario.name, p.scenario.frontend, run.preset,
-                                 seed, is_sweep[m], MetricsOf(run), run.trace_ms_median,
+          slots[task].push_back({p.scenario.name, p.scenario.frontend, run.preset, seed,
+                                 is_sweep[m], MetricsOf(run), run.trace_ms_median,
                                  run.filter_ms_median});
         }
         // What the front end reports out of sight: every hop's directions (issue 5's measure)

@@ -5,11 +5,11 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "bench/eval/statistics.h"
 #include "bench/eval/suite.h"
 #include "bench/eval/suite_view.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/statistics.h"
 
 namespace diffloc {
 namespace {
@@ -53,10 +53,10 @@ std::pair<std::string, std::string> Aggregates(const SuiteView& view) {
         const char* method = da ? "DA-SSL" : "RA-SSL";
         const int nd = da ? view.N_d : 0;
         const Spread cut = g->Of(Cutoff), l2 = g->Of(L2), nlos = g->Of(L2Nlos);
-        csv << s.name << ',' << s.frontend << ',' << preset << ',' << method << ','
-            << nd << ',' << g->rows.size() << ',' << l2.n << f(view.cutoff_m, "%.2f")
-            << f(cut.median) << f(cut.q25) << f(cut.q75) << f(l2.median) << f(l2.q25) << f(l2.q75)
-            << f(nlos.median) << f(nlos.q25) << f(nlos.q75) << f(g->Of(Fraction).median)
+        csv << s.name << ',' << s.frontend << ',' << preset << ',' << method << ',' << nd << ','
+            << g->rows.size() << ',' << l2.n << f(view.cutoff_m, "%.2f") << f(cut.median)
+            << f(cut.q25) << f(cut.q75) << f(l2.median) << f(l2.q25) << f(l2.q75) << f(nlos.median)
+            << f(nlos.q25) << f(nlos.q75) << f(g->Of(Fraction).median)
             << f(g->Of(Direct).median, "%.2f") << f(g->Of(Reflection).median, "%.2f")
             << f(g->Of(Diffraction).median, "%.2f") << "\n";
         json.push_back({{"scenario", s.name},

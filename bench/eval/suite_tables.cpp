@@ -7,12 +7,12 @@
 #include <tuple>
 
 #include "bench/eval/paper_numbers.h"
-#include "bench/eval/statistics.h"
 #include "bench/eval/suite.h"
 #include "bench/eval/suite_view.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/odas_reader.h"
+#include "core/statistics.h"
 
 namespace diffloc::suite_internal {
 namespace {
@@ -145,9 +145,9 @@ std::string ArrivalsTable(const SuiteView& view) {
     const auto it = results.arrivals.find(s.name);
     if (it == results.arrivals.end()) continue;
     for (const auto& [e, a] : {std::pair{threshold, it->second.first}, {0.0, it->second.second}})
-      md << "| " << s.name << " | " << s.frontend << " | " << FormatNumber(e) << " | "
-         << a.claps << " | " << pct(a.first_edge, a.claps) << " / " << pct(a.first_surface, a.claps)
-         << " / " << pct(a.first_unexplained, a.claps) << " | " << pct(a.any_edge, a.claps) << " | "
+      md << "| " << s.name << " | " << s.frontend << " | " << FormatNumber(e) << " | " << a.claps
+         << " | " << pct(a.first_edge, a.claps) << " / " << pct(a.first_surface, a.claps) << " / "
+         << pct(a.first_unexplained, a.claps) << " | " << pct(a.any_edge, a.claps) << " | "
          << pct(a.edge, a.directions) << " / " << pct(a.surface, a.directions) << " / "
          << pct(a.unexplained, a.directions) << " | " << FormatNumber(a.burst_energy_median)
          << " | " << FormatNumber(a.silent_energy_p99) << " |\n";

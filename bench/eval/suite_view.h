@@ -10,9 +10,9 @@
 #include <tuple>
 #include <vector>
 
-#include "bench/eval/statistics.h"
 #include "bench/eval/suite.h"
 #include "core/localizer_preset.h"
+#include "core/statistics.h"
 
 namespace diffloc::suite_internal {
 

@@ -13,10 +13,10 @@
 #include "bench/eval/experiment.h"
 #include "bench/eval/parallel.h"
 #include "bench/eval/run_metrics.h"
-#include "bench/eval/statistics.h"
 #include "core/atomic_file.h"
 #include "core/csv.h"
 #include "core/error.h"
+#include "core/statistics.h"
 #include "scenarios/localizer_params.h"
 
 namespace diffloc {

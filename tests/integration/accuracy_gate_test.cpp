@@ -16,7 +16,7 @@
 #include <string>
 
 #include "bench/eval/experiment.h"
-#include "bench/eval/statistics.h"
+#include "core/statistics.h"
 
 namespace diffloc {
 namespace {

@@ -1,6 +1,6 @@
 // The spread over seeds (bench/eval/statistics.cpp): Hyndman & Fan type-7 quantiles, as numpy
 // and R compute them, over the finite values only.
-#include "bench/eval/statistics.h"
+#include "core/statistics.h"
 
 #include <gtest/gtest.h>
 

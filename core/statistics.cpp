@@ -1,4 +1,4 @@
-#include "bench/eval/statistics.h"
+#include "core/statistics.h"
 #include "core/string_format.h"
 
 #include <algorithm>
