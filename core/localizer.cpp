@@ -157,7 +157,8 @@ void LocalizerStream::Finish() {
 
 void LocalizerStream::Close() {
   const double W = localizer_->options().window_s;
-  const double centre = (k_ + 0.5) * W;
+  const double begin = k_ * W;
+  const double centre = begin + 0.5 * W;  // as Run has always written it (the last bit matters)
   const double clamped =
       poses_->IsFixed() ? centre : std::clamp(centre, poses_->Begin(), poses_->End());
   const WindowEstimate estimate =
