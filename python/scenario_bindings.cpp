@@ -78,14 +78,12 @@ Channels ChannelsOf(const py::array& audio) {
 PyObservations HearInBlocks(const py::array& audio, const std::string& kind,
                             const FrontEndContext& context) {
   const py::ssize_t m = audio.shape(0), n = audio.shape(1);
-  if (m != context.array.size())
-    throw InputError("audio: " + std::to_string(m) + " channels, but the array has " +
-                     std::to_string(context.array.size()) + " microphones");
+  RecordingChecks checks("audio");
+  checks.CheckChannels(static_cast<int>(m), context.array.size());
   std::string text;
   const int slots = context.srp.max_directions;
   HopStream stream(kind, context, [&](const OdasFrame& f) { text += WriteOdasSsl({f}, slots); });
   std::vector<double> block;
-  bool sound = false;
   constexpr py::ssize_t kBlock = 1 << 14;
   for (py::ssize_t at = 0; at < n; at += kBlock) {
     const py::ssize_t frames = std::min(kBlock, n - at);
@@ -95,17 +93,12 @@ PyObservations HearInBlocks(const py::array& audio, const std::string& kind,
     const auto a = part.unchecked<2>();
     block.resize(static_cast<std::size_t>(frames * m));
     for (py::ssize_t i = 0; i < frames; ++i)
-      for (py::ssize_t c = 0; c < m; ++c) {
-        const double v = a(c, i);
-        if (!std::isfinite(v))
-          throw InputError("audio: non-finite sample at frame " + std::to_string(at + i));
-        sound |= v != 0.0;
-        block[static_cast<std::size_t>(i * m + c)] = v;
-      }
+      for (py::ssize_t c = 0; c < m; ++c) block[static_cast<std::size_t>(i * m + c)] = a(c, i);
+    checks.Samples(block.data(), static_cast<std::size_t>(frames), static_cast<int>(m));
     py::gil_scoped_release release;
     stream.Feed(block.data(), static_cast<std::size_t>(frames));
   }
-  if (!sound) throw InputError("audio: the recording is silent (every sample is zero)");
+  checks.CheckNotSilent();
   return PyObservations{text, context.srp.hop / context.sample_rate_hz};
 }
 

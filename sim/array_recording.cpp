@@ -37,32 +37,51 @@ std::vector<double> Resample(const std::vector<double>& x, int from, int to) {
 
 }  // namespace
 
-RecordedChannels PrepareArrayRecording(Channels channels, double rate_hz, int expected_channels,
-                                       const std::string& origin, double sample_rate_hz) {
-  if (static_cast<int>(channels.size()) != expected_channels)
-    throw InputError(origin + ": " + std::to_string(channels.size()) +
-                     " channels, but the array has " + std::to_string(expected_channels) +
-                     " microphones");
+void RecordingChecks::CheckChannels(int channels, int microphones) const {
+  if (channels != microphones)
+    throw InputError(origin_ + ": " + std::to_string(channels) + " channels, but the array has " +
+                     std::to_string(microphones) + " microphones");
+}
+
+void RecordingChecks::CheckRate(double rate_hz) const {
   if (!(rate_hz >= 8000 && rate_hz <= 384000))
-    throw InputError(origin + ": sample rate " + ShortestNumber(rate_hz) +
+    throw InputError(origin_ + ": sample rate " + ShortestNumber(rate_hz) +
                      " Hz is outside [8000, 384000]");
   if (rate_hz != std::round(rate_hz))
-    throw InputError(origin + ": sample rate " + ShortestNumber(rate_hz) +
+    throw InputError(origin_ + ": sample rate " + ShortestNumber(rate_hz) +
                      " Hz is not a whole number of hertz");
+}
+
+void RecordingChecks::Samples(const double* interleaved, std::size_t frames, int channels) {
+  for (std::size_t i = 0; i < frames; ++i)
+    for (int c = 0; c < channels; ++c)
+      Sample(interleaved[i * channels + c], frames_ + static_cast<long long>(i));
+  frames_ += static_cast<long long>(frames);
+}
+
+void RecordingChecks::CheckNotSilent() const {
+  if (!sound_) throw InputError(origin_ + ": the recording is silent (every sample is zero)");
+}
+
+void RecordingChecks::NonFinite(long long frame) const {
+  throw InputError(origin_ + ": non-finite sample at frame " + std::to_string(frame));
+}
+
+RecordedChannels PrepareArrayRecording(Channels channels, double rate_hz, int expected_channels,
+                                       const std::string& origin, double sample_rate_hz) {
+  RecordingChecks checks(origin);
+  checks.CheckChannels(static_cast<int>(channels.size()), expected_channels);
+  checks.CheckRate(rate_hz);
   const std::size_t frames = channels.empty() ? 0 : channels.front().size();
   for (std::size_t c = 1; c < channels.size(); ++c)
     if (channels[c].size() != frames)
       throw InputError(origin + ": channel " + std::to_string(c) + " has " +
                        std::to_string(channels[c].size()) + " samples, channel 0 " +
                        std::to_string(frames));
-  bool sound = false;
   for (std::size_t i = 0; i < frames; ++i)
-    for (const std::vector<double>& channel : channels) {
-      if (!std::isfinite(channel[i]))
-        throw InputError(origin + ": non-finite sample at frame " + std::to_string(i));
-      sound |= channel[i] != 0.0;
-    }
-  if (!sound) throw InputError(origin + ": the recording is silent (every sample is zero)");
+    for (const std::vector<double>& channel : channels)
+      checks.Sample(channel[i], static_cast<long long>(i));
+  checks.CheckNotSilent();
   RecordedChannels out;
   out.original_rate_hz = rate_hz;
   out.sample_rate_hz = sample_rate_hz;
@@ -79,9 +98,7 @@ RecordedChannels ReadArrayRecording(const std::filesystem::path& path, int expec
   const std::string name = path.string();
   const SoundFile file = ReadSoundFile(path);
   // The channel count first: a file with the wrong count is not worth de-interleaving.
-  if (file.channels != expected_channels)
-    throw InputError(name + ": " + std::to_string(file.channels) + " channels, but the array has " +
-                     std::to_string(expected_channels) + " microphones");
+  RecordingChecks(name).CheckChannels(file.channels, expected_channels);
   Channels channels(file.channels, std::vector<double>(static_cast<std::size_t>(file.frames)));
   for (long long i = 0; i < file.frames; ++i)
     for (int c = 0; c < file.channels; ++c)

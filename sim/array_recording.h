@@ -2,8 +2,10 @@
 // at the front end's sample rate, and what an audio front end hears in it.
 #pragma once
 
+#include <cmath>
 #include <filesystem>
 #include <string>
+#include <utility>
 
 #include "sim/array_signal.h"
 #include "sim/front_end.h"
@@ -14,6 +16,33 @@ struct RecordedChannels {
   Channels channels;            // one per microphone, in the file's channel order
   double sample_rate_hz = 0;    // after resampling
   double original_rate_hz = 0;  // the file's
+};
+
+// The checks a recording gets however it arrives — whole (ReadArrayRecording,
+// PrepareArrayRecording) or in blocks (`doa` on a long file, Python's doa) — with one set of
+// messages, each naming `origin`. Every check throws InputError.
+class RecordingChecks {
+ public:
+  explicit RecordingChecks(std::string origin) : origin_(std::move(origin)) {}
+  // A channel count other than the array's microphones.
+  void CheckChannels(int channels, int microphones) const;
+  // A rate outside [8000, 384000] Hz, or not a whole number of hertz.
+  void CheckRate(double rate_hz) const;
+  // One sample of frame `frame`: a non-finite one names its frame.
+  void Sample(double v, long long frame) {
+    if (!std::isfinite(v)) NonFinite(frame);
+    sound_ |= v != 0.0;
+  }
+  // `frames` frames of `channels` interleaved samples, following the ones seen so far.
+  void Samples(const double* interleaved, std::size_t frames, int channels);
+  // Every sample seen was zero.
+  void CheckNotSilent() const;
+
+ private:
+  [[noreturn]] void NonFinite(long long frame) const;
+  std::string origin_;
+  long long frames_ = 0;  // seen through Samples
+  bool sound_ = false;
 };
 
 // Reads any multichannel file libsndfile reads and resamples it to `sample_rate_hz` (band-limited,

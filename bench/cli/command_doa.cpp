@@ -139,7 +139,10 @@ void RegisterDoaCommand(CLI::App& app, CommandIo io, CommandAction* action) {
   auto args = std::make_shared<DoaArgs>();
   CLI::App* sub = app.add_subcommand(
       "doa", "Directions of arrival (ODAS SSL JSON) from a multichannel recording");
-  sub->add_option("--audio", args->audio, "The array's recording (WAV, one channel per mic)")
+  sub->add_option(
+         "--audio", args->audio,
+         "The array's recording: a sound file (one channel per mic), or with --stream raw PCM "
+         "from - (standard input), a growing file or tcp://HOST:PORT")
       ->required();
   sub->add_option("--array", args->array,
                   "cube (side 0.3 m) or cube:SIDE (metres): 8 microphones at the corners, "
