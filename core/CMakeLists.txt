@@ -18,6 +18,7 @@ add_library(diffloc_core STATIC
   odas_reader.cpp
   odas_stream.cpp
   trajectory.cpp
+  tum_stream.cpp
   ray_caster.cpp
   wedge.cpp
   wedge_chains.cpp

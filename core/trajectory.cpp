@@ -21,6 +21,17 @@ Trajectory::Trajectory(std::vector<TimedPose> poses) : poses_(std::move(poses)) 
   fixed_ = poses_.size() == 1;
 }
 
+void Trajectory::Append(const TimedPose& pose) {
+  if (!(pose.t > poses_.back().t)) {
+    std::ostringstream msg;
+    msg << "a pose at " << pose.t << " s after one at " << poses_.back().t
+        << " s: pose times must increase";
+    throw InputError(msg.str());
+  }
+  poses_.push_back(pose);
+  fixed_ = false;
+}
+
 double Trajectory::Begin() const { return fixed_ ? -INFINITY : poses_.front().t; }
 double Trajectory::End() const { return fixed_ ? INFINITY : poses_.back().t; }
 
@@ -49,6 +60,36 @@ Pose Trajectory::At(double t, double slack) const {
   return out;
 }
 
+std::optional<TimedPose> ParseTumLine(const std::string& line, const std::string& where,
+                                      bool* normalised) {
+  const auto first = line.find_first_not_of(" \t\r");
+  if (first == std::string::npos || line[first] == '#') return std::nullopt;
+  std::istringstream words(line);
+  std::vector<double> v;
+  std::string word;
+  while (words >> word) {
+    try {
+      std::size_t used = 0;
+      const double x = std::stod(word, &used);
+      if (used != word.size()) throw std::invalid_argument(word);
+      v.push_back(x);
+    } catch (const std::exception&) {
+      throw InputError(where + "'" + word + "' is not a number");
+    }
+  }
+  if (v.size() != 8)
+    throw InputError(where + "expected 8 numbers (timestamp tx ty tz qx qy qz qw), found " +
+                     std::to_string(v.size()));
+  for (double x : v)
+    if (!std::isfinite(x)) throw InputError(where + "non-finite number");
+  Eigen::Quaterniond q(v[7], v[4], v[5], v[6]);
+  const double norm = q.norm();
+  if (norm < 1e-9) throw InputError(where + "zero quaternion");
+  if (normalised) *normalised = std::abs(norm - 1.0) > 1e-6;
+  q.normalize();
+  return TimedPose{v[0], {Vec3(v[1], v[2], v[3]), q}};
+}
+
 Trajectory ReadTumTrajectory(const std::filesystem::path& path, TumReadSummary* summary) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
@@ -61,34 +102,17 @@ Trajectory ReadTumTrajectory(const std::filesystem::path& path, TumReadSummary* 
   while (std::getline(in, line)) {
     ++number;
     const std::string where = path.string() + ":" + std::to_string(number) + ": ";
-    const auto first = line.find_first_not_of(" \t\r");
-    if (first == std::string::npos || line[first] == '#') continue;
-    std::istringstream words(line);
-    std::vector<double> v;
-    std::string word;
-    while (words >> word) {
-      try {
-        std::size_t used = 0;
-        const double x = std::stod(word, &used);
-        if (used != word.size()) throw std::invalid_argument(word);
-        v.push_back(x);
-      } catch (const std::exception&) {
-        throw InputError(where + "'" + word + "' is not a number");
-      }
+    bool normalised = false;
+    const std::optional<TimedPose> pose = ParseTumLine(line, where, &normalised);
+    if (!pose) continue;
+    local.normalised_quaternions += normalised;
+    if (!poses.empty() && !(pose->t > poses.back().t)) {
+      std::ostringstream msg;
+      msg << where << "timestamp " << pose->t << " does not increase (the previous is "
+          << poses.back().t << ")";
+      throw InputError(msg.str());
     }
-    if (v.size() != 8)
-      throw InputError(where + "expected 8 numbers (timestamp tx ty tz qx qy qz qw), found " +
-                       std::to_string(v.size()));
-    for (double x : v)
-      if (!std::isfinite(x)) throw InputError(where + "non-finite number");
-    Eigen::Quaterniond q(v[7], v[4], v[5], v[6]);
-    const double norm = q.norm();
-    if (norm < 1e-9) throw InputError(where + "zero quaternion");
-    if (std::abs(norm - 1.0) > 1e-6) ++local.normalised_quaternions;
-    q.normalize();
-    if (!poses.empty() && !(v[0] > poses.back().t))
-      throw InputError(where + "timestamp " + word + " does not increase");
-    poses.push_back({v[0], {Vec3(v[1], v[2], v[3]), q}});
+    poses.push_back(*pose);
   }
   if (poses.empty()) throw InputError(path.string() + ": no poses");
   local.poses = poses.size();

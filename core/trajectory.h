@@ -3,6 +3,7 @@
 
 #include <Eigen/Geometry>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,10 @@ class Trajectory {
   static Trajectory Fixed(const Pose& pose);
   explicit Trajectory(std::vector<TimedPose> poses);  // strictly increasing times
 
+  // One more pose, later than the last (a stream of poses). Throws InputError, adding nothing,
+  // when its time does not increase. A trajectory of two or more poses is no longer fixed.
+  void Append(const TimedPose& pose);
+
   // The pose at t. Throws InputError when t lies outside the covered interval (by more than
   // `slack` seconds) of a timed trajectory.
   Pose At(double t, double slack = 1e-6) const;
@@ -45,6 +50,12 @@ struct TumReadSummary {
   std::size_t poses = 0;
   std::size_t normalised_quaternions = 0;  // non-unit quaternions that were normalised
 };
+
+// One line of a TUM trajectory: nullopt for a blank or '#' comment line, else the pose, its
+// quaternion normalised (*normalised tells whether it had to be). Throws InputError `where` + what
+// is wrong for a line that is not 8 finite numbers or has a zero quaternion.
+std::optional<TimedPose> ParseTumLine(const std::string& line, const std::string& where,
+                                      bool* normalised = nullptr);
 
 // Reads `timestamp tx ty tz qx qy qz qw` lines ('#' comments, blank lines allowed). Throws
 // InputError "FILE:LINE: …" for a malformed line, a non-finite number, a zero quaternion or a

@@ -39,6 +39,7 @@ add_executable(diffloc_tests
   core/string_format_test.cpp
   core/text_file_test.cpp
   core/trajectory_test.cpp
+  core/tum_stream_test.cpp
   core/wedge_index_test.cpp
   core/wedge_json_test.cpp
   core/wedge_test.cpp

@@ -13,6 +13,7 @@
 #include <csignal>
 #include <cstring>
 #include <memory>
+#include <mutex>
 
 #include "core/error.h"
 
@@ -22,22 +23,34 @@ namespace {
 volatile std::sig_atomic_t stop_requested = 0;
 extern "C" void RequestStop(int) { stop_requested = 1; }
 
-// SIGINT and SIGTERM set stop_requested while a stream is read; the previous handlers come back.
+// SIGINT and SIGTERM set stop_requested while any stream is read: the first reader installs the
+// handlers, the last puts the previous ones back.
 class StopSignals {
  public:
   StopSignals() {
+    const std::lock_guard<std::mutex> lock(Mutex());
+    if (readers_++ > 0) return;
     stop_requested = 0;
     int_ = std::signal(SIGINT, RequestStop);
     term_ = std::signal(SIGTERM, RequestStop);
   }
   ~StopSignals() {
+    const std::lock_guard<std::mutex> lock(Mutex());
+    if (--readers_ > 0) return;
     std::signal(SIGINT, int_);
     std::signal(SIGTERM, term_);
   }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
 
  private:
-  void (*int_)(int);
-  void (*term_)(int);
+  static std::mutex& Mutex() {
+    static std::mutex m;
+    return m;
+  }
+  static inline int readers_ = 0;
+  static inline void (*int_)(int) = nullptr;
+  static inline void (*term_)(int) = nullptr;
 };
 
 // A file descriptor closed on scope exit.
@@ -106,7 +119,7 @@ void ReadByteStream(const std::string& option, const std::string& source, double
            std::chrono::duration<double>(std::chrono::steady_clock::now() - last_bytes).count() >=
                idle_s;
   };
-  while (!stop_requested && !idle()) {
+  while (!stop_requested && !idle() && !(events.stop && events.stop())) {
     if (tcp && input.fd < 0) {
       if (Readable(listener.fd, 100)) {
         input.Reset(::accept(listener.fd, nullptr, nullptr));

@@ -49,7 +49,7 @@ long long HearRawStream(const std::string& source, const std::string& format, in
     checks.Samples(samples.data(), frames, channels);  // finite (silence is no error in a stream)
     stream.Feed(samples.data(), frames);
   };
-  ReadByteStream("--audio", source, idle_s, {decode, [] {}}, notes);
+  ReadByteStream("--audio", source, idle_s, {decode, [] {}, {}}, notes);
   if (!pending.empty())
     notes << "doa: " << pending.size() << " bytes at the end are less than one frame; dropped\n";
   return stream.hops();

@@ -25,37 +25,47 @@ void AddLocalizerInputOptions(CLI::App* sub, LocalizerInputArgs* args) {
       ->capture_default_str();
 }
 
+void LoadLocalizerSettings(const LocalizerInputArgs& args, LocalizerOptions* options,
+                           OdasReadOptions* odas) {
+  std::optional<Preset> preset;
+  if (args.preset) preset = PresetFromName(*args.preset, "--preset");
+  if (!args.params.empty()) {
+    LoadLocalizerParams(args.params, options, odas, preset);
+  } else if (preset) {
+    ApplyPreset(*preset, options);
+  }
+  if (args.N_d) options->tracer.N_d = *args.N_d;
+  if (args.hop_s) odas->hop_s = *args.hop_s;
+  if (args.seed) options->seed = *args.seed;
+  std::string why;
+  if (!options->IsValid(&why)) throw InputError("--nd/--params: " + why);
+  if (!odas->IsValid(&why)) throw InputError("--hop: " + why);
+}
+
+Mesh LoadLocalizerMesh(const LocalizerInputArgs& args, const Vec3& first_position,
+                       std::ostream& notes) {
+  MeshLoadOptions mesh_options;
+  mesh_options.scale = args.scale;
+  mesh_options.up_axis = args.up == "y" ? UpAxis::kY : UpAxis::kZ;
+  mesh_options.orientation.interior_point = first_position;
+  Mesh mesh = LoadMesh(args.mesh, mesh_options);
+  notes << MeshUnitsNote(mesh, args.mesh, /*fail_when_unusable=*/true);
+  return mesh;
+}
+
 LocalizerInputs LoadLocalizerInputs(const LocalizerInputArgs& args, std::ostream& notes) {
   if (args.poses.empty() == args.pose.empty())
     throw InputError("give exactly one of --poses FILE and --pose x,y,z[,qx,qy,qz,qw]");
   LocalizerInputs in;
-  std::optional<Preset> preset;
-  if (args.preset) preset = PresetFromName(*args.preset, "--preset");
-  if (!args.params.empty()) {
-    LoadLocalizerParams(args.params, &in.options, &in.odas, preset);
-  } else if (preset) {
-    ApplyPreset(*preset, &in.options);
-  }
-  if (args.N_d) in.options.tracer.N_d = *args.N_d;
-  if (args.hop_s) in.odas.hop_s = *args.hop_s;
-  if (args.seed) in.options.seed = *args.seed;
-  std::string why;
-  if (!in.options.IsValid(&why)) throw InputError("--nd/--params: " + why);
-  if (!in.odas.IsValid(&why)) throw InputError("--hop: " + why);
-
+  LoadLocalizerSettings(args, &in.options, &in.odas);
   TumReadSummary tum;
   in.poses = args.poses.empty() ? Trajectory::Fixed(ParsePose(args.pose, "--pose"))
                                 : ReadTumTrajectory(args.poses, &tum);
   if (tum.normalised_quaternions > 0)
     notes << "diffloc: note: " << args.poses << ": normalised " << tum.normalised_quaternions
           << " non-unit quaternion(s)\n";
-  MeshLoadOptions mesh_options;
-  mesh_options.scale = args.scale;
-  mesh_options.up_axis = args.up == "y" ? UpAxis::kY : UpAxis::kZ;
-  mesh_options.orientation.interior_point =
-      in.poses.At(in.poses.IsFixed() ? 0.0 : in.poses.Begin()).position;
-  in.mesh = LoadMesh(args.mesh, mesh_options);
-  notes << MeshUnitsNote(in.mesh, args.mesh, /*fail_when_unusable=*/true);
+  in.mesh = LoadLocalizerMesh(
+      args, in.poses.At(in.poses.IsFixed() ? 0.0 : in.poses.Begin()).position, notes);
   return in;
 }
 

@@ -40,4 +40,11 @@ struct LocalizerInputs {
 // InputError naming the option, file, line or key.
 LocalizerInputs LoadLocalizerInputs(const LocalizerInputArgs& args, std::ostream& notes);
 
+// The parts of LoadLocalizerInputs, for a caller whose poses arrive later (`live --pose-stream`):
+// the options alone, and the mesh with its normals oriented from the array's first position.
+void LoadLocalizerSettings(const LocalizerInputArgs& args, LocalizerOptions* options,
+                           OdasReadOptions* odas);
+Mesh LoadLocalizerMesh(const LocalizerInputArgs& args, const Vec3& first_position,
+                       std::ostream& notes);
+
 }  // namespace diffloc

@@ -146,6 +146,91 @@ TEST(LiveCommand, ALoopbackStreamThatDropsMidObjectLosesOnlyThatObject) {
   EXPECT_EQ(Lines(r.out).size(), 30u);  // 6 s of 200 ms windows
 }
 
+// Poses streamed over a second loopback socket, one line of them malformed: the same estimates as
+// the poses' file gives (the robot stands still, so the missing pose changes nothing), the bad
+// line named by its line and byte offset.
+TEST(LiveCommand, PosesStreamedOverASocketGiveTheFilesEstimates) {
+  const testing::TempDir dir;
+  const std::string sim = Simulate(dir);
+  const std::vector<std::string> common = {"--mesh", sim + "/localizer_mesh.ply", "--seed", "4"};
+  std::vector<std::string> from_file = {"live", "--odas",  sim + "/observations.json", "--idle-s",
+                                        "0.3",  "--poses", sim + "/poses.txt"};
+  from_file.insert(from_file.end(), common.begin(), common.end());
+  const CliResult expected = RunDiffloc(from_file);
+  ASSERT_EQ(expected.code, 0) << expected.err;
+
+  std::string poses = testing::ReadText(sim + "/poses.txt");
+  const std::size_t cut = poses.find("\n3.000000 ") + 1;  // a malformed line before 3.0 s
+  ASSERT_NE(cut, std::string::npos + 1);
+  poses.insert(cut, "2.95 3.5 1.4 0.6 0 0 1\n");
+  const int pose_port = FreePort(), odas_port = FreePort();
+  CliResult r{};
+  std::thread live([&] {
+    std::vector<std::string> streamed = {
+        "live", "--odas",        "tcp://127.0.0.1:" + std::to_string(odas_port), "--idle-s",
+        "1.5",  "--pose-stream", "tcp://127.0.0.1:" + std::to_string(pose_port)};
+    streamed.insert(streamed.end(), common.begin(), common.end());
+    r = RunDiffloc(streamed);
+  });
+  const bool sent_poses = Send(pose_port, poses);
+  const bool sent_odas = Send(odas_port, testing::ReadText(sim + "/observations.json"));
+  live.join();
+  ASSERT_TRUE(sent_poses && sent_odas);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out, expected.out);
+  EXPECT_NE(r.err.find("(byte " + std::to_string(cut) + "): expected 8 numbers"), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("61 poses, 1 pose lines skipped, 0 hops in pose gaps"), std::string::npos)
+      << r.err;
+}
+
+// A gap of 1.2 s in streamed poses (more than --max-pose-gap-s 0.5): every hop inside it is
+// skipped and counted; every window is still written.
+TEST(LiveCommand, HopsInAGapOfTheStreamedPosesAreSkipped) {
+  const testing::TempDir dir;
+  const std::string sim = Simulate(dir);
+  std::string gapped;
+  {
+    std::istringstream in(testing::ReadText(sim + "/poses.txt"));
+    for (std::string line; std::getline(in, line);) {
+      const double t = line[0] == '#' ? -1 : std::stod(line);
+      if (!(t > 2.15 && t < 3.25)) gapped += line + "\n";  // keeps 2.1 and 3.3
+    }
+  }
+  testing::WriteText(dir / "gapped.txt", gapped);
+  long long inside = 0;
+  for (const nlohmann::json& hop : Lines(testing::ReadText(sim + "/observations.json"))) {
+    const double t = hop["timeStamp"].get<long long>() * 0.008;  // the default 8 ms hop
+    inside += t > 2.1 && t < 3.3;
+  }
+  ASSERT_GT(inside, 100);
+  const CliResult r = RunDiffloc({"live", "--mesh", sim + "/localizer_mesh.ply", "--pose-stream",
+                                  (dir / "gapped.txt").string(), "--odas",
+                                  sim + "/observations.json", "--idle-s", "1"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find(std::to_string(inside) + " hops in pose gaps"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("in a gap of 1.2"), std::string::npos) << r.err;
+  EXPECT_EQ(Lines(r.out).size(), 30u);
+}
+
+TEST(LiveCommand, PoseStreamConflictsAreInputErrors) {
+  const testing::TempDir dir;
+  testing::WriteText(dir / "m.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  const std::string mesh = (dir / "m.obj").string();
+  for (const auto& [args, says] :
+       {std::pair<std::vector<std::string>, std::string>{{"--pose-stream", "-", "--odas", "-"},
+                                                         "cannot both be standard input"},
+        {{"--pose-stream", "-", "--pose", "1,2,3", "--odas", "x.json"}, "exactly one of"},
+        {{"--pose-stream", "p.txt", "--max-pose-gap-s", "0", "--odas", "x.json"},
+         "--max-pose-gap-s"}}) {
+    std::vector<std::string> argv = {"live", "--mesh", mesh};
+    argv.insert(argv.end(), args.begin(), args.end());
+    const CliResult r = RunDiffloc(argv);
+    EXPECT_EQ(r.code, 2) << says;
+    EXPECT_NE(r.err.find(says), std::string::npos) << r.err;
+  }
+}
+
 // The configuration that makes odaslive stream to `live --odas tcp://HOST:PORT`.
 TEST(LiveCommand, OdasConfigWritesASocketSinkForLive) {
   const CliResult r =
