@@ -20,7 +20,8 @@ std::complex<long double> FresnelSeries(long double u) {
   for (int m = 0; m < 200; ++m) {
     const std::complex<long double> term = power / static_cast<long double>(2 * m + 1);
     sum += term;
-    if (std::abs(term) < 1e-22L * std::max(1.0L, std::abs(sum)) && m > 2) break;
+    // |term| < 1e-22 max(1, |sum|), compared squared (no hypot).
+    if (std::norm(term) < 1e-44L * std::max(1.0L, std::norm(sum)) && m > 2) break;
     power *= minus_j_u2 / static_cast<long double>(m + 1);
   }
   return sum;
@@ -40,7 +41,13 @@ cd TransitionFunction(double X) {
     // The fraction converges faster the larger |z|: 12 + 400/X terms agree with 400 terms to
     // 3e-18 relative over X in [4, 1e5].
     const int terms = std::clamp(static_cast<int>(std::ceil(12.0 + 400.0 / X)), 12, 400);
-    for (int m = terms; m >= 1; --m) t = (0.5L * m) / (z + t);
+    // a / w for real a as a·conj(w)/|w|², not libgcc's general complex division (__divxc3, which
+    // guards against overflow that |w| ≥ |z| ≥ 2 rules out): the same quotient to a few long
+    // double ulps, several times faster.
+    for (int m = terms; m >= 1; --m) {
+      const std::complex<long double> w = z + t;
+      t = std::conj(w) * ((0.5L * m) / std::norm(w));
+    }
     const std::complex<long double> F =
         u * std::polar(1.0L, static_cast<long double>(kPi) / 4.0L) / (z + t);
     return {static_cast<double>(F.real()), static_cast<double>(F.imag())};

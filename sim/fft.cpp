@@ -52,7 +52,7 @@ void RealFft::Forward(const double* in, int count, std::vector<std::complex<doub
   for (int k = 0; k < bins(); ++k) (*out)[k] = {plans_->freq[k][0], plans_->freq[k][1]};
 }
 
-void RealFft::Inverse(const std::vector<std::complex<double>>& in, std::vector<double>* out) {
+void RealFft::ExecuteInverse(const std::vector<std::complex<double>>& in) {
   if (static_cast<int>(in.size()) != bins())
     throw std::invalid_argument("RealFft::Inverse: wrong number of bins");
   for (int k = 0; k < bins(); ++k) {
@@ -60,9 +60,19 @@ void RealFft::Inverse(const std::vector<std::complex<double>>& in, std::vector<d
     plans_->freq[k][1] = in[k].imag();
   }
   fftw_execute(plans_->inverse);  // c2r destroys its input; it is our scratch copy
+}
+
+void RealFft::Inverse(const std::vector<std::complex<double>>& in, std::vector<double>* out) {
+  ExecuteInverse(in);
   out->resize(n_);
   const double scale = 1.0 / n_;
   for (int i = 0; i < n_; ++i) (*out)[i] = plans_->time[i] * scale;
+}
+
+void RealFft::Inverse(const std::vector<std::complex<double>>& in, double scale, float* out) {
+  ExecuteInverse(in);
+  const double unit = 1.0 / n_;
+  for (int i = 0; i < n_; ++i) out[i] = static_cast<float>(plans_->time[i] * unit * scale);
 }
 
 int RealFft::NextPowerOfTwo(int n) {

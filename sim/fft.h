@@ -31,12 +31,16 @@ class RealFft {
   }
   // `in` must hold bins() values; `out` is resized to n.
   void Inverse(const std::vector<std::complex<double>>& in, std::vector<double>* out);
+  // out[i] = float(x_i · scale) for the n samples x of Inverse (the same doubles), into `out`'s n
+  // floats: for a caller that keeps a scaled float copy anyway.
+  void Inverse(const std::vector<std::complex<double>>& in, double scale, float* out);
 
   // The smallest power of two ≥ n.
   static int NextPowerOfTwo(int n);
 
  private:
   struct Plans;
+  void ExecuteInverse(const std::vector<std::complex<double>>& in);
   int n_;
   std::unique_ptr<Plans> plans_;
 };

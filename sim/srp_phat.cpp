@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "core/error.h"
@@ -11,6 +12,11 @@ namespace diffloc {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
+
+// How far a scan value kept up to date by differences may be from Scan's float sum: 28 float terms
+// of magnitude below 2 round by at most about 28 · 2 · 2⁻²⁴ ≈ 3.3e-6 each way, three orders of
+// magnitude inside this.
+constexpr double kScanSlack = 1e-3;
 
 }  // namespace
 
@@ -45,15 +51,33 @@ SrpPhat::SrpPhat(const MicArray& array, double sample_rate_hz, const SrpPhatOpti
     }
   const std::size_t P = pairs_.size();
   const int M = options.frame * options.interpolation;
-  lag_index_.resize(grid_.directions.size() * P);
-  lag_fraction_.resize(grid_.directions.size() * P);
-  for (std::size_t g = 0; g < grid_.directions.size(); ++g)
+  lags_ = M;
+  mask_ = (M & (M - 1)) == 0 ? M - 1 : -1;
+  const std::size_t G = grid_.directions.size();
+  lag_index_.resize(G * P);
+  lag_fraction_.resize(G * P);
+  for (std::size_t g = 0; g < G; ++g)
     for (std::size_t p = 0; p < P; ++p) {
       const double lag = baselines_[p].dot(grid_.directions[g]);
       const double floor = std::floor(lag);
-      lag_index_[g * P + p] = ((static_cast<int>(floor) % M) + M) % M;
+      lag_index_[g * P + p] = Wrap(static_cast<int>(floor));
       lag_fraction_[g * P + p] = static_cast<float>(lag - floor);
     }
+  reader_offsets_.assign(P, std::vector<int>(M + 1, 0));
+  readers_.assign(P, std::vector<int>(G));
+  reader_fractions_.resize(P);
+  for (std::size_t p = 0; p < P; ++p) {
+    std::vector<int>& offsets = reader_offsets_[p];
+    for (std::size_t g = 0; g < G; ++g) ++offsets[lag_index_[g * P + p] + 1];
+    for (int i = 0; i < M; ++i) offsets[i + 1] += offsets[i];
+    std::vector<int> next(offsets.begin(), offsets.end() - 1);
+    reader_fractions_[p].resize(G);
+    for (std::size_t g = 0; g < G; ++g) {
+      const int k = next[lag_index_[g * P + p]]++;
+      readers_[p][k] = static_cast<int>(g);
+      reader_fractions_[p][k] = lag_fraction_[g * P + p];
+    }
+  }
   const int N = options.frame;
   kmin_ = std::max(1, static_cast<int>(std::ceil(options.min_frequency_hz * N / fs_)));
   kmax_ = std::min(N / 2 - 1, static_cast<int>(std::floor(options.max_frequency_hz * N / fs_)));
@@ -76,9 +100,8 @@ SrpPhat::SrpPhat(const MicArray& array, double sample_rate_hz, const SrpPhatOpti
 SrpPhat::~SrpPhat() = default;
 
 double SrpPhat::CorrelationAt(std::size_t p, double lag) const {
-  const int M = lag_fft_->size();
   const double floor = std::floor(lag);
-  return Correlation(p, ((static_cast<int>(floor) % M) + M) % M, static_cast<float>(lag - floor));
+  return Correlation(p, Wrap(static_cast<int>(floor)), static_cast<float>(lag - floor));
 }
 
 double SrpPhat::Response(const Vec3& u) const {
@@ -91,16 +114,69 @@ double SrpPhat::EnergyAt(const Vec3& u) const {
   return std::clamp(Response(u) / static_cast<double>(pairs_.size()), 0.0, 1.0);
 }
 
-void SrpPhat::Scan(std::vector<double>* out) const {
+float SrpPhat::ScanAt(std::size_t g) const {
   const std::size_t P = pairs_.size();
+  const int* index = &lag_index_[g * P];
+  const float* fraction = &lag_fraction_[g * P];
+  float sum = 0;
+  for (std::size_t p = 0; p < P; ++p) sum += Correlation(p, index[p], fraction[p]);
+  return sum;
+}
+
+void SrpPhat::Scan(std::vector<double>* out) const {
   out->resize(grid_.directions.size());
-  for (std::size_t g = 0; g < grid_.directions.size(); ++g) {
-    const int* index = &lag_index_[g * P];
-    const float* fraction = &lag_fraction_[g * P];
-    float sum = 0;
-    for (std::size_t p = 0; p < P; ++p) sum += Correlation(p, index[p], fraction[p]);
-    (*out)[g] = sum;
+  for (std::size_t g = 0; g < grid_.directions.size(); ++g) (*out)[g] = ScanAt(g);
+}
+
+std::size_t SrpPhat::ExactArgmax(const std::vector<double>& approximate) const {
+  const double top = *std::max_element(approximate.begin(), approximate.end());
+  std::size_t best = 0;
+  float best_value = -std::numeric_limits<float>::infinity();
+  for (std::size_t g = 0; g < approximate.size(); ++g) {
+    if (approximate[g] < top - 2 * kScanSlack) continue;
+    const float value = ScanAt(g);
+    if (value > best_value) {  // strictly: the first of equals, as std::max_element
+      best_value = value;
+      best = g;
+    }
   }
+  return best;
+}
+
+void SrpPhat::SuppressPeak(const Vec3& u, std::vector<double>* approximate) {
+  const std::size_t P = pairs_.size();
+  const int M = lags_;
+  const int width =
+      static_cast<int>(std::ceil(options_.suppression_samples * options_.interpolation));
+  for (std::size_t p = 0; p < P; ++p) {
+    std::vector<float>& r = correlations_[p];
+    const int centre_lag = static_cast<int>(std::lround(baselines_[p].dot(u)));
+    // The grid points reading a zeroed lag i read it as index i or index i − 1: those of the
+    // indices from centre − width − 1 to centre + width, each taken once.
+    const int first = std::max(centre_lag - width - 1, centre_lag + width - M + 1);
+    if (approximate && 2 * width + 2 <= M) {
+      // Each reader's term changes from the lerp of (r[i], r[i + 1]) to that of the same with the
+      // zeroed lags at 0.
+      const auto zeroed = [&](int lag) { return std::abs(lag - centre_lag) <= width; };
+      for (int i = first; i <= centre_lag + width; ++i) {
+        const int index = Wrap(i);
+        const float r0 = r[index], r1 = r[index + 1];
+        const float n0 = zeroed(i) ? 0.0f : r0, n1 = zeroed(i + 1) ? 0.0f : r1;
+        for (int k = reader_offsets_[p][index]; k < reader_offsets_[p][index + 1]; ++k) {
+          const float f = reader_fractions_[p][k];
+          (*approximate)[readers_[p][k]] +=
+              static_cast<double>(n0 + f * (n1 - n0)) - static_cast<double>(r0 + f * (r1 - r0));
+        }
+      }
+    }
+    for (int o = -width; o <= width; ++o) {
+      const int i = Wrap(centre_lag + o);
+      r[i] = 0.0f;
+      if (i == 0) r[M] = 0.0f;
+    }
+  }
+  // A main lobe wider than the correlation itself (extreme settings): summed again.
+  if (approximate && 2 * width + 2 > M) Scan(approximate);
 }
 
 std::vector<ObservedDirection> SrpPhat::Hop(const Channels& channels, long long h) {
@@ -123,7 +199,6 @@ void SrpPhat::Correlate(const Channels& channels, long long end) {
   }
   const int M = lag_fft_->size();
   std::vector<std::complex<double>> cross(lag_fft_->bins());
-  std::vector<double> correlation;
   for (std::size_t p = 0; p < pairs_.size(); ++p) {
     std::fill(cross.begin(), cross.end(), std::complex<double>(0, 0));
     const auto& Xi = spectra_[pairs_[p].first];
@@ -142,11 +217,10 @@ void SrpPhat::Correlate(const Channels& channels, long long end) {
         weight += kept;
       }
     }
-    lag_fft_->Inverse(cross, &correlation);
     const double scale = options_.phat_beta == 1.0 ? normalisation_
                          : weight > 0              ? M / (2.0 * weight)
                                                    : 0.0;
-    for (int i = 0; i < M; ++i) correlations_[p][i] = static_cast<float>(correlation[i] * scale);
+    lag_fft_->Inverse(cross, scale, correlations_[p].data());
     correlations_[p][M] = correlations_[p][0];
   }
 }
@@ -203,34 +277,33 @@ double SrpPhat::PeakSpreadDeg(const Vec3& u, double power, double baseline) cons
 }
 
 std::vector<ObservedDirection> SrpPhat::FrameEndingAt(const Channels& channels, long long end) {
-  const int M = lag_fft_->size();
   Correlate(channels, end);
 
   std::vector<ObservedDirection> found;
-  std::vector<double> scan;
+  std::vector<double> scan, tangents;
   const double radius = options_.refine_radius_deg * kPi / 180.0;
   const double step = options_.refine_step_deg * kPi / 180.0;
   const double pairs = static_cast<double>(pairs_.size());
-  const int width =
-      static_cast<int>(std::ceil(options_.suppression_samples * options_.interpolation));
   double median = 0;
+  Scan(&scan);  // after each peak's suppression it is updated, not summed again
   for (int d = 0; d < options_.max_directions; ++d) {
-    Scan(&scan);
-    const std::size_t best = std::max_element(scan.begin(), scan.end()) - scan.begin();
+    const std::size_t best =
+        d == 0 ? std::max_element(scan.begin(), scan.end()) - scan.begin() : ExactArgmax(scan);
     // Refine around the coarse peak on tangent-plane grids: ±refine_radius at 4 refine_steps
     // (±4° at 2° by default), then ±4 refine_steps at one refine_step (±2° at 0.5°) around the
     // best of those.
     Vec3 u = grid_.directions[best];
-    double power = scan[best];
+    double power = ScanAt(best);
     for (const auto& [half, spacing] : {std::pair{radius, step * 4}, std::pair{step * 4, step}}) {
       const Vec3 centre = u;
       const Vec3 e1 = centre.unitOrthogonal(), e2 = centre.cross(e1);
       const int n = static_cast<int>(std::floor(half / spacing + 1e-9));
+      tangents.resize(2 * n + 1);
+      for (int a = -n; a <= n; ++a) tangents[a + n] = std::tan(a * spacing);
       for (int a = -n; a <= n; ++a)
         for (int b = -n; b <= n; ++b) {
           if (a == 0 && b == 0) continue;
-          const Vec3 v =
-              (centre + std::tan(a * spacing) * e1 + std::tan(b * spacing) * e2).normalized();
+          const Vec3 v = (centre + tangents[a + n] * e1 + tangents[b + n] * e2).normalized();
           const double pv = Response(v);
           if (pv > power) {
             power = pv;
@@ -245,15 +318,9 @@ std::vector<ObservedDirection> SrpPhat::FrameEndingAt(const Channels& channels, 
     }
     found.emplace_back(u, std::clamp(power / pairs, 0.0, 1.0));
     found.back().spread_deg = std::min(90.0, PeakSpreadDeg(u, power, median));
-    // Suppress this peak's main lobe in every pair.
-    for (std::size_t p = 0; p < pairs_.size(); ++p) {
-      const int centre_lag = static_cast<int>(std::lround(baselines_[p].dot(u)));
-      for (int o = -width; o <= width; ++o) {
-        const int i = ((centre_lag + o) % M + M) % M;
-        correlations_[p][i] = 0.0f;
-        if (i == 0) correlations_[p][M] = 0.0f;
-      }
-    }
+    // Suppress this peak's main lobe in every pair (the scan kept up to date while another
+    // peak is to come).
+    SuppressPeak(u, d + 1 < options_.max_directions ? &scan : nullptr);
   }
   return found;
 }

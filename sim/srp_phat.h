@@ -102,7 +102,18 @@ class SrpPhat {
     const float* r = correlations_[p].data() + index;
     return r[0] + fraction * (r[1] - r[0]);
   }
+  // P at every grid point, summed in float pair by pair as ScanAt does.
   void Scan(std::vector<double>* out) const;
+  float ScanAt(std::size_t g) const;
+  // The grid point Scan would put first (the lowest index among equals) after a suppression,
+  // from `approximate`: P per grid point kept up to date by SuppressPeak within kScanSlack of what
+  // Scan gives; the points within 2·kScanSlack of its maximum are summed again exactly.
+  std::size_t ExactArgmax(const std::vector<double>& approximate) const;
+  // Zeroes each pair's main lobe around u's delay; when `approximate` is given, its grid points
+  // that read a zeroed lag are updated by the change of their terms (not summed again).
+  void SuppressPeak(const Vec3& u, std::vector<double>* approximate);
+  // An index into a circular correlation of M lags.
+  int Wrap(int lag) const { return mask_ >= 0 ? (lag & mask_) : ((lag % lags_) + lags_) % lags_; }
 
   MicArray array_;
   double fs_;
@@ -114,6 +125,12 @@ class SrpPhat {
   // the circular correlation) and the fraction towards the next one.
   std::vector<int> lag_index_;
   std::vector<float> lag_fraction_;
+  // Per pair, the grid points by the index they read (CSR over the M lags): the points reading
+  // lags i and i + 1 are those of readers_[p][offsets_[p][i] .. offsets_[p][i + 1]).
+  std::vector<std::vector<int>> reader_offsets_, readers_;
+  std::vector<std::vector<float>> reader_fractions_;  // lag_fraction_ in readers_' order
+  int lags_ = 0;                                      // M
+  int mask_ = -1;  // M − 1 when M is a power of two (Wrap is then a mask), else −1
   int kmin_ = 0, kmax_ = 0;
   double normalisation_ = 1;
   std::unique_ptr<RealFft> frame_fft_, lag_fft_;
