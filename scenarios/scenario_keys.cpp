@@ -134,6 +134,10 @@ const KeyTable<OnsetOptions>& OnsetKeys() {
       {"beam_timing", &O::beam_timing,
        "time arrivals on the whitened beam's step (off: frame times)"},
       {"edge_smooth_ms", &O::edge_smooth_ms, "that beam's smoothing, ms"},
+      {"beam_lag", &O::beam_lag,
+       "later arrivals' delays from the lag between their beams and the first's"},
+      {"persist_frames", &O::persist_frames,
+       "a new peak counts when it is one in this many consecutive short frames"},
       {"max_arrivals", &O::max_arrivals, "arrivals per onset, at most"},
       {"theta_merge_deg", &O::theta_merge_deg,
        "a peak this close to an arrival already found is not new, degrees"}};

@@ -68,22 +68,29 @@ void BeamArrivalTimer::Load(const Channels& channels, long long begin, long long
     for (int k = 0; k < bins; ++k) X[k] *= w[k];
 }
 
-std::vector<double> BeamArrivalTimer::Power(const Vec3& u) const {
-  DIFFLOC_ASSERT(fft_ != nullptr, "Load before Power");
+std::vector<std::vector<double>> BeamArrivalTimer::Aligned(const Vec3& u) const {
+  DIFFLOC_ASSERT(fft_ != nullptr, "Load before Power, LeadingEdge or BeamLag");
   const int n = fft_->size();
-  std::vector<double> sum(static_cast<std::size_t>(length_), 0.0), squares = sum, a;
+  std::vector<std::vector<double>> aligned(array_.size());
   std::vector<std::complex<double>> Y(fft_->bins());
   for (int m = 0; m < array_.size(); ++m) {
     // Delaying channel m by p_m·u/c: what came from u lines up with the array's centre.
     const double delay = array_.positions[m].dot(u) / c_ * fs_;
     for (int k = 0; k < fft_->bins(); ++k)
       Y[k] = spectra_[m][k] * std::polar(1.0, -2 * std::numbers::pi * k * delay / n);
-    fft_->Inverse(Y, &a);
+    fft_->Inverse(Y, &aligned[m]);
+    aligned[m].resize(static_cast<std::size_t>(length_));
+  }
+  return aligned;
+}
+
+std::vector<double> BeamArrivalTimer::Power(const Vec3& u) const {
+  std::vector<double> sum(static_cast<std::size_t>(length_), 0.0), squares = sum;
+  for (const std::vector<double>& a : Aligned(u))
     for (long long i = 0; i < length_; ++i) {
       sum[i] += a[i];
       squares[i] += a[i] * a[i];
     }
-  }
   // ½[(Σ a)² − Σ a²], then a centred moving average over smooth_ samples.
   std::vector<double> p(sum.size()), prefix(sum.size() + 1, 0.0);
   for (std::size_t i = 0; i < sum.size(); ++i) {
@@ -133,6 +140,38 @@ std::optional<long long> BeamArrivalTimer::LeadingEdge(const Vec3& u, long long 
   long long edge = lo + split;
   while (edge > lo && p[edge - 1] >= needed) --edge;
   return begin_ + edge;
+}
+
+std::optional<double> BeamArrivalTimer::BeamLag(const Vec3& first, const Vec3& later, long long lo,
+                                                long long hi) const {
+  if (lo > hi) return std::nullopt;
+  const auto beam = [&](const Vec3& u) {
+    std::vector<double> b(static_cast<std::size_t>(length_), 0.0);
+    for (const std::vector<double>& a : Aligned(u))
+      for (long long i = 0; i < length_; ++i) b[i] += a[i];
+    return b;
+  };
+  const std::vector<double> a = beam(first), b = beam(later);
+  const auto R = [&](long long lag) {
+    double sum = 0;
+    for (long long t = std::max(0LL, -lag); t < length_ && t + lag < length_; ++t)
+      sum += a[t] * b[t + lag];
+    return sum;
+  };
+  long long best = lo;
+  double best_r = R(lo);
+  for (long long lag = lo + 1; lag <= hi; ++lag)
+    if (const double r = R(lag); r > best_r) {
+      best_r = r;
+      best = lag;
+    }
+  if (!(best_r > 0)) return std::nullopt;
+  // Quadratic through the best and its neighbours (when both lie in the range and it is a peak).
+  if (best > lo && best < hi) {
+    const double r0 = R(best - 1), r2 = R(best + 1), curvature = r0 - 2 * best_r + r2;
+    if (curvature < 0) return best + 0.5 * (r0 - r2) / curvature;
+  }
+  return static_cast<double>(best);
 }
 
 }  // namespace diffloc

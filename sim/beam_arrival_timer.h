@@ -50,6 +50,16 @@ class BeamArrivalTimer {
   // never rises in it.
   std::optional<long long> LeadingEdge(const Vec3& u, long long from, long long to) const;
 
+  // How much later the sound from `later` arrived than the same sound from `first`: the lag ℓ in
+  // [lo, hi] samples maximising Σ_t b_first(t) b_later(t + ℓ), b_u = Σ_m a_m the whitened beam
+  // towards u, over the loaded segment; quadratic between the samples around the best. The
+  // beams of one source's arrivals are copies of one waveform, so this does not depend on how
+  // fast each rises (a voice's 15 ms attack puts LeadingEdge's step late, the more so the later
+  // the sound stands out of the one before). nullopt when lo > hi or the beams do not correlate
+  // positively there.
+  std::optional<double> BeamLag(const Vec3& first, const Vec3& later, long long lo,
+                                long long hi) const;
+
  private:
   MicArray array_;
   double fs_, min_hz_, max_hz_, c_;
@@ -57,6 +67,8 @@ class BeamArrivalTimer {
   long long begin_ = 0, length_ = 0;
   std::unique_ptr<RealFft> fft_;
   std::vector<std::vector<std::complex<double>>> spectra_;  // whitened, per channel
+  // The channels aligned on u (a_m of the class comment), each of length_ samples.
+  std::vector<std::vector<double>> Aligned(const Vec3& u) const;
 };
 
 }  // namespace diffloc

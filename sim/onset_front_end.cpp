@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numbers>
 #include <optional>
 
@@ -30,11 +31,16 @@ bool OnsetOptions::IsValid(std::string* error) const {
          c.InRange("noise_frames", noise_frames, 1, 1000) &&
          c.InRange("rise_fraction", rise_fraction, 0, 1) &&
          c.InRange("edge_smooth_ms", edge_smooth_ms, 0, 10, true) &&
+         c.InRange("persist_frames", persist_frames, 1, 16) &&
          c.InRange("max_arrivals", max_arrivals, 1, 64) &&
          c.InRange("theta_merge_deg", theta_merge_deg, 0, 90, false, true);
 }
 
 namespace {
+
+// The range a later arrival's beam lag is searched in, around its leading edge's delay, and the
+// least delay an arrival may have after the first.
+constexpr double kLagBeforeMs = 4.0, kLagAfterMs = 1.0, kMinLagMs = 0.25;
 
 SrpPhatOptions ShortFrameOptions(const OnsetOptions& o, SrpPhatOptions base) {
   base.frame = o.frame;
@@ -153,14 +159,31 @@ std::vector<Onset> OnsetFrontEnd::Process(const Channels& channels) {
     const long long first_start = onset.sample - before;
     std::vector<long long> found_at;    // each arrival's time: its backtracked frame's start
     std::vector<long long> first_peak;  // the start of the frame where it first peaked
+    std::map<long long, std::vector<ObservedDirection>> frames;  // by start, as they are needed
+    const auto peaks_from = [&](long long start) -> const std::vector<ObservedDirection>& {
+      auto [it, added] = frames.try_emplace(start);
+      if (added) it->second = srp_.FrameEndingAt(channels, start + N);
+      return it->second;
+    };
+    const auto persists = [&](const ObservedDirection& peak, long long start) {
+      for (int k = 1; k < options_.persist_frames; ++k) {
+        bool again = false;
+        for (const ObservedDirection& p : peaks_from(start + k * options_.step))
+          again |= p.energy >= onset.threshold && p.direction.dot(peak.direction) >= cos_merge;
+        if (!again) return false;
+      }
+      return true;
+    };
     for (long long start = first_start; start <= onset.sample + after; start += options_.step) {
       if (static_cast<int>(onset.arrivals.size()) >= options_.max_arrivals) break;
-      for (const ObservedDirection& peak : srp_.FrameEndingAt(channels, start + N)) {
+      const std::vector<ObservedDirection> peaks = peaks_from(start);
+      frames.erase(frames.begin(), frames.upper_bound(start));  // the frames behind are done
+      for (const ObservedDirection& peak : peaks) {
         if (peak.energy < onset.threshold) break;  // peaks come strongest first
         bool known = false;
         for (const ObservedDirection& a : onset.arrivals)
           known |= a.direction.dot(peak.direction) >= cos_merge;
-        if (known) continue;
+        if (known || !persists(peak, start)) continue;
         // A later, weaker sound becomes a peak only once it stands out of what came before it;
         // its arrival is the earliest frame, going back, from which the response towards it
         // stays above rise_fraction of the peak's E and above the threshold.
@@ -181,6 +204,7 @@ std::vector<Onset> OnsetFrontEnd::Process(const Channels& channels) {
         if (static_cast<int>(onset.arrivals.size()) >= options_.max_arrivals) break;
       }
     }
+    std::vector<double> arrival_time(found_at.begin(), found_at.end());  // samples
     if (options_.beam_timing && !onset.arrivals.empty()) {
       // Search from half a frame before each arrival's backtracked frame to the end of the frame
       // where it first peaked; the segment covers every range.
@@ -192,16 +216,35 @@ std::vector<Onset> OnsetFrontEnd::Process(const Channels& channels) {
             timer_.LeadingEdge(onset.arrivals[i].direction, found_at[i] - N / 2, first_peak[i] + N);
         if (edge) found_at[i] = *edge;
       }
+      // Each later arrival's delay after the first from the lag between their beams, searched
+      // from kLagBefore before to kLagAfter after its edge's delay (edges of slowly rising sounds
+      // come late; a voice's beams repeat every pitch period, so the range stays inside one).
+      const std::size_t first = static_cast<std::size_t>(
+          std::min_element(found_at.begin(), found_at.end()) - found_at.begin());
+      const long long lag_before = std::lround(kLagBeforeMs * 1e-3 * fs_);
+      const long long lag_after = std::lround(kLagAfterMs * 1e-3 * fs_);
+      const long long min_lag = std::lround(kMinLagMs * 1e-3 * fs_);
+      std::vector<double> refined(found_at.begin(), found_at.end());
+      for (std::size_t i = 0; i < onset.arrivals.size() && options_.beam_lag; ++i) {
+        if (i == first) continue;
+        const long long coarse = found_at[i] - found_at[first];
+        const std::optional<double> lag =
+            timer_.BeamLag(onset.arrivals[first].direction, onset.arrivals[i].direction,
+                           std::max(min_lag, coarse - lag_before), coarse + lag_after);
+        if (lag) refined[i] = found_at[first] + *lag;
+      }
+      arrival_time = refined;
     }
     // In order of arrival, each delay after the first.
     std::vector<std::size_t> order(onset.arrivals.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::stable_sort(order.begin(), order.end(),
-                     [&](std::size_t a, std::size_t b) { return found_at[a] < found_at[b]; });
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return arrival_time[a] < arrival_time[b];
+    });
     std::vector<ObservedDirection> sorted;
     for (std::size_t i : order) {
       sorted.push_back(onset.arrivals[i]);
-      sorted.back().delay_ms = 1e3 * (found_at[i] - found_at[order.front()]) / fs_;
+      sorted.back().delay_ms = 1e3 * (arrival_time[i] - arrival_time[order.front()]) / fs_;
     }
     onset.arrivals = std::move(sorted);
   }

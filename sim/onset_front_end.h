@@ -56,6 +56,16 @@ struct OnsetOptions {
   // frame).
   bool beam_timing = true;
   double edge_smooth_ms = 1.0;
+  // With beam_timing: each later arrival's delay after the first from the lag of best match
+  // between their beams (BeamArrivalTimer::BeamLag), searched from 4 ms before to 1 ms after its
+  // edge's delay. Independent of how fast each sound rises (a voice's slow attack puts edges
+  // 1–3 ms late), but in a room the beam towards a weak arrival holds the strong ones' leakage,
+  // whose lags compete: off by default (docs/decisions/2026-12-18-onset-persistence.md).
+  bool beam_lag = false;
+  // A new peak counts only when the frames that start in the next persist_frames − 1 steps have a
+  // peak within theta_merge_deg of it above the threshold too (1: the frame alone): a peak of the
+  // noise in the first frames of a slowly rising sound is one frame's.
+  int persist_frames = 1;
   int max_arrivals = 8;
   double theta_merge_deg = 10.0;  // a peak this close to an arrival already found is not new
 

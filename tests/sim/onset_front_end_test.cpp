@@ -56,6 +56,44 @@ TEST(OnsetFrontEnd, WeakFirstArrivalLeadsAndTheDelayIsMeasured) {
     }
 }
 
+// Issue 24's known answer: a voiced syllable (120 Hz, three formants, 15 ms attack) from A, then
+// 4 ms later the same 12 dB stronger from B (a talker round an edge, then off the ceiling): A first
+// within 5°, B second, 4 ± 1 ms later — with persist_frames 2 (a noise peak in the first frames of
+// the slow attack came first otherwise) and beam_lag (the edges of a slow attack come 1–3 ms
+// late), neither of them the default (docs/decisions/2026-12-18-onset-persistence.md; with the
+// defaults seeds 1 and 2 fail).
+TEST(OnsetFrontEnd, AVoicedSyllableRoundAnEdgeThenOffTheCeiling) {
+  for (std::uint64_t seed : {1, 2, 3}) {
+    TwoArrivals t;
+    t.channels.assign(t.array.size(), std::vector<double>(16000, 0.0));
+    const std::vector<double> syllable = testing::VoicedSyllable(seed);
+    testing::AddPlaneWave(syllable, t.a, t.onset, 1.0, t.array, &t.channels);
+    testing::AddPlaneWave(syllable, t.b, t.onset + 0.004 * kFs, std::pow(10.0, 12.0 / 20), t.array,
+                          &t.channels);
+    std::mt19937_64 rng(seed);
+    std::normal_distribution<double> g(0.0, 0.003);  // about 40 dB below A's held level
+    for (auto& c : t.channels)
+      for (double& v : c) v += g(rng);
+    OnsetOptions options;
+    options.persist_frames = 2;
+    options.beam_lag = true;
+    OnsetFrontEnd front_end(t.array, kFs, options, SrpPhatOptions{});
+    const std::vector<Onset> onsets = front_end.Process(t.channels);
+    ASSERT_EQ(onsets.size(), 1u) << "seed " << seed;
+    const Onset& o = onsets.front();
+    std::printf("seed %d: onset %lld detected %lld floor %.3f threshold %.3f:",
+                static_cast<int>(seed), o.sample, o.detected, o.noise_floor, o.threshold);
+    for (const ObservedDirection& a : o.arrivals)
+      std::printf(" [%.1f ms E %.2f A %.0f° B %.0f°]", *a.delay_ms, a.energy,
+                  AngleDeg(a.direction, t.a), AngleDeg(a.direction, t.b));
+    std::printf("\n");
+    ASSERT_GE(o.arrivals.size(), 2u) << "seed " << seed;
+    EXPECT_LT(AngleDeg(o.arrivals[0].direction, t.a), 5.0) << "seed " << seed;
+    EXPECT_LT(AngleDeg(o.arrivals[1].direction, t.b), 5.0) << "seed " << seed;
+    EXPECT_NEAR(*o.arrivals[1].delay_ms - *o.arrivals[0].delay_ms, 4.0, 1.0) << "seed " << seed;
+  }
+}
+
 TEST(OnsetFrontEnd, AnOrdinaryFrameHearsTheStrongSecondArrivalFirst) {
   const TwoArrivals t = MakeTwoArrivals(1);
   SrpPhat srp(t.array, kFs, SrpPhatOptions{});

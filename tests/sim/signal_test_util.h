@@ -10,13 +10,13 @@
 #include <random>
 #include <vector>
 
+#include "core/bands.h"
 #include "core/mesh.h"
+#include "core/propagation_paths.h"
 #include "sim/array_signal.h"
 #include "sim/band_spectrum.h"
-#include "core/bands.h"
 #include "sim/fft.h"
 #include "sim/mic_array.h"
-#include "core/propagation_paths.h"
 
 namespace diffloc::testing {
 
@@ -114,6 +114,38 @@ inline TwoArrivals MakeTwoArrivals(std::uint64_t seed) {
   for (auto& c : t.channels)
     for (double& v : c) v += 0.01 * g(rng);
   return t;
+}
+
+// A voiced syllable (issue 24's known answer): harmonics of `pitch_hz` up to 7 kHz, each weighted
+// by three formant resonances (/a/ of a male voice: 700, 1220, 2600 Hz, bandwidths 130, 70, 160
+// Hz), random phases, a `attack_ms` raised-cosine attack, held, then a 20 ms release; `length_ms`
+// long, unit peak.
+inline std::vector<double> VoicedSyllable(std::uint64_t seed, double pitch_hz = 120,
+                                          double attack_ms = 15, double length_ms = 150) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> phase(0.0, 2 * std::numbers::pi);
+  const int n = static_cast<int>(length_ms * 1e-3 * kFs);
+  std::vector<double> x(n, 0.0);
+  constexpr double kFormants[3][2] = {{700, 130}, {1220, 70}, {2600, 160}};
+  for (double f = pitch_hz; f < 7000; f += pitch_hz) {
+    double a = 0;  // the three resonances' magnitudes, summed
+    for (const auto& [centre, bandwidth] : kFormants)
+      a += 1.0 / std::sqrt(1.0 + std::pow((f - centre) / (0.5 * bandwidth), 2));
+    const double p = phase(rng);
+    for (int i = 0; i < n; ++i) x[i] += a * std::cos(2 * std::numbers::pi * f * i / kFs + p);
+  }
+  const int attack = static_cast<int>(attack_ms * 1e-3 * kFs),
+            release = static_cast<int>(0.02 * kFs);
+  double peak = 0;
+  for (int i = 0; i < n; ++i) {
+    double envelope = 1.0;
+    if (i < attack) envelope = 0.5 - 0.5 * std::cos(std::numbers::pi * i / attack);
+    if (i > n - release) envelope = 0.5 - 0.5 * std::cos(std::numbers::pi * (n - i) / release);
+    x[i] *= envelope;
+    peak = std::max(peak, std::abs(x[i]));
+  }
+  for (double& v : x) v /= peak;
+  return x;
 }
 
 }  // namespace diffloc::testing
