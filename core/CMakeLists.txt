@@ -17,6 +17,7 @@ add_library(diffloc_core STATIC
   wedge_index.cpp
   odas_reader.cpp
   odas_stream.cpp
+  ospa.cpp
   trajectory.cpp
   tum_stream.cpp
   ray_caster.cpp
