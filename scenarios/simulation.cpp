@@ -113,6 +113,7 @@ std::vector<double> SourceWaveform(const Scenario& scenario, const SourceModel& 
     case SignalKind::kClap:
       return ClapWaveform(activity, source.signal, scenario.duration_s, fs, seed);
     case SignalKind::kSpeechMale:
+    case SignalKind::kSpeechFemale:
       return SpeechWaveform(activity, source.signal, scenario.duration_s, fs, seed);
     case SignalKind::kRecording:
       break;

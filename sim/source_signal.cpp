@@ -26,10 +26,14 @@ bool FindSignalClass(const std::string& name, SignalClass* out) {
     *out = {"speech_male", {-12, -4, 0, -3, -9, -15, -21, -28}, 62.0, SignalKind::kSpeechMale};
     return true;
   }
+  if (name == "speech_female") {
+    *out = {"speech_female", {-24, -14, -3, 0, -7, -13, -19, -26}, 60.0, SignalKind::kSpeechFemale};
+    return true;
+  }
   return false;
 }
 
-std::vector<std::string> SignalClassNames() { return {"clap", "speech_male"}; }
+std::vector<std::string> SignalClassNames() { return {"clap", "speech_male", "speech_female"}; }
 
 bool ActivityOptions::IsValid(std::string* error) const {
   // Named as in a scenario's source.activity.
@@ -52,7 +56,7 @@ Activity::Activity(SignalKind kind, double duration_s, const ActivityOptions& op
       const double t = std::max(0.0, beat + (options.clap_jitter_s > 0 ? jitter(rng) : 0.0));
       if (t < duration_s) intervals_.push_back({t, std::min(duration_s, t + options.clap_burst_s)});
     }
-  } else if (kind == SignalKind::kSpeechMale) {
+  } else if (IsSpeech(kind)) {
     std::mt19937_64 rng(seed);
     std::uniform_real_distribution<double> talk(options.talk_min_s, options.talk_max_s);
     std::uniform_real_distribution<double> pause(options.pause_min_s, options.pause_max_s);

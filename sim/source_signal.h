@@ -10,9 +10,13 @@
 
 namespace diffloc {
 
-// Which waveform and activity a source has: a clap (bursts), male speech (talk spurts), or a
-// recording (its own waveform and active intervals).
-enum class SignalKind { kClap, kSpeechMale, kRecording };
+// Which waveform and activity a source has: a clap (bursts), male or female speech (talk
+// spurts), or a recording (its own waveform and active intervals).
+enum class SignalKind { kClap, kSpeechMale, kSpeechFemale, kRecording };
+
+inline bool IsSpeech(SignalKind kind) {
+  return kind == SignalKind::kSpeechMale || kind == SignalKind::kSpeechFemale;
+}
 
 // What a source emits, as the geometric front end needs it.
 struct SignalClass {
@@ -31,6 +35,9 @@ struct SignalClass {
 // as the paper states), 95 dB SPL at 1 m over its 60 ms burst (a firm clap peaks above 100 dB).
 // `speech_male`: the long-term spectrum of male speech (most energy 100–700 Hz, falling about
 // 6 dB per octave above 500 Hz), 62 dB SPL at 1 m (normal vocal effort, ANSI S3.5-1997).
+// `speech_female`: the long-term spectrum of female speech (less below 250 Hz, where a female
+// voice has no fundamental, its peak in the 500 Hz band), 60 dB SPL at 1 m (ANSI S3.5's normal
+// effort is about 2 dB lower for women).
 // Returns false for an unknown name.
 bool FindSignalClass(const std::string& name, SignalClass* out);
 std::vector<std::string> SignalClassNames();

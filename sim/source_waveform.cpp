@@ -87,15 +87,36 @@ std::vector<double> ClapWaveform(const Activity& activity, const SignalClass& si
   return x;
 }
 
+namespace {
+
+// What sets one voice apart: its pitch at the start of a spurt (uniform in [f0_min, f0_min +
+// f0_spread], falling 10 % over the spurt), and its formants F1, F2, F3 (Hz) of /a e i o u/ with
+// their bandwidths.
+struct Voice {
+  double f0_min, f0_spread;
+  std::array<std::array<double, 3>, 5> vowels;
+  std::array<double, 3> bandwidths;
+};
+
+// Peterson & Barney (1952): the men's and the women's averages.
+constexpr Voice kMaleVoice{
+    100,
+    30,
+    {{{730, 1090, 2440}, {530, 1840, 2480}, {270, 2290, 3010}, {570, 840, 2410}, {300, 870, 2240}}},
+    {80, 100, 140}};
+constexpr Voice kFemaleVoice{
+    220,
+    60,
+    {{{850, 1220, 2810}, {610, 2330, 2990}, {310, 2790, 3310}, {590, 920, 2710}, {370, 950, 2670}}},
+    {90, 110, 160}};
+
+}  // namespace
+
 std::vector<double> SpeechWaveform(const Activity& activity, const SignalClass& signal,
                                    double duration_s, double fs, std::uint64_t seed) {
-  // Male formants F1, F2, F3 (Hz) of /a e i o u/ (Peterson & Barney 1952).
-  static constexpr std::array<std::array<double, 3>, 5> kVowels = {{{730, 1090, 2440},
-                                                                    {530, 1840, 2480},
-                                                                    {270, 2290, 3010},
-                                                                    {570, 840, 2410},
-                                                                    {300, 870, 2240}}};
-  static constexpr std::array<double, 3> kBandwidths = {80, 100, 140};
+  const Voice& voice = signal.kind == SignalKind::kSpeechFemale ? kFemaleVoice : kMaleVoice;
+  const std::array<std::array<double, 3>, 5>& kVowels = voice.vowels;
+  const std::array<double, 3>& kBandwidths = voice.bandwidths;
   std::vector<double> x(Samples(duration_s, fs), 0.0);
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> uniform;
@@ -103,7 +124,7 @@ std::vector<double> SpeechWaveform(const Activity& activity, const SignalClass& 
   for (const auto& [a, b] : activity.intervals()) {
     const std::size_t start = Samples(a, fs), end = std::min(x.size(), Samples(b, fs));
     if (end <= start) continue;
-    const double f0_start = 100 + 30 * uniform(rng);
+    const double f0_start = voice.f0_min + voice.f0_spread * uniform(rng);
     std::array<Resonator, 3> formants;
     double tilt1 = 0, tilt2 = 0, previous = 0, phase = 0;
     const double tilt = std::exp(-2 * kPi * 100 / fs);  // two poles at 100 Hz: −12 dB/octave

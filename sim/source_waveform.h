@@ -17,10 +17,11 @@ namespace diffloc {
 std::vector<double> ClapWaveform(const Activity& activity, const SignalClass& signal,
                                  double duration_s, double sample_rate_hz, std::uint64_t seed);
 
-// Male speech: a glottal pulse train (pitch 100–130 Hz per talk spurt, falling 10 % over it,
-// 1 % jitter), tilted by −12 dB/octave and radiated by the lips (+6 dB/octave), through three
-// formant resonators that glide between vowels (/a e i o u/ of a male voice) every 120–250 ms
-// syllable, with a little aspiration noise; silent in the pauses, with 10 ms ramps.
+// Speech: a glottal pulse train (pitch per talk spurt 100–130 Hz for `speech_male`, 220–280 Hz
+// for `speech_female`, falling 10 % over it, 1 % jitter), tilted by −12 dB/octave and radiated by
+// the lips (+6 dB/octave), through three formant resonators that glide between vowels (/a e i o
+// u/ of a male or a female voice) every 120–250 ms syllable, with a little aspiration noise;
+// silent in the pauses, with 10 ms ramps.
 std::vector<double> SpeechWaveform(const Activity& activity, const SignalClass& signal,
                                    double duration_s, double sample_rate_hz, std::uint64_t seed);
 

@@ -155,7 +155,7 @@ TEST(Scenarios, BadScenariosNameFileLineAndKey) {
   ExpectBadScenario(
       "room:\n  builtin: paper\nsource:\n  signal: whistle\n  position: [3.5, 5.4, 1.2]\nrobot:\n"
       "  position: [3.5, 1.4, 0.6]\n",
-      "bad.yaml:4: source.signal", "'whistle' is not one of clap, speech_male");
+      "bad.yaml:4: source.signal", "'whistle' is not one of clap, speech_male, speech_female");
 }
 
 TEST(Scenarios, MissingFileOrUnknownNameIsAnInputError) {

@@ -1,0 +1,22 @@
+# static-speech-nlos-offplane-onset in the furnished room of static-clap-nlos-onset-furnished
+# (carpeted floor, wood-panelled walls and box).
+name: static-speech-nlos-offplane-onset-furnished
+description: static-speech-nlos-offplane-onset in the furnished room
+duration_s: 30
+seed: 2
+room:
+  size: [7, 7, 3]
+  floor_material: carpet
+  wall_material: wood
+  ceiling_material: plaster
+  obstacles:
+    - {center: [3.5, 3.5], size: [1.6, 0.8, 2.0], material: wood}
+localizer_mesh:
+  reconstructed: true
+source:
+  signal: speech_male
+  position: [3.1, 5.4, 1.2]
+robot:
+  position: [3.5, 1.4, 0.6]
+frontend:
+  kind: onset
