@@ -23,6 +23,16 @@ using testing::kFs;
 using testing::MakeTwoArrivals;
 using testing::TwoArrivals;
 
+// What was heard, for the log: each arrival's delay, E and angles from A and B.
+void PrintOnset(std::uint64_t seed, const Onset& o, const TwoArrivals& t) {
+  std::printf("seed %d: onset %lld detected %lld floor %.3f threshold %.3f:",
+              static_cast<int>(seed), o.sample, o.detected, o.noise_floor, o.threshold);
+  for (const ObservedDirection& a : o.arrivals)
+    std::printf(" [%.1f ms E %.2f A %.0f° B %.0f°]", *a.delay_ms, a.energy,
+                AngleDeg(a.direction, t.a), AngleDeg(a.direction, t.b));
+  std::printf("\n");
+}
+
 // Both arrival timings: on the samples (the default) and DESIGN's frame times.
 TEST(OnsetFrontEnd, WeakFirstArrivalLeadsAndTheDelayIsMeasured) {
   for (const bool beam_timing : {true, false})
@@ -35,12 +45,7 @@ TEST(OnsetFrontEnd, WeakFirstArrivalLeadsAndTheDelayIsMeasured) {
       const std::vector<Onset> onsets = front_end.Process(t.channels);
       ASSERT_EQ(onsets.size(), 1u) << "seed " << seed;
       const Onset& o = onsets.front();
-      std::printf("seed %d: onset %lld detected %lld floor %.3f threshold %.3f:",
-                  static_cast<int>(seed), o.sample, o.detected, o.noise_floor, o.threshold);
-      for (const ObservedDirection& a : o.arrivals)
-        std::printf(" [%.1f ms E %.2f A %.0f° B %.0f°]", *a.delay_ms, a.energy,
-                    AngleDeg(a.direction, t.a), AngleDeg(a.direction, t.b));
-      std::printf("\n");
+      PrintOnset(seed, o, t);
       EXPECT_NEAR(o.sample, t.onset, 0.002 * kFs) << "seed " << seed;
       ASSERT_GE(o.arrivals.size(), 2u) << "seed " << seed;
       EXPECT_LT(AngleDeg(o.arrivals[0].direction, t.a), 3.0) << "seed " << seed;
@@ -81,12 +86,7 @@ TEST(OnsetFrontEnd, AVoicedSyllableRoundAnEdgeThenOffTheCeiling) {
     const std::vector<Onset> onsets = front_end.Process(t.channels);
     ASSERT_EQ(onsets.size(), 1u) << "seed " << seed;
     const Onset& o = onsets.front();
-    std::printf("seed %d: onset %lld detected %lld floor %.3f threshold %.3f:",
-                static_cast<int>(seed), o.sample, o.detected, o.noise_floor, o.threshold);
-    for (const ObservedDirection& a : o.arrivals)
-      std::printf(" [%.1f ms E %.2f A %.0f° B %.0f°]", *a.delay_ms, a.energy,
-                  AngleDeg(a.direction, t.a), AngleDeg(a.direction, t.b));
-    std::printf("\n");
+    PrintOnset(seed, o, t);
     ASSERT_GE(o.arrivals.size(), 2u) << "seed " << seed;
     EXPECT_LT(AngleDeg(o.arrivals[0].direction, t.a), 5.0) << "seed " << seed;
     EXPECT_LT(AngleDeg(o.arrivals[1].direction, t.b), 5.0) << "seed " << seed;
