@@ -12,6 +12,7 @@ add_library(diffloc_core STATIC
   localizer_preset.cpp
   free_space.cpp
   particle_filter.cpp
+  source_tracks.cpp
   particle_weights.cpp
   backward_tracer.cpp
   wedge_index.cpp

@@ -15,8 +15,13 @@
 namespace diffloc {
 
 bool LocalizerOptions::IsValid(std::string* error) const {
-  return OptionCheck(error).Positive("window_s", window_s) && tracer.IsValid(error) &&
-         filter.IsValid(error) && forward.IsValid(error);
+  if (!(OptionCheck(error).Positive("window_s", window_s) && tracer.IsValid(error) &&
+        filter.IsValid(error) && forward.IsValid(error) && tracks.IsValid(error)))
+    return false;
+  return OptionCheck(error).That(tracks.max_sources == 1 || !UsesForward(filter.likelihood),
+                                 "max_sources", tracks.max_sources,
+                                 "several sources need likelihood product or sum (forward "
+                                 "scoring predicts one source)");
 }
 
 namespace {
@@ -39,19 +44,17 @@ Localizer::Localizer(const Mesh& mesh, const LocalizerOptions& options)
       filter_(mesh.Bounds(), tracer_.shared_caster(), options.filter, options.seed) {
   if (UsesForward(options.filter.likelihood))
     forward_ = std::make_unique<ForwardModel>(mesh, options.forward, options.filter.speed_of_sound);
+  if (options.tracks.max_sources > 1)
+    tracks_ = std::make_unique<SourceTracks>(mesh.Bounds(), tracer_.shared_caster(), options.filter,
+                                             options.tracks, options.seed);
 }
 
-WindowEstimate Localizer::Step(double t, const Vec3& array,
-                               const std::vector<WorldDirection>& directions) {
-  WindowEstimate out;
-  out.t = t;
-  if (directions.empty()) return out;  // silence: no estimate, particles untouched
-  out.has_observations = true;
-  const auto t0 = std::chrono::steady_clock::now();
-  std::vector<int> tree_of;
-  std::vector<RayPathTree> trees = tracer_.Trace(array, directions, &out.counts, &tree_of);
-  // The bursts' delays (DESIGN §5.5), each arrival tied to the tree its direction joined; two
-  // arrivals of one burst on the same tree keep the earlier delay.
+namespace {
+
+// The bursts' delays (DESIGN §5.5), each arrival tied to the tree its direction joined; two
+// arrivals of one burst on the same tree keep the earlier delay.
+std::vector<BurstDelays> BurstsOnTrees(const std::vector<WorldDirection>& directions,
+                                       const std::vector<int>& tree_of) {
   std::vector<BurstDelays> bursts;
   std::vector<int> burst_index;
   for (std::size_t i = 0; i < directions.size(); ++i) {
@@ -71,6 +74,30 @@ WindowEstimate Localizer::Step(double t, const Vec3& array,
       }
     if (!seen) arrivals.push_back({tree_of[i], *d.delay_ms * 1e-3});
   }
+  return bursts;
+}
+
+void CopyFilterEstimate(const FilterEstimate& estimate, WindowEstimate* out) {
+  out->converged = estimate.converged;
+  out->position = estimate.mean;
+  out->gv = estimate.gv;
+  out->axis_m = estimate.axis_m;
+  out->ess = estimate.ess;
+}
+
+}  // namespace
+
+WindowEstimate Localizer::Step(double t, const Vec3& array,
+                               const std::vector<WorldDirection>& directions) {
+  if (tracks_) return StepSources(t, array, directions).front();
+  WindowEstimate out;
+  out.t = t;
+  if (directions.empty()) return out;  // silence: no estimate, particles untouched
+  out.has_observations = true;
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<int> tree_of;
+  std::vector<RayPathTree> trees = tracer_.Trace(array, directions, &out.counts, &tree_of);
+  const std::vector<BurstDelays> bursts = BurstsOnTrees(directions, tree_of);
   const auto t1 = std::chrono::steady_clock::now();  // the forward window's set-up is filtering
   std::optional<ForwardWindow> forward;
   if (forward_) {
@@ -94,14 +121,39 @@ WindowEstimate Localizer::Step(double t, const Vec3& array,
   const auto t2 = std::chrono::steady_clock::now();
   last_trees_ = std::move(trees);  // kept outside the timed span
   last_forward_ = std::move(forward);
-  out.converged = estimate.converged;
-  out.position = estimate.mean;
-  out.gv = estimate.gv;
-  out.axis_m = estimate.axis_m;
-  out.ess = estimate.ess;
+  CopyFilterEstimate(estimate, &out);
   out.trace_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
   out.filter_ms = std::chrono::duration<double, std::milli>(t2 - t1).count();
   return out;
+}
+
+std::vector<WindowEstimate> Localizer::StepSources(double t, const Vec3& array,
+                                                   const std::vector<WorldDirection>& directions) {
+  if (!tracks_) return {Step(t, array, directions)};
+  WindowEstimate out;
+  out.t = t;
+  if (directions.empty()) return {out};  // silence: no estimate, tracks untouched
+  out.has_observations = true;
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<int> tree_of;
+  std::vector<RayPathTree> trees = tracer_.Trace(array, directions, &out.counts, &tree_of);
+  const std::vector<BurstDelays> bursts = BurstsOnTrees(directions, tree_of);
+  const auto t1 = std::chrono::steady_clock::now();
+  const std::vector<TrackEstimate> tracks =
+      trees.empty() ? std::vector<TrackEstimate>{} : tracks_->Update(t, trees, array, bursts);
+  const auto t2 = std::chrono::steady_clock::now();
+  last_trees_ = std::move(trees);
+  out.trace_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
+  out.filter_ms = std::chrono::duration<double, std::milli>(t2 - t1).count();
+  if (tracks.empty()) return {out};
+  std::vector<WindowEstimate> rows;
+  for (const TrackEstimate& track : tracks) {
+    WindowEstimate row = out;
+    CopyFilterEstimate(track.estimate, &row);
+    row.source_id = track.id;
+    rows.push_back(row);
+  }
+  return rows;
 }
 
 std::vector<WindowEstimate> Localizer::Run(
@@ -161,12 +213,12 @@ void LocalizerStream::Close() {
   const double centre = begin + 0.5 * W;  // as Run has always written it (the last bit matters)
   const double clamped =
       poses_->IsFixed() ? centre : std::clamp(centre, poses_->Begin(), poses_->End());
-  const WindowEstimate estimate =
-      localizer_->Step(centre, poses_->At(clamped).position, directions_);
+  const std::vector<WindowEstimate> rows =
+      localizer_->StepSources(centre, poses_->At(clamped).position, directions_);
   directions_.clear();
   burst_ = 0;
   ++k_;
-  sink_(estimate);
+  for (const WindowEstimate& row : rows) sink_(row);
 }
 
 std::string EstimatesToCsv(const std::vector<WindowEstimate>& estimates) {
@@ -175,21 +227,26 @@ std::string EstimatesToCsv(const std::vector<WindowEstimate>& estimates) {
     const std::string position = e.converged ? StringPrintf("%.4f,%.4f,%.4f,1", e.position.x(),
                                                             e.position.y(), e.position.z())
                                              : std::string(",,,0");
-    csv += StringPrintf("%.3f,%s,%.6g,%.4g,%.4g,%d,%d,%d,%.4f,%.4f,%d\n", e.t, position.c_str(),
+    csv += StringPrintf("%.3f,%s,%.6g,%.4g,%.4g,%d,%d,%d,%.4f,%.4f,%d,%d\n", e.t, position.c_str(),
                         e.gv, e.axis_m, e.ess, e.counts.direct, e.counts.reflection,
-                        e.counts.diffraction, e.trace_ms, e.filter_ms, e.counts.cut);
+                        e.counts.diffraction, e.trace_ms, e.filter_ms, e.counts.cut, e.source_id);
   }
   return csv;
 }
 
 namespace {
-// The layout before axis_m, ess and rays_cut were added.
+// The layouts before source, and before axis_m, ess and rays_cut were added.
+const char* const kEstimatesHeaderV2 =
+    "t,x,y,z,converged,gv,axis_m,ess,n_direct,n_reflection,n_diffraction,trace_ms,filter_ms,"
+    "rays_cut";
 const char* const kEstimatesHeaderV1 =
     "t,x,y,z,converged,gv,n_direct,n_reflection,n_diffraction,trace_ms,filter_ms";
 }  // namespace
 
 std::vector<WindowEstimate> ReadEstimatesCsv(const std::filesystem::path& path) {
-  const CsvTable table = ReadCsvFile(path, {kEstimatesCsvHeader, kEstimatesHeaderV1});
+  const CsvTable table =
+      ReadCsvFile(path, {kEstimatesCsvHeader, kEstimatesHeaderV2, kEstimatesHeaderV1});
+  const bool with_source = table.header.size() > 14;
   std::vector<WindowEstimate> out;
   for (std::size_t i = 0; i < table.rows.size(); ++i) {
     const std::vector<std::string>& f = table.rows[i];
@@ -202,7 +259,18 @@ std::vector<WindowEstimate> ReadEstimatesCsv(const std::filesystem::path& path) 
       e.position = Vec3(CsvNumber(f[1], where, "x"), CsvNumber(f[2], where, "y"),
                         CsvNumber(f[3], where, "z"));
     e.has_observations = true;
-    if (!out.empty() && !(e.t > out.back().t)) throw InputError(where + "t must increase");
+    if (with_source) {
+      const double id = CsvNumber(f[14], where, "source");
+      if (!(id >= 0 && id <= 1e6 && id == std::floor(id)))
+        throw InputError(where + "source: must be a whole number from 0");
+      e.source_id = static_cast<int>(id);
+    }
+    if (!out.empty()) {
+      const WindowEstimate& last = out.back();
+      if (e.t < last.t || (e.t == last.t && e.source_id <= last.source_id))
+        throw InputError(
+            where + (e.t == last.t ? "source must increase within one window" : "t must increase"));
+    }
     out.push_back(e);
   }
   return out;

@@ -12,6 +12,7 @@
 #include "core/backward_tracer.h"
 #include "core/odas_reader.h"
 #include "core/particle_filter.h"
+#include "core/source_tracks.h"
 #include "core/trajectory.h"
 
 namespace diffloc {
@@ -22,6 +23,7 @@ struct LocalizerOptions {
   TracerOptions tracer;
   ParticleFilterOptions filter;
   ForwardOptions forward;  // used by the forward and hybrid likelihoods (DESIGN §5.6)
+  TrackOptions tracks;     // several sources at once when tracks.max_sources > 1 (issue 28)
 
   bool IsValid(std::string* error) const;
 };
@@ -37,6 +39,9 @@ struct WindowEstimate {
   double ess = 0;                // effective sample size of the weights (before resampling)
   TraceCounts counts;
   double trace_ms = 0, filter_ms = 0;  // measured, for the report only
+  // Which source track the estimate belongs to (always 0 with max_sources 1): stable while the
+  // track lives. Several rows of one window share t, one per track that got trees.
+  int source_id = 0;
 };
 
 class Localizer {
@@ -44,8 +49,13 @@ class Localizer {
   // Precomputes the wedges of `mesh` (normals into the air). Throws InputError.
   Localizer(const Mesh& mesh, const LocalizerOptions& options);
 
-  // One window: directions already in the world frame, the array at `array`.
+  // One window: directions already in the world frame, the array at `array`. With
+  // tracks.max_sources > 1 the first row of StepSources.
   WindowEstimate Step(double t, const Vec3& array, const std::vector<WorldDirection>& directions);
+  // The same for several sources: one row per track that got trees this window (by id), or one
+  // row without an estimate when none did; {Step(…)} with max_sources 1.
+  std::vector<WindowEstimate> StepSources(double t, const Vec3& array,
+                                          const std::vector<WorldDirection>& directions);
 
   // Every window from 0 to the last hop. Each hop's directions are rotated into the world with
   // the pose at its time; the array position is the pose at the window's centre. Throws
@@ -59,6 +69,10 @@ class Localizer {
   const LocalizerOptions& options() const { return options_; }
   const BackwardTracer& tracer() const { return tracer_; }
   const ParticleFilter& filter() const { return filter_; }
+  // The particles of the one filter, or of every track with max_sources > 1.
+  std::vector<Vec3> particles() const {
+    return tracks_ ? tracks_->particles() : filter_.particles();
+  }
   // The forward model (nullptr unless the likelihood is forward or hybrid).
   const ForwardModel* forward() const { return forward_.get(); }
   // The trees of the last window with observations (for figures and inspection).
@@ -71,6 +85,7 @@ class Localizer {
   LocalizerOptions options_;
   BackwardTracer tracer_;
   ParticleFilter filter_;
+  std::unique_ptr<SourceTracks> tracks_;   // built when max_sources > 1
   std::unique_ptr<ForwardModel> forward_;  // built when the likelihood uses it
   std::vector<RayPathTree> last_trees_;
   std::optional<ForwardWindow> last_forward_;
@@ -107,15 +122,17 @@ class LocalizerStream {
 };
 
 // estimates.csv (DESIGN §8): t,x,y,z,converged,gv,axis_m,ess,n_direct,n_reflection,
-// n_diffraction,trace_ms,filter_ms,rays_cut; x, y, z empty for windows without an estimate;
-// rays_cut counts the rays the window's max_rays cap refused.
+// n_diffraction,trace_ms,filter_ms,rays_cut,source; x, y, z empty for windows without an
+// estimate; rays_cut counts the rays the window's max_rays cap refused; source is the track's
+// id (rows of one window share t, by source).
 inline constexpr const char* kEstimatesCsvHeader =
     "t,x,y,z,converged,gv,axis_m,ess,n_direct,n_reflection,n_diffraction,trace_ms,filter_ms,"
-    "rays_cut";
+    "rays_cut,source";
 std::string EstimatesToCsv(const std::vector<WindowEstimate>& estimates);
-// Reads estimates.csv in this layout or the one before axis_m, ess and rays_cut were added;
-// only t, x, y, z and converged are read back. Throws InputError "FILE:LINE: …" for another
-// header, a malformed row or times that do not increase.
+// Reads estimates.csv in this layout or the two before it (without source; before axis_m, ess
+// and rays_cut); only t, x, y, z, converged and source are read back. Throws InputError
+// "FILE:LINE: …" for another header, a malformed row, a negative source or rows out of order
+// (time, then source).
 std::vector<WindowEstimate> ReadEstimatesCsv(const std::filesystem::path& path);
 
 }  // namespace diffloc

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 #include "render/canvas.h"
 #include "render/plot.h"
@@ -23,6 +24,15 @@ bool Camera::Faces(const Vec3& p, const Vec3& n) const {
 }
 
 namespace {
+
+// Track k's colour: the series colours without orange (the true sources') and blue (the
+// array's), cycling.
+Rgb TrackColour(int k) {
+  static const Rgb kColours[] = {palette::kSkyBlue, palette::kVermillion, palette::kGreen,
+                                 palette::kPurple, palette::kYellow};
+  const int n = static_cast<int>(sizeof(kColours) / sizeof(kColours[0]));
+  return kColours[((k % n) + n) % n];
+}
 
 // GL's orthographic projection of [l, r] × [b, t] × [−f, −n] in view space.
 Eigen::Matrix4d Ortho(double l, double r, double b, double t, double n, double f) {
@@ -180,14 +190,18 @@ Image RenderScene(const SceneContent& content, const Camera& camera, const Font&
       if (auto q = at(p)) pixels.push_back(Vec3(q->x(), q->y(), 0));
     if (pixels.size() > 1) canvas.Polyline(pixels, {colour, 1.0}, 3.0 * u);
   };
-  polyline(content.source_track, palette::kOrange);
+  for (const std::vector<Vec3>& track : content.source_tracks) polyline(track, palette::kOrange);
   polyline(content.array_track, palette::kBlue);
   for (const Vec3& p : content.particles)
     if (auto q = at(p)) canvas.Disc(q->x(), q->y(), 3.5 * u, {palette::kPurple, 0.8});
-  for (const Vec3& p : content.estimates)
-    if (auto q = at(p)) {
+  const bool per_track = !content.estimate_tracks.empty();
+  if (per_track && content.estimate_tracks.size() != content.estimates.size())
+    throw std::invalid_argument("RenderScene: estimate_tracks must be parallel to estimates");
+  for (std::size_t i = 0; i < content.estimates.size(); ++i)
+    if (auto q = at(content.estimates[i])) {
       canvas.Disc(q->x(), q->y(), 7 * u, {palette::kBlack, 1.0});
-      canvas.Disc(q->x(), q->y(), 4.5 * u, {palette::kSkyBlue, 1.0});
+      canvas.Disc(q->x(), q->y(), 4.5 * u,
+                  {per_track ? TrackColour(content.estimate_tracks[i]) : palette::kSkyBlue, 1.0});
     }
   if (content.array)
     if (auto q = at(*content.array)) {
@@ -196,8 +210,10 @@ Image RenderScene(const SceneContent& content, const Camera& camera, const Font&
       canvas.Rectangle(q->x() - 8 * u, q->y() - 8 * u, q->x() + 8 * u, q->y() + 8 * u,
                        {palette::kBlue, 1.0});
     }
-  if (content.source)
-    if (auto q = at(*content.source)) {
+  std::vector<Vec3> sources = content.other_sources;
+  if (content.source) sources.insert(sources.begin(), *content.source);
+  for (const Vec3& source : sources)
+    if (auto q = at(source)) {
       canvas.Disc(q->x(), q->y(), 13 * u, {palette::kBlack, 1.0});
       canvas.Disc(q->x(), q->y(), 10 * u, {palette::kOrange, 1.0});
     }
@@ -254,13 +270,24 @@ Image RenderScene(const SceneContent& content, const Camera& camera, const Font&
                                    {"reflected ray", RayColour(RayKind::kReflection), 0},
                                    {"diffracted ray", RayColour(RayKind::kDiffraction), 0}});
   if (!content.wedges.empty()) entries.push_back({"wedge (edge)", palette::kBlack, 0});
-  if (content.source) entries.push_back({"true source", palette::kOrange, 1});
-  if (content.source_track.size() > 1) entries.push_back({"source's track", palette::kOrange, 0});
+  if (sources.size() == 1) entries.push_back({"true source", palette::kOrange, 1});
+  if (sources.size() > 1) entries.push_back({"true sources", palette::kOrange, 1});
+  if (std::any_of(content.source_tracks.begin(), content.source_tracks.end(),
+                  [](const std::vector<Vec3>& t) { return t.size() > 1; }))
+    entries.push_back({content.source_tracks.size() > 1 ? "sources' tracks" : "source's track",
+                       palette::kOrange, 0});
   if (content.array) entries.push_back({"array", palette::kBlue, 2});
   if (content.array_track.size() > 1) entries.push_back({"array's track", palette::kBlue, 0});
   if (!content.particles.empty()) entries.push_back({"particles", palette::kPurple, 1});
-  if (!content.estimates.empty())
+  if (!content.estimates.empty() && !per_track)
     entries.push_back({"estimates (all windows)", palette::kSkyBlue, 1});
+  if (per_track) {
+    std::vector<int> ids = content.estimate_tracks;
+    std::sort(ids.begin(), ids.end());
+    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+    for (int id : ids)
+      entries.push_back({"estimates, track " + std::to_string(id), TrackColour(id), 1});
+  }
   const double pad = 12 * u, sample = 40 * u;
   const double bx0 = camera.legend_left_px + 10 * u, bx1 = camera.width - 10 * u;
   double text_w = 0;

@@ -47,10 +47,15 @@ struct SceneContent {
   std::vector<Wedge> wedges;
   std::vector<RayPathTree> trees;  // one window's, coloured by ray kind
   std::vector<Vec3> particles;
-  std::vector<Vec3> source_track;  // the source's path (a moving source), may be empty
-  std::vector<Vec3> array_track;   // the array's path (a moving robot), may be empty
+  // The paths of the moving sources (one polyline each), may be empty.
+  std::vector<std::vector<Vec3>> source_tracks;
+  std::vector<Vec3> array_track;  // the array's path (a moving robot), may be empty
   std::optional<Vec3> source, array;
+  std::vector<Vec3> other_sources;  // further true sources, drawn as `source` is
   std::vector<Vec3> estimates;
+  // Parallel to `estimates` when not empty: each estimate's track id (several sources). The
+  // estimates are then coloured per track (kTrackColours, cycling) and the legend names each.
+  std::vector<int> estimate_tracks;
   std::string title;
 };
 

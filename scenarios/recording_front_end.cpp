@@ -91,7 +91,7 @@ RecordingFrontEnd ResolveRecordingFrontEnd(const std::string& settings, const st
                      FrontEndNames(FrontEndInput::kAudio) + ")");
   RecordingFrontEnd out;
   out.kind = s.frontend;
-  out.context = s.MakeFrontEndContext(SignalClass{});
+  out.context = s.MakeFrontEndContext({SignalClass{}});
   const YAML::Node root = text.empty() ? YAML::Node() : YAML::Load(text);
   out.array_given = root && root.IsMap() && root["frontend"] && root["frontend"].IsMap() &&
                     root["frontend"]["array"].IsDefined();

@@ -21,12 +21,12 @@ bool Scenario::HearsAudio() const {
   return type && type->input == FrontEndInput::kAudio;
 }
 
-FrontEndContext Scenario::MakeFrontEndContext(const SignalClass& source) const {
+FrontEndContext Scenario::MakeFrontEndContext(const std::vector<SignalClass>& sources) const {
   FrontEndContext c;
   c.common = frontend_common;
   c.speed_of_sound = SpeedOfSound();
   c.geometric = geometric;
-  c.source = source;
+  c.sources = sources;
   c.array = signal.array;
   c.sample_rate_hz = signal.audio.sample_rate_hz;
   c.srp = signal.srp;
@@ -93,7 +93,11 @@ void ValidateScenarioGeometry(const Scenario& s, const Mesh& true_mesh) {
       if (tt >= end) break;
     }
   };
-  check(s.source.track, s.source.track.IsStatic() ? "source.position" : "source.waypoints", 0.1);
+  for (std::size_t k = 0; k < s.sources.size(); ++k) {
+    const Track& track = s.sources[k].track;
+    const std::string key = s.sources.size() == 1 ? "source" : "sources[" + std::to_string(k) + "]";
+    check(track, key + (track.IsStatic() ? ".position" : ".waypoints"), 0.1);
+  }
   check(s.robot.track, s.robot.track.IsStatic() ? "robot.position" : "robot.waypoints", 0.05);
 }
 

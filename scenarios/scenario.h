@@ -78,7 +78,11 @@ struct Scenario {
   // (scans and most exports name none).
   std::string mesh_default_material = "plaster";
   LocalizerMeshSpec localizer_mesh;
-  SourceSpec source;
+  // The sources, never empty: `source:` in the YAML gives one, `sources:` a list (several sound
+  // at once; the simulator hears their sum). Each has its own signal, activity and track; the
+  // first draws its randomness from the scenario's seed streams as a lone source does, source k
+  // from sub-stream k of the same streams.
+  std::vector<SourceSpec> sources{SourceSpec{}};
   RobotSpec robot;
   SimulationSpec simulation;
   // Which front end turns the sound field into directions (DESIGN §6): a name in
@@ -91,8 +95,9 @@ struct Scenario {
   double SpeedOfSound() const;
   // Whether the front end hears the array's audio (which `simulate` then renders).
   bool HearsAudio() const;
-  // What the front end is built from, for a source of band profile `source`.
-  FrontEndContext MakeFrontEndContext(const SignalClass& source) const;
+  // What the front end is built from, for sources of band profiles `sources` (in the order of
+  // `sources`; none for a front end that hears audio).
+  FrontEndContext MakeFrontEndContext(const std::vector<SignalClass>& sources) const;
   PathOptions MakePathOptions() const;
 };
 
@@ -119,7 +124,10 @@ Scenario LoadScenario(const std::string& name_or_path);
 Mesh TrueMesh(const Scenario& scenario);
 Mesh LocalizerMesh(const Scenario& scenario);
 
-// Checks what needs the geometry: the source's and the robot's tracks stay in the air (inside
+// The most sources a scenario may hold (ODAS tracks four directions at once).
+inline constexpr int kMaxSources = 4;
+
+// Checks what needs the geometry: every source's and the robot's tracks stay in the air (inside
 // the room, outside every obstacle, and the source at least 0.1 m from any surface) for the
 // whole duration. Throws InputError naming the scenario and the key.
 void ValidateScenarioGeometry(const Scenario& scenario, const Mesh& true_mesh);

@@ -170,7 +170,7 @@ void AddDocs(const std::string& section, const KeyTable<T>& table, const T& defa
 std::vector<ScenarioKeyDoc> ScenarioKeyDocs() {
   const Scenario d;
   std::vector<ScenarioKeyDoc> docs;
-  AddDocs("source.activity", ActivityKeys(), d.source.activity, &docs);
+  AddDocs("source.activity", ActivityKeys(), d.sources.front().activity, &docs);
   AddDocs("localizer_mesh", ReconstructionKeys(), d.localizer_mesh.reconstruction, &docs);
   AddDocs("simulation", SimulationKeys(), d.simulation, &docs);
   AddDocs("frontend", SharedFrontEndKeys(), d.frontend_common, &docs);

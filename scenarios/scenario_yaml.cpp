@@ -42,6 +42,31 @@ ActivityOptions ReadActivity(YamlMap m) {
   return a;
 }
 
+// One source's mapping (`source:` or an entry of `sources:`, named `what` in messages).
+SourceSpec ReadSource(YamlMap& src, const std::string& what,
+                      const std::filesystem::path& base_dir) {
+  SourceSpec source;
+  std::vector<std::string> signals = SignalClassNames();
+  signals.push_back("wav");
+  source.signal = src.String("signal", source.signal, signals);
+  if (src.Has("level_db")) source.level_db = src.Number("level_db", 0);
+  if (source.signal == "wav") {
+    const std::string file = src.String("wav", "");
+    src.Require(!file.empty(), "wav", "signal: wav needs the recording's file");
+    source.wav =
+        std::filesystem::path(file).is_absolute() ? std::filesystem::path(file) : base_dir / file;
+    src.Require(std::filesystem::exists(source.wav), "wav", "no such file: " + source.wav.string());
+    src.Require(source.level_db.has_value(), "level_db",
+                "a recording needs its level at 1 m (dB SPL): the file's digital level is not one");
+  } else {
+    src.Require(!src.Has("wav"), "wav", "only with signal: wav");
+  }
+  source.track = ReadTrack(src, what);
+  source.activity = ReadActivity(src.Map("activity"));
+  src.Finish();
+  return source;
+}
+
 std::vector<std::string> MaterialNames() {
   std::vector<std::string> names;
   for (const Material& m : MaterialTable()) names.push_back(m.name);
@@ -245,28 +270,22 @@ Scenario ParseScenario(const std::string& text, const std::string& origin,
   }
 
   {
-    YamlMap src = top.Map("source");
-    top.Require(top.Has("source"), "source", "a scenario needs a source");
-    std::vector<std::string> signals = SignalClassNames();
-    signals.push_back("wav");
-    s.source.signal = src.String("signal", s.source.signal, signals);
-    if (src.Has("level_db")) s.source.level_db = src.Number("level_db", 0);
-    if (s.source.signal == "wav") {
-      const std::string file = src.String("wav", "");
-      src.Require(!file.empty(), "wav", "signal: wav needs the recording's file");
-      s.source.wav =
-          std::filesystem::path(file).is_absolute() ? std::filesystem::path(file) : base_dir / file;
-      src.Require(std::filesystem::exists(s.source.wav), "wav",
-                  "no such file: " + s.source.wav.string());
-      src.Require(
-          s.source.level_db.has_value(), "level_db",
-          "a recording needs its level at 1 m (dB SPL): the file's digital level is not one");
+    top.Require(top.Has("source") || top.Has("sources"), "source",
+                "a scenario needs a source (source: one, or sources: a list)");
+    top.Require(!(top.Has("source") && top.Has("sources")), "sources",
+                "give either source: (one) or sources: (a list), not both");
+    if (top.Has("source")) {
+      YamlMap src = top.Map("source");
+      s.sources = {ReadSource(src, "source", base_dir)};
     } else {
-      src.Require(!src.Has("wav"), "wav", "only with signal: wav");
+      std::vector<YamlMap> list = top.MapList("sources");
+      top.Require(!list.empty() && list.size() <= static_cast<std::size_t>(kMaxSources), "sources",
+                  "give 1 to " + std::to_string(kMaxSources) + " sources (found " +
+                      std::to_string(list.size()) + ")");
+      s.sources.clear();
+      for (std::size_t k = 0; k < list.size(); ++k)
+        s.sources.push_back(ReadSource(list[k], "sources[" + std::to_string(k) + "]", base_dir));
     }
-    s.source.track = ReadTrack(src, "source");
-    s.source.activity = ReadActivity(src.Map("activity"));
-    src.Finish();
   }
   {
     YamlMap robot = top.Map("robot");
@@ -362,14 +381,23 @@ std::string ScenarioToYaml(const Scenario& s) {
       << "reconstructed" << YAML::Value << s.localizer_mesh.reconstructed;
   WriteKeys(out, ReconstructionKeys(), rc);
   out << YAML::Key << "seed" << YAML::Value << rc.seed << YAML::EndMap;
-  out << YAML::Key << "source" << YAML::Value << YAML::BeginMap << YAML::Key << "signal"
-      << YAML::Value << s.source.signal;
-  if (!s.source.wav.empty()) out << YAML::Key << "wav" << YAML::Value << s.source.wav.string();
-  if (s.source.level_db) out << YAML::Key << "level_db" << YAML::Value << *s.source.level_db;
-  track(s.source.track);
-  out << YAML::Key << "activity" << YAML::Value << YAML::BeginMap;
-  WriteKeys(out, ActivityKeys(), s.source.activity);
-  out << YAML::EndMap << YAML::EndMap;
+  const auto source = [&](const SourceSpec& src) {
+    out << YAML::BeginMap << YAML::Key << "signal" << YAML::Value << src.signal;
+    if (!src.wav.empty()) out << YAML::Key << "wav" << YAML::Value << src.wav.string();
+    if (src.level_db) out << YAML::Key << "level_db" << YAML::Value << *src.level_db;
+    track(src.track);
+    out << YAML::Key << "activity" << YAML::Value << YAML::BeginMap;
+    WriteKeys(out, ActivityKeys(), src.activity);
+    out << YAML::EndMap << YAML::EndMap;
+  };
+  if (s.sources.size() == 1) {
+    out << YAML::Key << "source" << YAML::Value;
+    source(s.sources.front());
+  } else {
+    out << YAML::Key << "sources" << YAML::Value << YAML::BeginSeq;
+    for (const SourceSpec& src : s.sources) source(src);
+    out << YAML::EndSeq;
+  }
   out << YAML::Key << "robot" << YAML::Value << YAML::BeginMap;
   track(s.robot.track);
   out << YAML::EndMap;

@@ -1,5 +1,6 @@
 #include "scenarios/simulation.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -35,80 +36,116 @@ TimedPose RobotPoseAt(const Scenario& scenario, double t) {
 
 namespace {
 
-// What the source emits: its class (band profile, level) and when it sounds.
+// What one source emits: its class (band profile, level) and when it sounds.
 struct SourceModel {
   SignalClass signal;
   std::optional<Activity> activity;
   std::optional<MonoAudio> recording;
 };
 
-SourceModel MakeSource(const Scenario& scenario, bool need_waveform) {
+// Source k's seed for `stream`: sub-stream k, so that the first source draws exactly what a lone
+// source does.
+std::uint64_t SourceSeed(const Scenario& scenario, SeedStream stream, std::size_t k) {
+  return DeriveSeed(scenario.seed, stream, k);
+}
+
+std::string SourceKey(const Scenario& scenario, std::size_t k) {
+  return scenario.sources.size() == 1 ? "source" : "sources[" + std::to_string(k) + "]";
+}
+
+SourceModel MakeSource(const Scenario& scenario, std::size_t k, bool need_waveform) {
+  const SourceSpec& spec = scenario.sources[k];
   SourceModel m;
-  if (scenario.source.signal == "wav") {
-    MonoAudio audio = ReadMonoAudio(scenario.source.wav);  // read once, for both uses
-    const WavAnalysis wav = AnalyzeAudio(audio, scenario.source.wav.string());
+  if (spec.signal == "wav") {
+    MonoAudio audio = ReadMonoAudio(spec.wav);  // read once, for both uses
+    const WavAnalysis wav = AnalyzeAudio(audio, spec.wav.string());
     m.signal = {"wav", wav.profile_db, 0.0, SignalKind::kRecording};
     m.activity.emplace(wav.active, wav.duration_s, scenario.duration_s);
     if (need_waveform) m.recording = std::move(audio);
   } else {
-    if (!FindSignalClass(scenario.source.signal, &m.signal))
-      throw InputError(scenario.file.string() + ": source.signal: unknown signal class");
-    m.activity.emplace(m.signal.kind, scenario.duration_s, scenario.source.activity,
-                       DeriveSeed(scenario.seed, SeedStream::kActivity));
+    if (!FindSignalClass(spec.signal, &m.signal))
+      throw InputError(scenario.file.string() + ": " + SourceKey(scenario, k) +
+                       ".signal: unknown signal class");
+    m.activity.emplace(m.signal.kind, scenario.duration_s, spec.activity,
+                       SourceSeed(scenario, SeedStream::kActivity, k));
   }
-  if (scenario.source.level_db) m.signal.level_db = *scenario.source.level_db;
+  if (spec.level_db) m.signal.level_db = *spec.level_db;
   return m;
 }
 
+std::vector<SourceModel> MakeSources(const Scenario& scenario, bool need_waveform) {
+  std::vector<SourceModel> models;
+  for (std::size_t k = 0; k < scenario.sources.size(); ++k)
+    models.push_back(MakeSource(scenario, k, need_waveform));
+  return models;
+}
+
 bool IsMoving(const Scenario& scenario) {
-  return !scenario.source.track.IsStatic() || !scenario.robot.track.IsStatic();
+  bool moving = !scenario.robot.track.IsStatic();
+  for (const SourceSpec& source : scenario.sources) moving |= !source.track.IsStatic();
+  return moving;
 }
 
 long long HopCount(const Scenario& scenario) {
   return static_cast<long long>(std::floor(scenario.duration_s / scenario.frontend_common.hop_s));
 }
 
-// A front end that hears paths, hop by hop.
-void SimulateFromPaths(const Scenario& scenario, const SourceModel& source,
+// One truth sample per source at hop time t.
+void AppendTruth(const Scenario& scenario, const std::vector<SourceModel>& sources, double t,
+                 std::vector<TruthSample>* truth) {
+  for (std::size_t k = 0; k < sources.size(); ++k)
+    truth->push_back({t, scenario.sources[k].track.At(t), sources[k].activity->Active(t), false,
+                      static_cast<int>(k)});
+}
+
+// A front end that hears paths, hop by hop: each source's paths, recomputed as it moves.
+void SimulateFromPaths(const Scenario& scenario, const std::vector<SourceModel>& sources,
                        const PathFinder& finder, const FrontEnd& front_end,
                        SimulationResult* result) {
   std::mt19937_64 rng(DeriveSeed(scenario.seed, SeedStream::kFrontEnd));
   const double hop = scenario.frontend_common.hop_s;
   const bool moving = IsMoving(scenario);
-  std::vector<PropagationPath> paths;
-  double paths_time = -1e9;
-  bool have_paths = false;
+  struct Cache {
+    std::vector<PropagationPath> paths;
+    double time = -1e9;
+    bool have = false;
+  };
+  std::vector<Cache> caches(sources.size());
+  std::vector<SourcePaths> heard(sources.size());
   for (long long h = 0; h < HopCount(scenario); ++h) {
     const double t = h * hop;
-    const bool active = source.activity->Active(t);
-    const Vec3 position = scenario.source.track.At(t);
     const Pose pose = RobotPoseAt(scenario, t).pose;
-    if (active &&
-        (!have_paths || (moving && t - paths_time >= scenario.simulation.path_update_s))) {
-      paths = finder.Find(position, pose.position);
-      paths_time = t;
-      have_paths = true;
-      ++result->path_computations;
-      result->paths_last = paths.size();
+    for (std::size_t k = 0; k < sources.size(); ++k) {
+      Cache& c = caches[k];
+      const bool active = sources[k].activity->Active(t);
+      if (active && (!c.have || (moving && t - c.time >= scenario.simulation.path_update_s))) {
+        c.paths = finder.Find(scenario.sources[k].track.At(t), pose.position);
+        c.time = t;
+        c.have = true;
+        ++result->path_computations;
+        result->paths_last = c.paths.size();
+      }
+      heard[k] = {&c.paths, active};
     }
     OdasFrame frame;
     frame.time_stamp = h;
-    frame.sources = front_end.HearPaths(paths, active, pose.orientation.inverse(), rng);
+    frame.sources = front_end.HearPaths(heard, pose.orientation.inverse(), rng);
     result->observed.hops.push_back(std::move(frame));
-    result->truth.push_back({t, position, active, false});
+    AppendTruth(scenario, sources, t, &result->truth);
   }
 }
 
-// The waveform the source emits, sampled at fs (Pa at 1 m).
-std::vector<double> SourceWaveform(const Scenario& scenario, const SourceModel& source, double fs) {
+// The waveform source k emits, sampled at fs (Pa at 1 m).
+std::vector<double> SourceWaveform(const Scenario& scenario, const SourceModel& source,
+                                   std::size_t k, double fs) {
   const Activity& activity = *source.activity;
   if (source.recording) {
     std::vector<double> x = RecordingWaveform(*source.recording, scenario.duration_s, fs);
     if (!CalibrateLevel(activity, source.signal.level_db, fs, &x))
-      throw InputError(scenario.source.wav.string() + ": the recording is silent");
+      throw InputError(scenario.sources[k].wav.string() + ": the recording is silent");
     return x;
   }
-  const std::uint64_t seed = DeriveSeed(scenario.seed, SeedStream::kWaveform);
+  const std::uint64_t seed = SourceSeed(scenario, SeedStream::kWaveform, k);
   switch (source.signal.kind) {
     case SignalKind::kClap:
       return ClapWaveform(activity, source.signal, scenario.duration_s, fs, seed);
@@ -118,42 +155,58 @@ std::vector<double> SourceWaveform(const Scenario& scenario, const SourceModel& 
     case SignalKind::kRecording:
       break;
   }
-  throw InputError(scenario.file.string() + ": source.signal: a recording without its audio");
+  throw InputError(scenario.file.string() + ": " + SourceKey(scenario, k) +
+                   ".signal: a recording without its audio");
 }
 
 ArrayRecording Synthesize(const Scenario& scenario, const Mesh& true_mesh,
-                          const SourceModel& source, const PathFinder& finder) {
+                          const std::vector<SourceModel>& sources, const PathFinder& finder) {
   const SignalFrontEndSpec& sig = scenario.signal;
   const double fs = sig.audio.sample_rate_hz;
-  const Activity& activity = *source.activity;
-  const std::vector<double> x = SourceWaveform(scenario, source, fs);
   ArrayRecording rec;
   rec.sample_rate_hz = fs;
   rec.room = ComputeRoomAcoustics(true_mesh, scenario.SpeedOfSound());
-  const RoomImpulseResponder responder(sig.array, rec.room, sig.audio,
-                                       DeriveSeed(scenario.seed, SeedStream::kDiffuseTail));
   const bool moving = IsMoving(scenario);
-  std::shared_ptr<const ArrayImpulseResponse> ir;
-  double ir_time = -1e9;
   const double update = scenario.simulation.path_update_s;
-  const ImpulseResponseAt ir_at = [&](double t) {
-    if (!ir || (moving && t - ir_time >= update - 1e-9)) {
-      const Pose pose = RobotPoseAt(scenario, t).pose;
-      const std::vector<PropagationPath> paths =
-          finder.Find(scenario.source.track.At(t), pose.position);
-      ir = std::make_shared<const ArrayImpulseResponse>(responder(paths, pose.orientation));
-      ir_time = t;
-      ++rec.path_computations;
-      rec.paths_last = paths.size();
+  Channels clean;
+  std::vector<bool> active;
+  for (std::size_t k = 0; k < sources.size(); ++k) {
+    const std::vector<double> x = SourceWaveform(scenario, sources[k], k, fs);
+    // Each source's diffuse tails from its own sub-stream (the first's as a lone source's).
+    const RoomImpulseResponder responder(
+        sig.array, rec.room, sig.audio,
+        k == 0 ? DeriveSeed(scenario.seed, SeedStream::kDiffuseTail)
+               : MixSeed(DeriveSeed(scenario.seed, SeedStream::kDiffuseTail) ^ k));
+    const Track& track = scenario.sources[k].track;
+    std::shared_ptr<const ArrayImpulseResponse> ir;
+    double ir_time = -1e9;
+    const ImpulseResponseAt ir_at = [&](double t) {
+      if (!ir || (moving && t - ir_time >= update - 1e-9)) {
+        const Pose pose = RobotPoseAt(scenario, t).pose;
+        const std::vector<PropagationPath> paths = finder.Find(track.At(t), pose.position);
+        ir = std::make_shared<const ArrayImpulseResponse>(responder(paths, pose.orientation));
+        ir_time = t;
+        ++rec.path_computations;
+        rec.paths_last = paths.size();
+      }
+      return ir;
+    };
+    // Emission blocks as long as the path updates: a moving scene gets new responses as often as
+    // the geometric front end gets new paths.
+    Channels one = RenderArraySignals(x, fs, sig.array.size(), update, ir_at);
+    if (k == 0) {
+      clean = std::move(one);
+      active.assign(x.size(), false);
+    } else {
+      for (std::size_t m = 0; m < clean.size(); ++m)
+        for (std::size_t i = 0; i < clean[m].size() && i < one[m].size(); ++i)
+          clean[m][i] += one[m][i];
     }
-    return ir;
-  };
-  // Emission blocks as long as the path updates: a moving scene gets new responses as often as
-  // the geometric front end gets new paths.
-  Channels clean = RenderArraySignals(x, fs, sig.array.size(), update, ir_at);
-  Channels noise(clean.size(), std::vector<double>(x.size(), 0.0));
-  std::vector<bool> active(x.size());
-  for (std::size_t i = 0; i < x.size(); ++i) active[i] = activity.Active(i / fs);
+    for (std::size_t i = 0; i < active.size(); ++i)
+      active[i] = active[i] || sources[k].activity->Active(i / fs);
+  }
+  const std::size_t samples = active.size();
+  Channels noise(clean.size(), std::vector<double>(samples, 0.0));
   AddSensorNoise(scenario.frontend_common.noise_level_db, fs,
                  DeriveSeed(scenario.seed, SeedStream::kSensorNoise), &noise);
   if (sig.snr_db) {
@@ -167,28 +220,26 @@ ArrayRecording Synthesize(const Scenario& scenario, const Mesh& true_mesh,
   // Held as audio.wav holds it, in 32-bit float samples: the front ends hear the recording as
   // written, so `diffloc doa` on audio.wav reproduces observations.json exactly.
   for (std::size_t m = 0; m < rec.audio.size(); ++m)
-    for (std::size_t i = 0; i < x.size(); ++i)
+    for (std::size_t i = 0; i < samples; ++i)
       rec.audio[m][i] = static_cast<float>(rec.audio[m][i] + noise[m][i]);
   return rec;
 }
 
 // A front end that hears audio: the recording rendered, then heard.
-void SimulateFromAudio(const Scenario& scenario, const Mesh& true_mesh, const SourceModel& source,
-                       const PathFinder& finder, const FrontEnd& front_end,
-                       SimulationResult* result) {
+void SimulateFromAudio(const Scenario& scenario, const Mesh& true_mesh,
+                       const std::vector<SourceModel>& sources, const PathFinder& finder,
+                       const FrontEnd& front_end, SimulationResult* result) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
-  result->recording = Synthesize(scenario, true_mesh, source, finder);
+  result->recording = Synthesize(scenario, true_mesh, sources, finder);
   result->path_computations = result->recording.path_computations;
   result->paths_last = result->recording.paths_last;
   const auto synthesized = Clock::now();
   result->synthesis_s = std::chrono::duration<double>(synthesized - start).count();
 
   result->observed = front_end.HearAudio(result->recording.audio, HopCount(scenario));
-  for (long long h = 0; h < HopCount(scenario); ++h) {
-    const double t = h * scenario.frontend_common.hop_s;
-    result->truth.push_back({t, scenario.source.track.At(t), source.activity->Active(t), false});
-  }
+  for (long long h = 0; h < HopCount(scenario); ++h)
+    AppendTruth(scenario, sources, h * scenario.frontend_common.hop_s, &result->truth);
   result->hearing_s = std::chrono::duration<double>(Clock::now() - synthesized).count();
 }
 
@@ -196,53 +247,66 @@ void SimulateFromAudio(const Scenario& scenario, const Mesh& true_mesh, const So
 
 ArrayRecording SynthesizeRecording(const Scenario& scenario, const Mesh& true_mesh) {
   ValidateScenarioGeometry(scenario, true_mesh);
-  const SourceModel source = MakeSource(scenario, true);
+  const std::vector<SourceModel> sources = MakeSources(scenario, true);
   const PathFinder finder(true_mesh, scenario.MakePathOptions());
-  return Synthesize(scenario, true_mesh, source, finder);
+  return Synthesize(scenario, true_mesh, sources, finder);
 }
 
 SimulationResult Simulate(const Scenario& scenario, const Mesh& true_mesh) {
   ValidateScenarioGeometry(scenario, true_mesh);
   const bool hears_audio = scenario.HearsAudio();
-  const SourceModel source = MakeSource(scenario, hears_audio);
+  const std::vector<SourceModel> sources = MakeSources(scenario, hears_audio);
+  std::vector<SignalClass> signals;
+  for (const SourceModel& m : sources) signals.push_back(m.signal);
   const std::unique_ptr<FrontEnd> front_end =
-      MakeFrontEnd(scenario.frontend, scenario.MakeFrontEndContext(source.signal));
+      MakeFrontEnd(scenario.frontend, scenario.MakeFrontEndContext(signals));
   const PathFinder finder(true_mesh, scenario.MakePathOptions());
   SimulationResult result;
   if (hears_audio) {
-    SimulateFromAudio(scenario, true_mesh, source, finder, *front_end, &result);
+    SimulateFromAudio(scenario, true_mesh, sources, finder, *front_end, &result);
   } else {
-    SimulateFromPaths(scenario, source, finder, *front_end, &result);
+    SimulateFromPaths(scenario, sources, finder, *front_end, &result);
   }
-  // Line of sight, sampled every 0.1 s and held (it changes slowly).
+  // Line of sight, per source sampled every 0.1 s and held (it changes slowly).
   const RayCaster caster(true_mesh);
-  bool los = false;
-  double los_time = -1e9;
+  std::vector<bool> los(sources.size(), false);
+  std::vector<double> los_time(sources.size(), -1e9);
   for (TruthSample& s : result.truth) {
-    if (s.t - los_time >= 0.1 - 1e-12) {
-      los = !caster.Occluded(s.source, RobotPoseAt(scenario, s.t).pose.position);
-      los_time = s.t;
+    const std::size_t k = static_cast<std::size_t>(s.source_id);
+    if (s.t - los_time[k] >= 0.1 - 1e-12) {
+      los[k] = !caster.Occluded(s.source, RobotPoseAt(scenario, s.t).pose.position);
+      los_time[k] = s.t;
     }
-    s.los = los;
+    s.los = los[k];
   }
   for (double t = 0; t <= scenario.duration_s + 1e-9; t += 0.1)
     result.poses.push_back(RobotPoseAt(scenario, t));
   return result;
 }
 
+int TruthSourceCount(const std::vector<TruthSample>& truth) {
+  int count = 0;
+  for (const TruthSample& s : truth) count = std::max(count, s.source_id + 1);
+  return count;
+}
+
+std::vector<TruthSample> TruthOfSource(const std::vector<TruthSample>& truth, int k) {
+  std::vector<TruthSample> out;
+  for (const TruthSample& s : truth)
+    if (s.source_id == k) out.push_back(s);
+  return out;
+}
+
 std::string TruthToCsv(const std::vector<TruthSample>& truth) {
-  std::string csv = "t,x,y,z,active,los\n";
-  std::string line;
-  for (const TruthSample& s : truth) {
-    line = StringPrintf("%.6f,%.6f,%.6f,%.6f,%d,%d\n", s.t, s.source.x(), s.source.y(),
-                        s.source.z(), s.active ? 1 : 0, s.los ? 1 : 0);
-    csv += line;
-  }
+  std::string csv = "t,x,y,z,active,los,source\n";
+  for (const TruthSample& s : truth)
+    csv += StringPrintf("%.6f,%.6f,%.6f,%.6f,%d,%d,%d\n", s.t, s.source.x(), s.source.y(),
+                        s.source.z(), s.active ? 1 : 0, s.los ? 1 : 0, s.source_id);
   return csv;
 }
 
 std::vector<TruthSample> ReadTruthCsv(const std::filesystem::path& path) {
-  const CsvTable table = ReadCsvFile(path, {"t,x,y,z,active,los"});
+  const CsvTable table = ReadCsvFile(path, {"t,x,y,z,active,los,source", "t,x,y,z,active,los"});
   std::vector<TruthSample> out;
   for (std::size_t i = 0; i < table.rows.size(); ++i) {
     const std::vector<std::string>& f = table.rows[i];
@@ -253,7 +317,19 @@ std::vector<TruthSample> ReadTruthCsv(const std::filesystem::path& path) {
         Vec3(CsvNumber(f[1], where, "x"), CsvNumber(f[2], where, "y"), CsvNumber(f[3], where, "z"));
     s.active = CsvNumber(f[4], where, "active") != 0;
     s.los = CsvNumber(f[5], where, "los") != 0;
-    if (!out.empty() && !(s.t > out.back().t)) throw InputError(where + "t must increase");
+    if (f.size() > 6) {
+      const double id = CsvNumber(f[6], where, "source");
+      if (!(id >= 0 && id < kMaxSources && id == std::floor(id)))
+        throw InputError(where + "source: must be a whole number from 0 to " +
+                         std::to_string(kMaxSources - 1));
+      s.source_id = static_cast<int>(id);
+    }
+    if (!out.empty()) {
+      const TruthSample& last = out.back();
+      if (s.t < last.t || (s.t == last.t && s.source_id <= last.source_id))
+        throw InputError(where + (s.t == last.t ? "source must increase within one time"
+                                                : "t must not decrease"));
+    }
     out.push_back(s);
   }
   return out;

@@ -16,10 +16,16 @@ namespace diffloc {
 
 struct TruthSample {
   double t = 0;
-  Vec3 source = Vec3::Zero();
+  Vec3 source = Vec3::Zero();  // the source's position
   bool active = false;
-  bool los = false;  // the direct path from source to array is unoccluded
+  bool los = false;   // the direct path from source to array is unoccluded
+  int source_id = 0;  // which of the scenario's sources (0 for a lone one)
 };
+
+// 1 + the largest source_id in `truth` (0 when it is empty).
+int TruthSourceCount(const std::vector<TruthSample>& truth);
+// Source k's samples of `truth`, in time order.
+std::vector<TruthSample> TruthOfSource(const std::vector<TruthSample>& truth, int k);
 
 // What the array records in a scenario (the first half of a front end that hears audio).
 struct ArrayRecording {
@@ -36,7 +42,7 @@ struct SimulationResult {
   // onset, the onsets; observed.Frames() is what the localizer reads.
   Observations observed;
   std::vector<TimedPose> poses;    // the array's, every 0.1 s
-  std::vector<TruthSample> truth;  // one per hop
+  std::vector<TruthSample> truth;  // one per source per hop, by time, then source
   std::size_t path_computations = 0;
   std::size_t paths_last = 0;  // paths found at the last computation
   // A front end that hears audio: the recording it heard (audio empty otherwise), and the time
@@ -59,10 +65,12 @@ SimulationResult Simulate(const Scenario& scenario, const Mesh& true_mesh);
 // as audio.wav stores it. Deterministic for the scenario's seed. Throws InputError.
 ArrayRecording SynthesizeRecording(const Scenario& scenario, const Mesh& true_mesh);
 
-// truth.csv (DESIGN §8): t,x,y,z,active,los; read back by ReadTruthCsv below.
+// truth.csv (DESIGN §8): t,x,y,z,active,los,source — one row per source per hop, by time, then
+// source; read back by ReadTruthCsv below.
 std::string TruthToCsv(const std::vector<TruthSample>& truth);
-// Reads truth.csv. Throws InputError "FILE:LINE: …" for another header, a malformed row or times
-// that do not increase.
+// Reads truth.csv, also without its source column (an older file: every row source 0). Throws
+// InputError "FILE:LINE: …" for another header, a malformed row, a source id outside 0 …
+// kMaxSources − 1, or rows out of order (time, then source, each pair once).
 std::vector<TruthSample> ReadTruthCsv(const std::filesystem::path& path);
 
 // Writes observations.json (ODAS SSL), poses.txt (TUM), truth.csv, localizer_mesh.ply, the

@@ -11,7 +11,7 @@ std::vector<OdasFrame> Observations::Frames() const {
   return InterleaveOnsetFrames(hops, onset_frames);
 }
 
-std::vector<ObservedDirection> FrontEnd::HearPaths(const std::vector<PropagationPath>&, bool,
+std::vector<ObservedDirection> FrontEnd::HearPaths(const std::vector<SourcePaths>&,
                                                    const Eigen::Quaterniond&,
                                                    std::mt19937_64&) const {
   throw std::logic_error("FrontEnd::HearPaths on a front end that hears audio");
@@ -27,12 +27,12 @@ namespace {
 class GeometricKind : public FrontEnd {
  public:
   explicit GeometricKind(const FrontEndContext& c)
-      : model_(c.geometric, c.source, c.speed_of_sound, c.common) {}
+      : model_(c.geometric, c.sources, c.speed_of_sound, c.common) {}
   FrontEndInput input() const override { return FrontEndInput::kPaths; }
-  std::vector<ObservedDirection> HearPaths(const std::vector<PropagationPath>& paths, bool active,
+  std::vector<ObservedDirection> HearPaths(const std::vector<SourcePaths>& sources,
                                            const Eigen::Quaterniond& world_to_array,
                                            std::mt19937_64& rng) const override {
-    return model_.Hop(paths, active, world_to_array, rng);
+    return model_.Hop(sources, world_to_array, rng);
   }
 
  private:

@@ -42,9 +42,9 @@ struct Observations {
 struct FrontEndContext {
   FrontEndCommon common;  // hop, directions per hop, background noise
   double speed_of_sound = kDefaultSpeedOfSound;
-  // Path-level kinds: the error model and the source's band profile and level.
+  // Path-level kinds: the error model and each source's band profile and level (at least one).
   GeometricFrontEndOptions geometric;
-  SignalClass source;
+  std::vector<SignalClass> sources;
   // Audio kinds: the array and its sample rate, the SRP-PHAT settings (hop and max_directions
   // already in samples and count from `common`), the onset kind's own.
   MicArray array = MicArray::Cube(0.3);
@@ -58,11 +58,11 @@ class FrontEnd {
   virtual ~FrontEnd() = default;
   virtual FrontEndInput input() const = 0;
 
-  // kPaths only. One hop's directions (array frame, strongest first) from `paths`, the source →
-  // array paths of this hop in world coordinates (ignored when !active); `world_to_array`
-  // rotates world vectors into the array's frame; `rng` is the front end's random stream.
-  virtual std::vector<ObservedDirection> HearPaths(const std::vector<PropagationPath>& paths,
-                                                   bool active,
+  // kPaths only. One hop's directions (array frame, strongest first) from `sources`, each
+  // source's paths of this hop in world coordinates and whether it sounds (source k is the
+  // context's sources[k]); `world_to_array` rotates world vectors into the array's frame; `rng`
+  // is the front end's random stream.
+  virtual std::vector<ObservedDirection> HearPaths(const std::vector<SourcePaths>& sources,
                                                    const Eigen::Quaterniond& world_to_array,
                                                    std::mt19937_64& rng) const;
   // kAudio only. Hops 0 … hop_count − 1 of `audio` (one channel per microphone of the context's

@@ -61,7 +61,14 @@ struct GeometricFrontEndOptions {
 // a burst's arrivals, the delay after its first one — what the readers read back.
 using ObservedDirection = ArrayDirection;
 
-// Per hop while the source is active: the audible paths ranked by level plus a Gaussian
+// One source's share of a hop: its current source → array paths in world coordinates (ignored
+// when !active) and whether it sounds.
+struct SourcePaths {
+  const std::vector<PropagationPath>* paths = nullptr;
+  bool active = false;
+};
+
+// Per hop while a source is active: the audible paths ranked by level plus a Gaussian
 // fluctuation (the stronger paths win more often), peaks picked strongest first with
 // neighbourhood suppression, up to max_directions; each direction rotated by a Gaussian angular
 // error of spread σ; E = the path's SNR (dB) over the strongest audible path's SNR, in [0, 1].
@@ -73,27 +80,38 @@ class GeometricFrontEnd {
   GeometricFrontEnd(const GeometricFrontEndOptions& options, const SignalClass& signal,
                     double speed_of_sound = kDefaultSpeedOfSound,
                     const FrontEndCommon& common = {});
+  // Several sources sounding at once, source k with signal `signals[k]` (not empty).
+  GeometricFrontEnd(const GeometricFrontEndOptions& options, const std::vector<SignalClass>& signals,
+                    double speed_of_sound = kDefaultSpeedOfSound,
+                    const FrontEndCommon& common = {});
 
-  // Directions for one hop. `paths` are the current source→array paths (ignored when
-  // !active); `world_to_array` rotates world vectors into the array's frame.
+  // Directions for one hop of the one source. `paths` are the current source→array paths
+  // (ignored when !active); `world_to_array` rotates world vectors into the array's frame.
   std::vector<ObservedDirection> Hop(const std::vector<PropagationPath>& paths, bool active,
                                      const Eigen::Quaterniond& world_to_array,
                                      std::mt19937_64& rng) const;
+  // One hop of several sources (`sources[k]` with signal k): the audible paths of every active
+  // source are ranked, picked and suppressed together, as one SRP-PHAT map holds them all; E is
+  // over the strongest of them all; the delay oracle times each source's paths after its own
+  // first. For one source the same draws as the overload above.
+  std::vector<ObservedDirection> Hop(const std::vector<SourcePaths>& sources,
+                                     const Eigen::Quaterniond& world_to_array,
+                                     std::mt19937_64& rng) const;
 
-  // The level (dB SPL) a path delivers at the array, band-weighted by the signal.
-  double PathLevelDb(const PropagationPath& path) const;
+  // The level (dB SPL) a path of source k delivers at the array, band-weighted by its signal.
+  double PathLevelDb(const PropagationPath& path, std::size_t k = 0) const;
   // The path's effective wavelength λ = (Σ_b λ_b⁻²)^−½ (m) under PHAT weighting, over the bands in
   // which it stands above the noise (0 when it is inaudible in every band).
-  double PathWavelengthM(const PropagationPath& path) const;
+  double PathWavelengthM(const PropagationPath& path, std::size_t k = 0) const;
   // The angular spread σ (radians) of a path's reported direction.
-  double PathSpreadRad(const PropagationPath& path) const;
+  double PathSpreadRad(const PropagationPath& path, std::size_t k = 0) const;
 
  private:
   GeometricFrontEndOptions options_;
   FrontEndCommon common_;
   double speed_of_sound_;
-  SignalClass signal_;
-  BandArray weights_;
+  std::vector<SignalClass> signals_;
+  std::vector<BandArray> weights_;
 };
 
 }  // namespace diffloc

@@ -24,6 +24,7 @@ add_executable(diffloc_tests
   core/csv_test.cpp
   core/odas_stream_test.cpp
   core/ospa_test.cpp
+  core/source_tracks_test.cpp
   core/free_space_test.cpp
   core/localizer_preset_test.cpp
   core/localizer_test.cpp

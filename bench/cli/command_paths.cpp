@@ -24,6 +24,7 @@ std::string KnownMaterials() {
 struct PathsArgs {
   std::string scenario;
   double time_s = 0;
+  int source_id = 0;  // with --scenario: which of its sources
   MeshSourceArgs mesh;
   std::string source, receiver;
   std::optional<int> max_order, max_diffractions;
@@ -47,7 +48,10 @@ int RunPaths(const PathsArgs& args, CommandIo io) {
     mesh = TrueMesh(scenario);
     ValidateScenarioGeometry(scenario, mesh);
     options = scenario.MakePathOptions();
-    source = scenario.source.track.At(args.time_s);
+    if (!(args.source_id >= 0 && args.source_id < static_cast<int>(scenario.sources.size())))
+      throw InputError("--source-id: the scenario has " + std::to_string(scenario.sources.size()) +
+                       " source(s), numbered from 0");
+    source = scenario.sources[args.source_id].track.At(args.time_s);
     receiver = RobotPoseAt(scenario, args.time_s).pose.position;
   } else {
     if (args.source.empty() || args.receiver.empty())
@@ -110,6 +114,8 @@ void RegisterPathsCommand(CLI::App& app, CommandIo io, CommandAction* action) {
   CLI::App* sub = app.add_subcommand("paths", "Propagation paths between a source and a receiver");
   sub->add_option("--scenario", args->scenario, "Built-in scenario name or YAML file");
   sub->add_option("--time", args->time_s, "Time in the scenario, s")->capture_default_str();
+  sub->add_option("--source-id", args->source_id, "With --scenario: which of its sources (from 0)")
+      ->capture_default_str();
   AddMeshSourceOptions(sub, &args->mesh, /*positional=*/false);
   sub->add_option("--source", args->source, "Source position x,y,z (with --mesh or --room)");
   sub->add_option("--receiver", args->receiver, "Receiver position x,y,z (with --mesh or --room)");

@@ -49,9 +49,12 @@ int RunScenario(const RunArgs& args, CommandIo io) {
   progress.Finish();
 
   // The summary: one line per seed, then the median and interquartile range.
-  io.out << s.name << " (" << s.frontend << " front end, " << s.duration_s << " s), preset "
-         << args.preset << ", " << args.seeds
-         << " seed(s); cut-off error c = " << FormatNumber(args.cutoff_m) << " m\n";
+  const bool several = s.sources.size() > 1;
+  io.out << s.name << " (" << s.frontend << " front end, " << s.duration_s << " s";
+  if (several) io.out << ", " << s.sources.size() << " sources";
+  io.out << "), preset " << args.preset << ", " << args.seeds
+         << " seed(s); cut-off error c = " << FormatNumber(args.cutoff_m) << " m"
+         << (several ? " (with several sources: OSPA, order 1, per window)" : "") << "\n";
   io.out << "  seed";
   for (const Method& m : methods)
     io.out << "  " << m.name << " (N_d=" << m.options.tracer.N_d << "): cut-off / error / est.";
@@ -79,6 +82,23 @@ int RunScenario(const RunArgs& args, CommandIo io) {
            << " m over the windows with an estimate (seeds with one: " << SpreadOf(l2[m]).n << "/"
            << args.seeds << "), NLOS " << FormatSpread(SpreadOf(nlos[m])) << " m; estimated "
            << FormatNumber(100 * SpreadOf(est[m]).median, "%.0f %%") << " of active windows\n";
+  // With several sources: each one's error after each window's optimal assignment.
+  for (std::size_t m = 0; several && m < methods.size(); ++m) {
+    io.out << methods[m].name << " per source (min(error, c) after assignment, c unassigned):";
+    for (std::size_t k = 0; k < s.sources.size(); ++k) {
+      std::vector<double> e, assigned;
+      for (const ExperimentResult& r : results) {
+        const std::vector<Score::PerSource>& per = r.runs[m].score.per_source;
+        if (k >= per.size() || per[k].active_windows == 0) continue;
+        e.push_back(per[k].cutoff_error_m);
+        assigned.push_back(static_cast<double>(per[k].assigned_windows) / per[k].active_windows);
+      }
+      io.out << (k ? ";" : "") << " " << k << " (" << s.sources[k].signal << ") "
+             << FormatSpread(SpreadOf(e)) << " m, assigned in "
+             << FormatNumber(100 * SpreadOf(assigned).median, "%.0f %%") << " of its windows";
+    }
+    io.out << "\n";
+  }
   // Why a forward-scored run is off (issue 23): does the model prefer the truth or the estimate?
   for (std::size_t m = 0; m < methods.size(); ++m) {
     std::vector<double> gap, truth_above;

@@ -50,10 +50,11 @@ int RunSimulate(const SimulateArgs& args, CommandIo io) {
     for (const Onset& o : result.observed.onsets) arrivals += o.arrivals.size();
     io.out << "onset front end: " << result.observed.onsets.size() << " onsets, " << arrivals
            << " arrivals\n";
-    if (scenario.source.track.IsStatic() && scenario.robot.track.IsStatic()) {
+    if (scenario.sources.size() == 1 && scenario.sources.front().track.IsStatic() &&
+        scenario.robot.track.IsStatic()) {
       const PathFinder finder(true_mesh, scenario.MakePathOptions());
       const OnsetClasses c = ClassifyOnsets(
-          result, finder.Find(scenario.source.track.At(0), scenario.robot.track.At(0)));
+          result, finder.Find(scenario.sources.front().track.At(0), scenario.robot.track.At(0)));
       std::string line = StringPrintf(
           "onsets' first arrival (within 10 deg of a true path): %d via an edge, %d off "
           "a surface, %d neither, of %d with arrivals; %.2f distinct paths and %.2f "

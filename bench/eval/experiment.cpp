@@ -94,6 +94,11 @@ ExperimentResult RunSeed(const PreparedScenario& prepared, std::uint64_t seed,
     }
     LocalizerOptions options = method.options;
     options.seed = DeriveSeed(seed, SeedStream::kFilter);
+    // A scene with several sources: the diffloc preset tracks up to that many (as a user sets
+    // max_sources for their room); the paper's method stays the one filter it published.
+    const int sources = static_cast<int>(scenario.sources.size());
+    if (method.preset == "diffloc" && !UsesForward(options.filter.likelihood))
+      options.tracks.max_sources = std::max(options.tracks.max_sources, sources);
     MethodRun run =
         Localize(prepared.localizer_mesh, hops, poses, result.simulation.truth, options, cutoff_m);
     run.method = method.name;

@@ -69,6 +69,9 @@ struct ExperimentResult {
 // One seed: simulates the scenario with `seed`, writes the ODAS stream and reads it back through
 // the reader a real robot's output would go through, and localizes it with every method (the
 // filter seeded from the seed's filter stream); each run is scored with the cut-off `cutoff_m`.
+// In a scenario with several sources the diffloc preset's methods track up to that many
+// (tracks.max_sources; not under the forward likelihoods, which predict one source); the paper
+// preset's stay one filter.
 ExperimentResult RunSeed(const PreparedScenario& prepared, std::uint64_t seed,
                          const std::vector<Method>& methods, bool keep_audio = false,
                          double cutoff_m = kDefaultCutoffM);

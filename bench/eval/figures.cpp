@@ -67,6 +67,8 @@ Image SceneFigure(const FigureRequest& r, bool top) {
   const Trajectory poses = TrajectoryOf(sim);
   LocalizerOptions options = PresetOptions(Preset::kDiffloc);
   options.seed = 1;
+  // A scene with several sources is drawn with one track per source.
+  options.tracks.max_sources = static_cast<int>(scenario.sources.size());
   Localizer localizer(prepared.localizer_mesh, options);
   // The last window with directions in the last quarter of the run (or the last one at all).
   const double W = options.window_s;
@@ -83,18 +85,29 @@ Image SceneFigure(const FigureRequest& r, bool top) {
   content.mesh = &prepared.localizer_mesh;
   content.wedges = localizer.tracer().wedges();
   content.trees = localizer.last_trees();
-  content.particles = localizer.filter().particles();
+  content.particles = localizer.particles();
+  const bool several = scenario.sources.size() > 1;
   for (const WindowEstimate& e : estimates)
-    if (e.converged) content.estimates.push_back(e.position);
+    if (e.converged) {
+      content.estimates.push_back(e.position);
+      if (several) content.estimate_tracks.push_back(e.source_id);
+    }
   const double t = end - 0.5 * W;
-  content.source = scenario.source.track.At(t);
+  content.source = scenario.sources.front().track.At(t);
+  for (std::size_t k = 1; k < scenario.sources.size(); ++k)
+    content.other_sources.push_back(scenario.sources[k].track.At(t));
   content.array = RobotPoseAt(scenario, t).pose.position;
-  if (!scenario.source.track.IsStatic())
-    for (double s = 0; s <= std::min(t, scenario.duration_s); s += 0.2)
-      content.source_track.push_back(scenario.source.track.At(s));
+  for (const SourceSpec& source : scenario.sources)
+    if (!source.track.IsStatic()) {
+      content.source_tracks.emplace_back();
+      for (double s = 0; s <= std::min(t, scenario.duration_s); s += 0.2)
+        content.source_tracks.back().push_back(source.track.At(s));
+    }
   std::string when = StringPrintf(" at t = %.1f s", t);
-  content.title = Title(std::string(top ? "Top view" : "Perspective") + when + ", DA-SSL (N_d = 5)",
-                        scenario, scenario.seed);
+  content.title =
+      Title(std::string(top ? "Top view" : "Perspective") + when + ", DA-SSL (N_d = 5)" +
+                (several ? ", " + std::to_string(scenario.sources.size()) + " tracks" : ""),
+            scenario, scenario.seed);
   const Box3 bounds = prepared.localizer_mesh.Bounds();
   const render::Camera camera = top ? render::Camera::TopView(bounds, r.width, r.height)
                                     : render::Camera::Perspective(bounds, r.width, r.height);
@@ -125,19 +138,32 @@ Image OwnSceneFigure(const FigureRequest& r, bool top) {
     }
   }
   int estimated = 0;
+  bool tracks = false;
+  if (own.estimates)
+    for (const WindowEstimate& e : *own.estimates) tracks |= e.source_id != 0;
   if (own.estimates)
     for (const WindowEstimate& e : *own.estimates)
       if (e.converged) {
         content.estimates.push_back(e.position);
+        if (tracks) content.estimate_tracks.push_back(e.source_id);
         ++estimated;
       }
   if (own.truth && !own.truth->empty()) {
-    const std::vector<TruthSample>& truth = *own.truth;
-    bool moves = false;
-    for (const TruthSample& s : truth) moves |= (s.source - truth.front().source).norm() > 0.1;
-    if (moves)
-      for (const TruthSample& s : truth) content.source_track.push_back(s.source);
-    content.source = truth.back().source;
+    for (int k = 0; k < TruthSourceCount(*own.truth); ++k) {
+      const std::vector<TruthSample> truth = TruthOfSource(*own.truth, k);
+      if (truth.empty()) continue;
+      bool moves = false;
+      for (const TruthSample& s : truth) moves |= (s.source - truth.front().source).norm() > 0.1;
+      if (moves) {
+        content.source_tracks.emplace_back();
+        for (const TruthSample& s : truth) content.source_tracks.back().push_back(s.source);
+      }
+      if (k == 0) {
+        content.source = truth.back().source;
+      } else {
+        content.other_sources.push_back(truth.back().source);
+      }
+    }
   }
   content.title = std::string(top ? "Top view" : "Perspective") + " — " + own.name;
   if (own.estimates)
@@ -292,7 +318,7 @@ Image OnsetFigure(const FigureRequest& r) {
   for (const Onset& o : sim.observed.onsets) {
     const double t = o.sample / fs;
     const Pose pose = RobotPoseAt(scenario, t).pose;
-    const auto paths = finder.Find(scenario.source.track.At(t), pose.position);
+    const auto paths = finder.Find(scenario.sources.front().track.At(t), pose.position);
     for (const ObservedDirection& a : o.arrivals) {
       const Vec3 world = pose.orientation * a.direction;
       const PropagationPath* best = NearestPath(world, paths, cos_tol);

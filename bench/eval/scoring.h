@@ -28,14 +28,27 @@ struct Score {
   // active. It cannot reward silence: a method that reports nothing scores exactly c.
   double cutoff_m = kDefaultCutoffM;  // c
   double cutoff_error_m = 0;
+
+  // With several true sources (issue 28) cutoff_error_m is the mean over active windows of the
+  // window's OSPA (order 1, cut-off c) between the estimates and the active true sources; a
+  // window is active when any source sounds in it, and its errors (mean_l2_*) are those of the
+  // assigned pairs. Per source, after the optimal assignment of each window: the mean over the
+  // windows in which it sounds of min(‖x̂ − x‖, c), c where no estimate was assigned to it.
+  struct PerSource {
+    int active_windows = 0;
+    int assigned_windows = 0;
+    double cutoff_error_m = 0;  // NaN when it never sounds
+  };
+  std::vector<PerSource> per_source;  // one per true source (one entry for a lone source)
 };
+
+// The truth sample nearest to time t (`truth` one source's samples sorted by time, not empty).
+const TruthSample& NearestTruth(const std::vector<TruthSample>& truth, double t);
 
 // A window (centre t, length W) is active when any truth sample in it is active, and out of
 // line of sight when most of its active samples are. The error of an estimate is its L2
 // distance to the true source at the window's centre (nearest truth sample). `cutoff_m` > 0 is
-// the cut-off error's c.
-// The truth sample nearest to time t (`truth` sorted by time, not empty).
-const TruthSample& NearestTruth(const std::vector<TruthSample>& truth, double t);
+// the cut-off error's c. Estimates with equal t are one window's set (one per window today).
 
 Score ScoreEstimates(const std::vector<WindowEstimate>& estimates,
                      const std::vector<TruthSample>& truth, double window_s,

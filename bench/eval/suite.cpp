@@ -40,8 +40,8 @@ std::vector<Method> SuiteMethods(const SuiteOptions& options, bool nd_sweep,
 }
 
 bool IsStaticOutOfSight(const Scenario& s, const SimulationResult& sim) {
-  return s.source.track.IsStatic() && s.robot.track.IsStatic() && !sim.truth.empty() &&
-         !sim.truth.front().los;
+  return s.sources.size() == 1 && s.sources.front().track.IsStatic() && s.robot.track.IsStatic() &&
+         !sim.truth.empty() && !sim.truth.front().los;
 }
 
 }  // namespace
@@ -115,7 +115,7 @@ SuiteResults RunSuite(const SuiteOptions& options, std::ostream& progress_out) {
         if ((k == 0 || onsets) && IsStaticOutOfSight(p.scenario, r.simulation)) {
           const PathFinder finder(p.true_mesh, p.scenario.MakePathOptions());
           const auto paths =
-              finder.Find(p.scenario.source.track.At(0), p.scenario.robot.track.At(0));
+              finder.Find(p.scenario.sources.front().track.At(0), p.scenario.robot.track.At(0));
           const double threshold = OdasReadOptions{}.energy_threshold;
           if (k == 0)
             arrivals[task] = {ClassifyArrivals(r.simulation, paths, threshold),

@@ -123,6 +123,43 @@ std::string RaysTable(const SuiteView& view) {
   return md.str();
 }
 
+// Scenarios with several sources (issue 28): the window's OSPA and each source's error after the
+// assignment, for the diffloc preset (which tracks up to that many sources) beside the paper's
+// one filter.
+std::string SourcesTable(const SuiteView& view) {
+  std::ostringstream md;
+  bool any = false;
+  for (const Scenario& s : view.scenarios()) {
+    if (s.sources.size() < 2) continue;
+    if (!any)
+      md << "\nScenarios with several sources (issue 28): the cut-off error above is each window's "
+            "OSPA (order 1,\nc = "
+         << FormatNumber(view.cutoff_m)
+         << " m) between the estimates and the sources that sound in it; here each source's "
+            "error after\nthe window's optimal assignment (min(error, c), c when no estimate is "
+            "assigned to it), median [IQR]\nover seeds. The diffloc preset tracks up to as many "
+            "sources as the scene holds (max_sources); the\npaper's method is one filter.\n\n"
+         << "| scenario | source | paper DA-SSL | diffloc RA-SSL | diffloc DA-SSL |\n"
+            "|---|---|---|---|---|\n";
+    any = true;
+    for (std::size_t k = 0; k < s.sources.size(); ++k) {
+      md << "| " << s.name << " | " << k << " (" << s.sources[k].signal << ")";
+      for (const auto& [preset, da] : std::vector<std::pair<std::string, bool>>{
+               {"paper", true}, {"diffloc", false}, {"diffloc", true}}) {
+        std::vector<double> e;
+        if (const Group* g = view.Find(s.name, preset, da))
+          for (const SuiteRow* r : g->rows) {
+            const auto& per = r->metrics.score.per_source;
+            if (k < per.size() && per[k].active_windows > 0) e.push_back(per[k].cutoff_error_m);
+          }
+        md << " | " << SpreadCell(SpreadOf(e), view.seeds);
+      }
+      md << " |\n";
+    }
+  }
+  return md.str();
+}
+
 std::string ArrivalsTable(const SuiteView& view) {
   const SuiteResults& results = view.results();
   if (results.arrivals.empty()) return "";
@@ -206,7 +243,7 @@ std::string SuiteMarkdown(const SuiteView& view) {
         "(as published); diffloc = product + axis (the defaults). RA-SSL: N_d = 0; DA-SSL:\nN_d = "
      << view.N_d << ".\n\n"
      << CutoffTable(view) << VerdictTable(view) << MeanErrorTable(view) << RaysTable(view)
-     << ArrivalsTable(view) << OnsetTable(view)
+     << SourcesTable(view) << ArrivalsTable(view) << OnsetTable(view)
      << "\nPer-seed rows: paper_suite_seeds.csv. Timings are measured by Google Benchmark "
         "(`diffloc_microbench`,\nmicrobench.json, written by the same main command), not "
         "here.\n";

@@ -32,7 +32,7 @@ TEST(Scenarios, EveryBuiltInParsesValidatesAndRoundTrips) {
 
 TEST(Scenarios, PaperScenariosArePlacedAsTheDesignSays) {
   const Scenario s = LoadScenario("static-clap-nlos");
-  EXPECT_TRUE(s.source.track.At(0).isApprox(Vec3(3.5, 5.4, 1.2)));
+  EXPECT_TRUE(s.sources.front().track.At(0).isApprox(Vec3(3.5, 5.4, 1.2)));
   EXPECT_TRUE(s.robot.track.At(0).isApprox(Vec3(3.5, 1.4, 0.6)));
   EXPECT_EQ(s.duration_s, 30);
   EXPECT_TRUE(s.localizer_mesh.reconstructed);
@@ -40,10 +40,10 @@ TEST(Scenarios, PaperScenariosArePlacedAsTheDesignSays) {
   ASSERT_EQ(s.room->obstacles.size(), 1u);
   EXPECT_TRUE(s.room->obstacles[0].size.isApprox(Vec3(1.6, 0.8, 2.0)));
   const Scenario speech = LoadScenario("static-speech-nlos");
-  EXPECT_EQ(speech.source.signal, "speech_male");
+  EXPECT_EQ(speech.sources.front().signal, "speech_male");
   const Scenario moving = LoadScenario("moving-clap");
-  EXPECT_NEAR(moving.source.track.Duration(), 69.0, 3.0);
-  EXPECT_NEAR(moving.source.track.speed_mps, 0.3, 0.05);
+  EXPECT_NEAR(moving.sources.front().track.Duration(), 69.0, 3.0);
+  EXPECT_NEAR(moving.sources.front().track.speed_mps, 0.3, 0.05);
 }
 
 // The off-plane onset scenes keep the paper scene's occlusion (no direct and no single-edge path:
@@ -55,11 +55,11 @@ TEST(Scenarios, OffPlaneOnsetScenesHaveOneFirstArrivalAroundAnEdge) {
        {"static-clap-nlos-offplane-onset", "static-clap-nlos-offplane-onset-furnished"}) {
     SCOPED_TRACE(name);
     const Scenario s = LoadScenario(name);
-    EXPECT_TRUE(s.source.track.At(0).isApprox(Vec3(3.1, 5.4, 1.2)));
+    EXPECT_TRUE(s.sources.front().track.At(0).isApprox(Vec3(3.1, 5.4, 1.2)));
     EXPECT_TRUE(s.robot.track.At(0).isApprox(Vec3(3.5, 1.4, 0.6)));
     EXPECT_EQ(s.frontend, "onset");
     const PathFinder finder(TrueMesh(s), s.MakePathOptions());
-    std::vector<PropagationPath> paths = finder.Find(s.source.track.At(0), s.robot.track.At(0));
+    std::vector<PropagationPath> paths = finder.Find(s.sources.front().track.At(0), s.robot.track.At(0));
     ASSERT_GE(paths.size(), 2u);
     for (const PropagationPath& p : paths) {
       EXPECT_NE(p.kind, "direct");
@@ -111,7 +111,7 @@ const char* kGood =
 
 TEST(Scenarios, GoodMinimalScenarioParses) {
   const Scenario s = ParseScenario(kGood, "good.yaml", ".");
-  EXPECT_EQ(s.source.signal, "clap");
+  EXPECT_EQ(s.sources.front().signal, "clap");
   EXPECT_EQ(s.simulation.max_order, 3);
 }
 

@@ -65,7 +65,7 @@ TEST(ScenarioYaml, EveryGeometricKeySurvivesReadWriteRead) {
   const Scenario defaults;
   std::string yaml =
       std::string(kBase) + "source:\n  position: [3.5, 5.4, 1.2]\n  activity:\n" +
-      NonDefaultKeys(ActivityKeys(), defaults.source.activity, 4) +
+      NonDefaultKeys(ActivityKeys(), defaults.sources.front().activity, 4) +
       "localizer_mesh:\n  reconstructed: true\n" +
       NonDefaultKeys(ReconstructionKeys(), defaults.localizer_mesh.reconstruction, 2) +
       "simulation:\n" +
@@ -75,8 +75,8 @@ TEST(ScenarioYaml, EveryGeometricKeySurvivesReadWriteRead) {
       NonDefaultKeys(GeometricFrontEndKeys(), defaults.geometric, 2);
   const Scenario a = ParseScenario(yaml, "every-key.yaml", ".");
   const Scenario b = ParseScenario(ScenarioToYaml(a), "resolved.yaml", ".");
-  ExpectSameNonDefault(ActivityKeys(), a.source.activity, b.source.activity,
-                       defaults.source.activity, "source.activity");
+  ExpectSameNonDefault(ActivityKeys(), a.sources.front().activity, b.sources.front().activity,
+                       defaults.sources.front().activity, "source.activity");
   ExpectSameNonDefault(ReconstructionKeys(), a.localizer_mesh.reconstruction,
                        b.localizer_mesh.reconstruction, defaults.localizer_mesh.reconstruction,
                        "localizer_mesh");
@@ -90,7 +90,7 @@ TEST(ScenarioYaml, EveryGeometricKeySurvivesReadWriteRead) {
   EXPECT_EQ(b.name, "every-key");
   EXPECT_EQ(b.duration_s, 2);
   EXPECT_EQ(b.frontend, "geometric");
-  EXPECT_TRUE(b.source.track.At(0).isApprox(Vec3(3.5, 5.4, 1.2)));
+  EXPECT_TRUE(b.sources.front().track.At(0).isApprox(Vec3(3.5, 5.4, 1.2)));
   EXPECT_TRUE(b.robot.track.At(0).isApprox(Vec3(3.5, 1.4, 0.6)));
   ASSERT_TRUE(b.room);
   EXPECT_EQ(b.room->obstacles.size(), 1u);
@@ -124,7 +124,7 @@ TEST(ScenarioYaml, EverySignalLevelKeySurvivesReadWriteRead) {
                        "frontend.onset");
   ASSERT_TRUE(b.signal.snr_db);
   EXPECT_EQ(*b.signal.snr_db, 40);
-  EXPECT_EQ(b.source.signal, "speech_male");
+  EXPECT_EQ(b.sources.front().signal, "speech_male");
   EXPECT_EQ(b.frontend, "onset");
   ASSERT_EQ(b.signal.array.positions.size(), 8u);
   EXPECT_NEAR(b.signal.array.positions[0].norm(), 0.125 * std::sqrt(3.0), 1e-12);
@@ -220,6 +220,66 @@ TEST(ScenarioYaml, FrontendSwitchAndItsKeys) {
             "filter_taps = 7: must be even and in [16, 8192]");
   ExpectBad(base + "frontend:\n  kind: srp-phat\n  srp:\n    frames: 512\n", "frontend.srp.frames",
             "unknown key");
+}
+
+}  // namespace
+}  // namespace diffloc
+
+namespace diffloc {
+namespace {
+
+std::string WithSources(const std::string& sources) {
+  return "room:\n  builtin: paper\nrobot:\n  position: [3.5, 1.4, 0.6]\n" + sources;
+}
+
+// sources: a list of one to kMaxSources, each checked as source: is, errors named by index.
+TEST(ScenarioYaml, SourcesAreAListNamedByIndexInErrors) {
+  const Scenario two = ParseScenario(
+      WithSources("sources:\n  - signal: clap\n    position: [3.5, 5.4, 1.2]\n"
+                  "  - signal: speech_female\n    position: [1.4, 2.4, 1.6]\n"),
+      "two.yaml", ".");
+  ASSERT_EQ(two.sources.size(), 2u);
+  EXPECT_EQ(two.sources[1].signal, "speech_female");
+  // One source written back as source:, as before.
+  const Scenario one = ParseScenario(
+      WithSources("sources:\n  - signal: clap\n    position: [3.5, 5.4, 1.2]\n"), "one.yaml", ".");
+  EXPECT_NE(ScenarioToYaml(one).find("source:"), std::string::npos);
+  EXPECT_EQ(ScenarioToYaml(one).find("sources:"), std::string::npos);
+
+  const auto error = [](const std::string& text) {
+    try {
+      ParseScenario(WithSources(text), "bad.yaml", ".");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(error("sources:\n  - signal: clap\n    position: [3.5, 5.4, 1.2]\n"
+                  "  - signal: whistle\n    position: [1, 2, 1]\n")
+                .find("sources[1].signal"),
+            std::string::npos);
+  EXPECT_NE(error("sources:\n  - signal: clap\n").find("sources[0]"), std::string::npos);
+  EXPECT_NE(error("sources: []\n").find("give 1 to 4 sources"), std::string::npos);
+  std::string five = "sources:\n";
+  for (int k = 0; k < 5; ++k) five += "  - position: [" + std::to_string(1 + k) + ", 2, 1]\n";
+  EXPECT_NE(error(five).find("found 5"), std::string::npos);
+  EXPECT_NE(error("source:\n  position: [1, 2, 1]\nsources:\n  - position: [2, 2, 1]\n")
+                .find("not both"),
+            std::string::npos);
+  EXPECT_NE(error("").find("a scenario needs a source"), std::string::npos);
+}
+
+// Every source must stand in the room's air; the message names which.
+TEST(ScenarioYaml, ASecondSourceInsideTheBoxIsNamed) {
+  const Scenario s = ParseScenario(
+      WithSources("sources:\n  - position: [3.5, 5.4, 1.2]\n  - position: [3.5, 3.5, 1.0]\n"),
+      "inside.yaml", ".");
+  try {
+    ValidateScenarioGeometry(s, TrueMesh(s));
+    FAIL() << "a source inside the box was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("sources[1].position"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

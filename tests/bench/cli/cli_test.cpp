@@ -150,7 +150,7 @@ TEST(Cli, SimulateLocalizeScoreEndToEnd) {
   EXPECT_NE(loc.out.find("20 windows"), std::string::npos) << loc.out;
   const std::string csv = testing::ReadText(est);
   EXPECT_EQ(csv.rfind("t,x,y,z,converged,gv,axis_m,ess,n_direct,n_reflection,n_diffraction,"
-                      "trace_ms,filter_ms,rays_cut\n",
+                      "trace_ms,filter_ms,rays_cut,source\n",
                       0),
             0u);
   const CliResult score = RunDiffloc({"score", "--estimates", est, "--truth", out + "/truth.csv"});
@@ -169,7 +169,7 @@ TEST(Cli, SimulateLocalizeScoreEndToEnd) {
       std::string x;
       while (std::getline(fields, x, ',')) f.push_back(x);
       if (line.back() == ',') f.emplace_back();
-      ASSERT_EQ(f.size(), 14u) << line;
+      ASSERT_EQ(f.size(), 15u) << line;
       old += f[0] + "," + f[1] + "," + f[2] + "," + f[3] + "," + f[4] + "," + f[5] + "," + f[8] +
              "," + f[9] + "," + f[10] + "," + f[11] + "," + f[12] + "\n";
     }

@@ -125,7 +125,7 @@ TEST(LocalizeCommand, OnsetObservationsEndWithTheMedianPositionNearTheSource) {
   ASSERT_EQ(r.code, 0) << r.err;
   const auto json = nlohmann::json::parse(r.out);
   ASSERT_TRUE(json["position"].is_array()) << r.out;
-  const Vec3 source = LoadScenario("static-clap-nlos-offplane-onset").source.track.At(0);
+  const Vec3 source = LoadScenario("static-clap-nlos-offplane-onset").sources.front().track.At(0);
   const Vec3 p(json["position"][0], json["position"][1], json["position"][2]);
   // Measured 0.21 m on this seed (the estimates sit 0.19 m short of the source in y); the
   // issue's known answer asked 0.2 m.

@@ -113,3 +113,62 @@ TEST(Scoring, ImprovementIsTheErrorRatioMinusOne) {
 
 }  // namespace
 }  // namespace diffloc
+
+namespace diffloc {
+namespace {
+
+// Several sources (issue 28): each window's term is its OSPA of order 1 with cut-off c, and
+// each source's error comes from the window's optimal assignment.
+TEST(Scoring, SeveralSourcesScoreEachWindowByOspaAndEachSourceByItsAssignment) {
+  const Vec3 a(0, 0, 0), b(3, 0, 0);
+  // Windows of 0.2 s at 0.1 (both sound), 0.3 (only b), 0.5 (neither).
+  std::vector<TruthSample> truth;
+  for (double t : {0.05, 0.15, 0.25, 0.35, 0.45, 0.55}) {
+    truth.push_back({t, a, t < 0.2, false, 0});
+    truth.push_back({t, b, t < 0.4, true, 1});
+  }
+  // Window 1: one estimate 0.5 m from a: OSPA (0.5 + c) / 2; a gets 0.5, b gets c.
+  // Window 2: one estimate 1 m from b: OSPA 1; b gets 1.
+  // Window 3: silent, not scored even with an estimate.
+  const std::vector<WindowEstimate> estimates = {Estimate(0.1, true, Vec3(0.5, 0, 0)),
+                                                 Estimate(0.3, true, Vec3(3, 1, 0)),
+                                                 Estimate(0.5, true, Vec3(9, 9, 9))};
+  const Score s = ScoreEstimates(estimates, truth, 0.2, 2.0);
+  EXPECT_EQ(s.windows, 3);
+  EXPECT_EQ(s.active_windows, 2);
+  EXPECT_EQ(s.estimated_windows, 2);
+  EXPECT_DOUBLE_EQ(s.cutoff_error_m, ((0.5 + 2.0) / 2 + 1.0) / 2);
+  EXPECT_DOUBLE_EQ(s.mean_l2_m, (0.5 + 1.0) / 2);  // over the assigned pairs
+  ASSERT_EQ(s.per_source.size(), 2u);
+  EXPECT_EQ(s.per_source[0].active_windows, 1);
+  EXPECT_EQ(s.per_source[0].assigned_windows, 1);
+  EXPECT_DOUBLE_EQ(s.per_source[0].cutoff_error_m, 0.5);
+  EXPECT_EQ(s.per_source[1].active_windows, 2);
+  EXPECT_EQ(s.per_source[1].assigned_windows, 1);
+  EXPECT_DOUBLE_EQ(s.per_source[1].cutoff_error_m, (2.0 + 1.0) / 2);
+  // Two estimates in window 1, one on each source: OSPA 0 there.
+  std::vector<WindowEstimate> both = estimates;
+  both.insert(both.begin() + 1, Estimate(0.1, true, b));
+  both[0].position = a;
+  const Score two = ScoreEstimates(both, truth, 0.2, 2.0);
+  EXPECT_EQ(two.windows, 3);
+  EXPECT_DOUBLE_EQ(two.cutoff_error_m, (0.0 + 1.0) / 2);
+  EXPECT_DOUBLE_EQ(two.per_source[1].cutoff_error_m, (0.0 + 1.0) / 2);
+  // Silence everywhere scores c, as for one source.
+  const Score silent = ScoreEstimates({Estimate(0.1, false), Estimate(0.3, false)}, truth, 0.2);
+  EXPECT_DOUBLE_EQ(silent.cutoff_error_m, 2.0);
+}
+
+// One source: per_source holds that source's cut-off error, the scenario's own.
+TEST(Scoring, OneSourceHasOnePerSourceEntryEqualToTheCutoffError) {
+  const std::vector<TruthSample> truth = {{0.05, Vec3(1, 0, 0), true, false},
+                                          {0.25, Vec3(1, 0, 0), true, false}};
+  const Score s =
+      ScoreEstimates({Estimate(0.1, true, Vec3(1, 1, 0)), Estimate(0.3, false)}, truth, 0.2, 2.0);
+  ASSERT_EQ(s.per_source.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.per_source[0].cutoff_error_m, s.cutoff_error_m);
+  EXPECT_DOUBLE_EQ(s.cutoff_error_m, (1.0 + 2.0) / 2);
+}
+
+}  // namespace
+}  // namespace diffloc
