@@ -31,6 +31,8 @@ case "${1:-}" in
     $d render scene-perspective --scenario static-clap-nlos \
       --out results/figures/scene_perspective_static_clap_nlos.png
     $d render scene-top --scenario partition-clap --out results/figures/scene_top_partition_clap.png
+    $d render scene-top --scenario static-clap-nlos-talker-los \
+      --out results/figures/scene_top_static_clap_nlos_talker_los.png
     $d render error-time --scenario static-clap-nlos --out results/figures/error_time_static_clap_nlos.png
     $d render error-time --scenario moving-clap --out results/figures/error_time_moving_clap.png
     $d render onsets --scenario static-clap-nlos-onset --out results/figures/onsets_static_clap_nlos.png

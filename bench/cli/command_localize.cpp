@@ -2,6 +2,8 @@
 #include <memory>
 #include <optional>
 
+#include <map>
+
 #include "bench/cli/command.h"
 #include "bench/cli/localize_answer.h"
 #include "bench/cli/localizer_inputs.h"
@@ -39,9 +41,17 @@ int RunLocalize(const LocalizeArgs& args, CommandIo io) {
   if (cut > 0)
     io.err << "diffloc: note: the ray cap (max_rays = " << options.tracer.max_rays
            << " per window) refused " << cut << " rays in all; see rays_cut in the estimates\n";
-  const LocalizeAnswer answer = SummarizeLocalization(
-      estimates, hops, poses, options.tracer.N_d, localizer.tracer().wedges().size(),
-      options.filter.convergence == Convergence::kAxis ? options.filter.sigma_axis : 0.0);
+  const auto summarize = [&](const std::vector<WindowEstimate>& rows) {
+    return SummarizeLocalization(
+        rows, hops, poses, options.tracer.N_d, localizer.tracer().wedges().size(),
+        options.filter.convergence == Convergence::kAxis ? options.filter.sigma_axis : 0.0);
+  };
+  const LocalizeAnswer answer = summarize(estimates);
+  // With several tracks (max_sources > 1), one answer per track from its own rows.
+  std::map<int, std::vector<WindowEstimate>> by_track;
+  for (const WindowEstimate& e : estimates)
+    if (e.converged) by_track[e.source_id].push_back(e);
+  const bool tracks = by_track.size() > 1;
   // With --json the answer object is what standard output holds (the estimates need --out).
   std::ostream& report = args.json ? io.err : io.out;
   report << estimates.size() << " windows of " << options.window_s * 1000 << " ms, " << heard
@@ -51,13 +61,26 @@ int RunLocalize(const LocalizeArgs& args, CommandIo io) {
   if (args.json) {
     if (args.out.empty()) throw InputError("--json needs --out FILE for the estimates");
     WriteFileAtomically(args.out, csv);
-    io.out << AnswerJson(answer).dump() << "\n";
+    if (!tracks) {
+      io.out << AnswerJson(answer).dump() << "\n";
+      return 0;
+    }
+    nlohmann::ordered_json all;
+    for (const auto& [id, rows] : by_track) {
+      nlohmann::ordered_json one = AnswerJson(summarize(rows));
+      one["track"] = id;
+      all["tracks"].push_back(one);
+    }
+    io.out << all.dump() << "\n";
     return 0;
   }
   if (WriteOutput(io, args.out, csv)) io.out << "wrote " << args.out << "\n";
   // The answer comes last, where a person looks; on standard error when the estimates took
   // standard output.
-  (args.out.empty() ? io.err : io.out) << AnswerText(answer);
+  std::ostream& answer_out = args.out.empty() ? io.err : io.out;
+  if (!tracks) answer_out << AnswerText(answer);
+  for (const auto& [id, rows] : by_track)
+    if (tracks) answer_out << "track " << id << ": " << AnswerText(summarize(rows));
   return 0;
 }
 

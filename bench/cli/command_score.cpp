@@ -25,9 +25,18 @@ int RunScore(const ScoreArgs& args, CommandIo io) {
     return 0;
   }
   const std::string c = FormatNumber(s.cutoff_m, "%.3g");
+  const bool several = s.per_source.size() > 1;
   io.out << "cut-off error: " << FormatNumber(s.cutoff_error_m, "%.3f") << " m over "
          << s.active_windows << " windows with sound (c = " << c
-         << " m: a window without an estimate, or further off, counts " << c << " m)\n";
+         << " m: a window without an estimate, or further off, counts " << c << " m"
+         << (several ? "; with several sources each window's OSPA, order 1" : "") << ")\n";
+  for (std::size_t k = 0; several && k < s.per_source.size(); ++k) {
+    const Score::PerSource& p = s.per_source[k];
+    io.out << "source " << k << ":      "
+           << (p.active_windows ? FormatNumber(p.cutoff_error_m, "%.3f") + " m" : "never sounds")
+           << " after each window's optimal assignment, assigned in " << p.assigned_windows
+           << " of its " << p.active_windows << " windows with sound\n";
+  }
   if (s.estimated_windows == 0) {
     io.out << "mean L2 error: no estimate in any of the " << s.active_windows
            << " windows with sound\n";

@@ -18,6 +18,18 @@ struct LabelledEstimates {
   const std::vector<WindowEstimate>* estimates;
 };
 
+// An estimate's L2 error: to the true source, or with several sources to the nearest of them.
+double NearestSourceError(const std::vector<TruthSample>& truth, const WindowEstimate& e) {
+  const int sources = TruthSourceCount(truth);
+  if (sources <= 1) return (e.position - NearestTruth(truth, e.t).source).norm();
+  double best = INFINITY;
+  for (int k = 0; k < sources; ++k) {
+    const std::vector<TruthSample> of = TruthOfSource(truth, k);
+    if (!of.empty()) best = std::min(best, (e.position - NearestTruth(of, e.t).source).norm());
+  }
+  return best;
+}
+
 // Each run's L2 error per window of length W against time, windows mostly out of line of sight
 // shaded, windows without sound marked; `duration_s` ends the x axis.
 render::PlotSpec ErrorTimeSpec(const std::vector<TruthSample>& truth,
@@ -68,7 +80,7 @@ render::PlotSpec ErrorTimeSpec(const std::vector<TruthSample>& truth,
       s.x.push_back(e.t);
       const std::size_t k = static_cast<std::size_t>(e.t / W);
       const bool scored = e.converged && k < windows && active[k] && !truth.empty();
-      s.y.push_back(scored ? (e.position - NearestTruth(truth, e.t).source).norm() : NAN);
+      s.y.push_back(scored ? NearestSourceError(truth, e) : NAN);
     }
     spec.series.push_back(std::move(s));
   }

@@ -2,6 +2,8 @@
 // and a mesh in millimetres (issue: your own recording, end to end).
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -137,6 +139,32 @@ TEST(LocalizeCommand, OnsetObservationsEndWithTheMedianPositionNearTheSource) {
                                      sim + "/poses.txt", "--out", (dir / "e.csv").string()});
   EXPECT_NE(text.out.find("source at ("), std::string::npos) << text.out;
   EXPECT_NE(text.out.find("windows with sound), spread"), std::string::npos) << text.out;
+}
+
+// With max_sources 2 on the clap-behind-the-box-and-talker scene, the answer is one line (one
+// JSON object) per track, and one of them is near each source.
+TEST(LocalizeCommand, SeveralTracksAnswerPerTrack) {
+  testing::TempDir dir;
+  const std::string sim = SimulateShort(dir, "static-clap-nlos-talker-los", 30);
+  const std::string params = (dir / "p.yaml").string();
+  std::ofstream(params) << "max_sources: 2\n";
+  const CliResult r = RunDiffloc({"localize", "--mesh", sim + "/localizer_mesh.ply",
+                                  "--observations", sim + "/observations.json", "--poses",
+                                  sim + "/poses.txt", "--params", params, "--out",
+                                  (dir / "e.csv").string(), "--json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto json = nlohmann::json::parse(r.out);
+  ASSERT_TRUE(json["tracks"].is_array()) << r.out;
+  ASSERT_GE(json["tracks"].size(), 2u) << r.out;
+  const Scenario s = LoadScenario("static-clap-nlos-talker-los");
+  for (const SourceSpec& source : s.sources) {
+    double nearest = 1e9;
+    for (const auto& t : json["tracks"]) {
+      const Vec3 p(t["position"][0], t["position"][1], t["position"][2]);
+      nearest = std::min(nearest, (p - source.track.At(0)).norm());
+    }
+    EXPECT_LT(nearest, 0.5) << source.signal << ": " << r.out;
+  }
 }
 
 }  // namespace
