@@ -100,6 +100,7 @@ py::dict TruthColumns(const PyTruth& truth) {
   c["z"] = Column<double>(s, [](const TruthSample& r) { return r.source.z(); });
   c["active"] = Column<bool>(s, [](const TruthSample& r) { return r.active; });
   c["los"] = Column<bool>(s, [](const TruthSample& r) { return r.los; });
+  c["source"] = Column<int>(s, [](const TruthSample& r) { return r.source_id; });
   return c;
 }
 
@@ -125,6 +126,7 @@ py::dict EstimateColumns(const PyEstimates& estimates) {
   c["trace_ms"] = Column<double>(w, [](const E& e) { return e.trace_ms; });
   c["filter_ms"] = Column<double>(w, [](const E& e) { return e.filter_ms; });
   c["rays_cut"] = Column<int>(w, [](const E& e) { return e.counts.cut; });
+  c["source"] = Column<int>(w, [](const E& e) { return e.source_id; });
   return c;
 }
 

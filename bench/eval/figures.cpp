@@ -106,7 +106,7 @@ Image SceneFigure(const FigureRequest& r, bool top) {
   std::string when = StringPrintf(" at t = %.1f s", t);
   content.title =
       Title(std::string(top ? "Top view" : "Perspective") + when + ", DA-SSL (N_d = 5)" +
-                (several ? ", " + std::to_string(scenario.sources.size()) + " tracks" : ""),
+                (several ? ", up to " + std::to_string(scenario.sources.size()) + " tracks" : ""),
             scenario, scenario.seed);
   const Box3 bounds = prepared.localizer_mesh.Bounds();
   const render::Camera camera = top ? render::Camera::TopView(bounds, r.width, r.height)

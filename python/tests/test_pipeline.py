@@ -65,7 +65,9 @@ def test_localize_gives_the_command_lines_estimates(cli, geometric_run, tmp_path
     columns = estimates.columns()
     assert len(estimates) == len(columns["t"]) == len(out.read_text().splitlines()) - 1
     assert np.all(np.isnan(columns["x"][~columns["converged"]]))
+    assert np.all(columns["source"] == 0)  # one track: every row source 0
     truth = diffloc.Truth.from_csv(str(geometric_run / "truth.csv"))
+    assert np.all(truth.columns()["source"] == 0)
     score = diffloc.score(estimates, truth)
     report = cli("score", "--estimates", out, "--truth", geometric_run / "truth.csv").stdout
     assert f"{score['cutoff_error_m']:.3f}" in report
