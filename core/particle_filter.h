@@ -74,10 +74,13 @@ struct ParticleFilterOptions {
   Likelihood likelihood = Likelihood::kProduct;
   double epsilon = 0.2;  // ε: the floor of each tree's factor under `product`
   Convergence convergence = Convergence::kAxis;
-  // σ_axis, m: `axis` converges when √λ_max(Σ) is below it. Half the cut-off error's c (2 m):
-  // a reported cloud's largest standard deviation stays under c / 2. (DESIGN's first value was
-  // 0.5 m; docs/decisions/ says why it moved: the cut-off error falls as σ_axis grows.)
-  double sigma_axis = 1.0;
+  // σ_axis, m: `axis` converges when √λ_max(Σ) is below it. The cut-off error's c (2 m): a
+  // cloud is reported unless its largest standard deviation is as large as the error at which
+  // an answer counts as none, and each estimate carries axis_m for a stricter threshold of the
+  // user's own. (DESIGN's first value was 0.5 m; docs/decisions/2026-12-17-cutoff-error.md and
+  // 2026-12-20-report-elongated-clouds.md say why it moved: the cut-off error falls as σ_axis
+  // grows, and has almost all of its fall by c.)
+  double sigma_axis = 2.0;
   double sigma_c = 0.5;  // σ_c: `det` converges when the generalized variance det Σ is below it
   double r_0 = 0.5;      // no particle within r_0 of the array: the source is not the robot
   double recovery_fraction = 0.05;          // share replaced by new draws after resampling

@@ -70,6 +70,15 @@ py::dict ScoreDict(const Score& s) {
   d["fraction_estimated"] = s.fraction_estimated;
   d["cutoff_m"] = s.cutoff_m;
   d["cutoff_error_m"] = s.cutoff_error_m;
+  py::list per;
+  for (const Score::PerSource& p : s.per_source) {
+    py::dict one;
+    one["active_windows"] = p.active_windows;
+    one["assigned_windows"] = p.assigned_windows;
+    one["cutoff_error_m"] = p.cutoff_error_m;
+    per.append(one);
+  }
+  d["per_source"] = per;
   return d;
 }
 
@@ -103,7 +112,10 @@ void BindLocalizer(py::module_& m) {
       py::arg("estimates"), py::arg("truth"), py::arg("cutoff_m") = kDefaultCutoffM,
       py::arg("window_s") = LocalizerOptions{}.window_s,
       "The scores of `diffloc score` (DESIGN §8): cutoff_error_m (a window with sound but no "
-      "estimate counts cutoff_m), mean_l2_m over the estimated windows, and the counts.");
+      "estimate counts cutoff_m), mean_l2_m over the estimated windows, and the counts. With "
+      "several true sources cutoff_error_m is the windows' OSPA (order 1, cutoff_m), and "
+      "per_source holds each source's cutoff_error_m after the windows' optimal assignment "
+      "with its active and assigned windows (one entry for a lone source).");
 
   m.def(
       "read_tum",

@@ -81,7 +81,8 @@ struct Scenario {
   // The sources, never empty: `source:` in the YAML gives one, `sources:` a list (several sound
   // at once; the simulator hears their sum). Each has its own signal, activity and track; the
   // first draws its randomness from the scenario's seed streams as a lone source does, source k
-  // from sub-stream k of the same streams.
+  // from sub-stream k of the same streams (its diffuse tail from the tail stream's seed mixed
+  // with k; scenarios/simulation.cpp).
   std::vector<SourceSpec> sources{SourceSpec{}};
   RobotSpec robot;
   SimulationSpec simulation;

@@ -3,8 +3,10 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <memory>
 #include <ostream>
 #include <string>
+#include <utility>
 
 #include "core/atomic_file.h"
 
@@ -28,6 +30,20 @@ inline bool WriteOutput(CommandIo io, const std::string& path, const std::string
   }
   WriteFileAtomically(path, text);
   return true;
+}
+
+// Adds subcommand `name` to `app`: its options fill a fresh Args, and once it is parsed its
+// action, run(args, io), is stored in *action. Returns the subcommand, to add the options to, and
+// the arguments they fill.
+template <class Args>
+std::pair<CLI::App*, std::shared_ptr<Args>> AddCommand(CLI::App& app, const std::string& name,
+                                                       const std::string& about, CommandIo io,
+                                                       CommandAction* action,
+                                                       int (*run)(const Args&, CommandIo)) {
+  auto args = std::make_shared<Args>();
+  CLI::App* sub = app.add_subcommand(name, about);
+  sub->callback([=] { *action = [=] { return run(*args, io); }; });
+  return {sub, args};
 }
 
 // Each adds its subcommand to `app`; when the subcommand is parsed, it stores its action in

@@ -136,9 +136,9 @@ int RunDoa(const DoaArgs& args, CommandIo io) {
 }  // namespace
 
 void RegisterDoaCommand(CLI::App& app, CommandIo io, CommandAction* action) {
-  auto args = std::make_shared<DoaArgs>();
-  CLI::App* sub = app.add_subcommand(
-      "doa", "Directions of arrival (ODAS SSL JSON) from a multichannel recording");
+  auto [sub, args] = AddCommand<DoaArgs>(
+      app, "doa", "Directions of arrival (ODAS SSL JSON) from a multichannel recording", io, action,
+      RunDoa);
   sub->add_option(
          "--audio", args->audio,
          "The array's recording: a sound file (one channel per mic), or with --stream raw PCM "
@@ -188,7 +188,6 @@ void RegisterDoaCommand(CLI::App& app, CommandIo io, CommandAction* action) {
                   "standard input, or on SIGINT/SIGTERM)")
       ->capture_default_str();
   sub->add_option("--out", args->out, "Write here (default: standard output)");
-  sub->callback([=] { *action = [=] { return RunDoa(*args, io); }; });
 }
 
 }  // namespace diffloc

@@ -70,15 +70,14 @@ int RunKeys(const KeysArgs& args, CommandIo io) {
 }  // namespace
 
 void RegisterKeysCommand(CLI::App& app, CommandIo io, CommandAction* action) {
-  auto args = std::make_shared<KeysArgs>();
-  CLI::App* sub =
-      app.add_subcommand("keys", "Every scenario and localizer key with its default and meaning");
+  auto [sub, args] = AddCommand<KeysArgs>(
+      app, "keys", "Every scenario and localizer key with its default and meaning", io, action,
+      RunKeys);
   sub->add_flag("--resolved", args->resolved,
                 "Print instead the parameter file (YAML, every key) of --preset and --params, "
                 "which --params reads back");
   sub->add_option("--preset", args->preset, "paper | diffloc")->capture_default_str();
   sub->add_option("--params", args->params, "A parameter file over the preset");
-  sub->callback([=] { *action = [=] { return RunKeys(*args, io); }; });
 }
 
 }  // namespace diffloc

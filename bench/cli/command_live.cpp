@@ -280,9 +280,9 @@ int RunLive(const LiveArgs& args, CommandIo io) {
 }  // namespace
 
 void RegisterLiveCommand(CLI::App& app, CommandIo io, CommandAction* action) {
-  auto args = std::make_shared<LiveArgs>();
-  CLI::App* sub = app.add_subcommand(
-      "live", "Localize from a stream of ODAS SSL JSON, one JSON line per window as it closes");
+  auto [sub, args] = AddCommand<LiveArgs>(
+      app, "live", "Localize from a stream of ODAS SSL JSON, one JSON line per window as it closes",
+      io, action, RunLive);
   AddLocalizerInputOptions(sub, &args->inputs);
   sub->add_option("--odas", args->odas,
                   "The stream: - (standard input), a file (followed as it grows) or "
@@ -299,7 +299,6 @@ void RegisterLiveCommand(CLI::App& app, CommandIo io, CommandAction* action) {
                   "End after this many seconds without a byte of --odas (0: only at the end of "
                   "standard input, or on SIGINT/SIGTERM)")
       ->capture_default_str();
-  sub->callback([=] { *action = [=] { return RunLive(*args, io); }; });
 }
 
 }  // namespace diffloc

@@ -87,16 +87,15 @@ int RunLocalize(const LocalizeArgs& args, CommandIo io) {
 }  // namespace
 
 void RegisterLocalizeCommand(CLI::App& app, CommandIo io, CommandAction* action) {
-  auto args = std::make_shared<LocalizeArgs>();
-  CLI::App* sub =
-      app.add_subcommand("localize", "Localize a source from a mesh, ODAS output and poses");
+  auto [sub, args] = AddCommand<LocalizeArgs>(
+      app, "localize", "Localize a source from a mesh, ODAS output and poses", io, action,
+      RunLocalize);
   AddLocalizerInputOptions(sub, &args->inputs);
   sub->add_option("--observations", args->observations, "ODAS SSL JSON")->required();
   sub->add_option("--out", args->out, "Write estimates.csv here (default: standard output)");
   sub->add_flag("--json", args->json,
                 "Print the answer as one JSON object (position, spread or track, counts, or the "
                 "hint when there is none); needs --out");
-  sub->callback([=] { *action = [=] { return RunLocalize(*args, io); }; });
 }
 
 }  // namespace diffloc

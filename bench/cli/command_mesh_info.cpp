@@ -45,11 +45,10 @@ int RunMeshInfo(const MeshSourceArgs& args, CommandIo io) {
 }  // namespace
 
 void RegisterMeshInfoCommand(CLI::App& app, CommandIo io, CommandAction* action) {
-  auto args = std::make_shared<MeshSourceArgs>();
-  CLI::App* sub =
-      app.add_subcommand("mesh-info", "Describe a mesh: triangles, bounds, open edges, wedges");
+  auto [sub, args] = AddCommand<MeshSourceArgs>(
+      app, "mesh-info", "Describe a mesh: triangles, bounds, open edges, wedges", io, action,
+      RunMeshInfo);
   AddMeshSourceOptions(sub, args.get(), /*positional=*/true);
-  sub->callback([=] { *action = [=] { return RunMeshInfo(*args, io); }; });
 }
 
 }  // namespace diffloc

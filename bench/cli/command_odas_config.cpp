@@ -108,9 +108,9 @@ int RunOdasConfig(const OdasConfigArgs& args, CommandIo io) {
 }  // namespace
 
 void RegisterOdasConfigCommand(CLI::App& app, CommandIo io, CommandAction* action) {
-  auto args = std::make_shared<OdasConfigArgs>();
-  CLI::App* sub =
-      app.add_subcommand("odas-config", "An ODAS configuration for the array (SSL to JSON)");
+  auto [sub, args] = AddCommand<OdasConfigArgs>(app, "odas-config",
+                                                "An ODAS configuration for the array (SSL to JSON)",
+                                                io, action, RunOdasConfig);
   sub->add_option("--array", args->array, "cube or cube:SIDE (metres)");
   sub->add_option("--mics", args->mics, "YAML: microphones: [[x, y, z], ...] in channel order");
   sub->add_option("--input", args->input, "The raw 16-bit interleaved input odaslive reads")
@@ -121,7 +121,6 @@ void RegisterOdasConfigCommand(CLI::App& app, CommandIo io, CommandAction* actio
                   "--odas tcp://HOST:PORT listens there)")
       ->excludes(sub->get_option("--ssl"));
   sub->add_option("--out", args->out, "Write here (default: standard output)");
-  sub->callback([=] { *action = [=] { return RunOdasConfig(*args, io); }; });
 }
 
 }  // namespace diffloc

@@ -110,8 +110,8 @@ int RunPaths(const PathsArgs& args, CommandIo io) {
 }  // namespace
 
 void RegisterPathsCommand(CLI::App& app, CommandIo io, CommandAction* action) {
-  auto args = std::make_shared<PathsArgs>();
-  CLI::App* sub = app.add_subcommand("paths", "Propagation paths between a source and a receiver");
+  auto [sub, args] = AddCommand<PathsArgs>(
+      app, "paths", "Propagation paths between a source and a receiver", io, action, RunPaths);
   sub->add_option("--scenario", args->scenario, "Built-in scenario name or YAML file");
   sub->add_option("--time", args->time_s, "Time in the scenario, s")->capture_default_str();
   sub->add_option("--source-id", args->source_id, "With --scenario: which of its sources (from 0)")
@@ -128,7 +128,6 @@ void RegisterPathsCommand(CLI::App& app, CommandIo io, CommandAction* action) {
                   "With --mesh: the material of surfaces whose material is not in the table")
       ->capture_default_str();
   sub->add_option("--out", args->out, "Write paths.json here");
-  sub->callback([=] { *action = [=] { return RunPaths(*args, io); }; });
 }
 
 }  // namespace diffloc

@@ -57,15 +57,14 @@ int RunScore(const ScoreArgs& args, CommandIo io) {
 }  // namespace
 
 void RegisterScoreCommand(CLI::App& app, CommandIo io, CommandAction* action) {
-  auto args = std::make_shared<ScoreArgs>();
-  CLI::App* sub = app.add_subcommand("score", "Score estimates.csv against truth.csv");
+  auto [sub, args] = AddCommand<ScoreArgs>(app, "score", "Score estimates.csv against truth.csv",
+                                           io, action, RunScore);
   sub->add_option("--estimates", args->estimates, "estimates.csv")->required();
   sub->add_option("--truth", args->truth, "truth.csv")->required();
   sub->add_option("--window", args->window_s, "Window length, s")->capture_default_str();
   sub->add_option("--cutoff-m", args->cutoff_m,
                   "The cut-off error's c, m: an estimate further off, or none, counts c")
       ->capture_default_str();
-  sub->callback([=] { *action = [=] { return RunScore(*args, io); }; });
 }
 
 }  // namespace diffloc

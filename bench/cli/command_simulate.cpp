@@ -72,11 +72,10 @@ int RunSimulate(const SimulateArgs& args, CommandIo io) {
 }  // namespace
 
 void RegisterSimulateCommand(CLI::App& app, CommandIo io, CommandAction* action) {
-  auto args = std::make_shared<SimulateArgs>();
-  CLI::App* sub = app.add_subcommand("simulate", "Simulate a scenario: observations, poses, truth");
+  auto [sub, args] = AddCommand<SimulateArgs>(
+      app, "simulate", "Simulate a scenario: observations, poses, truth", io, action, RunSimulate);
   sub->add_option("scenario", args->scenario, "Built-in scenario name or YAML file")->required();
   sub->add_option("--out", args->out, "Output folder")->required();
-  sub->callback([=] { *action = [=] { return RunSimulate(*args, io); }; });
 }
 
 }  // namespace diffloc

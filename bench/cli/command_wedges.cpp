@@ -56,15 +56,14 @@ int RunWedges(const WedgesArgs& args, CommandIo io) {
 }  // namespace
 
 void RegisterWedgesCommand(CLI::App& app, CommandIo io, CommandAction* action) {
-  auto args = std::make_shared<WedgesArgs>();
-  CLI::App* sub =
-      app.add_subcommand("wedges", "Extract the wedges (convex diffracting edges) of a mesh");
+  auto [sub, args] = AddCommand<WedgesArgs>(
+      app, "wedges", "Extract the wedges (convex diffracting edges) of a mesh", io, action,
+      RunWedges);
   AddMeshSourceOptions(sub, &args->mesh, /*positional=*/false);
   sub->add_option("--theta-w", args->theta_W_deg,
                   "theta_W: minimum angle between the two face normals, degrees")
       ->capture_default_str();
   sub->add_option("--out", args->out, "Write wedges.json here");
-  sub->callback([=] { *action = [=] { return RunWedges(*args, io); }; });
 }
 
 }  // namespace diffloc

@@ -19,6 +19,10 @@ std::string Xyz(const Vec3& p) {
   return "(" + FormatNumber(p.x()) + ", " + FormatNumber(p.y()) + ", " + FormatNumber(p.z()) + ")";
 }
 
+// The cloud's largest axis (m) from which an answer comes with a caution: the diffloc preset's
+// σ_axis before it became the cut-off error's c.
+constexpr double kLongCloudM = 1.0;
+
 }  // namespace
 
 LocalizeAnswer SummarizeLocalization(const std::vector<WindowEstimate>& estimates,
@@ -35,7 +39,14 @@ LocalizeAnswer SummarizeLocalization(const std::vector<WindowEstimate>& estimate
     if (e.converged) found.push_back(&e);
   }
   a.estimated = static_cast<int>(found.size());
+  const bool any_delay = std::any_of(hops.begin(), hops.end(), [](const OdasHop& h) {
+    return std::any_of(h.directions.begin(), h.directions.end(),
+                       [](const ArrayDirection& d) { return d.delay_ms.has_value(); });
+  });
   if (!found.empty()) {
+    std::vector<double> found_axes;
+    for (const WindowEstimate* e : found) found_axes.push_back(e->axis_m);
+    a.axis_m = SpreadOf(found_axes).median;
     if (a.static_array) {
       for (int k = 0; k < 3; ++k) {
         std::vector<double> v;
@@ -51,12 +62,15 @@ LocalizeAnswer SummarizeLocalization(const std::vector<WindowEstimate>& estimate
       for (std::size_t i = 1; i < found.size(); ++i)
         a.track_m += (found[i]->position - found[i - 1]->position).norm();
     }
+    // A long cloud is reported with its uncertainty and a caution, not silence.
+    if (a.axis_m >= kLongCloudM)
+      a.hint = "the cloud is long (largest axis " + FormatNumber(a.axis_m) +
+               " m): the windows fix a bearing better than a range; " +
+               (any_delay ? "more windows (a longer recording) or a moving array narrow it"
+                          : "the observations have no delay_ms, and `diffloc doa --onset` on "
+                            "the recording adds each onset's arrivals");
     return a;
   }
-  const bool any_delay = std::any_of(hops.begin(), hops.end(), [](const OdasHop& h) {
-    return std::any_of(h.directions.begin(), h.directions.end(),
-                       [](const ArrayDirection& d) { return d.delay_ms.has_value(); });
-  });
   if (a.heard == 0) {
     a.hint =
         "no window has a direction above the reader's E threshold: check --observations (is it "
@@ -88,10 +102,12 @@ std::string AnswerText(const LocalizeAnswer& a) {
   if (a.static_array)
     return "source at " + Xyz(a.position) + " m: the median of " + std::to_string(a.estimated) +
            " estimates (" + share + "), spread " + FormatNumber(a.spread_m) +
-           " m (median distance from it)\n";
+           " m (median distance from it), uncertainty " + FormatNumber(a.axis_m) +
+           " m (the cloud's largest axis)\n" + (a.hint.empty() ? "" : "note: " + a.hint + "\n");
   return "source last at " + Xyz(a.position) + " m (t = " + FormatNumber(a.last_t, "%.1f") +
          " s); " + std::to_string(a.estimated) + " estimates (" + share + ") along a track of " +
-         FormatNumber(a.track_m, "%.1f") + " m\n";
+         FormatNumber(a.track_m, "%.1f") + " m, uncertainty " + FormatNumber(a.axis_m) +
+         " m (the cloud's largest axis)\n" + (a.hint.empty() ? "" : "note: " + a.hint + "\n");
 }
 
 nlohmann::ordered_json AnswerJson(const LocalizeAnswer& a) {
@@ -106,6 +122,8 @@ nlohmann::ordered_json AnswerJson(const LocalizeAnswer& a) {
     return j;
   }
   j["position"] = {a.position.x(), a.position.y(), a.position.z()};
+  j["axis_m"] = a.axis_m;
+  if (!a.hint.empty()) j["hint"] = a.hint;
   if (a.static_array) {
     j["spread_m"] = a.spread_m;
   } else {

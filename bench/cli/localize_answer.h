@@ -22,7 +22,12 @@ struct LocalizeAnswer {
   double spread_m = 0;                        // static: median distance from `position`
   double last_t = 0;                          // moving: the last estimate's time
   double track_m = 0;                         // moving: the summed steps between estimates
-  // One line on why nothing was estimated and what to try; empty when something was.
+  // The uncertainty: the median over the estimates of the cloud's largest standard deviation
+  // (axis_m of estimates.csv, m); large where the windows give a bearing but little range.
+  double axis_m = 0;
+  // One line on why nothing was estimated and what to try; with estimates, a caution (the
+  // observations carry no delays, so out of line of sight the position is a bearing's guess), or
+  // empty.
   std::string hint;
 };
 

@@ -18,15 +18,25 @@ struct LabelledEstimates {
   const std::vector<WindowEstimate>* estimates;
 };
 
-// An estimate's L2 error: to the true source, or with several sources to the nearest of them.
-double NearestSourceError(const std::vector<TruthSample>& truth, const WindowEstimate& e) {
+// The truth split per source once (one entry for a lone source), so that an estimate's error is
+// to the nearest source without copying the truth per window.
+std::vector<std::vector<TruthSample>> TruthPerSource(const std::vector<TruthSample>& truth) {
   const int sources = TruthSourceCount(truth);
-  if (sources <= 1) return (e.position - NearestTruth(truth, e.t).source).norm();
-  double best = INFINITY;
+  if (sources <= 1) return {truth};
+  std::vector<std::vector<TruthSample>> per;
   for (int k = 0; k < sources; ++k) {
-    const std::vector<TruthSample> of = TruthOfSource(truth, k);
-    if (!of.empty()) best = std::min(best, (e.position - NearestTruth(of, e.t).source).norm());
+    std::vector<TruthSample> of = TruthOfSource(truth, k);
+    if (!of.empty()) per.push_back(std::move(of));
   }
+  return per;
+}
+
+// An estimate's L2 error: to the true source, or with several sources to the nearest of them.
+double NearestSourceError(const std::vector<std::vector<TruthSample>>& per_source,
+                          const WindowEstimate& e) {
+  double best = INFINITY;
+  for (const std::vector<TruthSample>& of : per_source)
+    best = std::min(best, (e.position - NearestTruth(of, e.t).source).norm());
   return best;
 }
 
@@ -67,6 +77,7 @@ render::PlotSpec ErrorTimeSpec(const std::vector<TruthSample>& truth,
     }
   }
   spec.band_label = "out of line of sight";
+  const std::vector<std::vector<TruthSample>> per_source = TruthPerSource(truth);
   int colour = 0;
   for (const LabelledEstimates& run : runs) {
     render::Series s;
@@ -80,7 +91,7 @@ render::PlotSpec ErrorTimeSpec(const std::vector<TruthSample>& truth,
       s.x.push_back(e.t);
       const std::size_t k = static_cast<std::size_t>(e.t / W);
       const bool scored = e.converged && k < windows && active[k] && !truth.empty();
-      s.y.push_back(scored ? NearestSourceError(truth, e) : NAN);
+      s.y.push_back(scored ? NearestSourceError(per_source, e) : NAN);
     }
     spec.series.push_back(std::move(s));
   }

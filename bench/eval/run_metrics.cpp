@@ -12,7 +12,7 @@ namespace diffloc {
 namespace {
 
 // One column: its name, the field it holds, and the printf format of a real number.
-using Field = std::variant<std::string*, int*, long long*, double*>;
+using Field = std::variant<std::string*, int*, long long*, double*, std::vector<Score::PerSource>*>;
 struct MetricColumn {
   const char* name;
   Field (*field)(RunMetrics*);
@@ -38,6 +38,9 @@ const std::vector<MetricColumn>& Columns() {
       {"mean_diffraction_rays", [](RunMetrics* m) -> Field { return &m->mean_diffraction; },
        "%.2f"},
       {"rays_cut", [](RunMetrics* m) -> Field { return &m->rays_cut; }},
+      // Each true source's cut-off error (m) after assignment, its assigned and active windows:
+      // "e/assigned/active", ';' between sources (one entry for a lone source).
+      {"per_source", [](RunMetrics* m) -> Field { return &m->score.per_source; }, "%.4f"},
   };
   return kColumns;
 }
@@ -47,6 +50,42 @@ long long WholeNumber(const std::string& text, const std::string& where, const c
   if (std::abs(v) > 9e15 || v != std::floor(v))
     throw InputError(where + name + ": '" + text + "' is not a whole number");
   return static_cast<long long>(v);
+}
+
+std::vector<std::string> Split(const std::string& text, char sep) {
+  std::vector<std::string> parts(1);
+  for (char ch : text)
+    if (ch == sep)
+      parts.emplace_back();
+    else
+      parts.back() += ch;
+  return parts;
+}
+
+std::string PerSourceField(const std::vector<Score::PerSource>& per, const char* format) {
+  std::string text;
+  for (const Score::PerSource& p : per)
+    text += (text.empty() ? "" : ";") + FormatField(p.cutoff_error_m, format) + "/" +
+            std::to_string(p.assigned_windows) + "/" + std::to_string(p.active_windows);
+  return text;
+}
+
+std::vector<Score::PerSource> PerSourceFromField(const std::string& text, const std::string& where,
+                                                 const char* name) {
+  std::vector<Score::PerSource> per;
+  if (text.empty()) return per;
+  for (const std::string& entry : Split(text, ';')) {
+    const std::vector<std::string> f = Split(entry, '/');
+    if (f.size() != 3)
+      throw InputError(where + name + ": '" + entry +
+                       "' is not error/assigned windows/active windows");
+    Score::PerSource p;
+    p.cutoff_error_m = CsvNumber(f[0], where, name, /*allow_missing=*/true);
+    p.assigned_windows = static_cast<int>(WholeNumber(f[1], where, name));
+    p.active_windows = static_cast<int>(WholeNumber(f[2], where, name));
+    per.push_back(p);
+  }
+  return per;
 }
 
 }  // namespace
@@ -78,6 +117,8 @@ std::string MetricsCsvRow(const RunMetrics& metrics) {
           using T = std::remove_pointer_t<decltype(field)>;
           if constexpr (std::is_same_v<T, std::string>)
             row += *field;
+          else if constexpr (std::is_same_v<T, std::vector<Score::PerSource>>)
+            row += PerSourceField(*field, c.format);
           else if constexpr (std::is_same_v<T, double>)
             row += FormatField(*field, c.format);
           else
@@ -98,6 +139,8 @@ RunMetrics MetricsFromCsvRow(const CsvTable& table, std::size_t row) {
           using T = std::remove_pointer_t<decltype(field)>;
           if constexpr (std::is_same_v<T, std::string>)
             *field = text;
+          else if constexpr (std::is_same_v<T, std::vector<Score::PerSource>>)
+            *field = PerSourceFromField(text, where, c.name);
           else if constexpr (std::is_same_v<T, double>)
             *field = CsvNumber(text, where, c.name, /*allow_missing=*/true);
           else

@@ -167,7 +167,9 @@ void WriteTables(const SweepSpec& spec, const Grid& grid,
   std::string csv = Header(spec) + "\n";
   struct Agg {
     std::vector<double> cutoff, l2, fraction;
+    std::vector<std::vector<double>> per_source;  // [source][seed], with several sources
   };
+  bool several = false;
   std::vector<std::string> order;  // "scenario | values | method" in first-seen order
   std::map<std::string, Agg> aggs;
   std::vector<std::string> missing;
@@ -196,6 +198,13 @@ void WriteTables(const SweepSpec& spec, const Grid& grid,
       aggs[key].cutoff.push_back(m.score.cutoff_error_m);
       aggs[key].l2.push_back(m.score.mean_l2_m);
       aggs[key].fraction.push_back(m.score.fraction_estimated);
+      const std::vector<Score::PerSource>& per = m.score.per_source;
+      if (per.size() > 1) {
+        several = true;
+        aggs[key].per_source.resize(std::max(aggs[key].per_source.size(), per.size()));
+        for (std::size_t k = 0; k < per.size(); ++k)
+          if (per[k].active_windows > 0) aggs[key].per_source[k].push_back(per[k].cutoff_error_m);
+      }
     }
   }
   if (!missing.empty())
@@ -209,11 +218,16 @@ void WriteTables(const SweepSpec& spec, const Grid& grid,
      << FormatNumber(spec.cutoff_m)
      << " m; a window with sound but no estimate counts c); error: the mean L2 error (m) over "
         "windows with an estimate, (k/n) when only k seeds gave one; estimated: median share of "
-        "active windows with an estimate.\n\n| scenario";
+        "active windows with an estimate."
+     << (several ? " With several sources the cut-off error is the windows' OSPA (order 1, c), "
+                   "and 'per source' each source's cut-off error after the windows' optimal "
+                   "assignment (median over seeds, sources in scenario order)."
+                 : "")
+     << "\n\n| scenario";
   for (const SweepParam& p : spec.params) md << " | " << p.key;
-  md << " | method | cut-off | error | estimated |\n|---";
+  md << " | method | cut-off | error | estimated |" << (several ? " per source |" : "") << "\n|---";
   for (std::size_t i = 0; i < spec.params.size(); ++i) md << "|---";
-  md << "|---|---|---|---|\n";
+  md << "|---|---|---|---|" << (several ? "---|" : "") << "\n";
   auto cell = [](const std::vector<double>& v) {
     const Spread s = SpreadOf(v);
     std::string text = FormatSpread(s);
@@ -224,7 +238,14 @@ void WriteTables(const SweepSpec& spec, const Grid& grid,
   for (const std::string& key : order) {
     const Agg& a = aggs[key];
     md << "| " << key << " | " << cell(a.cutoff) << " | " << cell(a.l2) << " | "
-       << FormatNumber(100 * SpreadOf(a.fraction).median, "%.0f %%") << " |\n";
+       << FormatNumber(100 * SpreadOf(a.fraction).median, "%.0f %%") << " |";
+    if (several) {
+      std::string per;
+      for (const std::vector<double>& e : a.per_source)
+        per += (per.empty() ? "" : " / ") + FormatNumber(SpreadOf(e).median);
+      md << " " << (per.empty() ? "–" : per) << " |";
+    }
+    md << "\n";
   }
   std::error_code ec;
   std::filesystem::create_directories(out, ec);

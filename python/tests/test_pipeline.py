@@ -168,3 +168,22 @@ def test_the_parameters_resolve_as_a_parameter_file_does():
     text = diffloc.Localizer(mesh, preset="paper", N_d=7, likelihood="hybrid").params_yaml()
     assert "N_d: 7" in text and "likelihood: hybrid" in text
     assert diffloc.Localizer(mesh).params_yaml() != text
+
+
+def test_two_sources_give_two_tracks_and_each_sources_score(cli, tmp_path):
+    scene = diffloc.Scenario.builtin("static-clap-nlos-talker-los")
+    sim = scene.simulate(seed=2)
+    estimates = diffloc.Localizer(scene.localizer_mesh(), max_sources=2, seed=2).run(
+        sim.observations, sim.poses)
+    columns = estimates.columns()
+    assert len(set(columns["source"][columns["converged"]])) >= 2  # a track per source
+    score = diffloc.score(estimates, sim.truth)
+    assert [p["active_windows"] > 0 for p in score["per_source"]] == [True, True]
+    (tmp_path / "est.csv").write_text(estimates.to_csv())
+    (tmp_path / "truth.csv").write_text(sim.truth.to_csv())
+    report = cli("score", "--estimates", tmp_path / "est.csv",
+                 "--truth", tmp_path / "truth.csv").stdout
+    assert f"{score['cutoff_error_m']:.3f} m" in report
+    for k, p in enumerate(score["per_source"]):
+        assert f"source {k}:      {p['cutoff_error_m']:.3f} m" in report
+        assert 0 <= p["assigned_windows"] <= p["active_windows"]

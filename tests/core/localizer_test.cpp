@@ -116,8 +116,8 @@ TEST(Localizer, ProductLikelihoodToleratesASpuriousArrival) {
 // asserts the paper's flaw, so that nobody "fixes" axis back to det.
 // One bearing has no range: under `axis` its cloud stays stretched along the ray (and its
 // reflection), √λ_max above 0.5 m in every window, so DESIGN's first σ_axis of 0.5 m reports
-// nothing; the default σ_axis of 1.0 m (half the cut-off error's c) reports such a cloud, with
-// its axis_m for the user to see. The paper's det test reports the line as a position.
+// nothing; the default σ_axis (the cut-off error's c) reports such a cloud, with its axis_m for
+// the user to see. The paper's det test reports the line as a position.
 TEST(Localizer, OneRepeatedBearingStaysAStretchedCloud) {
   const Mesh mesh = BuildRoomMesh(PaperRoom());
   const Vec3 R(3.5, 1.4, 0.6);

@@ -104,7 +104,8 @@ struct Gate {
 };
 
 // The default preset (diffloc) on the geometric front end. The mean-error bounds were set from
-// the suite with sigma_axis 0.5 m and still hold; the cut-off bounds from the suite with 1.0 m,
+// the suite with sigma_axis 0.5 m and still hold (it is 2 m now: a larger one reports more windows
+// and never changes a reported one); the cut-off bounds from the suite with 1.0 m,
 // whose 10-seed medians [IQR] of the cut-off error (m), RA-SSL / DA-SSL, were: static-clap-nlos
 // 0.26 [0.24, 0.28] / 0.25 [0.23, 0.27], moving-clap 0.74 [0.65, 0.75] / 0.72 [0.72, 0.75],
 // cluttered-clap 0.53 [0.51, 0.57] / 0.39 [0.38, 0.44], static-clap-los 0.23 [0.21, 0.25] / 0.37
@@ -178,14 +179,20 @@ TEST(AccuracyGate, LCorridorConvergesOnTheCorner) {
 }
 
 // The signal-level front end (audio + SRP-PHAT), first 15 s: SRP-PHAT's peaks above the reader's
-// E = 0.3 are about one arrival per window. One bearing has no range: the default preset reports
-// (next to) nothing, a cut-off error of c (10-seed medians 2.00 for both methods); the paper's det
-// test reports the bearing as a position (10-seed medians for RA-SSL: mean error 0.58 [0.18] m,
-// cut-off error 0.63 [0.58, 0.70] m).
+// E = 0.3 are about one arrival per window. One bearing has little range: the default preset
+// reports the long cloud with its uncertainty (σ_axis = c) — RA-SSL's mean sits near the source,
+// DA-SSL's diffracted rays pull it off (10-seed medians of the cut-off error over 30 s: RA-SSL
+// 0.52 [0.48, 0.53] m, DA-SSL 1.64 [1.58, 1.78] m; it was c for both with σ_axis 1 m); the
+// paper's det test reports the bearing as a position (RA-SSL: mean error 0.58 [0.18] m, cut-off
+// error 0.63 [0.58, 0.70] m).
 TEST(AccuracyGate, SignalLevelFrontEnd) {
   const Medians ours = RunGate("static-clap-nlos-srp", Preset::kDiffloc, 3, 15);
-  EXPECT_GE(ours.ra_cutoff, 1.9);
-  EXPECT_GE(ours.da_cutoff, 1.9);
+  std::printf("static-clap-nlos-srp (15 s), diffloc: median cut-off RA %.3f m, DA %.3f m\n",
+              ours.ra_cutoff, ours.da_cutoff);
+  EXPECT_LT(ours.ra_cutoff, 1.0);
+  EXPECT_LT(ours.da_cutoff, 1.95);
+  EXPECT_GT(ours.ra_fraction, 0.6);
+  EXPECT_GT(ours.da_fraction, 0.6);
   EXPECT_GE(ours.da_direct, 1.0);
   EXPECT_LT(ours.da_direct, 2.0);
   EXPECT_GT(ours.da_diffraction, 1.0);  // the ceiling ray passes the box's top edges
@@ -221,25 +228,25 @@ TEST(AccuracyGate, DoorwayAndApproachingRobot) {
   EXPECT_GT(paper.ra / paper.da - 1.0, 0.30);
 }
 
-// The other signal-level scenarios, 3 seeds each. The default preset reports no estimate (one
-// bearing per window); the paper preset's RA-SSL reports the bearing as a position, bounded as
-// above from its measured 10-seed medians [IQR]: static-clap-los-srp 1.17 [0.42],
-// static-clap-nlos-tiled-srp 0.62 [0.29], static-clap-nlos-srp-furnished 0.53 [0.29]. Speech
-// through SRP-PHAT never passes E = 0.3: no estimate under either preset (first 15 s).
-// moving-clap-srp (first 20 s; its 70 s of audio are the slowest thing in the suite): the default
-// reports nothing, the paper's RA-SSL reports on part of the windows.
+// The other signal-level scenarios, 3 seeds each. Both presets report the bearing as a position
+// in most windows; bounded as above from the measured 10-seed medians [IQR] of the paper preset's
+// RA-SSL mean error, static-clap-los-srp 1.17 [0.42], static-clap-nlos-tiled-srp 0.62 [0.29],
+// static-clap-nlos-srp-furnished 0.53 [0.29], and of the default preset's RA-SSL cut-off error,
+// 0.80 [0.75, 0.92], 1.51 [1.28, 1.72], 1.11 [0.96, 1.29]. Speech through SRP-PHAT never passes
+// E = 0.3: no estimate under either preset (first 15 s). moving-clap-srp (first 20 s; its 70 s of
+// audio are the slowest thing in the suite): both presets report on part of the windows.
 TEST(AccuracyGate, OtherSignalLevelScenarios) {
-  for (const Gate& g :
-       {Gate{"static-clap-los-srp", 2.45, 0}, Gate{"static-clap-nlos-tiled-srp", 1.50, 0},
-        Gate{"static-clap-nlos-srp-furnished", 1.40, 0}}) {
+  for (const Gate& g : {Gate{"static-clap-los-srp", 2.45, 0, 1.3},
+                        Gate{"static-clap-nlos-tiled-srp", 1.50, 0, 1.95},
+                        Gate{"static-clap-nlos-srp-furnished", 1.40, 0, 1.7}}) {
     SCOPED_TRACE(g.scenario);
     const auto m = RunBothPresets(g.scenario, 3);
-    std::printf("%s: paper RA %.3f m (%.0f %% of windows)\n", g.scenario, m[0].ra,
-                100 * m[0].ra_fraction);
+    std::printf("%s: paper RA %.3f m (%.0f %% of windows); diffloc cut-off RA %.3f m, DA %.3f m\n",
+                g.scenario, m[0].ra, 100 * m[0].ra_fraction, m[1].ra_cutoff, m[1].da_cutoff);
     EXPECT_LT(m[0].ra, g.max_ra);
     EXPECT_GT(m[0].ra_fraction, 0.6);
-    EXPECT_GE(m[1].ra_cutoff, 1.9);
-    EXPECT_GE(m[1].da_cutoff, 1.9);
+    EXPECT_LT(m[1].ra_cutoff, g.max_ra_cutoff);
+    EXPECT_GT(m[1].ra_fraction, 0.6);  // DA-SSL's clouds stay longer: it reports less often
   }
   const auto speech = RunBothPresets("static-speech-nlos-srp", 2, 15);
   for (const Medians& m : speech) {
@@ -248,11 +255,13 @@ TEST(AccuracyGate, OtherSignalLevelScenarios) {
     EXPECT_DOUBLE_EQ(m.ra_cutoff, 2.0);  // no estimate at all: exactly c
   }
   const auto moving = RunBothPresets("moving-clap-srp", 2, 20);
-  std::printf("moving-clap-srp (20 s): paper RA %.3f m (%.0f %% of windows)\n", moving[0].ra,
-              100 * moving[0].ra_fraction);
+  std::printf("moving-clap-srp (20 s): paper RA %.3f m (%.0f %% of windows), diffloc cut-off RA "
+              "%.3f m (%.0f %%)\n",
+              moving[0].ra, 100 * moving[0].ra_fraction, moving[1].ra_cutoff,
+              100 * moving[1].ra_fraction);
   EXPECT_GT(moving[0].ra_fraction, 0.2);
-  EXPECT_GE(moving[1].ra_cutoff, 1.9);
-  EXPECT_GE(moving[1].da_cutoff, 1.9);
+  EXPECT_GT(moving[1].ra_fraction, 0.2);
+  EXPECT_LT(moving[1].ra_cutoff, 2.0);
 }
 
 // The onset front end (DESIGN §6.5) with the source off the box's plane of symmetry, where an

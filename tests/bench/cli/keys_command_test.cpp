@@ -22,7 +22,7 @@ TEST(KeysCommand, ListsScenarioAndLocalizerKeysWithTheirDefaultsAndTheFrontEnds)
   ASSERT_EQ(r.code, 0) << r.err;
   for (const char* line : {"frontend.srp.frame = 512", "frontend.onset.rise_db = 10",
                            "source.activity.clap_burst_s = 0.06", "gcc-phat", "[audio]",
-                           "likelihood = product [sum]", "sigma_axis = 1 [1]"})
+                           "likelihood = product [sum]", "sigma_axis = 2 [2]"})
     EXPECT_NE(r.out.find(line), std::string::npos) << line;
 }
 

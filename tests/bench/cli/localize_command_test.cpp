@@ -98,24 +98,40 @@ TEST(LocalizeCommand, AMeshInMillimetresIsAnInputErrorNamingTheScale) {
   EXPECT_NE(dm.err.find("--scale 0.01"), std::string::npos) << dm.err;
 }
 
-TEST(LocalizeCommand, HopOnlyObservationsOutOfSightEndWithAHintNamingOnset) {
+// Out of sight, ordinary SRP hops give a bearing and little range: the answer is the position
+// with its uncertainty (the cloud's largest axis) and a caution naming --onset; with a strict
+// sigma_axis nothing converges and the hint says why.
+TEST(LocalizeCommand, HopOnlyObservationsOutOfSightEndWithAnUncertainAnswerNamingOnset) {
   testing::TempDir dir;
   const std::string sim = SimulateShort(dir, "static-clap-nlos-srp", 4);
-  const CliResult r = RunDiffloc({"localize", "--mesh", sim + "/localizer_mesh.ply",
-                                  "--observations", sim + "/observations.json", "--poses",
-                                  sim + "/poses.txt", "--out", (dir / "e.csv").string()});
+  const std::vector<std::string> base{"localize",      "--mesh",  sim + "/localizer_mesh.ply",
+                                      "--observations", sim + "/observations.json",
+                                      "--poses",        sim + "/poses.txt",
+                                      "--out",          (dir / "e.csv").string()};
+  const CliResult r = RunDiffloc(base);
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.out.find("0 estimates"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("no estimate: the observations are ordinary hops"), std::string::npos)
+  EXPECT_NE(r.out.find("source at ("), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(" m (the cloud's largest axis)\nnote: the cloud is long"), std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find("doa --onset"), std::string::npos) << r.out;
-  const CliResult j = RunDiffloc({"localize", "--mesh", sim + "/localizer_mesh.ply",
-                                  "--observations", sim + "/observations.json", "--poses",
-                                  sim + "/poses.txt", "--out", (dir / "e.csv").string(), "--json"});
+  std::vector<std::string> json_args = base;
+  json_args.push_back("--json");
+  const CliResult j = RunDiffloc(json_args);
   ASSERT_EQ(j.code, 0) << j.err;
   const auto json = nlohmann::json::parse(j.out);
-  EXPECT_TRUE(json["position"].is_null());
+  ASSERT_TRUE(json["position"].is_array()) << j.out;
+  EXPECT_GE(json["axis_m"].get<double>(), 1.0) << j.out;
   EXPECT_NE(json["hint"].get<std::string>().find("--onset"), std::string::npos);
+
+  testing::WriteText(dir / "strict.yaml", "sigma_axis: 0.5\n");
+  std::vector<std::string> strict = base;
+  strict.insert(strict.end(), {"--params", (dir / "strict.yaml").string()});
+  const CliResult s = RunDiffloc(strict);
+  ASSERT_EQ(s.code, 0) << s.err;
+  EXPECT_NE(s.out.find("0 estimates"), std::string::npos) << s.out;
+  EXPECT_NE(s.out.find("no estimate: the observations are ordinary hops"), std::string::npos)
+      << s.out;
+  EXPECT_NE(s.out.find("doa --onset"), std::string::npos) << s.out;
 }
 
 TEST(LocalizeCommand, OnsetObservationsEndWithTheMedianPositionNearTheSource) {

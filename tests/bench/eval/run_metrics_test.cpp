@@ -51,6 +51,29 @@ TEST(RunMetrics, RoundTripsThroughCsvByColumnName) {
   EXPECT_EQ(MetricsCsvRow(back), MetricsCsvRow(m));
 }
 
+TEST(RunMetrics, EachSourcesErrorAndWindowsRoundTrip) {
+  RunMetrics m = Sample();
+  m.score.per_source = {{30, 28, 0.4321}, {12, 0, 2.0}};
+  const std::string row = MetricsCsvRow(m);
+  EXPECT_NE(row.find(",0.4321/28/30;2.0000/0/12"), std::string::npos) << row;
+  const RunMetrics back =
+      MetricsFromCsvRow(ParseCsv(MetricsCsvHeader() + "\n" + row + "\n", "c.csv"), 0);
+  ASSERT_EQ(back.score.per_source.size(), 2u);
+  EXPECT_DOUBLE_EQ(back.score.per_source[0].cutoff_error_m, 0.4321);
+  EXPECT_EQ(back.score.per_source[0].assigned_windows, 28);
+  EXPECT_EQ(back.score.per_source[1].active_windows, 12);
+  std::string bad = row;
+  bad.replace(bad.find(";2.0000/0/12"), 12, ";2.0000/12");
+  try {
+    MetricsFromCsvRow(ParseCsv(MetricsCsvHeader() + "\n" + bad + "\n", "d.csv"), 0);
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("d.csv:2: per_source: '2.0000/12' is not"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(RunMetrics, AMissingColumnOrABadFieldNamesFileLineAndColumn) {
   const std::string row = MetricsCsvRow(Sample());
   try {

@@ -58,6 +58,7 @@ TEST(Sweep, JobsShardsAndResumeGiveTheSameTable) {
   const std::string table = testing::ReadText(dir / "one" / "sweep.csv");
   const std::string md = testing::ReadText(dir / "one" / "sweep.md");
   EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 1 + 32);  // one row per cell (one N_d)
+  EXPECT_EQ(md.find("per source"), std::string::npos);  // one source: no per-source column
 
   SweepRunOptions two;
   two.jobs = 2;
@@ -132,6 +133,29 @@ TEST(Sweep, BadParametersNameWhatIsWrong) {
   ParseShard("1/4", &i, &n);
   EXPECT_EQ(i, 1);
   EXPECT_EQ(n, 4);
+}
+
+// With several sources the table gains each source's cut-off error after assignment; with one
+// it has no such column.
+TEST(Sweep, SeveralSourcesAddEachSourcesErrorColumn) {
+  testing::TempDir dir;
+  testing::WriteText(dir / "two.yaml",
+                     "name: two\nduration_s: 3\nroom:\n  builtin: paper\nsources:\n"
+                     "  - position: [3.5, 5.4, 1.2]\n  - position: [5.0, 2.5, 1.2]\n"
+                     "robot:\n  position: [3.5, 1.4, 0.6]\n");
+  SweepSpec spec;
+  spec.scenarios = {(dir / "two.yaml").string()};
+  spec.params = {ParseSweepParam("epsilon=0.2")};
+  spec.seeds = 2;
+  std::ostringstream quiet;
+  RunSweep(spec, {}, dir / "out", quiet);
+  const std::string md = testing::ReadText(dir / "out" / "sweep.md");
+  EXPECT_NE(md.find("| estimated | per source |"), std::string::npos) << md;
+  const std::string csv = testing::ReadText(dir / "out" / "sweep.csv");
+  EXPECT_NE(csv.find(",per_source\n"), std::string::npos) << csv;
+  // Two entries (error/assigned/active) in every row.
+  const std::string row = csv.substr(csv.find('\n') + 1);
+  EXPECT_EQ(std::count(row.begin(), row.end(), ';'), 4) << csv;  // 2 seeds × 2 methods
 }
 
 // SIGTERM in the middle of a sweep: the program finishes the cells it is running, writes nothing
