@@ -78,7 +78,7 @@ struct WedgeOptions {
   // wavelength and a tenth of speech's 700 Hz one. A scan's simplification leaves thousands of
   // such faces (1–3 cm bevels and ridges of noise): on the copyroom scan 634 wedges become 56
   // (BM_TracePerWindow_CopyroomScan; the README has the timings). Every built-in room's faces
-  // are at least 0.2 m deep, so none loses a wedge. See FaceDepths in wedge.cpp.
+  // are at least 0.2 m deep, so none loses a wedge. See FaceDepths in wedge_chains.cpp.
   double min_face_depth_m = 0.05;
   double face_normal_deg = 20.0;
 
