@@ -104,16 +104,20 @@ TEST(LocalizeCommand, AMeshInMillimetresIsAnInputErrorNamingTheScale) {
 TEST(LocalizeCommand, HopOnlyObservationsOutOfSightEndWithAnUncertainAnswerNamingOnset) {
   testing::TempDir dir;
   const std::string sim = SimulateShort(dir, "static-clap-nlos-srp", 4);
-  const std::vector<std::string> base{"localize",      "--mesh",  sim + "/localizer_mesh.ply",
-                                      "--observations", sim + "/observations.json",
-                                      "--poses",        sim + "/poses.txt",
-                                      "--out",          (dir / "e.csv").string()};
+  const std::vector<std::string> base{"localize",
+                                      "--mesh",
+                                      sim + "/localizer_mesh.ply",
+                                      "--observations",
+                                      sim + "/observations.json",
+                                      "--poses",
+                                      sim + "/poses.txt",
+                                      "--out",
+                                      (dir / "e.csv").string()};
   const CliResult r = RunDiffloc(base);
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.out.find("source at ("), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find(" m (the cloud's largest axis)\nnote: the cloud is long"), std::string::npos)
-      << r.out;
-  EXPECT_NE(r.out.find("doa --onset"), std::string::npos) << r.out;
+  for (const char* part :
+       {"source at (", " m (the cloud's largest axis)\nnote: the cloud is long", "doa --onset"})
+    EXPECT_NE(r.out.find(part), std::string::npos) << r.out;
   std::vector<std::string> json_args = base;
   json_args.push_back("--json");
   const CliResult j = RunDiffloc(json_args);
@@ -128,10 +132,9 @@ TEST(LocalizeCommand, HopOnlyObservationsOutOfSightEndWithAnUncertainAnswerNamin
   strict.insert(strict.end(), {"--params", (dir / "strict.yaml").string()});
   const CliResult s = RunDiffloc(strict);
   ASSERT_EQ(s.code, 0) << s.err;
-  EXPECT_NE(s.out.find("0 estimates"), std::string::npos) << s.out;
-  EXPECT_NE(s.out.find("no estimate: the observations are ordinary hops"), std::string::npos)
-      << s.out;
-  EXPECT_NE(s.out.find("doa --onset"), std::string::npos) << s.out;
+  for (const char* part :
+       {"0 estimates", "no estimate: the observations are ordinary hops", "doa --onset"})
+    EXPECT_NE(s.out.find(part), std::string::npos) << s.out;
 }
 
 TEST(LocalizeCommand, OnsetObservationsEndWithTheMedianPositionNearTheSource) {
@@ -164,10 +167,10 @@ TEST(LocalizeCommand, SeveralTracksAnswerPerTrack) {
   const std::string sim = SimulateShort(dir, "static-clap-nlos-talker-los", 30);
   const std::string params = (dir / "p.yaml").string();
   std::ofstream(params) << "max_sources: 2\n";
-  const CliResult r = RunDiffloc({"localize", "--mesh", sim + "/localizer_mesh.ply",
-                                  "--observations", sim + "/observations.json", "--poses",
-                                  sim + "/poses.txt", "--params", params, "--out",
-                                  (dir / "e.csv").string(), "--json"});
+  const CliResult r =
+      RunDiffloc({"localize", "--mesh", sim + "/localizer_mesh.ply", "--observations",
+                  sim + "/observations.json", "--poses", sim + "/poses.txt", "--params", params,
+                  "--out", (dir / "e.csv").string(), "--json"});
   ASSERT_EQ(r.code, 0) << r.err;
   const auto json = nlohmann::json::parse(r.out);
   ASSERT_TRUE(json["tracks"].is_array()) << r.out;

@@ -30,6 +30,17 @@ RunMetrics Sample() {
   return m;
 }
 
+// Reading `text` (file `origin`) must fail with an InputError whose message holds `expected`.
+void ExpectReadError(const std::string& text, const std::string& origin,
+                     const std::string& expected) {
+  try {
+    MetricsFromCsvRow(ParseCsv(text, origin), 0);
+    ADD_FAILURE() << "no error for " << text;
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+  }
+}
+
 TEST(RunMetrics, RoundTripsThroughCsvByColumnName) {
   const RunMetrics m = Sample();
   // Columns in another order, with other columns around them, are still found by name.
@@ -64,34 +75,17 @@ TEST(RunMetrics, EachSourcesErrorAndWindowsRoundTrip) {
   EXPECT_EQ(back.score.per_source[1].active_windows, 12);
   std::string bad = row;
   bad.replace(bad.find(";2.0000/0/12"), 12, ";2.0000/12");
-  try {
-    MetricsFromCsvRow(ParseCsv(MetricsCsvHeader() + "\n" + bad + "\n", "d.csv"), 0);
-    ADD_FAILURE();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("d.csv:2: per_source: '2.0000/12' is not"),
-              std::string::npos)
-        << e.what();
-  }
+  ExpectReadError(MetricsCsvHeader() + "\n" + bad + "\n", "d.csv",
+                  "d.csv:2: per_source: '2.0000/12' is not");
 }
 
 TEST(RunMetrics, AMissingColumnOrABadFieldNamesFileLineAndColumn) {
   const std::string row = MetricsCsvRow(Sample());
-  try {
-    MetricsFromCsvRow(ParseCsv("method\nDA-SSL\n", "a.csv"), 0);
-    ADD_FAILURE();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("a.csv: no column 'N_d'"), std::string::npos) << e.what();
-  }
+  ExpectReadError("method\nDA-SSL\n", "a.csv", "a.csv: no column 'N_d'");
   std::string bad = row;
   bad.replace(bad.find(",30,"), 4, ",3.5,");
-  try {
-    MetricsFromCsvRow(ParseCsv(MetricsCsvHeader() + "\n" + bad + "\n", "b.csv"), 0);
-    ADD_FAILURE();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("b.csv:2: active_windows: '3.5' is not a whole number"),
-              std::string::npos)
-        << e.what();
-  }
+  ExpectReadError(MetricsCsvHeader() + "\n" + bad + "\n", "b.csv",
+                  "b.csv:2: active_windows: '3.5' is not a whole number");
 }
 
 }  // namespace
