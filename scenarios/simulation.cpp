@@ -184,7 +184,7 @@ ArrayRecording Synthesize(const Scenario& scenario, const Mesh& true_mesh,
       if (!ir || (moving && t - ir_time >= update - 1e-9)) {
         const Pose pose = RobotPoseAt(scenario, t).pose;
         const std::vector<PropagationPath> paths = finder.Find(track.At(t), pose.position);
-        ir = std::make_shared<const ArrayImpulseResponse>(responder(paths, pose.orientation));
+        ir = std::make_shared<const ArrayImpulseResponse>(responder.Early(paths, pose.orientation));
         ir_time = t;
         ++rec.path_computations;
         rec.paths_last = paths.size();
@@ -193,7 +193,8 @@ ArrayRecording Synthesize(const Scenario& scenario, const Mesh& true_mesh,
     };
     // Emission blocks as long as the path updates: a moving scene gets new responses as often as
     // the geometric front end gets new paths.
-    Channels one = RenderArraySignals(x, fs, sig.array.size(), update, ir_at);
+    // The tail, the same in every response, is convolved with the whole source at once.
+    Channels one = RenderArraySignals(x, fs, sig.array.size(), update, ir_at, &responder.Tail());
     if (k == 0) {
       clean = std::move(one);
       active.assign(x.size(), false);

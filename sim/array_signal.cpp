@@ -6,6 +6,8 @@
 #include <map>
 #include <numbers>
 #include <random>
+#include <stdexcept>
+#include <string>
 
 #include "sim/band_spectrum.h"
 #include "sim/fft.h"
@@ -15,12 +17,53 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
+// out[m] += source * response.mics[m] over the source's length, by overlap-add: segments of the
+// source as long as the response, transformed once for every microphone; silent segments skipped.
+void AddConvolution(const std::vector<double>& source, const ArrayImpulseResponse& response,
+                    Channels* out) {
+  const long long n = static_cast<long long>(source.size());
+  const long long length = static_cast<long long>(response.length());
+  if (length == 0 || n == 0) return;
+  const int size = RealFft::NextPowerOfTwo(static_cast<int>(2 * length));
+  const long long segment = size - length + 1;
+  RealFft fft(size);
+  std::vector<std::vector<std::complex<double>>> spectra(response.mics.size());
+  for (std::size_t m = 0; m < spectra.size(); ++m) fft.Forward(response.mics[m], &spectra[m]);
+  std::vector<std::complex<double>> X, Y;
+  std::vector<double> y;
+  for (long long first = 0; first < n; first += segment) {
+    const long long count = std::min(segment, n - first);
+    const double* part = source.data() + first;
+    if (std::all_of(part, part + count, [](double v) { return v == 0.0; })) continue;
+    fft.Forward(part, static_cast<int>(count), &X);
+    Y.resize(X.size());
+    for (std::size_t m = 0; m < spectra.size(); ++m) {
+      for (std::size_t b = 0; b < X.size(); ++b) Y[b] = X[b] * spectra[m][b];
+      fft.Inverse(Y, &y);
+      // y[j] is the time first + j − lead.
+      std::vector<double>& channel = (*out)[m];
+      for (long long j = 0; j < size; ++j) {
+        const long long i = first + j - response.lead;
+        if (i >= 0 && i < n) channel[i] += y[j];
+      }
+    }
+  }
+}
+
 }  // namespace
 
 Channels RenderArraySignals(const std::vector<double>& source, double fs, int mics, double block_s,
-                            const ImpulseResponseAt& ir_at) {
+                            const ImpulseResponseAt& ir_at,
+                            const ArrayImpulseResponse* stationary) {
   const long long n = static_cast<long long>(source.size());
   Channels out(mics, std::vector<double>(source.size(), 0.0));
+  if (stationary != nullptr && !stationary->mics.empty()) {
+    if (static_cast<int>(stationary->mics.size()) != mics)
+      throw std::invalid_argument("RenderArraySignals: the stationary response has " +
+                                  std::to_string(stationary->mics.size()) + " microphones, not " +
+                                  std::to_string(mics));
+    AddConvolution(source, *stationary, &out);
+  }
   const long long B = std::max<long long>(1, std::llround(block_s * fs));
   // The spectra of the last impulse response, per transform size.
   std::shared_ptr<const ArrayImpulseResponse> cached;
@@ -77,9 +120,10 @@ void AddSensorNoise(double level_db, double fs, std::uint64_t seed, Channels* ch
   std::vector<double> shape(fft.bins(), 0.0);
   for (int k = 1; k < fft.bins(); ++k) {
     const double f = k * fs / size;
+    const BandPosition at = LocateBand(f);
     double density = 0;
     for (int b = 0; b < kNumBands; ++b) {
-      const double w = BandWeight(b, f);
+      const double w = BandWeight(b, at);
       density += w * w / (kBandCentresHz[b] * std::log(2.0));
     }
     shape[k] = std::sqrt(density);

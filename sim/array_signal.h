@@ -23,8 +23,14 @@ using ImpulseResponseAt = std::function<std::shared_ptr<const ArrayImpulseRespon
 // moving one crossfades without clicks), each part is convolved with ir_at(t_k), and the parts
 // add up. Blocks in which the source is silent cost nothing. Output: `mics` channels of the
 // source's length.
+//
+// `stationary` (optional, `mics` microphones) is a part of every response that does not change
+// with time, such as a room's diffuse tail: it is convolved with the whole source at once (the
+// windows sum to one), so that ir_at need only give the part that does change, which is short.
+// The output is that of ir_at(t) + stationary per block, to rounding.
 Channels RenderArraySignals(const std::vector<double>& source, double sample_rate_hz, int mics,
-                            double block_s, const ImpulseResponseAt& ir_at);
+                            double block_s, const ImpulseResponseAt& ir_at,
+                            const ArrayImpulseResponse* stationary = nullptr);
 
 // Adds independent sensor noise to every channel: Gaussian, with equal energy in each of the 8
 // octave bands (the background spectrum the geometric front end assumes), at `level_db` dB SPL in

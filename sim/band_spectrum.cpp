@@ -1,5 +1,6 @@
 #include "sim/band_spectrum.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -19,31 +20,51 @@ double BandCoordinate(double f_hz) {
 
 }  // namespace
 
-double InterpolateBands(const BandArray& at_centres, double f_hz) {
+BandPosition LocateBand(double f_hz) {
   const double u = BandCoordinate(f_hz);
-  const int b = std::min(static_cast<int>(u), kNumBands - 2);
-  const double x = u - b;
-  if (x <= 0.5 - kBandCrossover) return at_centres[b];
-  if (x >= 0.5 + kBandCrossover) return at_centres[b + 1];
-  const double s =
-      0.5 - 0.5 * std::cos(std::numbers::pi * (x - 0.5 + kBandCrossover) / (2 * kBandCrossover));
-  return (1.0 - s) * at_centres[b] + s * at_centres[b + 1];
+  BandPosition at;
+  at.lower = std::min(static_cast<int>(u), kNumBands - 2);
+  at.linear = u - at.lower;
+  const double x = at.linear;
+  if (x <= 0.5 - kBandCrossover) {
+    at.crossfade = 0.0;
+  } else if (x >= 0.5 + kBandCrossover) {
+    at.crossfade = 1.0;
+  } else {
+    at.crossfade =
+        0.5 - 0.5 * std::cos(std::numbers::pi * (x - 0.5 + kBandCrossover) / (2 * kBandCrossover));
+  }
+  return at;
+}
+
+double InterpolateBands(const BandArray& at_centres, const BandPosition& at) {
+  // The plateaux return the centre's value itself (no rounding), as callers rely on.
+  if (at.crossfade == 0.0) return at_centres[at.lower];
+  if (at.crossfade == 1.0) return at_centres[at.lower + 1];
+  return (1.0 - at.crossfade) * at_centres[at.lower] + at.crossfade * at_centres[at.lower + 1];
+}
+
+double LinearInterpolateBands(const BandArray& at_centres, const BandPosition& at) {
+  return (1.0 - at.linear) * at_centres[at.lower] + at.linear * at_centres[at.lower + 1];
+}
+
+double InterpolateBands(const BandArray& at_centres, double f_hz) {
+  return InterpolateBands(at_centres, LocateBand(f_hz));
 }
 
 double LinearInterpolateBands(const BandArray& at_centres, double f_hz) {
-  const double u = BandCoordinate(f_hz);
-  const int b = std::min(static_cast<int>(u), kNumBands - 2);
-  const double x = u - b;
-  return (1.0 - x) * at_centres[b] + x * at_centres[b + 1];
+  return LinearInterpolateBands(at_centres, LocateBand(f_hz));
 }
 
-double BandWeight(int band, double f_hz) {
-  const double u = BandCoordinate(f_hz);
-  const double d = u - band;
+double BandWeight(int band, const BandPosition& at) {
+  // lower + linear is BandCoordinate's value exactly (linear = u − lower, with no rounding).
+  const double d = (at.lower + at.linear) - band;
   if (d <= -1.0 || d >= 1.0) return 0.0;
   // At the clamped ends the band owns everything beyond its centre.
   if ((band == 0 && d <= 0) || (band == kNumBands - 1 && d >= 0)) return 1.0;
   return std::cos(0.5 * std::numbers::pi * std::abs(d));
 }
+
+double BandWeight(int band, double f_hz) { return BandWeight(band, LocateBand(f_hz)); }
 
 }  // namespace diffloc

@@ -68,15 +68,23 @@ ArrayImpulseResponse PathImpulseResponses(const std::vector<PropagationPath>& pa
   const int bins = fft.bins();
   std::vector<double> window(N);
   for (int n = 0; n < N; ++n) window[n] = 0.5 - 0.5 * std::cos(2 * kPi * n / N);
+  // The filter's bins on the band axis, shared by every path.
+  std::vector<BandPosition> at(bins);
+  for (int k = 0; k < bins; ++k) at[k] = LocateBand(k * fs / N);
   std::vector<std::complex<double>> shape(bins), spectrum(bins);
   std::vector<double> taps;
   for (const PropagationPath& path : paths) {
-    BandArray magnitude_db, phase;
+    BandArray magnitude_db, phase, magnitude;
     BandResponse(path, c, &magnitude_db, &phase);
+    for (int b = 0; b < kNumBands; ++b) magnitude[b] = std::pow(10.0, magnitude_db[b] / 20.0);
     for (int k = 0; k < bins; ++k) {
-      const double f = k * fs / N;
-      shape[k] = std::polar(std::pow(10.0, InterpolateBands(magnitude_db, f) / 20.0),
-                            LinearInterpolateBands(phase, f));
+      // On a band's plateau |H| is that band's own gain; only the crossovers need the power.
+      const double crossfade = at[k].crossfade;
+      const double gain = crossfade == 0.0 ? magnitude[at[k].lower]
+                          : crossfade == 1.0
+                              ? magnitude[at[k].lower + 1]
+                              : std::pow(10.0, InterpolateBands(magnitude_db, at[k]) / 20.0);
+      shape[k] = std::polar(gain, LinearInterpolateBands(phase, at[k]));
     }
     for (int m = 0; m < array.size(); ++m) {
       const double delay = MicrophoneDelay(path, offsets[m], c) * fs;  // samples
@@ -114,12 +122,14 @@ std::vector<double> DiffuseTail(const RoomAcoustics& room, std::size_t length,
   RealFft fft(n);
   std::vector<double> noise(n), part;
   std::vector<std::complex<double>> band;
+  std::vector<BandPosition> at(fft.bins());
+  for (int k = 0; k < fft.bins(); ++k) at[k] = LocateBand(k * fs / n);
   for (int b = 0; b < kNumBands; ++b) {
     // Independent noise per band, shaped by M_b: the energies add to the white level at every
     // frequency (Σ_b M_b² = 1), each decaying at its own band's rate.
     for (double& x : noise) x = gauss(rng);
     fft.Forward(noise, &band);
-    for (int k = 0; k < fft.bins(); ++k) band[k] *= BandWeight(b, k * fs / n);
+    for (int k = 0; k < fft.bins(); ++k) band[k] *= BandWeight(b, at[k]);
     fft.Inverse(band, &part);
     // Amplitude decays by 60 dB over T60: 10^(−3 t / T60).
     const double rate = std::isfinite(room.t60_s[b]) ? -3.0 * std::log(10.0) / room.t60_s[b] : 0.0;
@@ -135,6 +145,7 @@ RoomImpulseResponder::RoomImpulseResponder(const MicArray& array, const RoomAcou
   std::string why;
   if (!options.IsValid(&why)) throw InputError("impulse response: " + why);
   if (!array.IsValid(&why)) throw InputError("microphone array: " + why);
+  tail_.sample_rate_hz = options.sample_rate_hz;
   if (!options.diffuse_tail) return;
   double t60 = 0;
   for (double t : room.t60_s) t60 = std::max(t60, t);
@@ -142,41 +153,63 @@ RoomImpulseResponder::RoomImpulseResponder(const MicArray& array, const RoomAcou
   const std::size_t length = static_cast<std::size_t>(std::ceil(seconds * options.sample_rate_hz));
   // One independent stream per microphone (all 64 bits of `seed` count).
   for (int m = 0; m < array.size(); ++m)
-    tails_.push_back(DiffuseTail(room, length, options, MixSeed(MixSeed(seed) ^ (m + 1))));
+    tail_.mics.push_back(DiffuseTail(room, length, options, MixSeed(MixSeed(seed) ^ (m + 1))));
+}
+
+RoomImpulseResponder::FadeIn RoomImpulseResponder::FadeInFor(
+    const std::vector<PropagationPath>& paths) {
+  int top_order = -1;
+  FadeIn fade;
+  for (const PropagationPath& p : paths) {
+    fade.end = std::max(fade.end, p.delay_s);
+    if (p.order > top_order) {
+      top_order = p.order;
+      fade.start = p.delay_s;
+    } else if (p.order == top_order) {
+      fade.start = std::min(fade.start, p.delay_s);
+    }
+  }
+  return fade;
+}
+
+double RoomImpulseResponder::FadeIn::operator()(double t) const {
+  if (t <= start) return 0.0;
+  if (t < end) return 0.5 - 0.5 * std::cos(kPi * (t - start) / (end - start));
+  return 1.0;
 }
 
 ArrayImpulseResponse RoomImpulseResponder::operator()(
     const std::vector<PropagationPath>& paths, const Eigen::Quaterniond& array_to_world) const {
   ArrayImpulseResponse ir = PathImpulseResponses(paths, array_, array_to_world, options_);
-  if (tails_.empty()) return ir;
+  if (tail_.mics.empty()) return ir;
   const double fs = options_.sample_rate_hz;
-  // The fade-in: from the first path of the highest order to the last path.
-  int top_order = -1;
-  double start = 0, end = 0;
-  for (const PropagationPath& p : paths) {
-    end = std::max(end, p.delay_s);
-    if (p.order > top_order) {
-      top_order = p.order;
-      start = p.delay_s;
-    } else if (p.order == top_order) {
-      start = std::min(start, p.delay_s);
-    }
-  }
-  const std::size_t length = std::max(ir.length(), tails_.front().size() + ir.lead);
+  const FadeIn fade = FadeInFor(paths);
+  const std::size_t length = std::max(ir.length(), tail_.length() + ir.lead);
   for (int m = 0; m < array_.size(); ++m) {
     std::vector<double>& h = ir.mics[m];
     h.resize(length, 0.0);
-    const std::vector<double>& tail = tails_[m];
-    for (std::size_t i = 0; i < tail.size(); ++i) {
-      const double t = i / fs;
-      double fade = 1.0;
-      if (t <= start) {
-        fade = 0.0;
-      } else if (t < end) {
-        fade = 0.5 - 0.5 * std::cos(kPi * (t - start) / (end - start));
-      }
-      h[i + ir.lead] += fade * tail[i];
-    }
+    const std::vector<double>& tail = tail_.mics[m];
+    for (std::size_t i = 0; i < tail.size(); ++i) h[i + ir.lead] += fade(i / fs) * tail[i];
+  }
+  return ir;
+}
+
+ArrayImpulseResponse RoomImpulseResponder::Early(const std::vector<PropagationPath>& paths,
+                                                 const Eigen::Quaterniond& array_to_world) const {
+  ArrayImpulseResponse ir = PathImpulseResponses(paths, array_, array_to_world, options_);
+  if (tail_.mics.empty()) return ir;
+  const double fs = options_.sample_rate_hz;
+  const FadeIn fade = FadeInFor(paths);
+  // The tail's samples before the fade reaches 1 (t < end): Tail() adds them in full, so the
+  // early part takes back (1 − fade) of each.
+  const std::size_t held =
+      std::min(tail_.length(), static_cast<std::size_t>(std::ceil(fade.end * fs)) + 1);
+  const std::size_t length = std::max(ir.length(), held + ir.lead);
+  for (int m = 0; m < array_.size(); ++m) {
+    std::vector<double>& h = ir.mics[m];
+    h.resize(length, 0.0);
+    const std::vector<double>& tail = tail_.mics[m];
+    for (std::size_t i = 0; i < held; ++i) h[i + ir.lead] -= (1.0 - fade(i / fs)) * tail[i];
   }
   return ir;
 }

@@ -75,13 +75,32 @@ class RoomImpulseResponder {
   ArrayImpulseResponse operator()(const std::vector<PropagationPath>& paths,
                                   const Eigen::Quaterniond& array_to_world) const;
 
+  // The same response in two parts, for a renderer that convolves the whole source with the
+  // tail once (RenderArraySignals' `stationary`) instead of once per emission block: Early() is
+  // what changes with the paths (the explicit paths, minus the share of the tail that the
+  // fade-in holds back, so it is only as long as the paths), and Tail() the tails, the same for
+  // every call. Early() + Tail() = operator()'s response, to rounding.
+  ArrayImpulseResponse Early(const std::vector<PropagationPath>& paths,
+                             const Eigen::Quaterniond& array_to_world) const;
+  // One tail per microphone, lead 0 (sample n is the time n / fs); no microphones without
+  // options.diffuse_tail.
+  const ArrayImpulseResponse& Tail() const { return tail_; }
+
   const MicArray& array() const { return array_; }
   const ImpulseResponseOptions& options() const { return options_; }
 
  private:
+  // The fade-in's weight of the tail at time t (s) after emission, for these paths: 0 until
+  // the first path of the highest order, a raised cosine up to the last path, then 1.
+  struct FadeIn {
+    double start = 0, end = 0;
+    double operator()(double t) const;
+  };
+  static FadeIn FadeInFor(const std::vector<PropagationPath>& paths);
+
   MicArray array_;
   ImpulseResponseOptions options_;
-  std::vector<std::vector<double>> tails_;
+  ArrayImpulseResponse tail_;
 };
 
 }  // namespace diffloc

@@ -50,6 +50,54 @@ TEST(ArraySignals, StaticSceneIsAnExactConvolution) {
   EXPECT_GE(calls, 7);
 }
 
+// A response split into a part that changes per block and a stationary part convolved once
+// renders what the two together render per block, on a moving scene's blocks.
+TEST(ArraySignals, StationaryPartRendersAsIfAddedToEveryResponse) {
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> gauss;
+  std::vector<double> source(20000, 0.0);
+  for (std::size_t i = 500; i < 4000; ++i) source[i] = gauss(rng);
+  for (std::size_t i = 12000; i < 12100; ++i) source[i] = gauss(rng);
+  const auto random_response = [&](int lead, int length, double decay) {
+    auto ir = std::make_shared<ArrayImpulseResponse>();
+    ir->lead = lead;
+    ir->mics.assign(3, std::vector<double>(length, 0.0));
+    for (auto& h : ir->mics)
+      for (int i = 0; i < length; ++i) h[i] = gauss(rng) * std::exp(-i / decay);
+    return ir;
+  };
+  const auto a = random_response(7, 150, 30), b = random_response(7, 90, 20);
+  const auto tail = random_response(0, 3000, 900);
+  // a and b each with the tail added at the same times.
+  const auto with_tail = [&](const ArrayImpulseResponse& early) {
+    auto whole = std::make_shared<ArrayImpulseResponse>(early);
+    for (std::size_t m = 0; m < whole->mics.size(); ++m) {
+      whole->mics[m].resize(tail->length() + whole->lead, 0.0);
+      for (std::size_t i = 0; i < tail->length(); ++i)
+        whole->mics[m][i + whole->lead] += tail->mics[m][i];
+    }
+    return std::shared_ptr<const ArrayImpulseResponse>(whole);
+  };
+  const auto a_whole = with_tail(*a), b_whole = with_tail(*b);
+  const auto pick = [](double t, auto first, auto second) { return t < 0.15 ? first : second; };
+  const Channels split = RenderArraySignals(
+      source, kFs, 3, 0.05, [&](double t) { return pick(t, a, b); }, tail.get());
+  const Channels whole =
+      RenderArraySignals(source, kFs, 3, 0.05, [&](double t) { return pick(t, a_whole, b_whole); });
+  double peak = 0, worst = 0;
+  for (int m = 0; m < 3; ++m)
+    for (std::size_t n = 0; n < source.size(); ++n) {
+      peak = std::max(peak, std::abs(whole[m][n]));
+      worst = std::max(worst, std::abs(split[m][n] - whole[m][n]));
+    }
+  EXPECT_GT(peak, 1.0);
+  EXPECT_LT(worst, 1e-10 * peak);
+  // A stationary part with the wrong number of microphones is the caller's error.
+  EXPECT_THROW(RenderArraySignals(
+                   source, kFs, 2, 0.05, [&](double t) { return pick(t, a, b); }, tail.get()),
+               std::invalid_argument);
+}
+
 // Pure delays d1 then d2 (emission blocks switch at 0.1 s) on a sine: the crossfade never
 // overshoots and never jumps.
 TEST(ArraySignals, MovingResponsesCrossfadeWithoutClicks) {

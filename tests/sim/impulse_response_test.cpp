@@ -143,6 +143,41 @@ TEST(ImpulseResponse, BandEnergiesMatchThePathGainsOfThePaperRoom) {
   RecordProperty("worst_band_error_db", std::to_string(worst));
 }
 
+// The split a renderer uses: the early part plus the tail is the whole response, sample for
+// sample, and the early part ends with the paths (it does not carry the tail's 2 s).
+TEST(RoomImpulseResponder, EarlyPartPlusTailIsTheWholeResponse) {
+  const Mesh mesh = BuildRoomMesh(PaperRoom());
+  const RoomAcoustics room = ComputeRoomAcoustics(mesh, 343.0);
+  const PathFinder finder(mesh);
+  const auto paths = finder.Find(Vec3(3.5, 5.4, 1.2), Vec3(3.5, 1.4, 0.6));
+  ASSERT_FALSE(paths.empty());
+  const MicArray array = MicArray::Cube(0.3);
+  const Eigen::Quaterniond yaw(Eigen::AngleAxisd(0.4, Vec3::UnitZ()));
+  const RoomImpulseResponder responder(array, room, {}, 17);
+  const ArrayImpulseResponse whole = responder(paths, yaw);
+  const ArrayImpulseResponse early = responder.Early(paths, yaw);
+  const ArrayImpulseResponse& tail = responder.Tail();
+  ASSERT_EQ(tail.mics.size(), static_cast<std::size_t>(array.size()));
+  ASSERT_EQ(early.lead, whole.lead);
+  EXPECT_EQ(tail.lead, 0);
+  double last = 0;
+  for (const PropagationPath& p : paths) last = std::max(last, p.delay_s);
+  // Early: as long as the last path plus its filter and the array's spread, not the tail.
+  EXPECT_LT(early.length(), static_cast<std::size_t>((last + 0.01) * kFs) + 1024 + 1);
+  EXPECT_GT(whole.length(), 10 * early.length());
+  double peak = 0, worst = 0;
+  for (int m = 0; m < array.size(); ++m)
+    for (std::size_t n = 0; n < whole.length(); ++n) {
+      const double e = n < early.length() ? early.mics[m][n] : 0.0;
+      const long long t = static_cast<long long>(n) - whole.lead;  // the tail's own index
+      const double d = t >= 0 && t < static_cast<long long>(tail.length()) ? tail.mics[m][t] : 0.0;
+      peak = std::max(peak, std::abs(whole.mics[m][n]));
+      worst = std::max(worst, std::abs(e + d - whole.mics[m][n]));
+    }
+  EXPECT_GT(peak, 0.0);
+  EXPECT_LT(worst, 1e-12 * peak);
+}
+
 TEST(ImpulseResponse, DefaultOptionsAreValid) {
   std::string why;
   EXPECT_TRUE(ImpulseResponseOptions{}.IsValid(&why)) << why;
