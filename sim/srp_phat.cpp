@@ -63,6 +63,13 @@ SrpPhat::SrpPhat(const MicArray& array, double sample_rate_hz, const SrpPhatOpti
       lag_index_[g * P + p] = Wrap(static_cast<int>(floor));
       lag_fraction_[g * P + p] = static_cast<float>(lag - floor);
     }
+  scan_index_.resize(P * G);
+  scan_fraction_.resize(P * G);
+  for (std::size_t p = 0; p < P; ++p)
+    for (std::size_t g = 0; g < G; ++g) {
+      scan_index_[p * G + g] = lag_index_[g * P + p];
+      scan_fraction_[p * G + g] = lag_fraction_[g * P + p];
+    }
   reader_offsets_.assign(P, std::vector<int>(M + 1, 0));
   readers_.assign(P, std::vector<int>(G));
   reader_fractions_.resize(P);
@@ -124,8 +131,20 @@ float SrpPhat::ScanAt(std::size_t g) const {
 }
 
 void SrpPhat::Scan(std::vector<double>* out) const {
-  out->resize(grid_.directions.size());
-  for (std::size_t g = 0; g < grid_.directions.size(); ++g) (*out)[g] = ScanAt(g);
+  // Pair by pair over every grid point: one correlation at a time stays in the cache. Each
+  // point's float sum takes its terms in ScanAt's order, so the values are ScanAt's, bit for bit.
+  const std::size_t G = grid_.directions.size();
+  std::vector<float> sums(G, 0.0f);
+  for (std::size_t p = 0; p < pairs_.size(); ++p) {
+    const float* r = correlations_[p].data();
+    const int* index = &scan_index_[p * G];
+    const float* fraction = &scan_fraction_[p * G];
+    for (std::size_t g = 0; g < G; ++g) {
+      const float r0 = r[index[g]], r1 = r[index[g] + 1];
+      sums[g] += r0 + fraction[g] * (r1 - r0);
+    }
+  }
+  out->assign(sums.begin(), sums.end());
 }
 
 std::size_t SrpPhat::ExactArgmax(const std::vector<double>& approximate) const {

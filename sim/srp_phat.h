@@ -125,6 +125,9 @@ class SrpPhat {
   // the circular correlation) and the fraction towards the next one.
   std::vector<int> lag_index_;
   std::vector<float> lag_fraction_;
+  // The same per [pair][grid point], for Scan's pass over one pair's correlation at a time.
+  std::vector<int> scan_index_;
+  std::vector<float> scan_fraction_;
   // Per pair, the grid points by the index they read (CSR over the M lags): the points reading
   // lags i and i + 1 are those of readers_[p][offsets_[p][i] .. offsets_[p][i + 1]).
   std::vector<std::vector<int>> reader_offsets_, readers_;
