@@ -8,18 +8,18 @@
 #include "core/text_file.h"
 
 namespace diffloc {
-namespace {
 
-std::vector<std::string> Fields(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream in(line);
-  std::string field;
-  while (std::getline(in, field, ',')) out.push_back(field);
-  if (!line.empty() && line.back() == ',') out.emplace_back();
-  return out;
+std::vector<std::string> SplitFields(const std::string& text, char separator) {
+  std::vector<std::string> fields(1);
+  for (const char ch : text) {
+    if (ch == separator) {
+      fields.emplace_back();
+    } else {
+      fields.back() += ch;
+    }
+  }
+  return fields;
 }
-
-}  // namespace
 
 std::size_t CsvTable::Column(const std::string& name) const {
   const auto it = std::find(header.begin(), header.end(), name);
@@ -42,13 +42,13 @@ CsvTable ParseCsv(const std::string& text, const std::string& origin,
   if (!line.empty() && line.back() == '\r') line.pop_back();
   if (!headers.empty() && std::find(headers.begin(), headers.end(), line) == headers.end())
     throw InputError(path.string() + ":1: expected the header '" + headers.front() + "'");
-  table.header = Fields(line);
+  table.header = SplitFields(line);
   int number = 1;
   while (std::getline(in, line)) {
     ++number;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
-    std::vector<std::string> fields = Fields(line);
+    std::vector<std::string> fields = SplitFields(line);
     if (fields.size() != table.header.size())
       throw InputError(path.string() + ":" + std::to_string(number) + ": expected " +
                        std::to_string(table.header.size()) + " fields, found " +
@@ -66,7 +66,7 @@ double CsvNumber(const std::string& text, const std::string& where, const std::s
     std::size_t used = 0;
     const double v = std::stod(text, &used);
     if (used != text.size()) throw std::invalid_argument(text);
-    if (!std::isfinite(v)) throw InputError(where + name + " is not finite");
+    if (!std::isfinite(v)) throw InputError(where + name + ": '" + text + "' is not finite");
     return v;
   } catch (const std::invalid_argument&) {
     throw InputError(where + name + ": '" + text + "' is not a number");

@@ -28,6 +28,10 @@ CsvTable ReadCsvFile(const std::filesystem::path& path,
 CsvTable ParseCsv(const std::string& text, const std::string& origin,
                   const std::vector<std::string>& headers = {});
 
+// The fields of `text` between separators, empty ones included: "a,,b," gives a, "", b, "";
+// "" gives one empty field. For the fields of a row and of a value such as "x,y,z".
+std::vector<std::string> SplitFields(const std::string& text, char separator = ',');
+
 // A field as a finite number; an empty field or "nan" is NaN when `allow_missing`. Throws
 // InputError "WHERE NAME: 'text' is not a number".
 double CsvNumber(const std::string& text, const std::string& where, const std::string& name,

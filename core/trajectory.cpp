@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/csv.h"
 #include "core/error.h"
 
 namespace diffloc {
@@ -122,19 +123,8 @@ Trajectory ReadTumTrajectory(const std::filesystem::path& path, TumReadSummary* 
 }
 
 Pose ParsePose(const std::string& text, const std::string& what) {
-  std::stringstream in(text);
   std::vector<double> v;
-  std::string part;
-  while (std::getline(in, part, ',')) {
-    try {
-      std::size_t used = 0;
-      v.push_back(std::stod(part, &used));
-      if (used != part.size()) throw std::invalid_argument(part);
-    } catch (const std::exception&) {
-      throw InputError(what + ": '" + part + "' is not a number");
-    }
-    if (!std::isfinite(v.back())) throw InputError(what + ": '" + part + "' is not finite");
-  }
+  for (const std::string& part : SplitFields(text)) v.push_back(CsvNumber(part, "", what));
   if (v.size() != 3 && v.size() != 7)
     throw InputError(what + ": expected x,y,z or x,y,z,qx,qy,qz,qw");
   Pose pose;

@@ -7,6 +7,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "core/csv.h"
 #include "core/error.h"
 #include "core/mesh_topology.h"
 #include "core/string_format.h"
@@ -36,23 +37,10 @@ void AddMeshSourceOptions(CLI::App* sub, MeshSourceArgs* args, bool positional) 
 }
 
 Vec3 ParseVec3(const std::string& text, const std::string& what) {
-  std::stringstream in(text);
+  const std::vector<std::string> parts = SplitFields(text);
+  if (parts.size() != 3) throw InputError(what + ": expected x,y,z, got '" + text + "'");
   Vec3 v;
-  std::string part;
-  int k = 0;
-  while (std::getline(in, part, ',')) {
-    if (k == 3) throw InputError(what + ": expected x,y,z, got '" + text + "'");
-    try {
-      std::size_t used = 0;
-      v[k] = std::stod(part, &used);
-      if (used != part.size()) throw std::invalid_argument(part);
-    } catch (const std::exception&) {
-      throw InputError(what + ": '" + part + "' is not a number");
-    }
-    if (!std::isfinite(v[k])) throw InputError(what + ": '" + part + "' is not finite");
-    ++k;
-  }
-  if (k != 3) throw InputError(what + ": expected x,y,z, got '" + text + "'");
+  for (int k = 0; k < 3; ++k) v[k] = CsvNumber(parts[k], "", what);
   return v;
 }
 

@@ -5,6 +5,7 @@
 #include <type_traits>
 #include <variant>
 
+#include "core/csv.h"
 #include "core/error.h"
 #include "core/string_format.h"
 
@@ -52,16 +53,6 @@ long long WholeNumber(const std::string& text, const std::string& where, const c
   return static_cast<long long>(v);
 }
 
-std::vector<std::string> Split(const std::string& text, char sep) {
-  std::vector<std::string> parts(1);
-  for (char ch : text)
-    if (ch == sep)
-      parts.emplace_back();
-    else
-      parts.back() += ch;
-  return parts;
-}
-
 std::string PerSourceField(const std::vector<Score::PerSource>& per, const char* format) {
   std::string text;
   for (const Score::PerSource& p : per)
@@ -74,8 +65,8 @@ std::vector<Score::PerSource> PerSourceFromField(const std::string& text, const 
                                                  const char* name) {
   std::vector<Score::PerSource> per;
   if (text.empty()) return per;
-  for (const std::string& entry : Split(text, ';')) {
-    const std::vector<std::string> f = Split(entry, '/');
+  for (const std::string& entry : SplitFields(text, ';')) {
+    const std::vector<std::string> f = SplitFields(entry, '/');
     if (f.size() != 3)
       throw InputError(where + name + ": '" + entry +
                        "' is not error/assigned windows/active windows");

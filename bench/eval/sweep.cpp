@@ -50,12 +50,9 @@ Scenario WithScenarioKeys(const Scenario& base, const std::vector<const SweepPar
   for (std::size_t k = 0; k < keys.size(); ++k) {
     const std::string& key = keys[k]->key;
     origin += " " + key + "=" + values[k];
-    std::vector<std::string> parts;
-    std::stringstream in(key);
-    for (std::string part; std::getline(in, part, '.');) {
+    const std::vector<std::string> parts = SplitFields(key, '.');
+    for (const std::string& part : parts)
       if (part.empty()) throw InputError("--param " + key + ": empty part in the key");
-      parts.push_back(part);
-    }
     YAML::Node node = root;
     for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
       YAML::Node child = node[parts[i]];
@@ -284,8 +281,7 @@ SweepParam ParseSweepParam(const std::string& text) {
     throw InputError("--param '" + text + "': expected key=v1,v2,…");
   SweepParam p;
   p.key = text.substr(0, eq);
-  std::stringstream in(text.substr(eq + 1));
-  for (std::string v; std::getline(in, v, ',');) {
+  for (const std::string& v : SplitFields(text.substr(eq + 1))) {
     if (v.empty()) throw InputError("--param '" + text + "': empty value");
     p.values.push_back(v);
   }

@@ -41,6 +41,14 @@ TEST(Csv, ReadsRowsSkippingBlankLinesAndCarriageReturns) {
   EXPECT_TRUE(std::isnan(CsvNumber("", "a.csv:4:", "x", true)));
 }
 
+TEST(Csv, SplitFieldsKeepsEveryEmptyField) {
+  using V = std::vector<std::string>;
+  EXPECT_EQ(SplitFields("a,,b,"), (V{"a", "", "b", ""}));
+  EXPECT_EQ(SplitFields(""), (V{""}));
+  EXPECT_EQ(SplitFields(",x"), (V{"", "x"}));
+  EXPECT_EQ(SplitFields("0.4/12/30", '/'), (V{"0.4", "12", "30"}));
+}
+
 TEST(Csv, ErrorsNameTheFileTheLineAndTheProblem) {
   const TempDir dir;
   const auto path = dir / "b.csv";
@@ -54,8 +62,8 @@ TEST(Csv, ErrorsNameTheFileTheLineAndTheProblem) {
   WriteText(path, "");
   ExpectInputError([&] { ReadCsvFile(path); }, path.string() + ": empty file");
   ExpectInputError([&] { CsvNumber("1.5m", "b.csv:2:", "x"); }, "'1.5m' is not a number");
-  ExpectInputError([&] { CsvNumber("nan", "b.csv:2: ", "x"); }, "b.csv:2: x is not finite");
-  ExpectInputError([&] { CsvNumber("inf", "b.csv:2: ", "x"); }, "b.csv:2: x is not finite");
+  ExpectInputError([&] { CsvNumber("nan", "b.csv:2: ", "x"); }, "b.csv:2: x: 'nan' is not finite");
+  ExpectInputError([&] { CsvNumber("inf", "b.csv:2: ", "x"); }, "b.csv:2: x: 'inf' is not finite");
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <vector>
 
+#include "core/csv.h"
 #include "core/odas_reader.h"
 #include "core/text_file.h"
 #include "sim/mic_array.h"
@@ -164,11 +165,7 @@ TEST(Cli, SimulateLocalizeScoreEndToEnd) {
     std::string line;
     std::getline(rows, line);
     while (std::getline(rows, line)) {
-      std::vector<std::string> f;
-      std::stringstream fields(line);
-      std::string x;
-      while (std::getline(fields, x, ',')) f.push_back(x);
-      if (line.back() == ',') f.emplace_back();
+      const std::vector<std::string> f = SplitFields(line);
       ASSERT_EQ(f.size(), 15u) << line;
       old += f[0] + "," + f[1] + "," + f[2] + "," + f[3] + "," + f[4] + "," + f[5] + "," + f[8] +
              "," + f[9] + "," + f[10] + "," + f[11] + "," + f[12] + "\n";

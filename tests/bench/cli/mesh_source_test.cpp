@@ -35,6 +35,7 @@ TEST(MeshSource, ParseVec3ReadsThreeFiniteNumbers) {
   for (const auto& [text, what] :
        std::vector<std::pair<std::string, std::string>>{{"1,2", "expected x,y,z"},
                                                         {"1,2,3,4", "expected x,y,z"},
+                                                        {"1,2,3,", "expected x,y,z"},
                                                         {"1,a,3", "'a' is not a number"},
                                                         {"1,2m,3", "'2m' is not a number"},
                                                         {"1,inf,3", "'inf' is not finite"}}) {
