@@ -142,15 +142,23 @@ bool PathFinder::Reaches(const Vec3& from, const Vec3& to, int polygon) const {
 
 bool PathFinder::Evaluate(const Unfolded& u, const Vec3& S, const Vec3& R,
                           PropagationPath* path) const {
-  // 1. The unfolding (DESIGN §6.1) comes prepared with the sequence.
-  const std::vector<Element>& sequence = u.elements;
-  const std::size_t m = sequence.size();
-  const Vec3& R_u = u.receiver;
+  // The unfolding (DESIGN §6.1) comes prepared with the sequence.
+  std::array<double, 2> t{};
+  PathNodes nodes;
+  if (!DiffractionPoints(u, S, &t) || !ReflectionPoints(u, S, R, t, &nodes) ||
+      !SeenInTheWorld(u, nodes))
+    return false;
+  Gains(u, nodes, path);
+  return true;
+}
 
-  // 2. Diffraction points: the shortest unfolded path through the mirrored edges (equal angles
-  // at every edge). One edge: closed form; two: alternate closed forms until converged.
+bool PathFinder::DiffractionPoints(const Unfolded& u, const Vec3& S,
+                                   std::array<double, 2>* t_out) const {
+  std::array<double, 2>& t = *t_out;
+  const std::vector<Element>& sequence = u.elements;
+  const Vec3& R_u = u.receiver;
   const std::size_t nd = u.edges.size();
-  std::array<double, 2> t{}, len{};
+  std::array<double, 2> len{};
   for (std::size_t j = 0; j < nd; ++j) len[j] = wedges_[sequence[u.edges[j]].index].Length();
   auto point_on = [&](std::size_t j) -> Vec3 {
     return u.point[u.edges[j]] + t[j] * u.direction[u.edges[j]];
@@ -181,22 +189,25 @@ bool PathFinder::Evaluate(const Unfolded& u, const Vec3& S, const Vec3& R,
   constexpr double kEndTolerance = 1e-9;
   for (std::size_t j = 0; j < nd; ++j)
     if (!(t[j] > kEndTolerance && t[j] < len[j] - kEndTolerance)) return false;
+  return true;
+}
 
-  // 3. Reflection points: where the unfolded legs cross the mirrored planes, in order.
-  constexpr std::size_t kMaxNodes = PathOptions::kMaxOrder + 2;
-  std::array<Vec3, kMaxNodes> nodes_u;  // source, the diffraction points, receiver (unfolded)
-  std::size_t num_nodes = 0;
-  nodes_u[num_nodes++] = S;
-  for (std::size_t j = 0; j < nd; ++j) nodes_u[num_nodes++] = point_on(j);
-  nodes_u[num_nodes++] = R_u;
-  std::array<Vec3, kMaxNodes> points;  // source, every reflection/diffraction point, receiver
-  std::size_t num_points = 0;
-  points[num_points++] = S;
+bool PathFinder::ReflectionPoints(const Unfolded& u, const Vec3& S, const Vec3& R,
+                                  const std::array<double, 2>& t, PathNodes* out) const {
+  const std::vector<Element>& sequence = u.elements;
+  PathNodes& nodes = *out;
+  auto& nodes_u = nodes.unfolded;
+  auto& points = nodes.world;
+  nodes_u[nodes.num_unfolded++] = S;
+  for (std::size_t j = 0; j < u.edges.size(); ++j)
+    nodes_u[nodes.num_unfolded++] = u.point[u.edges[j]] + t[j] * u.direction[u.edges[j]];
+  nodes_u[nodes.num_unfolded++] = u.receiver;
+  points[nodes.num_world++] = S;
   std::size_t leg = 0;
   double lambda_prev = 0;
-  for (std::size_t i = 0; i < m; ++i) {
+  for (std::size_t i = 0; i < sequence.size(); ++i) {
     if (sequence[i].diffraction) {
-      points[num_points++] = u.before[i].Inverse(nodes_u[leg + 1]);
+      points[nodes.num_world++] = u.before[i].Inverse(nodes_u[leg + 1]);
       ++leg;
       lambda_prev = 0;
       continue;
@@ -211,17 +222,21 @@ bool PathFinder::Evaluate(const Unfolded& u, const Vec3& S, const Vec3& R,
     if (!(lambda > lambda_prev + 1e-9 && lambda < 1.0 - 1e-9)) return false;
     lambda_prev = lambda;
     const Vec3 hit = u.before[i].Inverse(x0 + lambda * (x1 - x0));
-    // On a noisy mesh the leg's ray test below checks containment.
+    // On a noisy mesh the leg's ray test (SeenInTheWorld) checks containment.
     if (options_.surface_tolerance_m == 0 &&
         !PolygonContains(mesh_, polygons_[sequence[i].index], hit, 1e-7))
       return false;
-    points[num_points++] = hit;
+    points[nodes.num_world++] = hit;
   }
-  points[num_points++] = R;
+  points[nodes.num_world++] = R;
+  return true;
+}
 
-  // 4. Validity in the world: reflections see both neighbours in front of their plane;
-  // diffractions see both in the air around the edge; no leg is occluded.
-  for (std::size_t i = 0; i < m; ++i) {
+bool PathFinder::SeenInTheWorld(const Unfolded& u, const PathNodes& nodes) const {
+  const std::vector<Element>& sequence = u.elements;
+  const auto& points = nodes.world;
+  const std::size_t num_points = nodes.num_world;
+  for (std::size_t i = 0; i < sequence.size(); ++i) {
     const Vec3& prev = points[i];
     const Vec3& next = points[i + 2];
     // Edges: in the air or grazing along a face (a leg across a face shared by two wedges).
@@ -245,10 +260,20 @@ bool PathFinder::Evaluate(const Unfolded& u, const Vec3& S, const Vec3& R,
       return false;
     }
   }
+  return true;
+}
 
-  // 5. Gains (DESIGN §6.2): reflection factors times the direct 1/L spreading, or the UTD chain
+void PathFinder::Gains(const Unfolded& u, const PathNodes& nodes, PropagationPath* path) const {
+  // DESIGN §6.2: reflection factors times the direct 1/L spreading, or the UTD chain
   // (e^{−jks₁}/s₁) Π D_i √(acc_i / (s_{i+1}(acc_i + s_{i+1}))) e^{−jk s_{i+1}}, where acc_i is the
   // unfolded distance from the source to edge i.
+  const std::vector<Element>& sequence = u.elements;
+  const std::size_t m = sequence.size();
+  const std::size_t nd = u.edges.size();
+  const auto& nodes_u = nodes.unfolded;
+  const auto& points = nodes.world;
+  const std::size_t num_points = nodes.num_world;
+  const Vec3& R = points[num_points - 1];
   PropagationPath& out = *path;
   out = PropagationPath{};
   out.points.assign(points.begin(), points.begin() + num_points);
@@ -267,8 +292,8 @@ bool PathFinder::Evaluate(const Unfolded& u, const Vec3& S, const Vec3& R,
   }
   out.order = static_cast<int>(m);
   out.kind = KindName(out.is_diffraction);
-  std::array<double, kMaxNodes> s{};  // unfolded distances between source, edges and receiver
-  for (std::size_t k = 0; k + 1 < num_nodes; ++k) {
+  std::array<double, PathNodes::kMax> s{};  // unfolded distances between source, edges, receiver
+  for (std::size_t k = 0; k + 1 < nodes.num_unfolded; ++k) {
     s[k] = (nodes_u[k + 1] - nodes_u[k]).norm();
     out.length_m += s[k];
   }
@@ -316,7 +341,6 @@ bool PathFinder::Evaluate(const Unfolded& u, const Vec3& S, const Vec3& R,
     }
     out.gain[b] = reflection[b] * p;
   }
-  return true;
 }
 
 }  // namespace diffloc

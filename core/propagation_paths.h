@@ -2,6 +2,7 @@
 // specular reflections (image sources) and UTD edge diffraction, combined (DESIGN §6.1–6.2).
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <memory>
 #include <string>
@@ -137,8 +138,35 @@ class PathFinder {
   std::size_t unconverged_paths() const { return unconverged_; }
 
  private:
+  // A candidate path's nodes as Evaluate's stages build them: the unfolded source, diffraction
+  // points and receiver (for lengths), and in the world the source, every reflection or
+  // diffraction point and the receiver (for the tests and the path itself).
+  struct PathNodes {
+    static constexpr std::size_t kMax = PathOptions::kMaxOrder + 2;
+    std::array<Vec3, kMax> unfolded;
+    std::size_t num_unfolded = 0;
+    std::array<Vec3, kMax> world;
+    std::size_t num_world = 0;
+  };
+  // The path through `sequence` from source to receiver, when there is one (DESIGN §6.1–6.2), in
+  // four stages: DiffractionPoints, ReflectionPoints, SeenInTheWorld, then Gains.
   bool Evaluate(const Unfolded& sequence, const Vec3& source, const Vec3& receiver,
                 PropagationPath* path) const;
+  // The diffraction points as parameters t along their unfolded edges: the shortest unfolded path
+  // (equal angles at every edge); one edge in closed form, two by alternating closed forms until
+  // they agree. False when they do not, or a point falls off its edge.
+  bool DiffractionPoints(const Unfolded& sequence, const Vec3& source,
+                         std::array<double, 2>* t) const;
+  // Where the unfolded legs cross the mirrored planes, in order, mapped back into the world;
+  // false when a leg misses its reflector.
+  bool ReflectionPoints(const Unfolded& sequence, const Vec3& source, const Vec3& receiver,
+                        const std::array<double, 2>& t, PathNodes* nodes) const;
+  // Reflections see both neighbours in front of their plane, diffractions see both in the air
+  // around the edge, and no leg is occluded.
+  bool SeenInTheWorld(const Unfolded& sequence, const PathNodes& nodes) const;
+  // Everything a valid path carries: its elements, length, delay, arrival direction, and per band
+  // the reflection factors times the spreading, or the UTD chain (DESIGN §6.2).
+  void Gains(const Unfolded& sequence, const PathNodes& nodes, PropagationPath* path) const;
   Unfolded Unfold(std::vector<Element> elements, const Vec3& receiver) const;
   // Fills facing_ and search_size_ (core/path_search.cpp); throws InputError for a search over
   // kMaxPathSequences.
