@@ -1,6 +1,13 @@
 #include "core/localizer_preset.h"
 
 namespace diffloc {
+namespace {
+
+// The paper preset's r_0, m: DESIGN's first value (ParticleFilterOptions::r_0 says why diffloc's
+// is larger).
+constexpr double kPaperR0 = 0.5;
+
+}  // namespace
 
 std::optional<Preset> ParsePreset(const std::string& name) {
   if (name == "diffloc") return Preset::kDiffloc;
@@ -20,6 +27,7 @@ void ApplyPreset(Preset preset, LocalizerOptions* options) {
   ParticleFilterOptions& f = options->filter;
   f.epsilon = defaults.epsilon;
   options->tracer.edge_reach_m = preset == Preset::kPaper ? 0.0 : TracerOptions{}.edge_reach_m;
+  f.r_0 = preset == Preset::kPaper ? kPaperR0 : defaults.r_0;
   if (preset == Preset::kPaper) {
     f.likelihood = Likelihood::kSum;
     f.convergence = Convergence::kDet;

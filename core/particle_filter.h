@@ -82,7 +82,12 @@ struct ParticleFilterOptions {
   // grows, and has almost all of its fall by c.)
   double sigma_axis = 2.0;
   double sigma_c = 0.5;  // σ_c: `det` converges when the generalized variance det Σ is below it
-  double r_0 = 0.5;      // no particle within r_0 of the array: the source is not the robot
+  // No particle within r_0 of the array: the source is not the robot. Every ray starts at the
+  // array, so a point within about 3σ_w of it lies near every tree, and under `product` the shell
+  // at r_0 explains every arrival a little, which can beat the source that explains some of them
+  // well; 1 m (past 3σ_w) removes that pull (the diffloc preset's; the paper preset keeps
+  // DESIGN's first 0.5 m; docs/decisions/2026-12-20-keep-away-from-the-array.md).
+  double r_0 = 1.0;
   double recovery_fraction = 0.05;          // share replaced by new draws after resampling
   ParticleDraw draw = ParticleDraw::kRays;  // where the first and the recovery draws come from
   double box_margin = 0.1;    // particles stay in the mesh's bounds shrunk by this much

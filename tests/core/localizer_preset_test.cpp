@@ -14,21 +14,26 @@ TEST(LocalizerPreset, PaperAndDifflocSetTheirKeysAndOnlyThose) {
   EXPECT_EQ(paper.filter.draw, ParticleDraw::kUniform);
   EXPECT_EQ(paper.filter.delays, DelayUse::kOff);
   EXPECT_EQ(paper.tracer.edge_reach_m, 0.0);
+  EXPECT_EQ(paper.filter.r_0, 0.5);
   const LocalizerOptions ours = PresetOptions(Preset::kDiffloc);
   EXPECT_EQ(ours.filter.likelihood, Likelihood::kProduct);
   EXPECT_EQ(ours.filter.convergence, Convergence::kAxis);
   EXPECT_EQ(ours.filter.draw, ParticleDraw::kRays);
   EXPECT_EQ(ours.filter.delays, DelayUse::kAuto);
   EXPECT_EQ(ours.tracer.edge_reach_m, 1.0);
+  EXPECT_EQ(ours.filter.r_0, 1.0);
   // The default options are the diffloc preset's.
   EXPECT_EQ(LocalizerOptions{}.tracer.edge_reach_m, ours.tracer.edge_reach_m);
+  EXPECT_EQ(LocalizerOptions{}.filter.r_0, ours.filter.r_0);
   // A key outside the preset keeps the caller's value.
   LocalizerOptions custom;
   custom.filter.N_p = 123;
   custom.tracer.N_d = 2;
   custom.tracer.edge_reach_m = 0.3;
+  custom.filter.r_0 = 2.0;
   ApplyPreset(Preset::kPaper, &custom);
-  EXPECT_EQ(custom.tracer.edge_reach_m, 0.0);  // a preset key
+  EXPECT_EQ(custom.tracer.edge_reach_m, 0.0);  // preset keys
+  EXPECT_EQ(custom.filter.r_0, 0.5);
   EXPECT_EQ(custom.filter.N_p, 123);
   EXPECT_EQ(custom.tracer.N_d, 2);
   EXPECT_EQ(custom.filter.likelihood, Likelihood::kSum);
