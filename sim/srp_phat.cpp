@@ -54,35 +54,28 @@ SrpPhat::SrpPhat(const MicArray& array, double sample_rate_hz, const SrpPhatOpti
   lags_ = M;
   mask_ = (M & (M - 1)) == 0 ? M - 1 : -1;
   const std::size_t G = grid_.directions.size();
-  lag_index_.resize(G * P);
-  lag_fraction_.resize(G * P);
-  for (std::size_t g = 0; g < G; ++g)
-    for (std::size_t p = 0; p < P; ++p) {
-      const double lag = baselines_[p].dot(grid_.directions[g]);
-      const double floor = std::floor(lag);
-      lag_index_[g * P + p] = Wrap(static_cast<int>(floor));
-      lag_fraction_[g * P + p] = static_cast<float>(lag - floor);
-    }
-  scan_index_.resize(P * G);
-  scan_fraction_.resize(P * G);
+  lag_index_.resize(P * G);
+  lag_fraction_.resize(P * G);
   for (std::size_t p = 0; p < P; ++p)
     for (std::size_t g = 0; g < G; ++g) {
-      scan_index_[p * G + g] = lag_index_[g * P + p];
-      scan_fraction_[p * G + g] = lag_fraction_[g * P + p];
+      const double lag = baselines_[p].dot(grid_.directions[g]);
+      const double floor = std::floor(lag);
+      lag_index_[p * G + g] = Wrap(static_cast<int>(floor));
+      lag_fraction_[p * G + g] = static_cast<float>(lag - floor);
     }
   reader_offsets_.assign(P, std::vector<int>(M + 1, 0));
   readers_.assign(P, std::vector<int>(G));
   reader_fractions_.resize(P);
   for (std::size_t p = 0; p < P; ++p) {
     std::vector<int>& offsets = reader_offsets_[p];
-    for (std::size_t g = 0; g < G; ++g) ++offsets[lag_index_[g * P + p] + 1];
+    for (std::size_t g = 0; g < G; ++g) ++offsets[lag_index_[p * G + g] + 1];
     for (int i = 0; i < M; ++i) offsets[i + 1] += offsets[i];
     std::vector<int> next(offsets.begin(), offsets.end() - 1);
     reader_fractions_[p].resize(G);
     for (std::size_t g = 0; g < G; ++g) {
-      const int k = next[lag_index_[g * P + p]]++;
+      const int k = next[lag_index_[p * G + g]]++;
       readers_[p][k] = static_cast<int>(g);
-      reader_fractions_[p][k] = lag_fraction_[g * P + p];
+      reader_fractions_[p][k] = lag_fraction_[p * G + g];
     }
   }
   const int N = options.frame;
@@ -122,11 +115,10 @@ double SrpPhat::EnergyAt(const Vec3& u) const {
 }
 
 float SrpPhat::ScanAt(std::size_t g) const {
-  const std::size_t P = pairs_.size();
-  const int* index = &lag_index_[g * P];
-  const float* fraction = &lag_fraction_[g * P];
+  const std::size_t G = grid_.directions.size();
   float sum = 0;
-  for (std::size_t p = 0; p < P; ++p) sum += Correlation(p, index[p], fraction[p]);
+  for (std::size_t p = 0; p < pairs_.size(); ++p)
+    sum += Correlation(p, lag_index_[p * G + g], lag_fraction_[p * G + g]);
   return sum;
 }
 
@@ -137,8 +129,8 @@ void SrpPhat::Scan(std::vector<double>* out) const {
   std::vector<float> sums(G, 0.0f);
   for (std::size_t p = 0; p < pairs_.size(); ++p) {
     const float* r = correlations_[p].data();
-    const int* index = &scan_index_[p * G];
-    const float* fraction = &scan_fraction_[p * G];
+    const int* index = &lag_index_[p * G];
+    const float* fraction = &lag_fraction_[p * G];
     for (std::size_t g = 0; g < G; ++g) {
       const float r0 = r[index[g]], r1 = r[index[g] + 1];
       sums[g] += r0 + fraction[g] * (r1 - r0);

@@ -121,13 +121,11 @@ class SrpPhat {
   SphereGrid grid_;
   std::vector<std::pair<int, int>> pairs_;
   std::vector<Vec3> baselines_;  // (p_j − p_i) fs·interpolation / c per pair: lag = b·u
-  // Per [grid point][pair]: the interpolated-sample index below the pair's delay (wrapped into
-  // the circular correlation) and the fraction towards the next one.
+  // Per [pair][grid point] (Scan passes over one pair's correlation at a time): the
+  // interpolated-sample index below the pair's delay (wrapped into the circular correlation) and
+  // the fraction towards the next one.
   std::vector<int> lag_index_;
   std::vector<float> lag_fraction_;
-  // The same per [pair][grid point], for Scan's pass over one pair's correlation at a time.
-  std::vector<int> scan_index_;
-  std::vector<float> scan_fraction_;
   // Per pair, the grid points by the index they read (CSR over the M lags): the points reading
   // lags i and i + 1 are those of readers_[p][offsets_[p][i] .. offsets_[p][i + 1]).
   std::vector<std::vector<int>> reader_offsets_, readers_;
