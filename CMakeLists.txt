@@ -11,7 +11,7 @@ endif()
 option(DIFFLOC_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(DIFFLOC_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
 option(DIFFLOC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-option(DIFFLOC_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
+option(DIFFLOC_FUZZ "Build the libFuzzer targets in fuzz/, under ASan + UBSan (clang only)" OFF)
 option(DIFFLOC_BUILD_PYTHON "Build the Python module (python/, pybind11)" OFF)
 if(DIFFLOC_BUILD_PYTHON)
   # The module links the static libraries into a shared object. Nothing interposes their symbols,
@@ -38,21 +38,21 @@ add_library(diffloc_warnings INTERFACE)
 target_compile_options(diffloc_warnings INTERFACE -Wall -Wextra -Wpedantic)
 add_library(diffloc::warnings ALIAS diffloc_warnings)
 
-if(DIFFLOC_SANITIZE)
-  # Internal contract checks (core/check.h) are on in the sanitizer build.
-  add_compile_definitions(DIFFLOC_CHECKS)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+# The sanitizer build: ASan + UBSan, with the internal contract checks (core/check.h) on. The
+# fuzz build is a sanitizer build whose code is also instrumented for libFuzzer's coverage
+# (clang only); its tests link without libFuzzer and run as in any sanitizer build, so one build
+# serves both (scripts/diffloc.sh test).
+if(DIFFLOC_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "DIFFLOC_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++)")
 endif()
-
-if(DIFFLOC_FUZZ)
-  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-    message(FATAL_ERROR "DIFFLOC_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++)")
-  endif()
+if(DIFFLOC_SANITIZE OR DIFFLOC_FUZZ)
   add_compile_definitions(DIFFLOC_CHECKS)
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(DIFFLOC_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 add_subdirectory(core)

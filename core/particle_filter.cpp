@@ -15,6 +15,7 @@
 #include "core/free_space.h"
 #include "core/option_check.h"
 #include "core/particle_weights.h"
+#include "core/random_vec3.h"
 
 namespace diffloc {
 
@@ -100,7 +101,7 @@ Vec3 ParticleFilter::DrawNearRays(const std::vector<RayPathTree>& trees, const V
     const double sigma =
         options_.sigma_w + (chosen->start_length + s * d.norm()) * TreeTanSigma(tree, options_);
     const Vec3 foot = chosen->origin + s * d;  // on a ray segment: in the air
-    const Vec3 x = foot + sigma * Vec3(gauss(rng_), gauss(rng_), gauss(rng_));
+    const Vec3 x = foot + sigma * DrawVec3(gauss, rng_);
     if (!box_.contains(x) || (x - array).norm() < options_.r_0) continue;
     // As a move from the foot: no surface crossed, still in the air (one occlusion query).
     if (!caster_->Occluded(foot, x, 0.0) || InFreeSpace(*caster_, x)) return x;
@@ -120,7 +121,7 @@ Vec3 ParticleFilter::DrawNew(const std::vector<RayPathTree>& trees, const Vec3& 
 void ParticleFilter::Move(Vec3* x, const Vec3& array) {
   std::normal_distribution<double> motion(0.0, options_.sigma_m);
   for (int attempt = 0; attempt < options_.motion_tries; ++attempt) {
-    const Vec3 next = *x + Vec3(motion(rng_), motion(rng_), motion(rng_));
+    const Vec3 next = *x + DrawVec3(motion, rng_);
     if (!box_.contains(next) || (next - array).norm() < options_.r_0) continue;
     if (caster_->Occluded(*x, next, 0.0) && !InFreeSpace(*caster_, next)) continue;
     *x = next;

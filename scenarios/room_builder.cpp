@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "core/option_check.h"
+#include "core/random_vec3.h"
 
 namespace diffloc {
 
@@ -284,7 +285,7 @@ Mesh BuildReconstructedRoomMesh(const BoxRoom& room, const ReconstructionOptions
   std::mt19937_64 rng(options.seed);
   std::normal_distribution<double> jitter(0.0, options.jitter_m);
   if (options.jitter_m > 0)
-    for (Vec3& v : mesh.vertices) v += Vec3(jitter(rng), jitter(rng), jitter(rng));
+    for (Vec3& v : mesh.vertices) v += DrawVec3(jitter, rng);
   if (options.holes > 0) {
     std::uniform_int_distribution<std::size_t> pick(0, mesh.NumTriangles() - 1);
     std::set<std::size_t> drop;

@@ -50,17 +50,18 @@ case "${1:-}" in
     (cd build/test && ctest --output-on-failure -j "$jobs")
     # The same tests under AddressSanitizer + UndefinedBehaviorSanitizer (DESIGN §11), but for the
     # accuracy gates (label "slow": whole scenarios over seeds, which the Release pass has run).
-    build build/sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDIFFLOC_BUILD_TESTS=ON \
-      -DDIFFLOC_BUILD_BENCHMARKS=OFF -DDIFFLOC_SANITIZE=ON
+    # One clang build serves them and the libFuzzer targets (its code also carries libFuzzer's
+    # coverage instrumentation, which the tests ignore); a second compiler also checks that no
+    # result depends on GCC (one seed, one answer).
+    build build/sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+      -DDIFFLOC_BUILD_TESTS=ON -DDIFFLOC_BUILD_BENCHMARKS=OFF -DDIFFLOC_SANITIZE=ON -DDIFFLOC_FUZZ=ON
     # Mesa's OSMesa keeps allocations for the process's life (its llvmpipe threads, compiled
     # shaders): those reports are suppressed (scripts/lsan.supp), none of diffloc's own.
     (cd build/sanitize && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
       LSAN_OPTIONS=suppressions="$root/scripts/lsan.supp" \
       ctest --output-on-failure -j "$jobs" -LE slow)
-    # The readers under libFuzzer (clang), each for a bounded time (scripts/fuzz.sh).
-    build build/fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
-      -DDIFFLOC_FUZZ=ON -DDIFFLOC_BUILD_TESTS=OFF -DDIFFLOC_BUILD_BENCHMARKS=OFF
-    "$root/scripts/fuzz.sh"
+    # The readers under libFuzzer, each for a bounded time (scripts/fuzz.sh).
+    "$root/scripts/fuzz.sh" build/sanitize
     ;;
   *)
     echo "usage: scripts/diffloc.sh main|test" >&2

@@ -1,21 +1,29 @@
 #!/usr/bin/env bash
-# Runs every libFuzzer target of build/fuzz (see fuzz/) for a bounded time: first on the inputs
+# scripts/fuzz.sh [BUILD_DIR]: runs every libFuzzer target of BUILD_DIR (default build/sanitize,
+# configured with -DDIFFLOC_FUZZ=ON; see fuzz/) for a bounded time: first on the inputs
 # kept in fuzz/regressions/TARGET (crashes found earlier, fixed), then fuzzing from the seed corpus
 # fuzz/corpus/TARGET (the project's own outputs) for DIFFLOC_FUZZ_SECONDS (default 20) seconds.
 # Exits non-zero on the first crash, leak, sanitizer report or timeout; libFuzzer writes the input
-# as crash-*/leak-*/timeout-* in build/fuzz/findings. Leaks inside system libraries listed in
+# as crash-*/leak-*/timeout-* in BUILD_DIR/findings. Leaks inside system libraries listed in
 # scripts/lsan.supp are suppressed.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 seconds=${DIFFLOC_FUZZ_SECONDS:-20}
-findings="$root/build/fuzz/findings"
+build=${1:-build/sanitize}
+[[ "$build" = /* ]] || build="$root/$build"
+targets=(odas tum scenario params wav mesh)  # fuzz/CMakeLists.txt builds these
+for target in "${targets[@]}"; do
+  [[ -x "$build/fuzz/fuzz_$target" ]] ||
+    { echo "fuzz.sh: $build/fuzz/fuzz_$target is missing (configure with -DDIFFLOC_FUZZ=ON)" >&2; exit 2; }
+done
+findings="$build/findings"
 mkdir -p "$findings"
 # Leaks inside system libraries the project cannot free are suppressed (scripts/lsan.supp, the
 # same list as the sanitizer tests, says which and why); everything else still fails the run.
 export LSAN_OPTIONS="suppressions=$root/scripts/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
-for target in odas tum scenario params wav mesh; do
-  exe="$root/build/fuzz/fuzz/fuzz_$target"
-  work="$root/build/fuzz/corpus/$target"
+for target in "${targets[@]}"; do
+  exe="$build/fuzz/fuzz_$target"
+  work="$build/corpus/$target"
   mkdir -p "$work"
   if compgen -G "$root/fuzz/regressions/$target/*" >/dev/null; then
     "$exe" "$root"/fuzz/regressions/"$target"/* 2>"$findings/$target-regressions.log" ||

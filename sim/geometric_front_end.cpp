@@ -1,6 +1,7 @@
 #include "sim/geometric_front_end.h"
 #include "core/error.h"
 #include "core/option_check.h"
+#include "core/random_vec3.h"
 
 #include <algorithm>
 #include <cmath>
@@ -82,7 +83,7 @@ Vec3 RandomUnit(std::mt19937_64& rng) {
   std::normal_distribution<double> g;
   Vec3 v;
   do {
-    v = Vec3(g(rng), g(rng), g(rng));
+    v = DrawVec3(g, rng);
   } while (v.norm() < 1e-9);
   return v.normalized();
 }

@@ -6,6 +6,7 @@
 
 #include "core/mesh_export.h"
 #include "core/mesh_loader.h"
+#include "core/random_vec3.h"
 #include "core/ray_caster.h"
 #include "core/wedge.h"
 #include "scenarios/room_builder.h"
@@ -57,7 +58,7 @@ std::vector<Ray> RandomRays(int count) {
   std::vector<Ray> rays;
   while (static_cast<int>(rays.size()) < count) {
     const Vec3 o(3.5 + 3 * u(rng), 1.5 + u(rng), 1.5 + 1.2 * u(rng));
-    rays.push_back({o, Vec3(u(rng), u(rng), u(rng))});
+    rays.push_back({o, DrawVec3(u, rng)});
   }
   return rays;
 }

@@ -12,6 +12,7 @@
 #include "core/localizer.h"
 #include "core/localizer_preset.h"
 #include "core/mesh_loader.h"
+#include "core/random_vec3.h"
 #include "sim/odas_writer.h"
 
 namespace diffloc {
@@ -70,7 +71,7 @@ std::vector<Vec3> ParticlesInAir(const RayCaster& caster, const Box3& box, std::
   std::mt19937_64 rng(1);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   while (particles.size() < n) {
-    const Vec3 x = box.min() + (box.max() - box.min()).cwiseProduct(Vec3(u(rng), u(rng), u(rng)));
+    const Vec3 x = box.min() + (box.max() - box.min()).cwiseProduct(DrawVec3(u, rng));
     if ((x - away_from).norm() >= min_distance && InFreeSpace(caster, x)) particles.push_back(x);
   }
   return particles;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "core/random_vec3.h"
 #include "scenarios/room_builder.h"
 
 namespace diffloc {
@@ -57,7 +58,7 @@ TEST(RayCaster, BatchedAgreesWithSingle) {
   std::vector<std::pair<Vec3, Vec3>> segments;
   for (int i = 0; i < 2000; ++i) {
     const Vec3 o(3.5 + 2.5 * u(rng), 1.0 + 0.5 * u(rng), 1.5 + u(rng));
-    rays.push_back({o, Vec3(u(rng), u(rng), u(rng))});
+    rays.push_back({o, DrawVec3(u, rng)});
     segments.push_back({o, Vec3(3.5 + 3 * u(rng), 3.5 + 3 * u(rng), 1.5 + 1.4 * u(rng))});
   }
   const auto hits = caster.ClosestHits(rays);
@@ -116,7 +117,7 @@ void ExpectNoLeaks(const Mesh& mesh, const BoxRoom& room, std::uint64_t seed) {
         near_obstacle |= grown.contains(o);
       }
       if (near_obstacle) continue;
-      batch.push_back({o, Vec3(g(rng), g(rng), g(rng))});
+      batch.push_back({o, DrawVec3(g, rng)});
     }
     for (const auto& hit : caster.ClosestHits(batch)) misses += !hit;
   }

@@ -5,6 +5,8 @@
 
 #include <random>
 
+#include "core/random_vec3.h"
+
 namespace diffloc {
 namespace {
 
@@ -20,12 +22,12 @@ void CheckQueries(double extent_m, std::uint64_t seed) {
     std::vector<Wedge> wedges(count);
     for (Wedge& w : wedges) {
       w.a = Vec3(u(rng), u(rng), 0.3 * u(rng));
-      w.b = w.a + Vec3(len(rng), len(rng), len(rng));
+      w.b = w.a + DrawVec3(len, rng);
     }
     const WedgeIndex index(wedges, 0.5);
     for (int q = 0; q < 200; ++q) {
       const Vec3 c(u(rng), u(rng), 0.3 * u(rng));
-      const Vec3 h = Vec3(len(rng), len(rng), len(rng)).cwiseAbs();
+      const Vec3 h = DrawVec3(len, rng).cwiseAbs();
       const Box3 box(c - h, c + h);
       std::vector<int> expected;
       for (std::size_t i = 0; i < count; ++i)
