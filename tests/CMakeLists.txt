@@ -36,6 +36,7 @@ add_executable(diffloc_tests
   core/odas_reader_test.cpp
   core/option_check_test.cpp
   core/particle_filter_test.cpp
+  core/random_vec3_test.cpp
   core/ray_caster_test.cpp
   core/seed_test.cpp
   core/string_format_test.cpp
