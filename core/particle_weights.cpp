@@ -16,11 +16,8 @@ namespace {
 // from the array to the segment's origin plus the straight line from there to the particle: the
 // path bends where the segment begins (at the array, a reflection or an edge), not at the foot.
 // DESIGN's "to the foot, plus the distance to x" adds the perpendicular offset to the length —
-// 1.5 ms at 0.5 m off a diffraction ray — and measured worse (oracle delays, DA-SSL, median
-// [IQR] over 10 seeds, foot against origin: paper room 0.34 [0.30, 0.41] against 0.17 [0.17,
-// 0.20] m, partition 0.30 [0.27, 0.35] against 0.22 [0.21, 0.29], line of sight 0.33 [0.26, 0.43]
-// against 0.22 [0.21, 0.27]; the L corridor the other way: 1.31 [0.98, 3.25] against 3.58
-// [1.46, 6.08]).
+// 1.5 ms at 0.5 m off a diffraction ray — and measured worse on three scenes of four
+// (docs/decisions/2026-12-24-delay-path-length.md).
 struct Candidate {
   double e = std::numeric_limits<double>::infinity();
   double length = 0;

@@ -28,16 +28,19 @@ struct RunArgs {
 int RunScenario(const RunArgs& args, CommandIo io) {
   CheckCutoff(args.cutoff_m);
   const Preset preset = PresetFromName(args.preset, "--preset");
+  const PreparedScenario prepared = PrepareScenario(LoadScenario(args.scenario));
+  const Scenario& s = prepared.scenario;
+  // The scene's speed of sound, unless the parameter file names one (params-*.yaml records it).
   LocalizerOptions base = PresetOptions(preset);
+  base.filter.speed_of_sound = s.SpeedOfSound();
   OdasReadOptions odas;
   if (!args.params.empty()) LoadLocalizerParams(args.params, &base, &odas, preset);
   std::vector<Method> methods;
   for (int nd : args.N_d ? std::vector<int>{*args.N_d} : std::vector<int>{0, base.tracer.N_d}) {
     methods.push_back(MakeMethod(args.preset, base, nd));
     methods.back().energy_threshold = odas.energy_threshold;
+    methods.back().scene_speed_of_sound = false;  // applied above, under the file
   }
-  const PreparedScenario prepared = PrepareScenario(LoadScenario(args.scenario));
-  const Scenario& s = prepared.scenario;
   std::vector<ExperimentResult> results(args.seeds);
   Progress progress(io.err, "diffloc run", StderrIsTerminal());
   ParallelFor(

@@ -12,7 +12,7 @@
 namespace diffloc {
 
 Method MakeMethod(const std::string& preset, const LocalizerOptions& base, int N_d) {
-  Method m{N_d == 0 ? "RA-SSL" : "DA-SSL", preset, base, OdasReadOptions{}.energy_threshold};
+  Method m{N_d == 0 ? "RA-SSL" : "DA-SSL", preset, base, OdasReadOptions{}.energy_threshold, true};
   m.options.tracer.N_d = N_d;
   // RA-SSL knows no diffraction: neither its rays nor its forward predictions bend (issue 23).
   if (N_d == 0) m.options.forward.max_diffractions = 0;
@@ -94,6 +94,7 @@ ExperimentResult RunSeed(const PreparedScenario& prepared, std::uint64_t seed,
     }
     LocalizerOptions options = method.options;
     options.seed = DeriveSeed(seed, SeedStream::kFilter);
+    if (method.scene_speed_of_sound) options.filter.speed_of_sound = scenario.SpeedOfSound();
     // A scene with several sources: the diffloc preset tracks up to that many (as a user sets
     // max_sources for their room); the paper's method stays the one filter it published.
     const int sources = static_cast<int>(scenario.sources.size());

@@ -24,6 +24,9 @@ struct Method {
   std::string preset;        // "paper" or "diffloc" (or "custom")
   LocalizerOptions options;  // options.seed is replaced by the run's filter stream
   double energy_threshold = OdasReadOptions{}.energy_threshold;  // the reader's E threshold
+  // The localizer takes the scenario's speed of sound (from its temperature, as a user measures
+  // it in their room) unless the method's parameters name `speed_of_sound` themselves.
+  bool scene_speed_of_sound = true;
 };
 
 // RA-SSL (N_d = 0) and DA-SSL (N_d) from `base`, named by the method. RA-SSL knows no diffraction:
@@ -68,7 +71,8 @@ struct ExperimentResult {
 
 // One seed: simulates the scenario with `seed`, writes the ODAS stream and reads it back through
 // the reader a real robot's output would go through, and localizes it with every method (the
-// filter seeded from the seed's filter stream); each run is scored with the cut-off `cutoff_m`.
+// filter seeded from the seed's filter stream, with the scenario's speed of sound unless the
+// method names its own); each run is scored with the cut-off `cutoff_m`.
 // In a scenario with several sources the diffloc preset's methods track up to that many
 // (tracks.max_sources; not under the forward likelihoods, which predict one source); the paper
 // preset's stay one filter.

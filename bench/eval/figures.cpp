@@ -67,6 +67,7 @@ Image SceneFigure(const FigureRequest& r, bool top) {
   const Trajectory poses = TrajectoryOf(sim);
   LocalizerOptions options = PresetOptions(Preset::kDiffloc);
   options.seed = 1;
+  options.filter.speed_of_sound = scenario.SpeedOfSound();
   // A scene with several sources is drawn with one track per source.
   options.tracks.max_sources = static_cast<int>(scenario.sources.size());
   Localizer localizer(prepared.localizer_mesh, options);

@@ -85,7 +85,8 @@ Method MethodBase(const SweepSpec& spec, const std::vector<const SweepParam*>& k
     if (keys[k]->key == "preset") preset = values[k];
   }
   ParseLocalizerParams(text, "sweep --param", &options, &odas);
-  Method m{"", preset, options, odas.energy_threshold};
+  Method m{"", preset, options, odas.energy_threshold, true};
+  for (const SweepParam* key : keys) m.scene_speed_of_sound &= key->key != "speed_of_sound";
   return m;
 }
 
@@ -394,6 +395,7 @@ SweepSummary RunSweep(const SweepSpec& spec, const SweepRunOptions& options,
           for (int nd : nds) {
             Method m = MakeMethod(base.preset, base.options, nd);
             m.energy_threshold = base.energy_threshold;
+            m.scene_speed_of_sound = base.scene_speed_of_sound;
             methods.push_back(m);
             cell_of.push_back(i);
           }

@@ -89,8 +89,11 @@ TEST(LocalizerParams, TheResolvedFileReadsBackToTheSameOptionsOverEitherPreset) 
         "speed_of_sound: 343.7\nforward_delay_reference: heard\n",
         "p.yaml", &o, &odas);
     const std::string yaml = LocalizerParamsToYaml(o, odas);
-    for (const std::string& name : LocalizerParamNames())
-      if (name != "preset") EXPECT_NE(yaml.find("\n" + name + ": "), std::string::npos) << name;
+    for (const std::string& name : LocalizerParamNames()) {
+      if (name != "preset") {
+        EXPECT_NE(yaml.find("\n" + name + ": "), std::string::npos) << name;
+      }
+    }
     LocalizerOptions back;
     OdasReadOptions odas_back;
     ApplyPreset(preset == Preset::kPaper ? Preset::kDiffloc : Preset::kPaper, &back);
