@@ -8,6 +8,7 @@ add_executable(diffloc_tests
   bench/cli/localize_command_test.cpp
   bench/cli/mesh_source_test.cpp
   bench/cli/render_command_test.cpp
+  bench/cli/run_command_test.cpp
   bench/cli/keys_command_test.cpp
   bench/cli/score_command_test.cpp
   bench/eval/arrival_classification_test.cpp
