@@ -152,31 +152,11 @@ double ParticleFilter::Weight(const Vec3& x, const std::vector<RayPathTree>& tre
                   DelayLogs({x}, prepared, bursts, options_).front());
 }
 
-FilterEstimate ParticleFilter::Update(const std::vector<RayPathTree>& trees, const Vec3& array,
-                                      const std::vector<BurstDelays>& bursts,
-                                      const ForwardWindow* forward) {
-  const bool uses_forward = UsesForward(options_.likelihood);
-  if (uses_forward && !forward)
-    throw std::invalid_argument("ParticleFilter::Update: the forward likelihood needs a window");
-  if (particles_.empty()) {
-    particles_.resize(options_.N_p);
-    for (Vec3& x : particles_) x = DrawNew(trees, array);
-  }
-  // 1. Move.
-  for (Vec3& x : particles_) Move(&x, array);
-  // 2. Weigh, in log space; the maximum is subtracted before exponentiating.
-  std::vector<double> best;
-  const auto prepared = Prepare(trees, options_);
-  TreeExponents(particles_, prepared, options_.sigma_w, &best);
-  std::vector<double> w = options_.likelihood == Likelihood::kForward
-                              ? std::vector<double>(particles_.size(), 0.0)
-                              : LogWeights(best, particles_.size(), trees.size(), options_);
-  if (!bursts.empty() && options_.likelihood != Likelihood::kForward) {
-    const std::vector<double> delay = DelayLogs(particles_, prepared, bursts, options_);
-    for (std::size_t i = 0; i < w.size(); ++i) w[i] += delay[i];
-  }
-  if (uses_forward)
-    for (std::size_t i = 0; i < w.size(); ++i) w[i] += forward->LogLikelihood(particles_[i]);
+namespace {
+
+// Step 2's last part: log weights to normalised weights (the maximum subtracted before
+// exponentiating); all alike when nothing scored.
+std::vector<double> Normalised(std::vector<double> w) {
   double log_max = -std::numeric_limits<double>::infinity();
   for (double v : w) log_max = std::max(log_max, v);
   double total = 0;
@@ -192,28 +172,58 @@ FilterEstimate ParticleFilter::Update(const std::vector<RayPathTree>& trees, con
   } else {
     for (double& v : w) v /= total;
   }
-  // 3. Converge: weighted mean, covariance, its determinant and largest eigenvalue.
+  return w;
+}
+
+// Step 3: the weighted mean, the covariance's determinant and largest eigenvalue, the ESS, and
+// whether the cloud has converged by the options' test.
+FilterEstimate Summarise(const std::vector<Vec3>& particles, const std::vector<double>& w,
+                         const ParticleFilterOptions& options) {
   FilterEstimate estimate;
   double sum_w2 = 0;
-  for (std::size_t i = 0; i < particles_.size(); ++i) {
-    estimate.mean += w[i] * particles_[i];
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    estimate.mean += w[i] * particles[i];
     sum_w2 += w[i] * w[i];
   }
   estimate.ess = 1.0 / sum_w2;
   DIFFLOC_ASSERT(estimate.mean.allFinite(), "the weighted mean is finite");
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (std::size_t i = 0; i < particles_.size(); ++i) {
-    const Vec3 r = particles_[i] - estimate.mean;
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    const Vec3 r = particles[i] - estimate.mean;
     cov += w[i] * r * r.transpose();
   }
   estimate.gv = cov.determinant();
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
   eigen.computeDirect(cov, Eigen::EigenvaluesOnly);
   estimate.axis_m = std::sqrt(std::max(0.0, eigen.eigenvalues().maxCoeff()));
-  estimate.converged = options_.convergence == Convergence::kAxis
-                           ? estimate.axis_m < options_.sigma_axis
-                           : estimate.gv < options_.sigma_c;
-  // 4. Resample (systematic), then replace a fraction by uniform particles.
+  estimate.converged = options.convergence == Convergence::kAxis
+                           ? estimate.axis_m < options.sigma_axis
+                           : estimate.gv < options.sigma_c;
+  return estimate;
+}
+
+}  // namespace
+
+std::vector<double> ParticleFilter::Weigh(const std::vector<RayPathTree>& trees,
+                                          const std::vector<BurstDelays>& bursts,
+                                          const ForwardWindow* forward) const {
+  std::vector<double> best;
+  const auto prepared = Prepare(trees, options_);
+  TreeExponents(particles_, prepared, options_.sigma_w, &best);
+  std::vector<double> w = options_.likelihood == Likelihood::kForward
+                              ? std::vector<double>(particles_.size(), 0.0)
+                              : LogWeights(best, particles_.size(), trees.size(), options_);
+  if (!bursts.empty() && options_.likelihood != Likelihood::kForward) {
+    const std::vector<double> delay = DelayLogs(particles_, prepared, bursts, options_);
+    for (std::size_t i = 0; i < w.size(); ++i) w[i] += delay[i];
+  }
+  if (UsesForward(options_.likelihood))
+    for (std::size_t i = 0; i < w.size(); ++i) w[i] += forward->LogLikelihood(particles_[i]);
+  return w;
+}
+
+void ParticleFilter::Resample(const std::vector<double>& w, const std::vector<RayPathTree>& trees,
+                              const Vec3& array) {
   std::vector<Vec3> next;
   next.reserve(particles_.size());
   const double step = 1.0 / particles_.size();
@@ -229,6 +239,22 @@ FilterEstimate ParticleFilter::Update(const std::vector<RayPathTree>& trees, con
   const int replace = static_cast<int>(std::round(options_.recovery_fraction * particles_.size()));
   std::uniform_int_distribution<std::size_t> pick(0, particles_.size() - 1);
   for (int k = 0; k < replace; ++k) particles_[pick(rng_)] = DrawNew(trees, array);
+}
+
+// DESIGN §5.2's four steps.
+FilterEstimate ParticleFilter::Update(const std::vector<RayPathTree>& trees, const Vec3& array,
+                                      const std::vector<BurstDelays>& bursts,
+                                      const ForwardWindow* forward) {
+  if (UsesForward(options_.likelihood) && !forward)
+    throw std::invalid_argument("ParticleFilter::Update: the forward likelihood needs a window");
+  if (particles_.empty()) {
+    particles_.resize(options_.N_p);
+    for (Vec3& x : particles_) x = DrawNew(trees, array);
+  }
+  for (Vec3& x : particles_) Move(&x, array);                               // 1. move
+  const std::vector<double> w = Normalised(Weigh(trees, bursts, forward));  // 2. weigh
+  const FilterEstimate estimate = Summarise(particles_, w, options_);       // 3. converge
+  Resample(w, trees, array);  // 4. resample, then replace a fraction by new draws
   return estimate;
 }
 

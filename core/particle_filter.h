@@ -97,10 +97,10 @@ struct ParticleFilterOptions {
   // Delays between arrivals (DESIGN §5.5): residual r_n = τ_n − ℓ_n(x)/c against the burst's
   // fitted emission time, scored as g_n · log(ε_τ + exp(−(r_n − t̂₀)²/(2σ_τ²))).
   DelayUse delays = DelayUse::kAuto;
-  double sigma_tau_ms = 0.5;      // σ_τ: 0.5 ms ≈ 17 cm of path
-  double epsilon_tau = 0.2;       // ε_τ: the floor of each arrival's delay factor
-  // c, m/s, turns path lengths into delays: dry air near 20 °C (the localizer does not know the
-  // room's temperature; a parameter file can say it).
+  double sigma_tau_ms = 0.5;  // σ_τ: 0.5 ms ≈ 17 cm of path
+  double epsilon_tau = 0.2;   // ε_τ: the floor of each arrival's delay factor
+  // c, m/s, turns path lengths into delays: dry air near 20 °C unless a parameter file says
+  // otherwise (the harness gives the scenario's, from its temperature).
   double speed_of_sound = kDefaultSpeedOfSound;
 
   bool IsValid(std::string* error) const;
@@ -160,6 +160,15 @@ class ParticleFilter {
   Vec3 DrawNew(const std::vector<RayPathTree>& trees, const Vec3& array);
   bool Admissible(const Vec3& x, const Vec3& array) const;  // in the box, the air, beyond r_0
   void Move(Vec3* x, const Vec3& array);
+  // Step 2 of Update: each particle's log weight under the options' likelihood, the delay term
+  // of `bursts` and, under the forward likelihoods, `forward`'s (not normalised).
+  std::vector<double> Weigh(const std::vector<RayPathTree>& trees,
+                            const std::vector<BurstDelays>& bursts,
+                            const ForwardWindow* forward) const;
+  // Step 4: systematic resampling by the normalised weights `w`, then recovery_fraction of the
+  // particles replaced by new draws.
+  void Resample(const std::vector<double>& w, const std::vector<RayPathTree>& trees,
+                const Vec3& array);
 
   Box3 box_;
   std::shared_ptr<const RayCaster> caster_;
