@@ -13,6 +13,7 @@ add_library(diffloc_scenarios STATIC
   scenario.cpp
   scenario_keys.cpp
   scenario_yaml.cpp
+  scenario_yaml_write.cpp
   recording_front_end.cpp
   simulation.cpp
   yaml_reader.cpp

@@ -1,5 +1,5 @@
-// The one place where scenario YAML becomes structs and structs become YAML (DESIGN §7). The
-// plain keys of each struct come from one table (scenario_keys.cpp) for both directions.
+// Scenario YAML into structs (DESIGN §7); scenario_yaml_write.cpp is the way back. The plain keys
+// of each struct come from one table (scenario_keys.cpp) for both directions.
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -212,17 +212,81 @@ YAML::Node LoadYamlText(const std::string& text, const std::string& origin) {
   }
 }
 
-}  // namespace
+// The stages of ParseScenario, in the order a scenario file reads: each reads its own keys of
+// `top` into *s and finishes its own map (so an unknown key names its section).
 
-void ParseFrontEndSettings(const std::string& text, const std::string& origin, Scenario* s) {
-  const YAML::Node root = LoadYamlText(text, origin);
-  if (root && !root.IsNull()) {  // an empty file: every setting at its default
-    YamlMap top(root, origin, "");
-    ReadFrontEnd(top, s);
-    top.Finish();
-  }
-  FinishSignalFrontEnd(s);
+// mesh: a room from a file instead of `room:`.
+void ReadMeshFile(YamlMap& top, const std::filesystem::path& base_dir, Scenario* s) {
+  YamlMap mesh = top.Map("mesh");
+  const std::string file = mesh.String("file", "");
+  mesh.Require(!file.empty(), "file", "a mesh file is required");
+  s->mesh_file =
+      std::filesystem::path(file).is_absolute() ? std::filesystem::path(file) : base_dir / file;
+  s->mesh_options.scale = mesh.Number("scale", 1.0);
+  mesh.Require(s->mesh_options.scale > 0, "scale", "must be positive");
+  s->mesh_options.up_axis = mesh.String("up", "z", {"z", "y"}) == "y" ? UpAxis::kY : UpAxis::kZ;
+  s->mesh_default_material = mesh.String("material", s->mesh_default_material, MaterialNames());
+  mesh.Require(std::filesystem::exists(s->mesh_file), "file",
+               "no such file: " + s->mesh_file.string());
+  mesh.Finish();
 }
+
+// localizer_mesh: the robot's mesh (reconstructed from the room by default).
+void ReadLocalizerMesh(YamlMap& top, Scenario* s) {
+  YamlMap lm = top.Map("localizer_mesh");
+  s->localizer_mesh.reconstructed = lm.Boolean("reconstructed", s->room.has_value());
+  lm.Require(!(s->localizer_mesh.reconstructed && !s->room), "reconstructed",
+             "a reconstruction is made from a room description, not from a mesh file");
+  ReconstructionOptions& r = s->localizer_mesh.reconstruction;
+  ReadKeys(lm, ReconstructionKeys(), &r);
+  r.seed = lm.Unsigned("seed", s->seed);
+  std::string why;
+  lm.Require(r.IsValid(&why), "", why);
+  lm.Finish();
+}
+
+// source: (one) or sources: (a list of 1 to kMaxSources).
+void ReadSources(YamlMap& top, const std::filesystem::path& base_dir, Scenario* s) {
+  top.Require(top.Has("source") || top.Has("sources"), "source",
+              "a scenario needs a source (source: one, or sources: a list)");
+  top.Require(!(top.Has("source") && top.Has("sources")), "sources",
+              "give either source: (one) or sources: (a list), not both");
+  if (top.Has("source")) {
+    YamlMap src = top.Map("source");
+    s->sources = {ReadSource(src, "source", base_dir)};
+    return;
+  }
+  std::vector<YamlMap> list = top.MapList("sources");
+  top.Require(!list.empty() && list.size() <= static_cast<std::size_t>(kMaxSources), "sources",
+              "give 1 to " + std::to_string(kMaxSources) + " sources (found " +
+                  std::to_string(list.size()) + ")");
+  s->sources.clear();
+  for (std::size_t k = 0; k < list.size(); ++k)
+    s->sources.push_back(ReadSource(list[k], "sources[" + std::to_string(k) + "]", base_dir));
+}
+
+void ReadRobot(YamlMap& top, Scenario* s) {
+  YamlMap robot = top.Map("robot");
+  top.Require(top.Has("robot"), "robot", "a scenario needs a robot");
+  s->robot.track = ReadTrack(robot, "robot");
+  robot.Finish();
+}
+
+// simulation: the simulator's settings.
+void ReadSimulation(YamlMap& top, Scenario* s) {
+  YamlMap sim = top.Map("simulation");
+  SimulationSpec& spec = s->simulation;
+  ReadKeys(sim, SimulationKeys(), &spec);
+  sim.Require(spec.max_order >= 0 && spec.max_order <= 6, "max_order", "must be in [0, 6]");
+  sim.Require(spec.max_diffractions >= 0 && spec.max_diffractions <= 2, "max_diffractions",
+              "must be 0, 1 or 2");
+  sim.Require(spec.temperature_c > -50 && spec.temperature_c < 60, "temperature_c",
+              "must be in (-50, 60) °C");
+  sim.Require(spec.path_update_s > 0, "path_update_s", "must be positive");
+  sim.Finish();
+}
+
+}  // namespace
 
 Scenario ParseScenario(const std::string& text, const std::string& origin,
                        const std::filesystem::path& base_dir) {
@@ -237,78 +301,30 @@ Scenario ParseScenario(const std::string& text, const std::string& origin,
   top.Require(s.duration_s > 0 && s.duration_s <= 3600, "duration_s",
               "must be in (0, 3600] seconds");
   s.seed = top.Unsigned("seed", s.seed);
-
   top.Require(top.Has("room") != top.Has("mesh"), "", "give exactly one of 'room' and 'mesh'");
   if (top.Has("room")) {
     s.room = ReadRoom(top.Map("room"));
   } else {
-    YamlMap mesh = top.Map("mesh");
-    const std::string file = mesh.String("file", "");
-    mesh.Require(!file.empty(), "file", "a mesh file is required");
-    s.mesh_file =
-        std::filesystem::path(file).is_absolute() ? std::filesystem::path(file) : base_dir / file;
-    s.mesh_options.scale = mesh.Number("scale", 1.0);
-    mesh.Require(s.mesh_options.scale > 0, "scale", "must be positive");
-    s.mesh_options.up_axis = mesh.String("up", "z", {"z", "y"}) == "y" ? UpAxis::kY : UpAxis::kZ;
-    s.mesh_default_material = mesh.String("material", s.mesh_default_material, MaterialNames());
-    mesh.Require(std::filesystem::exists(s.mesh_file), "file",
-                 "no such file: " + s.mesh_file.string());
-    mesh.Finish();
+    ReadMeshFile(top, base_dir, &s);
   }
-
-  {
-    YamlMap lm = top.Map("localizer_mesh");
-    s.localizer_mesh.reconstructed = lm.Boolean("reconstructed", s.room.has_value());
-    lm.Require(!(s.localizer_mesh.reconstructed && !s.room), "reconstructed",
-               "a reconstruction is made from a room description, not from a mesh file");
-    ReconstructionOptions& r = s.localizer_mesh.reconstruction;
-    ReadKeys(lm, ReconstructionKeys(), &r);
-    r.seed = lm.Unsigned("seed", s.seed);
-    std::string why;
-    lm.Require(r.IsValid(&why), "", why);
-    lm.Finish();
-  }
-
-  {
-    top.Require(top.Has("source") || top.Has("sources"), "source",
-                "a scenario needs a source (source: one, or sources: a list)");
-    top.Require(!(top.Has("source") && top.Has("sources")), "sources",
-                "give either source: (one) or sources: (a list), not both");
-    if (top.Has("source")) {
-      YamlMap src = top.Map("source");
-      s.sources = {ReadSource(src, "source", base_dir)};
-    } else {
-      std::vector<YamlMap> list = top.MapList("sources");
-      top.Require(!list.empty() && list.size() <= static_cast<std::size_t>(kMaxSources), "sources",
-                  "give 1 to " + std::to_string(kMaxSources) + " sources (found " +
-                      std::to_string(list.size()) + ")");
-      s.sources.clear();
-      for (std::size_t k = 0; k < list.size(); ++k)
-        s.sources.push_back(ReadSource(list[k], "sources[" + std::to_string(k) + "]", base_dir));
-    }
-  }
-  {
-    YamlMap robot = top.Map("robot");
-    top.Require(top.Has("robot"), "robot", "a scenario needs a robot");
-    s.robot.track = ReadTrack(robot, "robot");
-    robot.Finish();
-  }
-  {
-    YamlMap sim = top.Map("simulation");
-    SimulationSpec& spec = s.simulation;
-    ReadKeys(sim, SimulationKeys(), &spec);
-    sim.Require(spec.max_order >= 0 && spec.max_order <= 6, "max_order", "must be in [0, 6]");
-    sim.Require(spec.max_diffractions >= 0 && spec.max_diffractions <= 2, "max_diffractions",
-                "must be 0, 1 or 2");
-    sim.Require(spec.temperature_c > -50 && spec.temperature_c < 60, "temperature_c",
-                "must be in (-50, 60) °C");
-    sim.Require(spec.path_update_s > 0, "path_update_s", "must be positive");
-    sim.Finish();
-  }
+  ReadLocalizerMesh(top, &s);
+  ReadSources(top, base_dir, &s);
+  ReadRobot(top, &s);
+  ReadSimulation(top, &s);
   ReadFrontEnd(top, &s);
   FinishSignalFrontEnd(&s);
   top.Finish();
   return s;
+}
+
+void ParseFrontEndSettings(const std::string& text, const std::string& origin, Scenario* s) {
+  const YAML::Node root = LoadYamlText(text, origin);
+  if (root && !root.IsNull()) {  // an empty file: every setting at its default
+    YamlMap top(root, origin, "");
+    ReadFrontEnd(top, s);
+    top.Finish();
+  }
+  FinishSignalFrontEnd(s);
 }
 
 Scenario LoadScenario(const std::string& name_or_path) {
@@ -323,116 +339,6 @@ Scenario LoadScenario(const std::string& name_or_path) {
                      ": no such scenario file or built-in scenario (built-in: " + names + ")");
   }
   return ParseScenario(ReadTextFile(path), path.string(), path.parent_path());
-}
-
-std::string ScenarioToYaml(const Scenario& s) {
-  YAML::Emitter out;
-  out.SetDoublePrecision(10);
-  auto vec = [&](const Vec3& v) {
-    out << YAML::Flow << YAML::BeginSeq << v.x() << v.y() << v.z() << YAML::EndSeq;
-  };
-  auto track = [&](const Track& t) {
-    if (t.IsStatic()) {
-      out << YAML::Key << "position" << YAML::Value;
-      vec(t.waypoints.front());
-    } else {
-      out << YAML::Key << "waypoints" << YAML::Value << YAML::BeginSeq;
-      for (const Vec3& p : t.waypoints) vec(p);
-      out << YAML::EndSeq << YAML::Key << "speed_mps" << YAML::Value << t.speed_mps;
-    }
-  };
-  out << YAML::BeginMap;
-  out << YAML::Key << "name" << YAML::Value << s.name;
-  if (!s.description.empty()) out << YAML::Key << "description" << YAML::Value << s.description;
-  out << YAML::Key << "duration_s" << YAML::Value << s.duration_s;
-  out << YAML::Key << "seed" << YAML::Value << s.seed;
-  if (s.room) {
-    const BoxRoom& r = *s.room;
-    out << YAML::Key << "room" << YAML::Value << YAML::BeginMap;
-    out << YAML::Key << "size" << YAML::Value;
-    vec(r.size);
-    if (!r.footprint.empty()) {
-      out << YAML::Key << "footprint" << YAML::Value << YAML::BeginSeq;
-      for (const FloorRect& f : r.footprint)
-        out << YAML::Flow << YAML::BeginSeq << f.x0 << f.y0 << f.x1 << f.y1 << YAML::EndSeq;
-      out << YAML::EndSeq;
-    }
-    out << YAML::Key << "floor_material" << YAML::Value << r.floor_material;
-    out << YAML::Key << "wall_material" << YAML::Value << r.wall_material;
-    out << YAML::Key << "ceiling_material" << YAML::Value << r.ceiling_material;
-    out << YAML::Key << "obstacles" << YAML::Value << YAML::BeginSeq;
-    for (const BoxObstacle& o : r.obstacles) {
-      out << YAML::BeginMap << YAML::Key << "center" << YAML::Value << YAML::Flow << YAML::BeginSeq
-          << o.center_xy.x() << o.center_xy.y() << YAML::EndSeq;
-      out << YAML::Key << "size" << YAML::Value;
-      vec(o.size);
-      out << YAML::Key << "material" << YAML::Value << o.material << YAML::EndMap;
-    }
-    out << YAML::EndSeq << YAML::EndMap;
-  } else {
-    out << YAML::Key << "mesh" << YAML::Value << YAML::BeginMap << YAML::Key << "file"
-        << YAML::Value << s.mesh_file.string() << YAML::Key << "material" << YAML::Value
-        << s.mesh_default_material << YAML::Key << "scale" << YAML::Value << s.mesh_options.scale
-        << YAML::Key << "up" << YAML::Value << (s.mesh_options.up_axis == UpAxis::kY ? "y" : "z")
-        << YAML::EndMap;
-  }
-  const ReconstructionOptions& rc = s.localizer_mesh.reconstruction;
-  out << YAML::Key << "localizer_mesh" << YAML::Value << YAML::BeginMap << YAML::Key
-      << "reconstructed" << YAML::Value << s.localizer_mesh.reconstructed;
-  WriteKeys(out, ReconstructionKeys(), rc);
-  out << YAML::Key << "seed" << YAML::Value << rc.seed << YAML::EndMap;
-  const auto source = [&](const SourceSpec& src) {
-    out << YAML::BeginMap << YAML::Key << "signal" << YAML::Value << src.signal;
-    if (!src.wav.empty()) out << YAML::Key << "wav" << YAML::Value << src.wav.string();
-    if (src.level_db) out << YAML::Key << "level_db" << YAML::Value << *src.level_db;
-    track(src.track);
-    out << YAML::Key << "activity" << YAML::Value << YAML::BeginMap;
-    WriteKeys(out, ActivityKeys(), src.activity);
-    out << YAML::EndMap << YAML::EndMap;
-  };
-  if (s.sources.size() == 1) {
-    out << YAML::Key << "source" << YAML::Value;
-    source(s.sources.front());
-  } else {
-    out << YAML::Key << "sources" << YAML::Value << YAML::BeginSeq;
-    for (const SourceSpec& src : s.sources) source(src);
-    out << YAML::EndSeq;
-  }
-  out << YAML::Key << "robot" << YAML::Value << YAML::BeginMap;
-  track(s.robot.track);
-  out << YAML::EndMap;
-  out << YAML::Key << "simulation" << YAML::Value << YAML::BeginMap;
-  WriteKeys(out, SimulationKeys(), s.simulation);
-  out << YAML::EndMap;
-  const GeometricFrontEndOptions& g = s.geometric;
-  out << YAML::Key << "frontend" << YAML::Value << YAML::BeginMap << YAML::Key << "kind"
-      << YAML::Value << s.frontend;
-  WriteKeys(out, SharedFrontEndKeys(), s.frontend_common);
-  if (!s.HearsAudio()) {
-    WriteKeys(out, GeometricFrontEndKeys(), g);
-  } else {
-    const SignalFrontEndSpec& sig = s.signal;
-    out << YAML::Key << "array" << YAML::Value << YAML::BeginMap << YAML::Key << "microphones"
-        << YAML::Value << YAML::BeginSeq;
-    for (const Vec3& p : sig.array.positions)
-      out << YAML::Flow << YAML::BeginSeq << p.x() << p.y() << p.z() << YAML::EndSeq;
-    out << YAML::EndSeq << YAML::EndMap;
-    out << YAML::Key << "audio" << YAML::Value << YAML::BeginMap;
-    WriteKeys(out, AudioKeys(), sig.audio);
-    if (sig.snr_db) out << YAML::Key << "snr_db" << YAML::Value << *sig.snr_db;
-    out << YAML::EndMap;
-    out << YAML::Key << "srp" << YAML::Value << YAML::BeginMap;
-    WriteKeys(out, SrpKeys(), sig.srp);
-    out << YAML::EndMap;
-    if (s.frontend == "onset") {
-      out << YAML::Key << "onset" << YAML::Value << YAML::BeginMap;
-      WriteKeys(out, OnsetKeys(), sig.onset);
-      out << YAML::EndMap;
-    }
-  }
-  out << YAML::EndMap;
-  out << YAML::EndMap;
-  return std::string(out.c_str()) + "\n";
 }
 
 }  // namespace diffloc
