@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <optional>
@@ -151,7 +152,9 @@ std::vector<Onset> OnsetFrontEnd::Process(const Channels& channels) {
     const long long q_begin = std::max<long long>(N, q_end - history);
     for (int f = 0; f < options_.noise_frames && q_end > q_begin; ++f) {
       const long long end = q_begin + (q_end - q_begin) * (f + 1) / options_.noise_frames;
-      const std::vector<ObservedDirection> peaks = srp_.FrameEndingAt(channels, end);
+      // Only the strongest peak counts: the search stops after it.
+      const std::vector<ObservedDirection> peaks =
+          srp_.FrameEndingAt(channels, end, std::numeric_limits<double>::infinity());
       if (!peaks.empty()) quiet.push_back(peaks.front().energy);
     }
     onset.noise_floor = Percentile(quiet, 0.9);
@@ -159,17 +162,21 @@ std::vector<Onset> OnsetFrontEnd::Process(const Channels& channels) {
     const long long first_start = onset.sample - before;
     std::vector<long long> found_at;    // each arrival's time: its backtracked frame's start
     std::vector<long long> first_peak;  // the start of the frame where it first peaked
-    std::map<long long, std::vector<ObservedDirection>> frames;  // by start, as they are needed
+    // Each frame's peaks by its start, as they are needed: strongest first, down to the first
+    // below the threshold (the weaker ones are not sought, and not looked at).
+    std::map<long long, std::vector<ObservedDirection>> frames;
     const auto peaks_from = [&](long long start) -> const std::vector<ObservedDirection>& {
       auto [it, added] = frames.try_emplace(start);
-      if (added) it->second = srp_.FrameEndingAt(channels, start + N);
+      if (added) it->second = srp_.FrameEndingAt(channels, start + N, onset.threshold);
       return it->second;
     };
     const auto persists = [&](const ObservedDirection& peak, long long start) {
       for (int k = 1; k < options_.persist_frames; ++k) {
         bool again = false;
-        for (const ObservedDirection& p : peaks_from(start + k * options_.step))
-          again |= p.energy >= onset.threshold && p.direction.dot(peak.direction) >= cos_merge;
+        for (const ObservedDirection& p : peaks_from(start + k * options_.step)) {
+          if (p.energy < onset.threshold) break;
+          again |= p.direction.dot(peak.direction) >= cos_merge;
+        }
         if (!again) return false;
       }
       return true;

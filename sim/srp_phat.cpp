@@ -287,7 +287,8 @@ double SrpPhat::PeakSpreadDeg(const Vec3& u, double power, double baseline) cons
   return std::max(hwhm, 0.01) * kSigmaPerHwhm;
 }
 
-std::vector<ObservedDirection> SrpPhat::FrameEndingAt(const Channels& channels, long long end) {
+std::vector<ObservedDirection> SrpPhat::FrameEndingAt(const Channels& channels, long long end,
+                                                      double stop_below) {
   Correlate(channels, end);
 
   std::vector<ObservedDirection> found;
@@ -329,6 +330,7 @@ std::vector<ObservedDirection> SrpPhat::FrameEndingAt(const Channels& channels, 
     }
     found.emplace_back(u, std::clamp(power / pairs, 0.0, 1.0));
     found.back().spread_deg = std::min(90.0, PeakSpreadDeg(u, power, median));
+    if (found.back().energy < stop_below) break;
     // Suppress this peak's main lobe in every pair (the scan kept up to date while another
     // peak is to come).
     SuppressPeak(u, d + 1 < options_.max_directions ? &scan : nullptr);

@@ -2,6 +2,7 @@
 // array's localizer reports, from the microphones' signals.
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -65,8 +66,12 @@ class SrpPhat {
   // are zero), strongest first.
   std::vector<ObservedDirection> Hop(const Channels& channels, long long h);
   // The directions of the frame of `frame` samples ending at sample `end` (exclusive; samples
-  // outside the signal are zero), strongest first.
-  std::vector<ObservedDirection> FrameEndingAt(const Channels& channels, long long end);
+  // outside the signal are zero), strongest first, up to max_directions; the search ends after
+  // the first whose E is below `stop_below` (that one is reported, the weaker ones are not
+  // sought: a caller that wants only the peaks above a threshold saves their refinement).
+  std::vector<ObservedDirection> FrameEndingAt(
+      const Channels& channels, long long end,
+      double stop_below = -std::numeric_limits<double>::infinity());
   // E of the same frame steered at each of `directions` (array frame, unit), no peak picking.
   std::vector<double> ResponsesAt(const Channels& channels, long long end,
                                   const std::vector<Vec3>& directions);
