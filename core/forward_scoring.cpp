@@ -49,13 +49,6 @@ PathOptions EngineOptions(const ForwardOptions& options, double speed_of_sound) 
   return p;
 }
 
-// Energy in the octaves a DOA front end listens to (500 Hz–4 kHz), dB.
-double BandLevelDb(const PropagationPath& path) {
-  double energy = 0;
-  for (int b = kFirstLevelBand; b <= kLastLevelBand; ++b) energy += std::norm(path.gain[b]);
-  return 10.0 * std::log10(std::max(energy, 1e-300));
-}
-
 double Angle(const Vec3& a, const Vec3& b) { return std::acos(std::clamp(a.dot(b), -1.0, 1.0)); }
 
 }  // namespace
@@ -119,11 +112,14 @@ ForwardModel::ForwardModel(const Mesh& mesh, const ForwardOptions& options, doub
 std::vector<PredictedArrival> ForwardModel::Predict(const Vec3& x,
                                                     const PathFinder::ReceiverSide& side,
                                                     double frame_s) const {
-  const std::vector<PropagationPath> paths = finder_->Find(x, side);
+  // The engine computes the gains in the octaves a DOA front end listens to (500 Hz–4 kHz), and
+  // its levels are theirs.
+  const std::vector<PathArrival> paths = finder_->FindArrivals(x, side, options_.dynamic_range_db);
   std::vector<PredictedArrival> out;
+  out.reserve(paths.size());
   double strongest = -std::numeric_limits<double>::infinity();
-  for (const PropagationPath& p : paths) {
-    out.push_back({p.arrival_dir, p.delay_s, BandLevelDb(p)});
+  for (const PathArrival& p : paths) {
+    out.push_back({p.arrival_dir, p.delay_s, p.level_db});
     strongest = std::max(strongest, out.back().level_db);
   }
   std::erase_if(out, [&](const PredictedArrival& a) {

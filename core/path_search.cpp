@@ -15,7 +15,7 @@ PathFinder::Isometry PathFinder::Isometry::ThenMirror(const Vec3& n, double d) c
 }
 
 void PathFinder::BuildSearch() {
-  // Which element may follow which: a necessary condition of Evaluate's validity tests (a
+  // Which element may follow which: a necessary condition of Locate's validity tests (a
   // reflection's neighbours lie in front of its plane, a diffraction's in the air around its
   // edge), tested on the elements' points with a lenient margin, so pruning never drops a path.
   const int E = NumElements();
@@ -119,6 +119,7 @@ PathFinder::ReceiverSide PathFinder::Prepare(const Vec3& receiver) const {
   // The order of a forward depth-first search (a prefix before its extensions, reflectors
   // before edges), so that paths of equal delay keep one order.
   std::sort(sequences.begin(), sequences.end());
+  side.direct = Unfold({}, receiver);
   side.sequences.reserve(sequences.size());
   for (std::vector<Element>& sequence : sequences)
     side.sequences.push_back(Unfold(std::move(sequence), receiver));

@@ -31,6 +31,12 @@ bool PathOptions::IsValid(std::string* error) const {
   return wedges.IsValid(error);
 }
 
+double GainLevelDb(const BandComplex& gain, int first, int last) {
+  double energy = 0;
+  for (int b = first; b <= last; ++b) energy += std::norm(gain[b]);
+  return 10.0 * std::log10(std::max(energy, 1e-300));
+}
+
 BandArray PropagationPath::GainDb() const {
   BandArray db;
   for (int b = 0; b < kNumBands; ++b)
@@ -86,8 +92,12 @@ PathFinder::PathFinder(const Mesh& mesh, const PathOptions& options)
     polygons_ = MergeCoplanarTriangles(mesh_, options.polygons);
   }
   triangle_polygon_.assign(mesh_.NumTriangles(), -1);
+  polygon_bounds_.resize(polygons_.size());
   for (std::size_t p = 0; p < polygons_.size(); ++p)
-    for (int t : polygons_[p].triangles) triangle_polygon_[t] = static_cast<int>(p);
+    for (int t : polygons_[p].triangles) {
+      triangle_polygon_[t] = static_cast<int>(p);
+      for (int v = 0; v < 3; ++v) polygon_bounds_[p].extend(mesh_.Vertex(t, v));
+    }
   for (const PlanarPolygon& p : polygons_) {
     const std::string& name =
         mesh_.material_names.empty() ? std::string("default") : mesh_.material_names[p.material];
@@ -111,10 +121,10 @@ std::vector<PropagationPath> PathFinder::Find(const Vec3& source, const Vec3& re
   return Find(source, Prepare(receiver));
 }
 
-std::vector<PropagationPath> PathFinder::Find(const Vec3& source, const ReceiverSide& side) const {
-  std::vector<PropagationPath> paths;
-  PropagationPath path;
-  if (Evaluate(Unfold({}, side.receiver), source, side.receiver, &path)) paths.push_back(path);
+template <typename Emit>
+void PathFinder::ForEachCandidate(const Vec3& source, const ReceiverSide& side, Emit&& emit) const {
+  PathNodes nodes;
+  if (Locate(side.direct, source, side.receiver, &nodes)) emit(side.direct, nodes);
   // Whether the source faces each element, tested once: the first check of every sequence.
   const int np = static_cast<int>(polygons_.size());
   std::vector<char> faces_source(NumElements());
@@ -122,12 +132,38 @@ std::vector<PropagationPath> PathFinder::Find(const Vec3& source, const Receiver
   for (const Unfolded& sequence : side.sequences) {
     const Element& front = sequence.elements.front();
     if (!faces_source[front.diffraction ? np + front.index : front.index]) continue;
-    if (Evaluate(sequence, source, side.receiver, &path)) paths.push_back(std::move(path));
+    if (Locate(sequence, source, side.receiver, &nodes)) emit(sequence, nodes);
   }
+}
+
+std::vector<PropagationPath> PathFinder::Find(const Vec3& source, const ReceiverSide& side) const {
+  std::vector<PropagationPath> paths;
+  ForEachCandidate(source, side, [&](const Unfolded& sequence, const PathNodes& nodes) {
+    if (Unoccluded(sequence, nodes)) Gains(sequence, nodes, &paths.emplace_back());
+  });
   std::stable_sort(
       paths.begin(), paths.end(),
       [](const PropagationPath& a, const PropagationPath& b) { return a.delay_s < b.delay_s; });
   return paths;
+}
+
+std::vector<PathArrival> PathFinder::FindArrivals(const Vec3& source, const ReceiverSide& side,
+                                                  double range_db) const {
+  std::vector<PathArrival> arrivals;
+  double strongest = -std::numeric_limits<double>::infinity();
+  PathArrival candidate;
+  ForEachCandidate(source, side, [&](const Unfolded& sequence, const PathNodes& nodes) {
+    // The level needs no ray test: a candidate already range_db below a valid path is dropped
+    // before its legs are cast.
+    Acoustics(sequence, nodes, &candidate);
+    if (candidate.level_db < strongest - range_db || !Unoccluded(sequence, nodes)) return;
+    strongest = std::max(strongest, candidate.level_db);
+    arrivals.push_back(candidate);
+  });
+  std::stable_sort(
+      arrivals.begin(), arrivals.end(),
+      [](const PathArrival& a, const PathArrival& b) { return a.delay_s < b.delay_s; });
+  return arrivals;
 }
 
 bool PathFinder::Reaches(const Vec3& from, const Vec3& to, int polygon) const {
@@ -136,20 +172,17 @@ bool PathFinder::Reaches(const Vec3& from, const Vec3& to, int polygon) const {
   if (!(length > 0)) return false;
   const double grazing = std::max(std::abs(d.dot(polygons_[polygon].normal)) / length, 0.1);
   const double slack = options_.surface_tolerance_m / grazing;
+  // The hit lies on one of the polygon's triangles within `slack` of `to`: a far point cannot.
+  if (polygon_bounds_[polygon].exteriorDistance(to) > slack + 1e-6) return false;
   const std::optional<Hit> hit = caster_->ClosestHit({from, d, 0.0, length + slack});
   return hit && hit->distance >= length - slack && triangle_polygon_[hit->triangle] == polygon;
 }
 
-bool PathFinder::Evaluate(const Unfolded& u, const Vec3& S, const Vec3& R,
-                          PropagationPath* path) const {
+bool PathFinder::Locate(const Unfolded& u, const Vec3& S, const Vec3& R, PathNodes* nodes) const {
   // The unfolding (DESIGN §6.1) comes prepared with the sequence.
   std::array<double, 2> t{};
-  PathNodes nodes;
-  if (!DiffractionPoints(u, S, &t) || !ReflectionPoints(u, S, R, t, &nodes) ||
-      !SeenInTheWorld(u, nodes))
-    return false;
-  Gains(u, nodes, path);
-  return true;
+  *nodes = PathNodes{};
+  return DiffractionPoints(u, S, &t) && ReflectionPoints(u, S, R, t, nodes) && Faced(u, *nodes);
 }
 
 bool PathFinder::DiffractionPoints(const Unfolded& u, const Vec3& S,
@@ -222,7 +255,7 @@ bool PathFinder::ReflectionPoints(const Unfolded& u, const Vec3& S, const Vec3& 
     if (!(lambda > lambda_prev + 1e-9 && lambda < 1.0 - 1e-9)) return false;
     lambda_prev = lambda;
     const Vec3 hit = u.before[i].Inverse(x0 + lambda * (x1 - x0));
-    // On a noisy mesh the leg's ray test (SeenInTheWorld) checks containment.
+    // On a noisy mesh the leg's ray test (Unoccluded) checks containment.
     if (options_.surface_tolerance_m == 0 &&
         !PolygonContains(mesh_, polygons_[sequence[i].index], hit, 1e-7))
       return false;
@@ -232,16 +265,22 @@ bool PathFinder::ReflectionPoints(const Unfolded& u, const Vec3& S, const Vec3& 
   return true;
 }
 
-bool PathFinder::SeenInTheWorld(const Unfolded& u, const PathNodes& nodes) const {
+bool PathFinder::Faced(const Unfolded& u, const PathNodes& nodes) const {
   const std::vector<Element>& sequence = u.elements;
   const auto& points = nodes.world;
-  const std::size_t num_points = nodes.num_world;
   for (std::size_t i = 0; i < sequence.size(); ++i) {
     const Vec3& prev = points[i];
     const Vec3& next = points[i + 2];
     // Edges: in the air or grazing along a face (a leg across a face shared by two wedges).
     if (!Faces(sequence[i], prev) || !Faces(sequence[i], next)) return false;
   }
+  return true;
+}
+
+bool PathFinder::Unoccluded(const Unfolded& u, const PathNodes& nodes) const {
+  const std::vector<Element>& sequence = u.elements;
+  const auto& points = nodes.world;
+  const std::size_t num_points = nodes.num_world;
   const double tol = options_.surface_tolerance_m;
   auto lifted = [&](std::size_t k) -> Vec3 {  // point k, off its edge (or noisy reflector)
     if (k == 0 || k == num_points - 1) return points[k];
@@ -264,6 +303,26 @@ bool PathFinder::SeenInTheWorld(const Unfolded& u, const PathNodes& nodes) const
 }
 
 void PathFinder::Gains(const Unfolded& u, const PathNodes& nodes, PropagationPath* path) const {
+  const std::vector<Element>& sequence = u.elements;
+  PropagationPath& out = *path;
+  out = PropagationPath{};
+  out.points.assign(nodes.world.begin(), nodes.world.begin() + nodes.num_world);
+  for (const Element& e : sequence) {
+    out.elements.push_back(e.index);
+    out.is_diffraction.push_back(e.diffraction);
+    ++(e.diffraction ? out.diffractions : out.reflections);
+  }
+  out.order = static_cast<int>(sequence.size());
+  out.kind = KindName(out.is_diffraction);
+  PathArrival arrival;
+  out.length_m = Acoustics(u, nodes, &arrival);
+  out.delay_s = arrival.delay_s;
+  out.arrival_dir = arrival.arrival_dir;
+  out.gain = arrival.gain;
+}
+
+double PathFinder::Acoustics(const Unfolded& u, const PathNodes& nodes,
+                             PathArrival* arrival) const {
   // DESIGN §6.2: reflection factors times the direct 1/L spreading, or the UTD chain
   // (e^{−jks₁}/s₁) Π D_i √(acc_i / (s_{i+1}(acc_i + s_{i+1}))) e^{−jk s_{i+1}}, where acc_i is the
   // unfolded distance from the source to edge i.
@@ -274,30 +333,19 @@ void PathFinder::Gains(const Unfolded& u, const PathNodes& nodes, PropagationPat
   const auto& points = nodes.world;
   const std::size_t num_points = nodes.num_world;
   const Vec3& R = points[num_points - 1];
-  PropagationPath& out = *path;
-  out = PropagationPath{};
-  out.points.assign(points.begin(), points.begin() + num_points);
+  PathArrival& out = *arrival;
   BandArray reflection;
   reflection.fill(1.0);
-  for (std::size_t i = 0; i < m; ++i) {
-    out.elements.push_back(sequence[i].index);
-    out.is_diffraction.push_back(sequence[i].diffraction);
-    if (sequence[i].diffraction) {
-      ++out.diffractions;
-    } else {
-      ++out.reflections;
-      for (int b = 0; b < kNumBands; ++b)
-        reflection[b] *= polygon_reflection_[sequence[i].index][b];
-    }
-  }
-  out.order = static_cast<int>(m);
-  out.kind = KindName(out.is_diffraction);
+  for (const Element& e : sequence)
+    if (!e.diffraction)
+      for (int b = 0; b < kNumBands; ++b) reflection[b] *= polygon_reflection_[e.index][b];
   std::array<double, PathNodes::kMax> s{};  // unfolded distances between source, edges, receiver
+  double length_m = 0;
   for (std::size_t k = 0; k + 1 < nodes.num_unfolded; ++k) {
     s[k] = (nodes_u[k + 1] - nodes_u[k]).norm();
-    out.length_m += s[k];
+    length_m += s[k];
   }
-  out.delay_s = out.length_m / options_.speed_of_sound;
+  out.delay_s = length_m / options_.speed_of_sound;
   out.arrival_dir = (points[num_points - 2] - R).normalized();
 
   std::array<UtdGeometry, 2> utd;
@@ -330,7 +378,7 @@ void PathFinder::Gains(const Unfolded& u, const PathNodes& nodes, PropagationPat
     const double k = Wavenumber(b, options_.speed_of_sound);
     std::complex<double> p;
     if (nd == 0) {
-      p = std::polar(1.0 / out.length_m, -k * out.length_m);
+      p = std::polar(1.0 / length_m, -k * length_m);
     } else {
       p = std::polar(1.0 / s[0], -k * s[0]);
       for (std::size_t j = 0; j < nd; ++j) {
@@ -341,6 +389,8 @@ void PathFinder::Gains(const Unfolded& u, const PathNodes& nodes, PropagationPat
     }
     out.gain[b] = reflection[b] * p;
   }
+  out.level_db = GainLevelDb(out.gain, options_.first_gain_band, options_.last_gain_band);
+  return length_m;
 }
 
 }  // namespace diffloc

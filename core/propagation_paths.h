@@ -4,9 +4,12 @@
 
 #include <array>
 #include <atomic>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
+
+#include <Eigen/Geometry>
 
 #include "core/bands.h"
 #include "core/materials.h"
@@ -66,6 +69,18 @@ struct PropagationPath {
   BandArray GainDb() const;  // 20 log10 |gain| per band
 };
 
+// What a listener needs of a path, without its points and elements: the forward scoring's
+// predictions (core/forward_scoring.h) ask for thousands per window.
+struct PathArrival {
+  Vec3 arrival_dir = Vec3::Zero();  // as PropagationPath's
+  double delay_s = 0;
+  BandComplex gain{};
+  double level_db = 0;  // GainLevelDb over the bands the engine computes
+};
+
+// 10 log10 Σ_b |gain_b|² over bands first..last (a floor of 10^-300 in energy), dB.
+double GainLevelDb(const BandComplex& gain, int first, int last);
+
 // Gains follow DESIGN §6.2. For two diffractions the spreading is DESIGN's chain with the
 // accumulated distance; each coefficient's distance parameter L uses the distances to its
 // neighbouring nodes, which keeps the chain reciprocal (source ↔ receiver gives the same value).
@@ -120,11 +135,18 @@ class PathFinder {
   // element the receiver faces and whose consecutive elements face each other, unfolded.
   struct ReceiverSide {
     Vec3 receiver = Vec3::Zero();
+    Unfolded direct;  // the empty sequence: the direct path
     std::vector<Unfolded> sequences;
   };
   ReceiverSide Prepare(const Vec3& receiver) const;
   // Find(source, side.receiver) restricted to the prepared sequences: the same paths.
   std::vector<PropagationPath> Find(const Vec3& source, const ReceiverSide& side) const;
+  // The same paths' arrivals, in the same order (by delay), each as Find gives it; with
+  // `range_db`, only some of those more than range_db below the strongest: a candidate that
+  // much below the strongest valid path found before it is dropped before its ray tests.
+  std::vector<PathArrival> FindArrivals(
+      const Vec3& source, const ReceiverSide& side,
+      double range_db = std::numeric_limits<double>::infinity()) const;
   // Sequences the search may visit after the facing pruning (what the constructor's limit
   // counts).
   double SearchSize() const { return search_size_; }
@@ -138,7 +160,7 @@ class PathFinder {
   std::size_t unconverged_paths() const { return unconverged_; }
 
  private:
-  // A candidate path's nodes as Evaluate's stages build them: the unfolded source, diffraction
+  // A candidate path's nodes as Locate's stages build them: the unfolded source, diffraction
   // points and receiver (for lengths), and in the world the source, every reflection or
   // diffraction point and the receiver (for the tests and the path itself).
   struct PathNodes {
@@ -148,10 +170,15 @@ class PathFinder {
     std::array<Vec3, kMax> world;
     std::size_t num_world = 0;
   };
-  // The path through `sequence` from source to receiver, when there is one (DESIGN §6.1–6.2), in
-  // four stages: DiffractionPoints, ReflectionPoints, SeenInTheWorld, then Gains.
-  bool Evaluate(const Unfolded& sequence, const Vec3& source, const Vec3& receiver,
-                PropagationPath* path) const;
+  // Calls emit(sequence, nodes) for every candidate path through the prepared sequences (the
+  // direct path first), in the search's order: one that Locate places, whose legs emit must
+  // still test (Unoccluded). Find and FindArrivals sort what they keep by delay.
+  template <typename Emit>
+  void ForEachCandidate(const Vec3& source, const ReceiverSide& side, Emit&& emit) const;
+  // The nodes of the path through `sequence` from source to receiver, when there is one (DESIGN
+  // §6.1), but for its legs' occlusion: DiffractionPoints, ReflectionPoints, Faced.
+  bool Locate(const Unfolded& sequence, const Vec3& source, const Vec3& receiver,
+              PathNodes* nodes) const;
   // The diffraction points as parameters t along their unfolded edges: the shortest unfolded path
   // (equal angles at every edge); one edge in closed form, two by alternating closed forms until
   // they agree. False when they do not, or a point falls off its edge.
@@ -162,17 +189,21 @@ class PathFinder {
   bool ReflectionPoints(const Unfolded& sequence, const Vec3& source, const Vec3& receiver,
                         const std::array<double, 2>& t, PathNodes* nodes) const;
   // Reflections see both neighbours in front of their plane, diffractions see both in the air
-  // around the edge, and no leg is occluded.
-  bool SeenInTheWorld(const Unfolded& sequence, const PathNodes& nodes) const;
-  // Everything a valid path carries: its elements, length, delay, arrival direction, and per band
-  // the reflection factors times the spreading, or the UTD chain (DESIGN §6.2).
+  // around the edge.
+  bool Faced(const Unfolded& sequence, const PathNodes& nodes) const;
+  // No leg is occluded (on a noisy mesh: a leg that ends on a reflector reaches it).
+  bool Unoccluded(const Unfolded& sequence, const PathNodes& nodes) const;
+  // Everything a valid path carries: its points, elements and kind, and its Acoustics.
   void Gains(const Unfolded& sequence, const PathNodes& nodes, PropagationPath* path) const;
+  // A valid path's length, delay, arrival direction and per band the reflection factors times
+  // the spreading, or the UTD chain (DESIGN §6.2). Returns the unfolded length.
+  double Acoustics(const Unfolded& sequence, const PathNodes& nodes, PathArrival* out) const;
   Unfolded Unfold(std::vector<Element> elements, const Vec3& receiver) const;
   // Fills facing_ and search_size_ (core/path_search.cpp); throws InputError for a search over
   // kMaxPathSequences.
   void BuildSearch();
   // Whether point p is in front of element e (reflector: the air side of its plane; edge: the
-  // air around it), as Evaluate tests a path's neighbours.
+  // air around it), as Locate tests a path's neighbours.
   bool Faces(const Element& e, const Vec3& p) const;
   // Whether a leg from `from` reaches the reflection point `to` on polygon `polygon` of a noisy
   // mesh: the first surface the ray meets is one of the polygon's triangles, near `to`.
@@ -188,7 +219,8 @@ class PathFinder {
   std::vector<PlanarPolygon> polygons_;
   std::vector<BandArray> polygon_reflection_;  // √(1 − α_b) per polygon
   std::vector<Wedge> wedges_;
-  std::vector<int> triangle_polygon_;  // per mesh triangle: its polygon, or −1
+  std::vector<int> triangle_polygon_;                // per mesh triangle: its polygon, or −1
+  std::vector<Eigen::AlignedBox3d> polygon_bounds_;  // per polygon: its triangles' bounds
   // facing_[a * NumElements() + b]: element b may follow element a on a path (some point of b
   // lies in front of a and some point of a in front of b).
   std::vector<char> facing_;
