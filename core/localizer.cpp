@@ -18,10 +18,12 @@ bool LocalizerOptions::IsValid(std::string* error) const {
   if (!(OptionCheck(error).Positive("window_s", window_s) && tracer.IsValid(error) &&
         filter.IsValid(error) && forward.IsValid(error) && tracks.IsValid(error)))
     return false;
-  return OptionCheck(error).That(tracks.max_sources == 1 || !UsesForward(filter.likelihood),
-                                 "max_sources", tracks.max_sources,
-                                 "several sources need likelihood product or sum (forward "
-                                 "scoring predicts one source)");
+  const OptionCheck c(error);
+  return c.That(tracks.max_sources == 1 || !UsesForward(filter.likelihood), "max_sources",
+                tracks.max_sources,
+                "several sources need likelihood product or sum (forward scoring predicts one "
+                "source)") &&
+         c.InRange("hold_s", hold_s, 0, 60);
 }
 
 namespace {
@@ -77,6 +79,15 @@ std::vector<BurstDelays> BurstsOnTrees(const std::vector<WorldDirection>& direct
   return bursts;
 }
 
+// A held row: the reported position and cloud, nothing traced.
+void CopyReport(const WindowEstimate& report, WindowEstimate* out) {
+  out->converged = true;
+  out->position = report.position;
+  out->gv = report.gv;
+  out->axis_m = report.axis_m;
+  out->ess = report.ess;
+}
+
 void CopyFilterEstimate(const FilterEstimate& estimate, WindowEstimate* out) {
   out->converged = estimate.converged;
   out->position = estimate.mean;
@@ -92,7 +103,7 @@ WindowEstimate Localizer::Step(double t, const Vec3& array,
   if (tracks_) return StepSources(t, array, directions).front();
   WindowEstimate out;
   out.t = t;
-  if (directions.empty()) return out;  // silence: no estimate, particles untouched
+  if (directions.empty()) return Held(t).front();  // silence: particles untouched
   out.has_observations = true;
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<int> tree_of;
@@ -124,7 +135,24 @@ WindowEstimate Localizer::Step(double t, const Vec3& array,
   CopyFilterEstimate(estimate, &out);
   out.trace_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
   out.filter_ms = std::chrono::duration<double, std::milli>(t2 - t1).count();
+  if (out.converged) last_reports_ = {out};
   return out;
+}
+
+std::vector<WindowEstimate> Localizer::Held(double t) const {
+  WindowEstimate out;
+  out.t = t;
+  if (!(options_.hold_s > 0) || last_reports_.empty() ||
+      t - last_reports_.front().t > options_.hold_s + 1e-9)
+    return {out};
+  std::vector<WindowEstimate> rows;
+  for (const WindowEstimate& report : last_reports_) {
+    WindowEstimate row = out;
+    CopyReport(report, &row);
+    row.source_id = report.source_id;
+    rows.push_back(row);
+  }
+  return rows;
 }
 
 std::vector<WindowEstimate> Localizer::StepSources(double t, const Vec3& array,
@@ -132,7 +160,7 @@ std::vector<WindowEstimate> Localizer::StepSources(double t, const Vec3& array,
   if (!tracks_) return {Step(t, array, directions)};
   WindowEstimate out;
   out.t = t;
-  if (directions.empty()) return {out};  // silence: no estimate, tracks untouched
+  if (directions.empty()) return Held(t);  // silence: tracks untouched
   out.has_observations = true;
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<int> tree_of;
@@ -146,13 +174,15 @@ std::vector<WindowEstimate> Localizer::StepSources(double t, const Vec3& array,
   out.trace_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
   out.filter_ms = std::chrono::duration<double, std::milli>(t2 - t1).count();
   if (tracks.empty()) return {out};
-  std::vector<WindowEstimate> rows;
+  std::vector<WindowEstimate> rows, reports;
   for (const TrackEstimate& track : tracks) {
     WindowEstimate row = out;
     CopyFilterEstimate(track.estimate, &row);
     row.source_id = track.id;
     rows.push_back(row);
+    if (row.converged) reports.push_back(row);
   }
+  if (!reports.empty()) last_reports_ = std::move(reports);
   return rows;
 }
 

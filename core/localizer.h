@@ -24,6 +24,14 @@ struct LocalizerOptions {
   ParticleFilterOptions filter;
   ForwardOptions forward;  // used by the forward and hybrid likelihoods (DESIGN §5.6)
   TrackOptions tracks;     // several sources at once when tracks.max_sources > 1 (issue 28)
+  // A window without observations (a talker between syllable onsets, a pause) reports the last
+  // window's estimates (one per track that reported in it) when that window is at most hold_s
+  // before (0: off). Such a row carries the held position and cloud with zero ray counts and
+  // has_observations false; the particles do not move. 2 s (the diffloc preset): the time a
+  // talker walking at about 1 m/s needs to move the cut-off error's c = 2 m, past which a held
+  // estimate of a walker would count as none anyway; the paper's filter holds nothing
+  // (docs/decisions/2026-12-24-hold-through-silence.md).
+  double hold_s = 2.0;
 
   bool IsValid(std::string* error) const;
 };
@@ -89,6 +97,10 @@ class Localizer {
   std::unique_ptr<ForwardModel> forward_;  // built when the likelihood uses it
   std::vector<RayPathTree> last_trees_;
   std::optional<ForwardWindow> last_forward_;
+  // A window without observations at t: one row without an estimate, or the held rows.
+  std::vector<WindowEstimate> Held(double t) const;
+
+  std::vector<WindowEstimate> last_reports_;  // the last window's reported rows, for hold_s
 };
 
 // The localizer fed one hop at a time, as a robot's stream brings them (`diffloc live`): each

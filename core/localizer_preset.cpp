@@ -28,6 +28,7 @@ void ApplyPreset(Preset preset, LocalizerOptions* options) {
   f.epsilon = defaults.epsilon;
   options->tracer.edge_reach_m = preset == Preset::kPaper ? 0.0 : TracerOptions{}.edge_reach_m;
   f.r_0 = preset == Preset::kPaper ? kPaperR0 : defaults.r_0;
+  options->hold_s = preset == Preset::kPaper ? 0.0 : LocalizerOptions{}.hold_s;
   if (preset == Preset::kPaper) {
     f.likelihood = Likelihood::kSum;
     f.convergence = Convergence::kDet;

@@ -95,6 +95,8 @@ struct LocalizerKey {
 const std::vector<LocalizerKey>& KeyTable() {
   static const std::vector<LocalizerKey> kKeys = {
       {"window_s", DIFFLOC_FIELD(double, o->window_s), "observations integrated per estimate, s"},
+      {"hold_s", DIFFLOC_FIELD(double, o->hold_s),
+       "a window without observations reports the last estimate up to this old, s (0: off)"},
       {"seed", DIFFLOC_FIELD(std::uint64_t, o->seed), "the particle filter's seed"},
       {"hop_s", DIFFLOC_FIELD(double, d->hop_s),
        "the ODAS hop the observations' timeStamp counts, s"},

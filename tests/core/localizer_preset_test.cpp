@@ -15,6 +15,7 @@ TEST(LocalizerPreset, PaperAndDifflocSetTheirKeysAndOnlyThose) {
   EXPECT_EQ(paper.filter.delays, DelayUse::kOff);
   EXPECT_EQ(paper.tracer.edge_reach_m, 0.0);
   EXPECT_EQ(paper.filter.r_0, 0.5);
+  EXPECT_EQ(paper.hold_s, 0.0);
   const LocalizerOptions ours = PresetOptions(Preset::kDiffloc);
   EXPECT_EQ(ours.filter.likelihood, Likelihood::kProduct);
   EXPECT_EQ(ours.filter.convergence, Convergence::kAxis);
@@ -22,6 +23,7 @@ TEST(LocalizerPreset, PaperAndDifflocSetTheirKeysAndOnlyThose) {
   EXPECT_EQ(ours.filter.delays, DelayUse::kAuto);
   EXPECT_EQ(ours.tracer.edge_reach_m, 1.0);
   EXPECT_EQ(ours.filter.r_0, 1.0);
+  EXPECT_EQ(ours.hold_s, 2.0);
   // The default options are the diffloc preset's.
   EXPECT_EQ(LocalizerOptions{}.tracer.edge_reach_m, ours.tracer.edge_reach_m);
   EXPECT_EQ(LocalizerOptions{}.filter.r_0, ours.filter.r_0);

@@ -158,6 +158,40 @@ TEST(Localizer, SilenceReportsNothingAndLeavesParticlesAlone) {
   EXPECT_EQ(localizer.filter().particles(), particles);
 }
 
+// hold_s: windows without observations report the last estimate while it is at most hold_s old,
+// with nothing traced and the particles left alone; then nothing. Off (0) nothing is held.
+TEST(Localizer, HoldReportsTheLastEstimateThroughSilenceForHoldSeconds) {
+  const ShoeboxScene scene = ShoeboxLos();
+  LocalizerOptions options = PresetOptions(Preset::kDiffloc);
+  options.hold_s = 0.5;
+  Localizer localizer(scene.mesh, options);
+  WindowEstimate last;
+  for (int window = 1; window <= 15; ++window)
+    last = localizer.Step(0.2 * window, scene.R, scene.directions);
+  ASSERT_TRUE(last.converged);
+  const auto particles = localizer.filter().particles();
+  for (int window = 16; window <= 20; ++window) {
+    const WindowEstimate e = localizer.Step(0.2 * window, scene.R, {});
+    EXPECT_FALSE(e.has_observations);
+    EXPECT_EQ(e.counts.direct + e.counts.reflection + e.counts.diffraction, 0);
+    const bool within = 0.2 * (window - 15) <= 0.5 + 1e-9;  // windows 16 and 17
+    EXPECT_EQ(e.converged, within) << "window " << window;
+    if (within) {
+      EXPECT_EQ(e.position, last.position);
+      EXPECT_EQ(e.axis_m, last.axis_m);
+    }
+  }
+  EXPECT_EQ(localizer.filter().particles(), particles);
+  options.hold_s = 0;
+  Localizer off(scene.mesh, options);
+  for (int window = 1; window <= 15; ++window) off.Step(0.2 * window, scene.R, scene.directions);
+  EXPECT_FALSE(off.Step(3.2, scene.R, {}).converged);
+  options.hold_s = -1;
+  std::string why;
+  EXPECT_FALSE(options.IsValid(&why));
+  EXPECT_NE(why.find("hold_s"), std::string::npos);
+}
+
 TEST(Localizer, OptionsAreValidated) {
   LocalizerOptions options;
   options.filter.N_p = 0;
