@@ -114,7 +114,7 @@ std::vector<PredictedArrival> ForwardModel::Predict(const Vec3& x,
                                                     double frame_s) const {
   // The engine computes the gains in the octaves a DOA front end listens to (500 Hz–4 kHz), and
   // its levels are theirs.
-  const std::vector<PathArrival> paths = finder_->FindArrivals(x, side, options_.dynamic_range_db);
+  const std::vector<PathArrival> paths = finder_->FindArrivals(x, side);
   std::vector<PredictedArrival> out;
   out.reserve(paths.size());
   double strongest = -std::numeric_limits<double>::infinity();

@@ -147,18 +147,11 @@ std::vector<PropagationPath> PathFinder::Find(const Vec3& source, const Receiver
   return paths;
 }
 
-std::vector<PathArrival> PathFinder::FindArrivals(const Vec3& source, const ReceiverSide& side,
-                                                  double range_db) const {
+std::vector<PathArrival> PathFinder::FindArrivals(const Vec3& source,
+                                                  const ReceiverSide& side) const {
   std::vector<PathArrival> arrivals;
-  double strongest = -std::numeric_limits<double>::infinity();
-  PathArrival candidate;
   ForEachCandidate(source, side, [&](const Unfolded& sequence, const PathNodes& nodes) {
-    // The level needs no ray test: a candidate already range_db below a valid path is dropped
-    // before its legs are cast.
-    Acoustics(sequence, nodes, &candidate);
-    if (candidate.level_db < strongest - range_db || !Unoccluded(sequence, nodes)) return;
-    strongest = std::max(strongest, candidate.level_db);
-    arrivals.push_back(candidate);
+    if (Unoccluded(sequence, nodes)) Acoustics(sequence, nodes, &arrivals.emplace_back());
   });
   std::stable_sort(
       arrivals.begin(), arrivals.end(),

@@ -4,7 +4,6 @@
 
 #include <array>
 #include <atomic>
-#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -141,12 +140,8 @@ class PathFinder {
   ReceiverSide Prepare(const Vec3& receiver) const;
   // Find(source, side.receiver) restricted to the prepared sequences: the same paths.
   std::vector<PropagationPath> Find(const Vec3& source, const ReceiverSide& side) const;
-  // The same paths' arrivals, in the same order (by delay), each as Find gives it; with
-  // `range_db`, only some of those more than range_db below the strongest: a candidate that
-  // much below the strongest valid path found before it is dropped before its ray tests.
-  std::vector<PathArrival> FindArrivals(
-      const Vec3& source, const ReceiverSide& side,
-      double range_db = std::numeric_limits<double>::infinity()) const;
+  // The same paths' arrivals, in the same order (by delay), each as Find gives it.
+  std::vector<PathArrival> FindArrivals(const Vec3& source, const ReceiverSide& side) const;
   // Sequences the search may visit after the facing pruning (what the constructor's limit
   // counts).
   double SearchSize() const { return search_size_; }

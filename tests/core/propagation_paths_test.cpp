@@ -234,9 +234,9 @@ TEST(NoisyMeshPaths, TheReconstructedPaperRoomHasTheTrueRoomsPathsUpToOrderTwo) 
   }
 }
 
-// The forward scoring's lean search (FindArrivals) gives Find's arrivals, in Find's order; with a
-// range it keeps every arrival within that range of the strongest (it drops only weaker ones).
-TEST(NoisyMeshPaths, FindArrivalsGivesFindsArrivalsAndKeepsEveryOneWithinItsRange) {
+// The forward scoring's lean search (FindArrivals) gives Find's arrivals, in Find's order, with
+// their levels over the engine's bands.
+TEST(NoisyMeshPaths, FindArrivalsGivesFindsArrivals) {
   PathOptions options;
   options.max_order = 3;
   options.max_reflections = 2;
@@ -248,30 +248,15 @@ TEST(NoisyMeshPaths, FindArrivalsGivesFindsArrivalsAndKeepsEveryOneWithinItsRang
   const PathFinder::ReceiverSide side = finder.Prepare(Vec3(3.5, 1.4, 0.6));
   for (const Vec3& S : {Vec3(3.1, 5.4, 1.2), Vec3(1.2, 5.8, 1.5), Vec3(5.0, 2.0, 1.0)}) {
     const std::vector<PropagationPath> paths = finder.Find(S, side);
-    const std::vector<PathArrival> all = finder.FindArrivals(S, side);
+    const std::vector<PathArrival> arrivals = finder.FindArrivals(S, side);
     ASSERT_GE(paths.size(), 20u);
-    ASSERT_EQ(all.size(), paths.size());
-    double strongest = -1e300;
+    ASSERT_EQ(arrivals.size(), paths.size());
     for (std::size_t i = 0; i < paths.size(); ++i) {
-      EXPECT_EQ(all[i].delay_s, paths[i].delay_s);
-      EXPECT_EQ(all[i].arrival_dir, paths[i].arrival_dir);
-      EXPECT_EQ(all[i].gain, paths[i].gain);
-      EXPECT_EQ(all[i].level_db, GainLevelDb(paths[i].gain, 3, 6));
-      strongest = std::max(strongest, all[i].level_db);
-    }
-    constexpr double kRange = 20;
-    const std::vector<PathArrival> strong = finder.FindArrivals(S, side, kRange);
-    std::vector<const PathArrival*> want;
-    for (const PathArrival& a : all)
-      if (a.level_db >= strongest - kRange) want.push_back(&a);
-    std::vector<const PathArrival*> kept;
-    for (const PathArrival& a : strong)
-      if (a.level_db >= strongest - kRange) kept.push_back(&a);
-    EXPECT_LT(strong.size(), all.size());  // some weak ones are dropped
-    ASSERT_EQ(kept.size(), want.size());
-    for (std::size_t i = 0; i < want.size(); ++i) {
-      EXPECT_EQ(kept[i]->delay_s, want[i]->delay_s);
-      EXPECT_EQ(kept[i]->arrival_dir, want[i]->arrival_dir);
+      EXPECT_EQ(arrivals[i].delay_s, paths[i].delay_s);
+      EXPECT_EQ(arrivals[i].arrival_dir, paths[i].arrival_dir);
+      EXPECT_EQ(arrivals[i].gain, paths[i].gain);
+      EXPECT_EQ(arrivals[i].level_db, GainLevelDb(paths[i].gain, 3, 6));
+      EXPECT_EQ(paths[i].gain[0], std::complex<double>(0));  // outside the engine's bands
     }
   }
 }
