@@ -136,15 +136,24 @@ void PathFinder::ForEachCandidate(const Vec3& source, const ReceiverSide& side, 
   }
 }
 
+namespace {
+
+// Paths or arrivals by delay, those of equal delay in the search's order.
+template <typename T>
+std::vector<T> ByDelay(std::vector<T> v) {
+  std::stable_sort(v.begin(), v.end(),
+                   [](const T& a, const T& b) { return a.delay_s < b.delay_s; });
+  return v;
+}
+
+}  // namespace
+
 std::vector<PropagationPath> PathFinder::Find(const Vec3& source, const ReceiverSide& side) const {
   std::vector<PropagationPath> paths;
   ForEachCandidate(source, side, [&](const Unfolded& sequence, const PathNodes& nodes) {
     if (Unoccluded(sequence, nodes)) Gains(sequence, nodes, &paths.emplace_back());
   });
-  std::stable_sort(
-      paths.begin(), paths.end(),
-      [](const PropagationPath& a, const PropagationPath& b) { return a.delay_s < b.delay_s; });
-  return paths;
+  return ByDelay(std::move(paths));
 }
 
 std::vector<PathArrival> PathFinder::FindArrivals(const Vec3& source,
@@ -153,10 +162,7 @@ std::vector<PathArrival> PathFinder::FindArrivals(const Vec3& source,
   ForEachCandidate(source, side, [&](const Unfolded& sequence, const PathNodes& nodes) {
     if (Unoccluded(sequence, nodes)) Acoustics(sequence, nodes, &arrivals.emplace_back());
   });
-  std::stable_sort(
-      arrivals.begin(), arrivals.end(),
-      [](const PathArrival& a, const PathArrival& b) { return a.delay_s < b.delay_s; });
-  return arrivals;
+  return ByDelay(std::move(arrivals));
 }
 
 bool PathFinder::Reaches(const Vec3& from, const Vec3& to, int polygon) const {
