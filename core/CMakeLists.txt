@@ -9,7 +9,6 @@ add_library(diffloc_core STATIC
   mesh_topology.cpp
   normal_orientation.cpp
   localizer.cpp
-  localizer_preset.cpp
   free_space.cpp
   particle_filter.cpp
   source_tracks.cpp

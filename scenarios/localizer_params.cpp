@@ -272,8 +272,10 @@ Preset PresetFromName(const std::string& name, const std::string& what) {
   throw InputError(what + ": '" + name + "' is not a preset (one of " + allowed + ")");
 }
 
-void ParseLocalizerParams(const std::string& text, const std::string& origin, LocalizerOptions* o,
-                          OdasReadOptions* odas, std::optional<Preset> preset_override) {
+namespace {
+
+// The parameter file's mapping; an empty file is an empty mapping.
+YAML::Node LoadParamsRoot(const std::string& text, const std::string& origin) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -282,6 +284,22 @@ void ParseLocalizerParams(const std::string& text, const std::string& origin, Lo
   }
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);  // an empty file sets nothing
   if (!root.IsMap()) throw InputError(origin + ": expected a mapping of localizer keys");
+  return root;
+}
+
+}  // namespace
+
+void ApplyLocalizerKeys(const std::string& text, const std::string& origin, LocalizerOptions* o,
+                        OdasReadOptions* odas) {
+  const YAML::Node root = LoadParamsRoot(text, origin);
+  YamlMap m(root, origin, "");
+  for (const LocalizerKey& k : KeyTable()) k.access.read(m, k.name, o, odas);
+  m.Finish();
+}
+
+void ParseLocalizerParams(const std::string& text, const std::string& origin, LocalizerOptions* o,
+                          OdasReadOptions* odas, std::optional<Preset> preset_override) {
+  const YAML::Node root = LoadParamsRoot(text, origin);
   YamlMap m(root, origin, "");
   const std::string file_preset = m.String("preset", "", PresetNames());
   if (preset_override) {

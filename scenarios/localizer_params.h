@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "core/localizer.h"
-#include "core/localizer_preset.h"
 #include "core/odas_reader.h"
+#include "scenarios/localizer_preset.h"
 
 namespace diffloc {
 
@@ -36,6 +36,12 @@ std::string LocalizerParamsToYaml(const LocalizerOptions& options, const OdasRea
 void ParseLocalizerParams(const std::string& text, const std::string& origin,
                           LocalizerOptions* options, OdasReadOptions* odas,
                           std::optional<Preset> preset_override = std::nullopt);
+
+// Reads the keys the text holds into *options and *odas, and nothing else: no `preset:` key (it is
+// refused as unknown) and no validation of the result. This is how a preset's file applies
+// (scenarios/localizer_preset.h); a user's parameter file goes through ParseLocalizerParams.
+void ApplyLocalizerKeys(const std::string& text, const std::string& origin,
+                        LocalizerOptions* options, OdasReadOptions* odas);
 
 // The same from a file.
 void LoadLocalizerParams(const std::filesystem::path& path, LocalizerOptions* options,

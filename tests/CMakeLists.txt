@@ -27,7 +27,7 @@ add_executable(diffloc_tests
   core/ospa_test.cpp
   core/source_tracks_test.cpp
   core/free_space_test.cpp
-  core/localizer_preset_test.cpp
+  scenarios/localizer_preset_test.cpp
   core/localizer_test.cpp
   core/mesh_export_test.cpp
   core/mesh_loader_test.cpp

@@ -5,8 +5,8 @@
 #include <memory>
 
 #include "bench/cli/command.h"
-#include "core/localizer_preset.h"
 #include "scenarios/localizer_params.h"
+#include "scenarios/localizer_preset.h"
 #include "scenarios/scenario.h"
 #include "sim/front_end.h"
 
@@ -64,6 +64,14 @@ int RunKeys(const KeysArgs& args, CommandIo io) {
   for (std::size_t i = 0; i < ours.size(); ++i)
     PrintRow(io.out, ours[i].name + " = " + ours[i].value + " [" + theirs[i].value + "]",
              ours[i].meaning, width);
+  io.out << "\nPresets (built-in parameter files, scenarios/presets/NAME.yaml; each sets exactly "
+            "these keys):\n";
+  for (const std::string& name : PresetNames()) {
+    std::string keys;
+    for (const std::string& k : PresetKeys(*ParsePreset(name)))
+      keys += (keys.empty() ? "" : ", ") + k;
+    PrintRow(io.out, name, keys, width);
+  }
   return 0;
 }
 

@@ -2,7 +2,7 @@
 
 #include "bench/cli/mesh_source.h"
 #include "core/error.h"
-#include "core/localizer_preset.h"
+#include "scenarios/localizer_preset.h"
 #include "core/mesh_loader.h"
 #include "scenarios/localizer_params.h"
 

@@ -6,7 +6,7 @@
 #include "bench/eval/experiment.h"
 #include "bench/eval/scoring.h"
 #include "core/error.h"
-#include "core/localizer_preset.h"
+#include "scenarios/localizer_preset.h"
 #include "render/plot.h"
 
 namespace diffloc {

@@ -12,7 +12,7 @@
 
 #include "bench/eval/scoring.h"
 #include "core/localizer.h"
-#include "core/localizer_preset.h"
+#include "scenarios/localizer_preset.h"
 #include "core/odas_reader.h"
 #include "scenarios/scenario.h"
 

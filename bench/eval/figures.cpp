@@ -13,7 +13,7 @@
 #include "bench/eval/suite.h"
 #include "core/csv.h"
 #include "core/error.h"
-#include "core/localizer_preset.h"
+#include "scenarios/localizer_preset.h"
 #include "core/string_format.h"
 #include "core/text_file.h"
 #include "core/wedge.h"

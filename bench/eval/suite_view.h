@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "bench/eval/suite.h"
-#include "core/localizer_preset.h"
+#include "scenarios/localizer_preset.h"
 #include "core/statistics.h"
 
 namespace diffloc::suite_internal {

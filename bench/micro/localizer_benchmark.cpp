@@ -10,7 +10,7 @@
 #include "core/forward_scoring.h"
 #include "core/free_space.h"
 #include "core/localizer.h"
-#include "core/localizer_preset.h"
+#include "scenarios/localizer_preset.h"
 #include "core/mesh_loader.h"
 #include "core/random_vec3.h"
 #include "sim/odas_writer.h"

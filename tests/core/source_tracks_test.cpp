@@ -9,7 +9,7 @@
 #include <map>
 
 #include "core/localizer.h"
-#include "core/localizer_preset.h"
+#include "scenarios/localizer_preset.h"
 #include "core/propagation_paths.h"
 #include "scenarios/room_builder.h"
 

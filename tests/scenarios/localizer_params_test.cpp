@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "core/error.h"
-#include "core/localizer_preset.h"
+#include "scenarios/localizer_preset.h"
 
 namespace diffloc {
 namespace {

@@ -1,8 +1,13 @@
-// The localizer's presets (core/localizer_preset.cpp, DESIGN §5.2): each sets its documented keys
-// and nothing else, and the names round-trip.
-#include "core/localizer_preset.h"
+// The localizer's presets (scenarios/localizer_preset.cpp, docs/design.md §5.2): built-in parameter
+// files, each setting its keys and nothing else; the diffloc preset is the defaults; the names
+// round-trip.
+#include "scenarios/localizer_preset.h"
 
 #include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "core/odas_reader.h"
+#include "scenarios/localizer_params.h"
 
 namespace diffloc {
 namespace {
@@ -42,6 +47,39 @@ TEST(LocalizerPreset, PaperAndDifflocSetTheirKeysAndOnlyThose) {
   std::string why;
   EXPECT_TRUE(paper.IsValid(&why)) << why;
   EXPECT_TRUE(ours.IsValid(&why)) << why;
+}
+
+TEST(LocalizerPreset, TheDifflocPresetIsTheDefaultsAndBothSetTheSameLocalizerKeys) {
+  const OdasReadOptions odas;
+  EXPECT_EQ(LocalizerParamsToYaml(PresetOptions(Preset::kDiffloc), odas),
+            LocalizerParamsToYaml(LocalizerOptions{}, odas));
+  EXPECT_NE(LocalizerParamsToYaml(PresetOptions(Preset::kPaper), odas),
+            LocalizerParamsToYaml(LocalizerOptions{}, odas));
+  // The same keys, so that either preset undoes the other entirely.
+  EXPECT_EQ(PresetKeys(Preset::kPaper), PresetKeys(Preset::kDiffloc));
+  EXPECT_GE(PresetKeys(Preset::kPaper).size(), 8u);
+  for (const Preset preset : {Preset::kPaper, Preset::kDiffloc}) {
+    // Every key is a localizer key, none an ODAS reader's: applying the file leaves odas alone.
+    LocalizerOptions o;
+    OdasReadOptions d;
+    d.energy_threshold = 0.77;
+    ApplyLocalizerKeys(PresetFileText(preset), PresetName(preset), &o, &d);
+    EXPECT_EQ(d.energy_threshold, 0.77) << PresetName(preset);
+    EXPECT_EQ(LocalizerParamsToYaml(o, odas), LocalizerParamsToYaml(PresetOptions(preset), odas));
+    const LocalizerOptions other =
+        PresetOptions(preset == Preset::kPaper ? Preset::kDiffloc : Preset::kPaper);
+    LocalizerOptions back = other;
+    ApplyPreset(preset, &back);
+    EXPECT_EQ(LocalizerParamsToYaml(back, odas),
+              LocalizerParamsToYaml(PresetOptions(preset), odas));
+  }
+}
+
+TEST(LocalizerPreset, APresetFileMayNotNameAPresetOrAnUnknownKey) {
+  LocalizerOptions o;
+  OdasReadOptions d;
+  EXPECT_THROW(ApplyLocalizerKeys("preset: paper\n", "p.yaml", &o, &d), InputError);
+  EXPECT_THROW(ApplyLocalizerKeys("likelihod: sum\n", "p.yaml", &o, &d), InputError);
 }
 
 TEST(LocalizerPreset, NamesRoundTripAndOthersAreRefused) {
