@@ -14,6 +14,7 @@
 #include "python/tables.h"
 #include "scenarios/recording_front_end.h"
 #include "scenarios/scenario.h"
+#include "scenarios/scenario_grid.h"
 #include "scenarios/simulation.h"
 #include "sim/array_recording.h"
 #include "sim/hop_stream.h"
@@ -212,16 +213,7 @@ void BindScenario(py::module_& m) {
 
   py::class_<Scenario>(m, "Scenario", "A scenario (DESIGN §7): room, source, robot, front end.")
       .def_static(
-          "builtin",
-          [](const std::string& name) {
-            if (!BuiltinScenarioText(name)) {
-              std::string names;
-              for (const std::string& n : BuiltinScenarioNames())
-                names += (names.empty() ? "" : ", ") + n;
-              throw InputError("'" + name + "' is not a built-in scenario (" + names + ")");
-            }
-            return LoadScenario(name);
-          },
+          "builtin", [](const std::string& name) { return LoadBuiltinScenario(name); },
           py::arg("name"), "A built-in scenario by name (builtin_names() lists them).")
       .def_static("builtin_names", &BuiltinScenarioNames)
       .def_static("from_yaml", &ScenarioFromYaml, py::arg("path_or_text"),

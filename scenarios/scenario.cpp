@@ -1,4 +1,4 @@
-// The scenario's model: built-in lookup, its meshes, the geometric checks (DESIGN §7). Reading
+// The scenario's model: its meshes, the geometric checks (DESIGN §7). Reading
 // and writing its YAML is scenario_yaml.cpp's.
 #include <memory>
 #include <sstream>
@@ -10,9 +10,6 @@
 #include "scenarios/scenario.h"
 
 namespace diffloc {
-
-// Defined in the generated builtin_scenarios.cpp (scenarios/builtin/*.yaml).
-const std::vector<std::pair<std::string, std::string>>& BuiltinScenarioFiles();
 
 double Scenario::SpeedOfSound() const { return diffloc::SpeedOfSound(simulation.temperature_c); }
 
@@ -40,18 +37,6 @@ PathOptions Scenario::MakePathOptions() const {
   options.max_diffractions = simulation.max_diffractions;
   options.speed_of_sound = SpeedOfSound();
   return options;
-}
-
-std::optional<std::string> BuiltinScenarioText(const std::string& name) {
-  for (const auto& [n, text] : BuiltinScenarioFiles())
-    if (n == name) return text;
-  return std::nullopt;
-}
-
-std::vector<std::string> BuiltinScenarioNames() {
-  std::vector<std::string> names;
-  for (const auto& [n, text] : BuiltinScenarioFiles()) names.push_back(n);
-  return names;
 }
 
 Mesh TrueMesh(const Scenario& s) {

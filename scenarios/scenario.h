@@ -102,10 +102,6 @@ struct Scenario {
   PathOptions MakePathOptions() const;
 };
 
-// A built-in scenario's YAML text by name, or nullopt.
-std::optional<std::string> BuiltinScenarioText(const std::string& name);
-std::vector<std::string> BuiltinScenarioNames();
-
 // Parses YAML text; `origin` names it in error messages and relative mesh paths resolve against
 // `base_dir`. Every key has a default; an unknown key, a wrong type or a bad value throws
 // InputError "ORIGIN:LINE: KEY: what is wrong".
@@ -118,7 +114,8 @@ Scenario ParseScenario(const std::string& text, const std::string& origin,
 // as they are (its temperature sets the speed of sound); an empty text changes nothing but the
 // derived fields; any other top-level key is refused. Throws InputError "ORIGIN:LINE: KEY: …".
 void ParseFrontEndSettings(const std::string& text, const std::string& origin, Scenario* s);
-// A built-in scenario's name or a YAML file's path. Throws InputError.
+// A built-in scenario's name (scenarios/scenario_grid.h) or a YAML file's path. Throws
+// InputError.
 Scenario LoadScenario(const std::string& name_or_path);
 
 // The simulator's (true) mesh and the localizer's mesh. Throw InputError.

@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "core/text_file.h"
 #include "scenarios/scenario.h"
+#include "scenarios/scenario_grid.h"
 #include "scenarios/scenario_keys.h"
 #include "scenarios/yaml_reader.h"
 
@@ -328,8 +329,7 @@ void ParseFrontEndSettings(const std::string& text, const std::string& origin, S
 }
 
 Scenario LoadScenario(const std::string& name_or_path) {
-  if (auto text = BuiltinScenarioText(name_or_path))
-    return ParseScenario(*text, "builtin:" + name_or_path, std::filesystem::current_path());
+  if (IsBuiltinScenario(name_or_path)) return LoadBuiltinScenario(name_or_path);
   const std::filesystem::path path(name_or_path);
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {

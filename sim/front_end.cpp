@@ -111,16 +111,17 @@ const std::vector<FrontEndType>& FrontEndTypes() {
   static const std::vector<FrontEndType> types = {
       {"geometric", FrontEndInput::kPaths,
        "directions drawn from the propagation paths with a DoA error model (fast, for sweeps)",
-       Make<GeometricKind>},
+       Make<GeometricKind>, ""},
       {"srp-phat", FrontEndInput::kAudio,
        "SRP-PHAT's strongest peaks per hop on the array's audio, as ODAS reports them",
-       Make<SrpPhatKind>},
+       Make<SrpPhatKind>, "-srp"},
       {"onset", FrontEndInput::kAudio,
-       "srp-phat's hops plus each sound onset's first arrivals with their delays", Make<OnsetKind>},
+       "srp-phat's hops plus each sound onset's first arrivals with their delays", Make<OnsetKind>,
+       "-onset"},
       {"gcc-phat", FrontEndInput::kAudio,
        "one direction per hop fitted to the microphone pairs' GCC-PHAT delays (the textbook "
        "baseline)",
-       Make<GccPhatKind>},
+       Make<GccPhatKind>, "-gcc"},
   };
   return types;
 }

@@ -72,13 +72,15 @@ class FrontEnd {
 };
 
 // One row of the table: the name a scenario's frontend.kind (and `doa --frontend`) gives, what
-// it hears, one line for --help and `diffloc keys`, and how to build it (throws InputError for
-// invalid settings).
+// it hears, one line for --help and `diffloc keys`, how to build it (throws InputError for
+// invalid settings), and the suffix a built-in scenario's name takes when the grid hears its
+// scene through this front end (scenarios/scenario_grid.h; empty for none).
 struct FrontEndType {
   const char* name;
   FrontEndInput input;
   const char* summary;
   std::unique_ptr<FrontEnd> (*make)(const FrontEndContext& context);
+  const char* suffix;
 };
 
 // Every front end, in the order help texts list them.

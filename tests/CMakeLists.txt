@@ -14,6 +14,7 @@ add_executable(diffloc_tests
   bench/eval/arrival_classification_test.cpp
   bench/eval/experiment_test.cpp
   bench/eval/figures_test.cpp
+  bench/eval/paper_numbers_test.cpp
   bench/eval/parallel_test.cpp
   bench/eval/run_metrics_test.cpp
   bench/eval/scoring_test.cpp
@@ -28,6 +29,7 @@ add_executable(diffloc_tests
   core/source_tracks_test.cpp
   core/free_space_test.cpp
   scenarios/localizer_preset_test.cpp
+  scenarios/scenario_grid_test.cpp
   core/localizer_test.cpp
   core/mesh_export_test.cpp
   core/mesh_loader_test.cpp

@@ -1,15 +1,15 @@
 #include "bench/eval/paper_numbers.h"
 
 #include <cmath>
-#include <cstring>
 #include <map>
+
+#include "scenarios/scenario_grid.h"
 
 namespace diffloc {
 
 std::string PaperCase(const std::string& scenario) {
-  for (const char* suffix : {"-srp", "-onset"})
-    if (scenario.ends_with(suffix) && scenario.size() > std::strlen(suffix))
-      return scenario.substr(0, scenario.size() - std::strlen(suffix));
+  for (const GridCell& cell : BuiltinGrid())
+    if (cell.name == scenario) return cell.scene;
   return scenario;
 }
 

@@ -12,7 +12,8 @@ struct PaperRow {
   double ra, da, ra_nlos, da_nlos;
 };
 
-// The paper case a scenario reproduces: its name without a front-end suffix (-srp, -onset).
+// The paper case a scenario reproduces: a built-in's scene (scenarios/scenario_grid.h), any other
+// scenario's own name.
 std::string PaperCase(const std::string& scenario);
 
 // The paper's row for the case `scenario` reproduces, or nullopt.

@@ -14,6 +14,7 @@
 #include "core/error.h"
 #include "core/odas_reader.h"
 #include "core/statistics.h"
+#include "scenarios/scenario_grid.h"
 
 namespace diffloc {
 namespace {
@@ -46,41 +47,13 @@ bool IsStaticOutOfSight(const Scenario& s, const SimulationResult& sim) {
 
 }  // namespace
 
-std::vector<std::string> SuiteScenarioNames() {
-  // The paper's cases first (each front end beside the other), then what goes beyond it.
-  static const std::vector<std::string> kFirst = {"static-clap-nlos",
-                                                  "static-clap-nlos-srp",
-                                                  "static-clap-nlos-onset",
-                                                  "static-speech-nlos",
-                                                  "static-speech-nlos-srp",
-                                                  "moving-clap",
-                                                  "moving-clap-srp",
-                                                  "moving-clap-onset",
-                                                  "static-clap-los",
-                                                  "static-clap-los-srp",
-                                                  "static-clap-nlos-tiled",
-                                                  "static-clap-nlos-tiled-srp",
-                                                  "static-clap-nlos-srp-furnished",
-                                                  "static-clap-nlos-onset-furnished",
-                                                  "static-clap-nlos-offplane-onset",
-                                                  "static-clap-nlos-offplane-onset-furnished",
-                                                  "partition-clap"};
-  std::vector<std::string> names;
-  const std::vector<std::string> builtin = BuiltinScenarioNames();
-  for (const std::string& n : kFirst)
-    if (std::find(builtin.begin(), builtin.end(), n) != builtin.end()) names.push_back(n);
-  for (const std::string& n : builtin)
-    if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
-  return names;
-}
-
 SuiteResults RunSuite(const SuiteOptions& options, std::ostream& progress_out) {
   const auto start = std::chrono::steady_clock::now();
   if (options.seeds < 1) throw InputError("--seeds must be at least 1");
   SuiteResults out;
   std::vector<PreparedScenario> prepared;
   const std::vector<std::string> names =
-      options.scenarios.empty() ? SuiteScenarioNames() : options.scenarios;
+      options.scenarios.empty() ? BuiltinScenarioNames() : options.scenarios;
   for (const std::string& name : names) {
     prepared.push_back(PrepareScenario(LoadScenario(name)));
     out.scenarios.push_back(prepared.back().scenario);

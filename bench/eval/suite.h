@@ -17,7 +17,8 @@
 namespace diffloc {
 
 struct SuiteOptions {
-  std::vector<std::string> scenarios;  // built-in names or YAML files; empty: every built-in
+  std::vector<std::string> scenarios;  // built-in names or YAML files; empty: every built-in, in
+                                       // the grid's order (scenarios/scenario_grid.h)
   int seeds = 10;                      // seeds scenario.seed, scenario.seed + 1, …
   int jobs = 1;
   int N_d = 5;  // DA-SSL's N_d
@@ -48,9 +49,6 @@ struct SuiteResults {
   std::map<std::string, std::vector<OnsetClasses>> onsets;
   double seconds = 0;
 };
-
-// Every built-in scenario in the suite's order: the paper's cases first, then the rest.
-std::vector<std::string> SuiteScenarioNames();
 
 // Runs every (scenario, seed) on `jobs` threads. Throws InputError for a bad scenario.
 SuiteResults RunSuite(const SuiteOptions& options, std::ostream& progress_out);

@@ -18,6 +18,7 @@
 #include "core/error.h"
 #include "core/statistics.h"
 #include "scenarios/localizer_params.h"
+#include "scenarios/scenario_grid.h"
 
 namespace diffloc {
 namespace {
@@ -45,11 +46,17 @@ std::vector<Combo> Cartesian(const std::vector<const SweepParam*>& params) {
 Scenario WithScenarioKeys(const Scenario& base, const std::vector<const SweepParam*>& keys,
                           const Combo& values) {
   if (keys.empty()) return base;
-  YAML::Node root = YAML::Load(ScenarioToYaml(base));
+  // The front-end axis first (the grid's, scenarios/scenario_grid.h), so that the other keys
+  // reach the front end it names.
+  Scenario heard = base;
+  for (std::size_t k = 0; k < keys.size(); ++k)
+    if (keys[k]->key == kFrontEndAxis) heard = HearThrough(heard, values[k]);
+  YAML::Node root = YAML::Load(ScenarioToYaml(heard));
   std::string origin = "sweep " + base.name;
   for (std::size_t k = 0; k < keys.size(); ++k) {
     const std::string& key = keys[k]->key;
     origin += " " + key + "=" + values[k];
+    if (key == kFrontEndAxis) continue;
     const std::vector<std::string> parts = SplitFields(key, '.');
     for (const std::string& part : parts)
       if (part.empty()) throw InputError("--param " + key + ": empty part in the key");

@@ -15,9 +15,13 @@
 namespace diffloc {
 
 // One swept key and its values, as given: "N_d=0,5,10". A key is a localizer key
-// (LocalizerParamNames(), e.g. N_d, epsilon, sigma_w, N_p, preset) or else a scenario key: a
-// dotted path into the scenario's resolved YAML (duration_s, frontend.audio.snr_db,
+// (LocalizerParamNames(), e.g. N_d, epsilon, sigma_w, N_p, preset), the front-end axis
+// (kFrontEndAxis: "frontend=geometric,onset" hears each scenario through each front end, as the
+// built-in grid does, before any other scenario key applies) or else a scenario key: a dotted
+// path into the scenario's resolved YAML (duration_s, frontend.audio.snr_db,
 // room.ceiling_material, source.level_db, …), checked as in a scenario file.
+inline constexpr const char* kFrontEndAxis = "frontend";
+
 struct SweepParam {
   std::string key;
   std::vector<std::string> values;

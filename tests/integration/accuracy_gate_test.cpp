@@ -231,14 +231,14 @@ TEST(AccuracyGate, DoorwayAndApproachingRobot) {
 // The other signal-level scenarios, 3 seeds each. Both presets report the bearing as a position
 // in most windows; bounded as above from the measured 10-seed medians [IQR] of the paper preset's
 // RA-SSL mean error, static-clap-los-srp 1.17 [0.42], static-clap-nlos-tiled-srp 0.62 [0.29],
-// static-clap-nlos-srp-furnished 0.53 [0.29], and of the default preset's RA-SSL cut-off error,
+// static-clap-nlos-furnished-srp 0.53 [0.29], and of the default preset's RA-SSL cut-off error,
 // 0.80 [0.75, 0.92], 1.51 [1.28, 1.72], 1.11 [0.96, 1.29]. Speech through SRP-PHAT never passes
 // E = 0.3: no estimate under either preset (first 15 s). moving-clap-srp (first 20 s; its 70 s of
 // audio are the slowest thing in the suite): both presets report on part of the windows.
 TEST(AccuracyGate, OtherSignalLevelScenarios) {
   for (const Gate& g : {Gate{"static-clap-los-srp", 2.45, 0, 1.3},
                         Gate{"static-clap-nlos-tiled-srp", 1.50, 0, 1.95},
-                        Gate{"static-clap-nlos-srp-furnished", 1.40, 0, 1.7}}) {
+                        Gate{"static-clap-nlos-furnished-srp", 1.40, 0, 1.7}}) {
     SCOPED_TRACE(g.scenario);
     const auto m = RunBothPresets(g.scenario, 3);
     std::printf("%s: paper RA %.3f m (%.0f %% of windows); diffloc cut-off RA %.3f m, DA %.3f m\n",

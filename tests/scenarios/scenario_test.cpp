@@ -7,8 +7,9 @@
 #include <algorithm>
 
 #include "core/error.h"
-#include "scenarios/simulation.h"
 #include "core/propagation_paths.h"
+#include "scenarios/scenario_grid.h"
+#include "scenarios/simulation.h"
 #include "tests/test_util.h"
 
 namespace diffloc {
@@ -52,14 +53,15 @@ TEST(Scenarios, PaperScenariosArePlacedAsTheDesignSays) {
 // plane the two arrive together and one short frame merges them; README, Known gaps).
 TEST(Scenarios, OffPlaneOnsetScenesHaveOneFirstArrivalAroundAnEdge) {
   for (const char* name :
-       {"static-clap-nlos-offplane-onset", "static-clap-nlos-offplane-onset-furnished"}) {
+       {"static-clap-nlos-offplane-onset", "static-clap-nlos-offplane-furnished-onset"}) {
     SCOPED_TRACE(name);
     const Scenario s = LoadScenario(name);
     EXPECT_TRUE(s.sources.front().track.At(0).isApprox(Vec3(3.1, 5.4, 1.2)));
     EXPECT_TRUE(s.robot.track.At(0).isApprox(Vec3(3.5, 1.4, 0.6)));
     EXPECT_EQ(s.frontend, "onset");
     const PathFinder finder(TrueMesh(s), s.MakePathOptions());
-    std::vector<PropagationPath> paths = finder.Find(s.sources.front().track.At(0), s.robot.track.At(0));
+    std::vector<PropagationPath> paths =
+        finder.Find(s.sources.front().track.At(0), s.robot.track.At(0));
     ASSERT_GE(paths.size(), 2u);
     for (const PropagationPath& p : paths) {
       EXPECT_NE(p.kind, "direct");

@@ -135,6 +135,34 @@ TEST(Sweep, BadParametersNameWhatIsWrong) {
   EXPECT_EQ(n, 4);
 }
 
+// The front-end axis hears each scenario through each front end, and the other scenario keys
+// apply to the front end it names.
+TEST(Sweep, TheFrontEndAxisHearsEachScenarioThroughEachFrontEnd) {
+  testing::TempDir dir;
+  testing::WriteText(dir / "a.yaml",
+                     "name: a\nduration_s: 2\nroom:\n  builtin: paper\nsource:\n"
+                     "  position: [3.5, 5.4, 1.2]\nrobot:\n  position: [3.5, 1.4, 0.6]\n");
+  SweepSpec spec;
+  spec.scenarios = {(dir / "a.yaml").string()};
+  spec.params = {ParseSweepParam("frontend=geometric,srp-phat"),
+                 ParseSweepParam("frontend.noise_level_db=40")};
+  spec.seeds = 1;
+  std::ostringstream quiet;
+  const SweepSummary summary = RunSweep(spec, {}, dir / "out", quiet);
+  EXPECT_EQ(summary.cells, 2);
+  const std::string csv = testing::ReadText(dir / "out" / "sweep.csv");
+  EXPECT_NE(csv.find("a,geometric,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("a,srp-phat,"), std::string::npos) << csv;
+  spec.params = {ParseSweepParam("frontend=geometric,nope")};
+  try {
+    RunSweep(spec, {}, dir / "bad", quiet);
+    ADD_FAILURE() << "no error for an unknown front end";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'nope' is not a front end"), std::string::npos)
+        << e.what();
+  }
+}
+
 // With several sources the table gains each source's cut-off error after assignment; with one
 // it has no such column.
 TEST(Sweep, SeveralSourcesAddEachSourcesErrorColumn) {

@@ -1,7 +1,7 @@
-# static-clap-nlos-offplane-onset in the furnished room of static-clap-nlos-onset-furnished (carpeted
+# static-clap-nlos-offplane in the furnished room of static-clap-nlos-furnished (carpeted
 # floor, wood-panelled walls and box): the source 0.4 m off the box's plane of symmetry.
-name: static-clap-nlos-offplane-onset-furnished
-description: static-clap-nlos-onset-furnished with the source 0.4 m off the box's plane of symmetry
+name: static-clap-nlos-offplane-furnished
+description: static-clap-nlos-furnished with the source 0.4 m off the box's plane of symmetry
 duration_s: 30
 seed: 1
 room:
@@ -18,5 +18,3 @@ source:
   position: [3.1, 5.4, 1.2]
 robot:
   position: [3.5, 1.4, 0.6]
-frontend:
-  kind: onset

@@ -1,7 +1,7 @@
-# static-speech-nlos-offplane-onset in the furnished room of static-clap-nlos-onset-furnished
-# (carpeted floor, wood-panelled walls and box).
-name: static-speech-nlos-offplane-onset-furnished
-description: static-speech-nlos-offplane-onset in the furnished room
+# static-speech-nlos-offplane in the furnished room of static-clap-nlos-furnished (carpeted
+# floor, wood-panelled walls and box).
+name: static-speech-nlos-offplane-furnished
+description: static-speech-nlos-offplane in the furnished room
 duration_s: 30
 seed: 2
 room:
@@ -18,5 +18,3 @@ source:
   position: [3.1, 5.4, 1.2]
 robot:
   position: [3.5, 1.4, 0.6]
-frontend:
-  kind: onset

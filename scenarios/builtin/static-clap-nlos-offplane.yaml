@@ -1,10 +1,10 @@
-# static-clap-nlos-onset with the source 0.4 m off the box's plane of symmetry (x = 3.5). On the
+# static-clap-nlos with the source 0.4 m off the box's plane of symmetry (x = 3.5). On the
 # plane the first sound is two equal arrivals at the same instant around the box's two vertical
 # edges, which one short SRP-PHAT frame merges into a phantom midway (README, Known gaps); here
 # one edge's path is shorter, so the first arrival is one path. Still behind the box: its depth
-# blocks the direct path and every single-edge path.
-name: static-clap-nlos-offplane-onset
-description: static-clap-nlos-onset with the source 0.4 m off the box's plane of symmetry
+# blocks the direct path and every single-edge path. Heard through the onset front end.
+name: static-clap-nlos-offplane
+description: static-clap-nlos with the source 0.4 m off the box's plane of symmetry
 duration_s: 30
 seed: 1
 room:
@@ -16,5 +16,3 @@ source:
   position: [3.1, 5.4, 1.2]
 robot:
   position: [3.5, 1.4, 0.6]
-frontend:
-  kind: onset

@@ -1,8 +1,9 @@
-# Beyond the paper: static-clap-nlos-srp in the same room furnished — a carpeted floor and
+# Beyond the paper: static-clap-nlos in the same room furnished — a carpeted floor and
 # wood-panelled walls (the bare concrete and plaster of the paper room ring for 3–4 s; these
-# bring Eyring's T60 to 1.3 s at 500 Hz and 0.6 s at 2 kHz, nearer a lab's).
-name: static-clap-nlos-srp-furnished
-description: static-clap-nlos-srp in the same room with a carpeted floor and wood-panelled walls
+# bring Eyring's T60 to 1.3 s at 500 Hz and 0.6 s at 2 kHz, nearer a lab's). The grid hears it
+# through the audio front ends only (scenarios/grid/suite.yaml).
+name: static-clap-nlos-furnished
+description: static-clap-nlos in the same room with a carpeted floor and wood-panelled walls
 duration_s: 30
 seed: 1
 room:
@@ -19,4 +20,3 @@ source:
   position: [3.5, 5.4, 1.2]
 robot:
   position: [3.5, 1.4, 0.6]
-frontend: srp-phat
