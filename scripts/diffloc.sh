@@ -20,8 +20,8 @@ case "${1:-}" in
   main)
     build build/release -DCMAKE_BUILD_TYPE=Release -DDIFFLOC_BUILD_TESTS=OFF -DDIFFLOC_BUILD_PYTHON=ON
     # The paper suite: every built-in scenario over 10 seeds, RA-SSL and DA-SSL under both
-    # presets, the N_d sweep and Table I; tables in results/.
-    build/release/bench/diffloc bench --out results
+    # presets, the N_d sweep and Table I; tables in results/, the headline table also in README.md.
+    build/release/bench/diffloc bench --out results --readme README.md
     # The figures of DESIGN §13, offscreen, from those results and from single runs.
     mkdir -p results/figures
     d=build/release/bench/diffloc

@@ -15,6 +15,7 @@ add_executable(diffloc_tests
   bench/eval/experiment_test.cpp
   bench/eval/figures_test.cpp
   bench/eval/paper_numbers_test.cpp
+  bench/eval/readme_table_test.cpp
   bench/eval/parallel_test.cpp
   bench/eval/run_metrics_test.cpp
   bench/eval/scoring_test.cpp

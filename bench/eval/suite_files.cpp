@@ -10,6 +10,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/statistics.h"
+#include "core/text_file.h"
 
 namespace diffloc {
 namespace {
@@ -23,6 +24,7 @@ using suite_internal::Group;
 using suite_internal::L2;
 using suite_internal::L2Nlos;
 using suite_internal::PaperTable;
+using suite_internal::ReadmeTable;
 using suite_internal::Reflection;
 using suite_internal::SpreadCell;
 using suite_internal::SuiteMarkdown;
@@ -191,6 +193,7 @@ std::string WriteSuite(const SuiteResults& results, const SuiteOptions& options,
   WriteFileAtomically(dir / "paper_suite_seeds.csv", RowsCsv(results.rows, false));
   WriteFileAtomically(dir / "paper_suite_onsets_seeds.csv", OnsetsCsv(results));
   WriteFileAtomically(dir / "paper_table.md", PaperTable(view));
+  WriteFileAtomically(dir / "readme_table.md", ReadmeTable(view));
   if (!swept.empty()) {
     WriteFileAtomically(dir / "nd_sweep.md", nd.md);
     WriteFileAtomically(dir / "nd_sweep.csv", nd.csv);
@@ -198,6 +201,24 @@ std::string WriteSuite(const SuiteResults& results, const SuiteOptions& options,
     WriteFileAtomically(dir / "nd_sweep_timing.csv", nd.timing);
   }
   return md;
+}
+
+std::string WithGeneratedSection(const std::string& text, const std::string& origin,
+                                 const std::string& content) {
+  const std::size_t begin = text.find(kGeneratedBegin);
+  const std::size_t end = text.find(kGeneratedEnd);
+  if (begin == std::string::npos || end == std::string::npos || end < begin)
+    throw InputError(origin + ": no generated section (a line '" + kGeneratedBegin +
+                     " …', later one '" + kGeneratedEnd + "')");
+  const std::size_t from = text.find('\n', begin);
+  if (from == std::string::npos || from > end)
+    throw InputError(origin + ": '" + kGeneratedBegin + " …' and '" + kGeneratedEnd +
+                     "' must stand on lines of their own");
+  return text.substr(0, from + 1) + content + text.substr(end);
+}
+
+void ReplaceGeneratedSection(const std::filesystem::path& file, const std::string& content) {
+  WriteFileAtomically(file, WithGeneratedSection(ReadTextFile(file), file.string(), content));
 }
 
 }  // namespace diffloc

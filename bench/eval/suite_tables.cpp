@@ -250,6 +250,28 @@ std::string SuiteMarkdown(const SuiteView& view) {
   return md.str();
 }
 
+std::string ReadmeTable(const SuiteView& view) {
+  std::vector<const Scenario*> rows;
+  for (const Scenario& s : view.scenarios())
+    if (PaperNumbers(s.name)) rows.push_back(&s);
+  if (rows.empty())
+    for (const Scenario& s : view.scenarios()) rows.push_back(&s);
+  std::ostringstream md;
+  md << "| scenario | An et al. RA / DA (mean error)" << kMethodHeader << "\n"
+     << "|---|---|---|---|---|---|\n";
+  for (const Scenario* s : rows) {
+    const std::optional<PaperRow> paper = PaperNumbers(s->name);
+    md << "| " << s->name << " | "
+       << (paper ? FormatNumber(paper->ra) + " / " + FormatNumber(paper->da) : "–");
+    MethodCells(md, view, s->name,
+                [&](const Group& g) { return SpreadCell(g.Of(Cutoff), view.seeds); });
+    md << " |\n";
+  }
+  md << "\nCut-off error (c = " << FormatNumber(view.cutoff_m) << " m), median [IQR] over "
+     << view.seeds << " seeds; the paper's cases through each front end.\n";
+  return md.str();
+}
+
 std::string PaperTable(const SuiteView& view) {
   std::ostringstream table;
   table << "# Table I of An et al. beside diffloc\n\n"

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "bench/eval/suite.h"
-#include "scenarios/localizer_preset.h"
 #include "core/statistics.h"
+#include "scenarios/localizer_preset.h"
 
 namespace diffloc::suite_internal {
 
@@ -113,6 +113,10 @@ inline std::string Better(const Group* a, const Group* b, double (*get)(const Su
 // paper_suite.md: the suite's tables (cut-off error, verdicts, mean errors, rays, arrivals,
 // onsets).
 std::string SuiteMarkdown(const SuiteView& view);
+
+// readme_table.md, which `bench --readme` puts into the README: the cut-off error of the paper's
+// cases (every scenario when none of them ran) under both presets, beside the paper's numbers.
+std::string ReadmeTable(const SuiteView& view);
 
 // paper_table.md: the paper's Table I with our rows beside it.
 std::string PaperTable(const SuiteView& view);

@@ -13,22 +13,31 @@ namespace diffloc {
 namespace {
 
 TEST(LocalizerPreset, PaperAndDifflocSetTheirKeysAndOnlyThose) {
+  // Each preset's documented values (scenarios/presets/*.yaml, docs/design.md §5.2).
+  struct Expected {
+    Preset preset;
+    Likelihood likelihood;
+    Convergence convergence;
+    ParticleDraw draw;
+    DelayUse delays;
+    double edge_reach_m, r_0, hold_s;
+  };
+  for (const Expected& e : {Expected{Preset::kPaper, Likelihood::kSum, Convergence::kDet,
+                                     ParticleDraw::kUniform, DelayUse::kOff, 0.0, 0.5, 0.0},
+                            Expected{Preset::kDiffloc, Likelihood::kProduct, Convergence::kAxis,
+                                     ParticleDraw::kRays, DelayUse::kAuto, 1.0, 1.0, 2.0}}) {
+    SCOPED_TRACE(PresetName(e.preset));
+    const LocalizerOptions o = PresetOptions(e.preset);
+    EXPECT_EQ(o.filter.likelihood, e.likelihood);
+    EXPECT_EQ(o.filter.convergence, e.convergence);
+    EXPECT_EQ(o.filter.draw, e.draw);
+    EXPECT_EQ(o.filter.delays, e.delays);
+    EXPECT_EQ(o.tracer.edge_reach_m, e.edge_reach_m);
+    EXPECT_EQ(o.filter.r_0, e.r_0);
+    EXPECT_EQ(o.hold_s, e.hold_s);
+  }
   const LocalizerOptions paper = PresetOptions(Preset::kPaper);
-  EXPECT_EQ(paper.filter.likelihood, Likelihood::kSum);
-  EXPECT_EQ(paper.filter.convergence, Convergence::kDet);
-  EXPECT_EQ(paper.filter.draw, ParticleDraw::kUniform);
-  EXPECT_EQ(paper.filter.delays, DelayUse::kOff);
-  EXPECT_EQ(paper.tracer.edge_reach_m, 0.0);
-  EXPECT_EQ(paper.filter.r_0, 0.5);
-  EXPECT_EQ(paper.hold_s, 0.0);
   const LocalizerOptions ours = PresetOptions(Preset::kDiffloc);
-  EXPECT_EQ(ours.filter.likelihood, Likelihood::kProduct);
-  EXPECT_EQ(ours.filter.convergence, Convergence::kAxis);
-  EXPECT_EQ(ours.filter.draw, ParticleDraw::kRays);
-  EXPECT_EQ(ours.filter.delays, DelayUse::kAuto);
-  EXPECT_EQ(ours.tracer.edge_reach_m, 1.0);
-  EXPECT_EQ(ours.filter.r_0, 1.0);
-  EXPECT_EQ(ours.hold_s, 2.0);
   // The default options are the diffloc preset's.
   EXPECT_EQ(LocalizerOptions{}.tracer.edge_reach_m, ours.tracer.edge_reach_m);
   EXPECT_EQ(LocalizerOptions{}.filter.r_0, ours.filter.r_0);

@@ -259,6 +259,12 @@ TEST(Cli, BenchWritesTheSuiteResults) {
                                       "2",
                                       "--out",
                                       out};
+  // A README without the generated section's markers is refused before anything runs.
+  testing::WriteText(dir / "README.md", "# R\n");
+  std::vector<std::string> bad = args;
+  bad.insert(bad.end(), {"--readme", (dir / "README.md").string()});
+  EXPECT_EQ(RunDiffloc(bad).code, 2);
+  EXPECT_FALSE(std::filesystem::exists(dir / "results"));
   std::vector<std::string> one_job = args, two_jobs = args;
   one_job.insert(one_job.end(), {"--jobs", "1"});
   two_jobs.insert(two_jobs.end(), {"--jobs", "2"});
@@ -268,7 +274,8 @@ TEST(Cli, BenchWritesTheSuiteResults) {
                          "paper_suite.json",    "paper_suite_seeds.csv",
                          "paper_table.md",      "nd_sweep.md",
                          "nd_sweep.csv",        "nd_sweep_seeds.csv",
-                         "nd_sweep_timing.csv", "paper_suite_onsets_seeds.csv"};
+                         "nd_sweep_timing.csv", "paper_suite_onsets_seeds.csv",
+                         "readme_table.md"};
   std::map<std::string, std::string> first;
   for (const char* f : files) {
     EXPECT_TRUE(std::filesystem::exists(dir / "results" / f)) << f;
