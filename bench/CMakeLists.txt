@@ -35,6 +35,7 @@ add_library(diffloc_bench STATIC
   eval/suite_files.cpp
   eval/suite_tables.cpp
   eval/scoring.cpp
+  eval/seed_runner.cpp
 )
 add_library(diffloc::bench ALIAS diffloc_bench)
 find_package(Threads REQUIRED)

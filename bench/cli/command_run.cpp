@@ -9,6 +9,7 @@
 #include "bench/eval/experiment.h"
 #include "bench/eval/parallel.h"
 #include "bench/eval/run_metrics.h"
+#include "bench/eval/seed_runner.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/statistics.h"
@@ -41,15 +42,11 @@ int RunScenario(const RunArgs& args, CommandIo io) {
     methods.back().energy_threshold = odas.energy_threshold;
     methods.back().scene_speed_of_sound = false;  // applied above, under the file
   }
+  std::vector<SeedTask> tasks;
+  for (int k = 0; k < args.seeds; ++k) tasks.push_back({&prepared, s.seed + k, methods});
   std::vector<ExperimentResult> results(args.seeds);
-  Progress progress(io.err, "diffloc run", StderrIsTerminal());
-  ParallelFor(
-      args.seeds, args.jobs,
-      [&](std::size_t k) {
-        results[k] = RunSeed(prepared, s.seed + k, methods, false, args.cutoff_m);
-      },
-      [&](std::size_t done, std::size_t total) { progress.Update(done, total); });
-  progress.Finish();
+  RunSeedTasks(tasks, {args.jobs, args.cutoff_m, "diffloc run", StderrIsTerminal()}, io.err,
+               [&](std::size_t k, ExperimentResult& r) { results[k] = std::move(r); });
 
   // The summary: one line per seed, then the median and interquartile range.
   const bool several = s.sources.size() > 1;

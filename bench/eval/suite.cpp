@@ -9,7 +9,7 @@
 #include <sstream>
 #include <tuple>
 
-#include "bench/eval/parallel.h"
+#include "bench/eval/seed_runner.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/odas_reader.h"
@@ -61,44 +61,43 @@ SuiteResults RunSuite(const SuiteOptions& options, std::ostream& progress_out) {
   const std::set<std::string> sweep(options.nd_sweep_scenarios.begin(),
                                     options.nd_sweep_scenarios.end());
   // One task per (scenario, seed); each fills its own slot, so the order never depends on jobs.
-  const std::size_t tasks = prepared.size() * options.seeds;
-  std::vector<std::vector<SuiteRow>> slots(tasks);
-  std::vector<std::optional<std::pair<ArrivalClasses, ArrivalClasses>>> arrivals(tasks);
-  std::vector<std::optional<OnsetClasses>> onset_classes(tasks);
-  Progress progress(progress_out, "diffloc bench", options.progress);
-  ParallelFor(
-      tasks, options.jobs,
-      [&](std::size_t task) {
-        const PreparedScenario& p = prepared[task / options.seeds];
-        const int k = static_cast<int>(task % options.seeds);
-        const std::uint64_t seed = p.scenario.seed + k;
-        std::vector<bool> is_sweep;
-        const std::vector<Method> methods =
-            SuiteMethods(options, sweep.count(p.scenario.name) > 0, &is_sweep);
-        const ExperimentResult r = RunSeed(p, seed, methods, false, options.cutoff_m);
-        for (std::size_t m = 0; m < r.runs.size(); ++m) {
-          const MethodRun& run = r.runs[m];
-          slots[task].push_back({p.scenario.name, p.scenario.frontend, run.preset, seed,
-                                 is_sweep[m], MetricsOf(run), run.trace_ms_median,
-                                 run.filter_ms_median});
-        }
-        // What the front end reports out of sight: every hop's directions (issue 5's measure)
-        // on the first seed, the onsets' arrivals (issue 11's) on every seed.
-        const bool onsets = p.scenario.frontend == "onset";
-        if ((k == 0 || onsets) && IsStaticOutOfSight(p.scenario, r.simulation)) {
-          const PathFinder finder(p.true_mesh, p.scenario.MakePathOptions());
-          const auto paths =
-              finder.Find(p.scenario.sources.front().track.At(0), p.scenario.robot.track.At(0));
-          const double threshold = OdasReadOptions{}.energy_threshold;
-          if (k == 0)
-            arrivals[task] = {ClassifyArrivals(r.simulation, paths, threshold),
-                              ClassifyArrivals(r.simulation, paths, 0.0)};
-          if (onsets) onset_classes[task] = ClassifyOnsets(r.simulation, paths);
-        }
-      },
-      [&](std::size_t done, std::size_t total) { progress.Update(done, total); });
-  progress.Finish();
-  for (std::size_t t = 0; t < tasks; ++t) {
+  std::vector<SeedTask> tasks;
+  std::vector<std::vector<bool>> is_sweep;  // per task, per method: a run of the N_d sweep
+  for (const PreparedScenario& p : prepared)
+    for (int k = 0; k < options.seeds; ++k) {
+      is_sweep.emplace_back();
+      tasks.push_back({&p, p.scenario.seed + k,
+                       SuiteMethods(options, sweep.count(p.scenario.name) > 0, &is_sweep.back())});
+    }
+  std::vector<std::vector<SuiteRow>> slots(tasks.size());
+  std::vector<std::optional<std::pair<ArrivalClasses, ArrivalClasses>>> arrivals(tasks.size());
+  std::vector<std::optional<OnsetClasses>> onset_classes(tasks.size());
+  const SeedRunOptions runner{options.jobs, options.cutoff_m, "diffloc bench", options.progress};
+  RunSeedTasks(tasks, runner, progress_out, [&](std::size_t task, const ExperimentResult& r) {
+    const PreparedScenario& p = *tasks[task].scenario;
+    const std::uint64_t seed = tasks[task].seed;
+    for (std::size_t m = 0; m < r.runs.size(); ++m) {
+      const MethodRun& run = r.runs[m];
+      slots[task].push_back({p.scenario.name, p.scenario.frontend, run.preset, seed,
+                             is_sweep[task][m], MetricsOf(run), run.trace_ms_median,
+                             run.filter_ms_median});
+    }
+    // What the front end reports out of sight: every hop's directions (issue 5's measure) on
+    // the first seed, the onsets' arrivals (issue 11's) on every seed.
+    const bool first = seed == p.scenario.seed;
+    const bool onsets = p.scenario.frontend == "onset";
+    if ((first || onsets) && IsStaticOutOfSight(p.scenario, r.simulation)) {
+      const PathFinder finder(p.true_mesh, p.scenario.MakePathOptions());
+      const auto paths =
+          finder.Find(p.scenario.sources.front().track.At(0), p.scenario.robot.track.At(0));
+      const double threshold = OdasReadOptions{}.energy_threshold;
+      if (first)
+        arrivals[task] = {ClassifyArrivals(r.simulation, paths, threshold),
+                          ClassifyArrivals(r.simulation, paths, 0.0)};
+      if (onsets) onset_classes[task] = ClassifyOnsets(r.simulation, paths);
+    }
+  });
+  for (std::size_t t = 0; t < tasks.size(); ++t) {
     out.rows.insert(out.rows.end(), slots[t].begin(), slots[t].end());
     if (arrivals[t]) out.arrivals[prepared[t / options.seeds].scenario.name] = *arrivals[t];
     if (onset_classes[t])

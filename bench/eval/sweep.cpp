@@ -11,8 +11,8 @@
 #include <sstream>
 
 #include "bench/eval/experiment.h"
-#include "bench/eval/parallel.h"
 #include "bench/eval/run_metrics.h"
+#include "bench/eval/seed_runner.h"
 #include "core/atomic_file.h"
 #include "core/csv.h"
 #include "core/error.h"
@@ -385,43 +385,43 @@ SweepSummary RunSweep(const SweepSpec& spec, const SweepRunOptions& options,
     if (!prepared.count(key))
       prepared.emplace(key, PrepareScenario(scenarios[key.first][key.second]));
   }
-  Progress progress(progress_out, "diffloc sweep", options.progress);
-  ParallelFor(
-      groups.size(), options.jobs,
-      [&](std::size_t gi) {
-        const auto& group = groups[gi];
-        const PreparedScenario& p =
-            prepared.at({group.front()->scenario, group.front()->scenario_combo});
-        const std::uint64_t seed = p.scenario.seed + group.front()->seed_index;
-        std::vector<Method> methods;
-        std::vector<std::size_t> cell_of;  // method → index into group
-        for (std::size_t i = 0; i < group.size(); ++i) {
-          const Method& base = bases[group[i]->localizer_combo];
-          const std::vector<int> nds =
-              N_d_swept ? std::vector<int>{base.options.tracer.N_d} : std::vector<int>{0, spec.N_d};
-          for (int nd : nds) {
-            Method m = MakeMethod(base.preset, base.options, nd);
-            m.energy_threshold = base.energy_threshold;
-            m.scene_speed_of_sound = base.scene_speed_of_sound;
-            methods.push_back(m);
-            cell_of.push_back(i);
-          }
-        }
-        const ExperimentResult r = RunSeed(p, seed, methods, false, spec.cutoff_m);
-        std::vector<std::string> texts(group.size(), Header(spec) + "\n");
-        for (std::size_t m = 0; m < r.runs.size(); ++m) {
-          const Grid::Cell& c = *group[cell_of[m]];
-          const MethodRun& run = r.runs[m];
-          std::string line = grid.bases[c.scenario].name;
-          for (const std::string& v : grid.Values(spec, c)) line += "," + v;
-          texts[cell_of[m]] +=
-              line + "," + std::to_string(seed) + "," + MetricsCsvRow(MetricsOf(run)) + "\n";
-        }
-        for (std::size_t i = 0; i < group.size(); ++i)
-          WriteFileAtomically(dir / "cells" / group[i]->file, texts[i]);
-      },
-      [&](std::size_t done, std::size_t total) { progress.Update(done, total); });
-  progress.Finish();
+  // One task per group: its seed, and every cell's methods (RA-SSL and DA-SSL unless N_d is
+  // swept); cell_of maps a task's method to its cell in the group.
+  std::vector<SeedTask> tasks;
+  std::vector<std::vector<std::size_t>> cell_of;
+  for (const auto& group : groups) {
+    const PreparedScenario& p =
+        prepared.at({group.front()->scenario, group.front()->scenario_combo});
+    SeedTask& task =
+        tasks.emplace_back(SeedTask{&p, p.scenario.seed + group.front()->seed_index, {}});
+    std::vector<std::size_t>& cells_of_methods = cell_of.emplace_back();
+    for (std::size_t i = 0; i < group.size(); ++i) {
+      const Method& base = bases[group[i]->localizer_combo];
+      const std::vector<int> nds =
+          N_d_swept ? std::vector<int>{base.options.tracer.N_d} : std::vector<int>{0, spec.N_d};
+      for (int nd : nds) {
+        Method m = MakeMethod(base.preset, base.options, nd);
+        m.energy_threshold = base.energy_threshold;
+        m.scene_speed_of_sound = base.scene_speed_of_sound;
+        task.methods.push_back(m);
+        cells_of_methods.push_back(i);
+      }
+    }
+  }
+  const SeedRunOptions runner{options.jobs, spec.cutoff_m, "diffloc sweep", options.progress};
+  RunSeedTasks(tasks, runner, progress_out, [&](std::size_t gi, const ExperimentResult& r) {
+    const auto& group = groups[gi];
+    std::vector<std::string> texts(group.size(), Header(spec) + "\n");
+    for (std::size_t m = 0; m < r.runs.size(); ++m) {
+      const Grid::Cell& c = *group[cell_of[gi][m]];
+      std::string line = grid.bases[c.scenario].name;
+      for (const std::string& v : grid.Values(spec, c)) line += "," + v;
+      texts[cell_of[gi][m]] += line + "," + std::to_string(tasks[gi].seed) + "," +
+                               MetricsCsvRow(MetricsOf(r.runs[m])) + "\n";
+    }
+    for (std::size_t i = 0; i < group.size(); ++i)
+      WriteFileAtomically(dir / "cells" / group[i]->file, texts[i]);
+  });
   summary.ran = summary.cells - summary.skipped;
   summary.complete = std::all_of(cells.begin(), cells.end(), [&](const Grid::Cell& c) {
     return std::filesystem::exists(dir / "cells" / c.file);
