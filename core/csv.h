@@ -15,6 +15,10 @@ struct CsvTable {
 
   // The index of a column; throws InputError naming the file when there is none.
   std::size_t Column(const std::string& name) const;
+  // "ORIGIN:LINE: " of row `row`, to start an error message about it.
+  std::string Where(std::size_t row) const {
+    return origin + ":" + std::to_string(lines[row]) + ": ";
+  }
   std::string origin;
 };
 

@@ -280,7 +280,7 @@ std::vector<WindowEstimate> ReadEstimatesCsv(const std::filesystem::path& path) 
   std::vector<WindowEstimate> out;
   for (std::size_t i = 0; i < table.rows.size(); ++i) {
     const std::vector<std::string>& f = table.rows[i];
-    const std::string where = path.string() + ":" + std::to_string(table.lines[i]) + ": ";
+    const std::string where = table.Where(i);
     // Columns t, x, y, z, converged come first in both layouts.
     WindowEstimate e;
     e.t = CsvNumber(f[0], where, "t");

@@ -186,6 +186,24 @@ double PlaneDistance(const Vec3& o, const Vec3& d, const std::array<int, 3>& t,
   return distance;
 }
 
+// A batch's placeholder for a ray not to cast: an empty interval, which Embree skips.
+RTCRay SkippedRay() {
+  RTCRay ray{};
+  ray.tnear = 1.0f;
+  ray.tfar = 0.0f;
+  ray.dir_x = 1.0f;
+  ray.mask = 0xFFFFFFFFu;
+  return ray;
+}
+
+// The context of a batch of rays in many directions.
+RTCIntersectContext IncoherentContext() {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+  return context;
+}
+
 // The mesh as the caster keeps it beside Embree's copy.
 struct SceneArrays {
   const std::vector<Vec3>& vertices;
@@ -242,18 +260,9 @@ std::vector<std::optional<Hit>> RayCaster::ClosestHits(std::span<const Ray> rays
   for (std::size_t i = 0; i < rays.size(); ++i) {
     valid[i] = ToEmbree(rays[i], &batch[i].ray, &norms[i]);
     InitHit(&batch[i].hit);
-    // An invalid ray becomes an empty interval, which Embree skips.
-    if (!valid[i]) {
-      batch[i].ray = RTCRay{};
-      batch[i].ray.tnear = 1.0f;
-      batch[i].ray.tfar = 0.0f;
-      batch[i].ray.dir_x = 1.0f;
-      batch[i].ray.mask = 0xFFFFFFFFu;
-    }
+    if (!valid[i]) batch[i].ray = SkippedRay();
   }
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  context.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+  RTCIntersectContext context = IncoherentContext();
   if (!batch.empty())
     rtcIntersect1M(impl_->scene, &context, batch.data(), static_cast<unsigned>(batch.size()),
                    sizeof(RTCRayHit));
@@ -277,17 +286,9 @@ std::vector<bool> RayCaster::OccludedBatch(std::span<const std::pair<Vec3, Vec3>
     } else {
       cast[i] = SegmentRay(from, to, epsilon, &batch[i]);
     }
-    if (!cast[i]) {
-      batch[i] = RTCRay{};
-      batch[i].tnear = 1.0f;
-      batch[i].tfar = 0.0f;
-      batch[i].dir_x = 1.0f;
-      batch[i].mask = 0xFFFFFFFFu;
-    }
+    if (!cast[i]) batch[i] = SkippedRay();
   }
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  context.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+  RTCIntersectContext context = IncoherentContext();
   if (!batch.empty())
     rtcOccluded1M(impl_->scene, &context, batch.data(), static_cast<unsigned>(batch.size()),
                   sizeof(RTCRay));

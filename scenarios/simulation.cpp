@@ -311,7 +311,7 @@ std::vector<TruthSample> ReadTruthCsv(const std::filesystem::path& path) {
   std::vector<TruthSample> out;
   for (std::size_t i = 0; i < table.rows.size(); ++i) {
     const std::vector<std::string>& f = table.rows[i];
-    const std::string where = path.string() + ":" + std::to_string(table.lines[i]) + ": ";
+    const std::string where = table.Where(i);
     TruthSample s;
     s.t = CsvNumber(f[0], where, "t");
     s.source =
