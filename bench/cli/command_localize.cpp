@@ -55,8 +55,11 @@ int RunLocalize(const LocalizeArgs& args, CommandIo io) {
   // With --json the answer object is what standard output holds (the estimates need --out).
   std::ostream& report = args.json ? io.err : io.out;
   report << estimates.size() << " windows of " << options.window_s * 1000 << " ms, " << heard
-         << " with sound, " << converged << " estimates (N_d = " << options.tracer.N_d << ", "
-         << localizer.tracer().wedges().size() << " wedges)\n";
+         << " with sound, " << converged << " estimates"
+         << (answer.held ? " (" + std::to_string(answer.held) + " of them held through silence)"
+                         : "")
+         << " (N_d = " << options.tracer.N_d << ", " << localizer.tracer().wedges().size()
+         << " wedges)\n";
   const std::string csv = EstimatesToCsv(estimates);
   if (args.json) {
     if (args.out.empty()) throw InputError("--json needs --out FILE for the estimates");

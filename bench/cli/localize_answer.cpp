@@ -36,7 +36,10 @@ LocalizeAnswer SummarizeLocalization(const std::vector<WindowEstimate>& estimate
   for (const WindowEstimate& e : estimates) {
     a.heard += e.has_observations;
     if (e.has_observations) axes.push_back(e.axis_m);
-    if (e.converged) found.push_back(&e);
+    // A held row (hold_s) repeats the estimate of an earlier window: counted apart, and kept
+    // out of the median, which would otherwise weigh an estimate by the silence after it.
+    if (e.converged && e.has_observations) found.push_back(&e);
+    a.held += e.converged && !e.has_observations;
   }
   a.estimated = static_cast<int>(found.size());
   const bool any_delay = std::any_of(hops.begin(), hops.end(), [](const OdasHop& h) {
@@ -97,8 +100,10 @@ LocalizeAnswer SummarizeLocalization(const std::vector<WindowEstimate>& estimate
 
 std::string AnswerText(const LocalizeAnswer& a) {
   if (a.estimated == 0) return "no estimate: " + a.hint + "\n";
-  const std::string share = FormatNumber(a.heard ? 100.0 * a.estimated / a.heard : 0.0, "%.0f") +
-                            " % of the " + std::to_string(a.heard) + " windows with sound";
+  const std::string share =
+      FormatNumber(a.heard ? 100.0 * a.estimated / a.heard : 0.0, "%.0f") + " % of the " +
+      std::to_string(a.heard) + " windows with sound" +
+      (a.held ? "; " + std::to_string(a.held) + " more held through windows without one" : "");
   if (a.static_array)
     return "source at " + Xyz(a.position) + " m: the median of " + std::to_string(a.estimated) +
            " estimates (" + share + "), spread " + FormatNumber(a.spread_m) +
@@ -115,6 +120,7 @@ nlohmann::ordered_json AnswerJson(const LocalizeAnswer& a) {
   j["windows"] = a.windows;
   j["with_sound"] = a.heard;
   j["estimated"] = a.estimated;
+  j["held"] = a.held;
   j["static_array"] = a.static_array;
   if (a.estimated == 0) {
     j["position"] = nullptr;

@@ -17,13 +17,16 @@ namespace diffloc {
 // the length of the track the estimates draw.
 struct LocalizeAnswer {
   bool static_array = true;
-  int windows = 0, heard = 0, estimated = 0;  // all, with sound, with an estimate
-  Vec3 position = Vec3::Zero();               // the median or the last estimate
-  double spread_m = 0;                        // static: median distance from `position`
-  double last_t = 0;                          // moving: the last estimate's time
-  double track_m = 0;                         // moving: the summed steps between estimates
-  // The uncertainty: the median over the estimates of the cloud's largest standard deviation
-  // (axis_m of estimates.csv, m); large where the windows give a bearing but little range.
+  // All windows, those with sound (observations), those of them with an estimate, and those
+  // without sound that repeat an earlier estimate (LocalizerOptions::hold_s).
+  int windows = 0, heard = 0, estimated = 0, held = 0;
+  Vec3 position = Vec3::Zero();  // the median or the last estimate
+  double spread_m = 0;           // static: median distance from `position`
+  double last_t = 0;             // moving: the last estimate's time
+  double track_m = 0;            // moving: the summed steps between estimates
+  // The uncertainty: the median over the (not held) estimates of the cloud's largest standard
+  // deviation (axis_m of estimates.csv, m); large where the windows give a bearing but little
+  // range.
   double axis_m = 0;
   // One line on why nothing was estimated and what to try; with estimates, a caution (the
   // observations carry no delays, so out of line of sight the position is a bearing's guess), or

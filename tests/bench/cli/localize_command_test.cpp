@@ -153,11 +153,17 @@ TEST(LocalizeCommand, OnsetObservationsEndWithTheMedianPositionNearTheSource) {
   EXPECT_LT((p - source).norm(), 0.25) << r.out;
   EXPECT_TRUE(json["static_array"].get<bool>());
   EXPECT_GT(json["estimated"].get<int>(), json["with_sound"].get<int>() / 2);
+  // Held rows (hold_s) are counted apart: the share of windows with sound is at most all of them.
+  EXPECT_LE(json["estimated"].get<int>(), json["with_sound"].get<int>());
+  EXPECT_GT(json["held"].get<int>(), 0);
+  EXPECT_LE(json["estimated"].get<int>() + json["held"].get<int>(), json["windows"].get<int>());
   const CliResult text = RunDiffloc({"localize", "--mesh", sim + "/localizer_mesh.ply",
                                      "--observations", sim + "/observations.json", "--poses",
                                      sim + "/poses.txt", "--out", (dir / "e.csv").string()});
   EXPECT_NE(text.out.find("source at ("), std::string::npos) << text.out;
-  EXPECT_NE(text.out.find("windows with sound), spread"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("windows with sound; "), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find(" more held through windows without one), spread"), std::string::npos)
+      << text.out;
 }
 
 // With max_sources 2 on the clap-behind-the-box-and-talker scene, the answer is one line (one
