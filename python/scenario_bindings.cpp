@@ -224,6 +224,9 @@ void BindScenario(py::module_& m) {
       .def_readonly("duration_s", &Scenario::duration_s)
       .def_readonly("seed", &Scenario::seed)
       .def_readonly("frontend", &Scenario::frontend)
+      .def("hear_through", &HearThrough, py::arg("frontend"),
+           "The same scenario heard through another front end (geometric, srp-phat, onset, "
+           "gcc-phat), every other key kept: the built-in grid's and the sweep's front-end axis.")
       .def("to_yaml", &ScenarioToYaml, "The scenario with every default filled in.")
       .def("true_mesh", &TrueMesh, "The simulator's mesh of the room.")
       .def(

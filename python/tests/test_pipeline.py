@@ -187,3 +187,20 @@ def test_two_sources_give_two_tracks_and_each_sources_score(cli, tmp_path):
     for k, p in enumerate(score["per_source"]):
         assert f"source {k}:      {p['cutoff_error_m']:.3f} m" in report
         assert 0 <= p["assigned_windows"] <= p["active_windows"]
+
+
+def test_a_builtin_is_its_scene_heard_through_its_front_end():
+    names = diffloc.Scenario.builtin_names()
+    assert names[:3] == ["static-clap-nlos", "static-clap-nlos-srp", "static-clap-nlos-onset"]
+    srp = diffloc.Scenario.builtin("static-clap-nlos-srp")
+    assert srp.frontend == "srp-phat"
+    back = srp.hear_through("geometric")
+    assert back.frontend == "geometric"
+    geometric = diffloc.Scenario.builtin("static-clap-nlos")
+    # Heard through geometric again, it is the scene itself but for its name and description.
+    def keys(s):
+        return [l for l in s.to_yaml().splitlines() if not l.startswith(("name:", "description:"))]
+
+    assert keys(back) == keys(geometric)
+    with pytest.raises(ValueError, match="not a front end"):
+        srp.hear_through("music")
