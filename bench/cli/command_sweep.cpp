@@ -68,7 +68,8 @@ void RegisterSweepCommand(CLI::App& app, CommandIo io, CommandAction* action) {
   sub->add_option("scenarios", args->scenarios, "SCENARIO[,…]: built-in names or YAML files")
       ->delimiter(',');
   sub->add_option("--param", args->params,
-                  "key=v1,v2,… (repeatable): a localizer key or a dotted scenario key");
+                  "key=v1,v2,… (repeatable): a localizer key, frontend=KIND,… (each scenario "
+                  "heard through each front end) or a dotted scenario key");
   sub->add_option("--seeds", args->seeds, "Seeds per cell")
       ->capture_default_str()
       ->check(CLI::Range(1, 100000));
