@@ -31,33 +31,32 @@ std::complex<long double> FresnelSeries(long double u) {
 
 cd TransitionFunction(double X) {
   if (!(X > 0)) return 0.0;
-  const long double u = std::sqrt(static_cast<long double>(X));
   if (X >= 4.0) {
     // ∫_u^∞ e^{−jτ²} dτ = (√π/2) e^{−jπ/4} erfc(z), z = e^{jπ/4} u, and for Re z > 0
     // erfc(z) = e^{−z²}/√π · 1/(z + (1/2)/(z + 1/(z + (3/2)/(z + …)))) (Laplace's continued
     // fraction, evaluated backwards). With e^{−z²} = e^{−jX} this gives F(X) = u e^{jπ/4} K(z).
-    const std::complex<long double> z = std::polar(u, static_cast<long double>(kPi) / 4.0L);
-    std::complex<long double> t = 0.0L;
-    // The fraction converges faster the larger |z|: 12 + 400/X terms agree with 400 terms to
-    // 3e-18 relative over X in [4, 1e5].
-    const int terms = std::clamp(static_cast<int>(std::ceil(12.0 + 400.0 / X)), 12, 400);
-    // a / w for real a as a·conj(w)/|w|², not libgcc's general complex division (__divxc3, which
-    // guards against overflow that |w| ≥ |z| ≥ 2 rules out): the same quotient to a few long
-    // double ulps, several times faster.
+    // In double precision: the backward recurrence is stable, and 6 + 320/X terms agree with a
+    // 400-term long double evaluation to 1e-15 relative over X in [4, 1e6] (utd_test).
+    const double root = std::sqrt(X);
+    const cd z = std::polar(root, kPi / 4.0);
+    cd t = 0.0;
+    const int terms = std::clamp(static_cast<int>(std::ceil(6.0 + 320.0 / X)), 6, 400);
+    // a / w for real a as a·conj(w)/|w|², not libgcc's general complex division (__divdc3, which
+    // guards against overflow that |w| ≥ |z| ≥ 2 rules out).
     for (int m = terms; m >= 1; --m) {
-      const std::complex<long double> w = z + t;
-      t = std::conj(w) * ((0.5L * m) / std::norm(w));
+      const cd w = z + t;
+      t = std::conj(w) * ((0.5 * m) / std::norm(w));
     }
-    const std::complex<long double> F =
-        u * std::polar(1.0L, static_cast<long double>(kPi) / 4.0L) / (z + t);
-    return {static_cast<double>(F.real()), static_cast<double>(F.imag())};
+    const cd w = z + t;
+    return root * std::polar(1.0, kPi / 4.0) * std::conj(w) / std::norm(w);
   }
   // ∫_0^∞ e^{−jτ²} dτ = (√π / 2) e^{−jπ/4}.
+  const long double u = std::sqrt(static_cast<long double>(X));
   const std::complex<long double> total = std::polar(
       std::sqrt(static_cast<long double>(kPi)) / 2.0L, -static_cast<long double>(kPi) / 4.0L);
   const std::complex<long double> tail = total - FresnelSeries(u);
   const std::complex<long double> F = std::complex<long double>(0.0L, 2.0L) * u *
-                                      std::polar(1.0L, static_cast<long double>(X)) * tail;
+                                      std::complex<long double>(std::polar(1.0, X)) * tail;
   return {static_cast<double>(F.real()), static_cast<double>(F.imag())};
 }
 

@@ -113,31 +113,41 @@ Channels RenderArraySignals(const std::vector<double>& source, double fs, int mi
 void AddSensorNoise(double level_db, double fs, std::uint64_t seed, Channels* channels) {
   if (channels->empty() || channels->front().empty()) return;
   const std::size_t n = channels->front().size();
-  const int size = RealFft::NextPowerOfTwo(static_cast<int>(n));
-  RealFft fft(size);
-  // Shaping: per hertz, band b's share is M_b(f)² over the band's width (one octave ≈ f_b ln 2),
-  // so every band holds the same energy.
-  std::vector<double> shape(fft.bins(), 0.0);
+  // White noise through one shaping filter of kTaps taps (overlap-add), not one transform of the
+  // whole recording: the cost grows with the recording's length, not with its next power of two.
+  constexpr int kTaps = 4096;
+  RealFft fft(kTaps);
+  // The filter's magnitude: per hertz, band b's share is M_b(f)² over the band's width (one
+  // octave ≈ f_b ln 2), so every band holds the same energy. Zero phase, centred on tap
+  // kTaps / 2 (the response's lead) and Hann-windowed.
+  std::vector<std::complex<double>> shape(fft.bins(), 0.0);
   for (int k = 1; k < fft.bins(); ++k) {
-    const double f = k * fs / size;
-    const BandPosition at = LocateBand(f);
+    const BandPosition at = LocateBand(k * fs / kTaps);
     double density = 0;
     for (int b = 0; b < kNumBands; ++b) {
       const double w = BandWeight(b, at);
       density += w * w / (kBandCentresHz[b] * std::log(2.0));
     }
-    shape[k] = std::sqrt(density);
+    shape[k] = std::polar(std::sqrt(density), -kPi * k);  // e^{−jωN/2}: a delay of N/2 taps
   }
+  ArrayImpulseResponse filter;
+  filter.sample_rate_hz = fs;
+  filter.lead = kTaps / 2;
+  filter.mics.resize(1);
+  fft.Inverse(shape, &filter.mics[0]);
+  for (int t = 0; t < kTaps; ++t) filter.mics[0][t] *= 0.5 - 0.5 * std::cos(2 * kPi * t / kTaps);
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> gauss;
   const double rms = 20e-6 * std::pow(10.0, level_db / 20.0);
-  std::vector<double> noise(size);
-  std::vector<std::complex<double>> spectrum;
+  // kTaps / 2 more samples either side, so that every kept sample has the filter's whole support.
+  const std::size_t margin = kTaps / 2;
+  std::vector<double> white(n + 2 * margin);
+  Channels shaped(1);
   for (std::vector<double>& channel : *channels) {
-    for (double& v : noise) v = gauss(rng);
-    fft.Forward(noise, &spectrum);
-    for (int k = 0; k < fft.bins(); ++k) spectrum[k] *= shape[k];
-    fft.Inverse(spectrum, &noise);
+    for (double& v : white) v = gauss(rng);
+    shaped[0].assign(white.size(), 0.0);  // one buffer for every channel: no new pages
+    AddConvolution(white, filter, &shaped);
+    const double* noise = shaped[0].data() + margin;
     double energy = 0;
     for (std::size_t i = 0; i < n; ++i) energy += noise[i] * noise[i];
     const double scale = energy > 0 ? rms / std::sqrt(energy / n) : 0.0;

@@ -76,8 +76,7 @@ std::vector<std::vector<double>> BeamArrivalTimer::Aligned(const Vec3& u) const 
   for (int m = 0; m < array_.size(); ++m) {
     // Delaying channel m by p_m·u/c: what came from u lines up with the array's centre.
     const double delay = array_.positions[m].dot(u) / c_ * fs_;
-    for (int k = 0; k < fft_->bins(); ++k)
-      Y[k] = spectra_[m][k] * std::polar(1.0, -2 * std::numbers::pi * k * delay / n);
+    ApplyLinearPhase(spectra_[m].data(), 2 * std::numbers::pi * delay / n, &Y);
     fft_->Inverse(Y, &aligned[m]);
     aligned[m].resize(static_cast<std::size_t>(length_));
   }

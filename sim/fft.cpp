@@ -3,6 +3,7 @@
 #include <fftw3.h>
 
 #include <algorithm>
+#include <cmath>
 #include <mutex>
 #include <stdexcept>
 
@@ -73,6 +74,33 @@ void RealFft::Inverse(const std::vector<std::complex<double>>& in, double scale,
   ExecuteInverse(in);
   const double unit = 1.0 / n_;
   for (int i = 0; i < n_; ++i) out[i] = static_cast<float>(plans_->time[i] * unit * scale);
+}
+
+void ApplyLinearPhase(const std::complex<double>* in, double theta,
+                      std::vector<std::complex<double>>* out) {
+  constexpr int kBlock = 32;
+  const int count = static_cast<int>(out->size());
+  double base_re[kBlock], base_im[kBlock];
+  base_re[0] = 1.0;
+  base_im[0] = 0.0;
+  const double step_re = std::cos(theta), step_im = -std::sin(theta);
+  for (int i = 1; i < kBlock; ++i) {
+    base_re[i] = base_re[i - 1] * step_re - base_im[i - 1] * step_im;
+    base_im[i] = base_re[i - 1] * step_im + base_im[i - 1] * step_re;
+  }
+  std::complex<double>* o = out->data();
+  for (int first = 0; first < count; first += kBlock) {
+    const double block_re = std::cos(theta * first), block_im = -std::sin(theta * first);
+    const int n = std::min(kBlock, count - first);
+    const std::complex<double>* x = in + first;
+    std::complex<double>* y = o + first;
+    for (int i = 0; i < n; ++i) {
+      const double r_re = block_re * base_re[i] - block_im * base_im[i];
+      const double r_im = block_re * base_im[i] + block_im * base_re[i];
+      const double x_re = x[i].real(), x_im = x[i].imag();
+      y[i] = {x_re * r_re - x_im * r_im, x_re * r_im + x_im * r_re};
+    }
+  }
 }
 
 int RealFft::NextPowerOfTwo(int n) {

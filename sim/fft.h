@@ -45,4 +45,13 @@ class RealFft {
   std::unique_ptr<Plans> plans_;
 };
 
+// out[k] = in[k] · e^{−jθk} for k < out->size() (`in` at least as long): a delay of θ n / 2π
+// samples on a transform of length n. The phases e^{−jθi} for i < 32 come by recurrence, then each
+// block of 32 bins from cos and sin of θ·(its first k): the products within a block are
+// independent (the loop vectorises), and the rounding grows over 32 steps rather than over the
+// bins. The products are written out in reals: the values std::complex's operator* gives for
+// finite factors, without its per-product check for infinities.
+void ApplyLinearPhase(const std::complex<double>* in, double theta,
+                      std::vector<std::complex<double>>* out);
+
 }  // namespace diffloc

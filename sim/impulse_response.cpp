@@ -92,19 +92,16 @@ ArrayImpulseResponse PathImpulseResponses(const std::vector<PropagationPath>& pa
       const double whole = std::floor(delay);
       const double fraction = delay - whole;
       // Linear phase: the filter's centre at tap N/2 + fraction.
-      const std::complex<double> step = std::polar(1.0, -2 * kPi * (N / 2 + fraction) / N);
-      std::complex<double> rotation(1.0, 0.0);
-      for (int k = 0; k < bins; ++k) {
-        spectrum[k] = shape[k] * rotation;
-        rotation *= step;
-      }
+      ApplyLinearPhase(shape.data(), 2 * kPi * (N / 2 + fraction) / N, &spectrum);
       spectrum[0] = spectrum[0].real();
       spectrum[bins - 1] = spectrum[bins - 1].real();
       fft.Inverse(spectrum, &taps);
       // Tap n lands at time whole + n − N/2; with lead = N/2 that is index whole + n.
       std::vector<double>& h = ir.mics[m];
       const std::size_t at = static_cast<std::size_t>(whole);
-      for (int n = 0; n < N && at + n < h.size(); ++n) h[at + n] += window[n] * taps[n];
+      const int count =
+          static_cast<int>(std::min<std::size_t>(N, h.size() - std::min(at, h.size())));
+      for (int n = 0; n < count; ++n) h[at + n] += window[n] * taps[n];
     }
   }
   return ir;

@@ -99,6 +99,28 @@ void ExpectContinuousAt(double n, const Cyl& S, double rho, double z, double phi
 // The table's promise: relative error below 1e-4 against the exact F over the whole tabulated
 // range, sampled off the table's nodes (between them the interpolation error is largest), and
 // the exact value outside it.
+// F(X) for X ≥ 4 from Laplace's continued fraction for erfc, as TransitionFunction's comment
+// states it, but with 400 terms in long double: the reference for its shorter double evaluation.
+std::complex<long double> LongContinuedFraction(double X) {
+  const long double u = std::sqrt(static_cast<long double>(X));
+  const std::complex<long double> e = std::polar(1.0L, std::numbers::pi_v<long double> / 4);
+  const std::complex<long double> z = u * e;
+  std::complex<long double> t = 0.0L;
+  for (int m = 400; m >= 1; --m) t = (0.5L * m) / (z + t);
+  return u * e / (z + t);
+}
+
+TEST(TransitionFunction, DoubleContinuedFractionAgreesWithALongOne) {
+  double worst = 0;
+  for (double X = 4.0; X < 1e6; X *= 1.01) {
+    const std::complex<long double> ref = LongContinuedFraction(X);
+    const cd value = TransitionFunction(X);
+    const cd exact(static_cast<double>(ref.real()), static_cast<double>(ref.imag()));
+    worst = std::max(worst, std::abs(value - exact) / std::abs(exact));
+  }
+  EXPECT_LT(worst, 1e-15);
+}
+
 TEST(TransitionFunction, TabulatedAgreesWithTheExactFunction) {
   double worst = 0;
   for (double log_x = -7.0; log_x <= 7.0; log_x += 0.0137) {

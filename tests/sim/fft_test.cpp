@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <numbers>
@@ -49,6 +50,41 @@ TEST(Fft, InverseUndoesForwardAtAnyLength) {
   EXPECT_EQ(RealFft::NextPowerOfTwo(1), 1);
   EXPECT_EQ(RealFft::NextPowerOfTwo(513), 1024);
   EXPECT_EQ(RealFft::NextPowerOfTwo(1024), 1024);
+}
+
+TEST(ApplyLinearPhase, IsTheProductWithEveryBinsOwnPhase) {
+  // Against e^{−jθk} from std::polar bin by bin, over counts that end inside and on a block.
+  for (const int count : {1, 31, 32, 33, 513, 1025})
+    for (const double theta : {0.0, 0.001, 1.0, -2.5, 3.14159}) {
+      std::vector<std::complex<double>> in(count), out(count);
+      for (int k = 0; k < count; ++k) in[k] = {std::cos(0.3 * k) + 2.0, std::sin(0.7 * k)};
+      ApplyLinearPhase(in.data(), theta, &out);
+      // Relative to |in[k]|, against phases from θ·k in long double (the reference's own rounding
+      // of θ·k, up to 3·10³ rad here, would be ~10⁻¹³ in double).
+      double worst = 0;
+      for (int k = 0; k < count; ++k) {
+        const std::complex<long double> phase =
+            std::polar(1.0L, -static_cast<long double>(theta) * k);
+        const std::complex<double> expected =
+            in[k] * std::complex<double>(static_cast<double>(phase.real()),
+                                         static_cast<double>(phase.imag()));
+        worst = std::max(worst, std::abs(out[k] - expected) / std::abs(in[k]));
+      }
+      EXPECT_LT(worst, 1e-12) << count << " " << theta;
+    }
+}
+
+TEST(ApplyLinearPhase, AWholeSampleDelayShiftsTheSignal) {
+  const int n = 64, delay = 5;
+  RealFft fft(n);
+  std::vector<double> x(n, 0.0), y;
+  x[10] = 1.0;
+  x[11] = -0.5;
+  std::vector<std::complex<double>> X, Y(fft.bins());
+  fft.Forward(x, &X);
+  ApplyLinearPhase(X.data(), 2 * std::numbers::pi * delay / n, &Y);
+  fft.Inverse(Y, &y);
+  for (int t = 0; t < n; ++t) EXPECT_NEAR(y[t], x[(t - delay + n) % n], 1e-12) << t;
 }
 
 }  // namespace
