@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <limits>
 #include <map>
 #include <numbers>
@@ -111,10 +112,23 @@ std::vector<Onset> OnsetFrontEnd::DetectOnsets(const Channels& channels) const {
   const double backtrack = std::pow(10.0, options_.backtrack_db / 10);
   long long last = -1;
   std::vector<double> past;
-  for (std::size_t k = history; k < energy.size(); ++k) {
+  // The history's minimum, slid along (indices of increasing energy, the oldest first): a window
+  // below rise × that minimum is below rise × the history's median too, which then need not be
+  // found — the case of almost every step.
+  std::deque<std::size_t> minima;
+  const std::size_t H = static_cast<std::size_t>(history);
+  for (std::size_t k = 0; k < energy.size(); ++k) {
+    if (k > 0) {  // window k − 1 joins the history [k − H, k), window k − H − 1 leaves it
+      while (!minima.empty() && energy[minima.back()] >= energy[k - 1]) minima.pop_back();
+      minima.push_back(k - 1);
+      while (minima.front() + H < k) minima.pop_front();
+    }
+    if (k < H) continue;
+    const double least = energy[minima.front()];  // the minimum over [k − H, k)
     const long long sample = window + static_cast<long long>(k) * step;  // window's end
     if (last >= 0 && 1e3 * (sample - last) / fs_ < options_.min_gap_ms) continue;
     if (energy[k] < floor) continue;
+    if (energy[k] < rise * least) continue;
     past.assign(energy.begin() + static_cast<long>(k) - history,
                 energy.begin() + static_cast<long>(k));
     const double background = Percentile(past, 0.5);
