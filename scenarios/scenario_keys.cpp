@@ -126,6 +126,7 @@ const KeyTable<OnsetOptions>& OnsetKeys() {
       {"min_frequency_hz", &O::min_frequency_hz, "the short frames' band, lower edge, Hz"},
       {"max_frequency_hz", &O::max_frequency_hz, "the short frames' band, upper edge, Hz"},
       {"phat_beta", &O::phat_beta, "the short frames' PHAT-β"},
+      {"grid_level", &O::grid_level, "the short frames' icosahedral scan grid level"},
       {"threshold_factor", &O::threshold_factor,
        "a peak counts at this many times the short frames' noise floor"},
       {"noise_frames", &O::noise_frames, "short frames of the quiet history that set that floor"},

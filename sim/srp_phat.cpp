@@ -323,14 +323,15 @@ std::vector<ObservedDirection> SrpPhat::FrameEndingAt(const Channels& channels, 
           }
         }
     }
+    found.emplace_back(u, std::clamp(power / pairs, 0.0, 1.0));
+    // The last peak, below stop_below, is reported without its spread: it is not looked at.
+    if (found.back().energy < stop_below) break;
     if (d == 0) {  // the frame's baseline: the median of its first scan
       std::vector<double> sorted = scan;
       std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
       median = sorted[sorted.size() / 2];
     }
-    found.emplace_back(u, std::clamp(power / pairs, 0.0, 1.0));
     found.back().spread_deg = std::min(90.0, PeakSpreadDeg(u, power, median));
-    if (found.back().energy < stop_below) break;
     // Suppress this peak's main lobe in every pair (the scan kept up to date while another
     // peak is to come).
     SuppressPeak(u, d + 1 < options_.max_directions ? &scan : nullptr);

@@ -67,8 +67,9 @@ class SrpPhat {
   std::vector<ObservedDirection> Hop(const Channels& channels, long long h);
   // The directions of the frame of `frame` samples ending at sample `end` (exclusive; samples
   // outside the signal are zero), strongest first, up to max_directions; the search ends after
-  // the first whose E is below `stop_below` (that one is reported, the weaker ones are not
-  // sought: a caller that wants only the peaks above a threshold saves their refinement).
+  // the first whose E is below `stop_below` (that one is reported without its spread_deg, the
+  // weaker ones are not sought: a caller that wants only the peaks above a threshold saves their
+  // refinement).
   std::vector<ObservedDirection> FrameEndingAt(
       const Channels& channels, long long end,
       double stop_below = -std::numeric_limits<double>::infinity());
