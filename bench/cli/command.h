@@ -46,6 +46,19 @@ std::pair<CLI::App*, std::shared_ptr<Args>> AddCommand(CLI::App& app, const std:
   return {sub, args};
 }
 
+// The options of every command that runs a scenario over seeds: --seeds (described by
+// `seeds_help`), --jobs and the cut-off error's --cutoff-m, with one range and default text each.
+inline void AddSeedOptions(CLI::App* sub, const std::string& seeds_help, int* seeds, int* jobs,
+                           double* cutoff_m) {
+  sub->add_option("--seeds", *seeds, seeds_help)
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000));
+  sub->add_option("--jobs", *jobs, "Threads")->capture_default_str()->check(CLI::Range(1, 1024));
+  sub->add_option("--cutoff-m", *cutoff_m,
+                  "The cut-off error's c, m: an estimate further off, or none, counts c")
+      ->capture_default_str();
+}
+
 // Each adds its subcommand to `app`; when the subcommand is parsed, it stores its action in
 // *action.
 void RegisterWedgesCommand(CLI::App& app, CommandIo io, CommandAction* action);

@@ -42,12 +42,7 @@ void RegisterBenchCommand(CLI::App& app, CommandIo io, CommandAction* action) {
   sub->add_option("--scenarios", options->scenarios,
                   "Scenarios to run (built-in names or YAML files; default: every built-in)")
       ->delimiter(',');
-  sub->add_option("--seeds", options->seeds, "Seeds per scenario")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 100000));
-  sub->add_option("--jobs", options->jobs, "Threads")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 1024));
+  AddSeedOptions(sub, "Seeds per scenario", &options->seeds, &options->jobs, &options->cutoff_m);
   sub->add_option("--nd", options->N_d, "N_d of DA-SSL")
       ->capture_default_str()
       ->check(CLI::Range(1, 100));
@@ -58,9 +53,6 @@ void RegisterBenchCommand(CLI::App& app, CommandIo io, CommandAction* action) {
   sub->add_option("--nd-max", options->nd_sweep_max, "Largest N_d of the sweep")
       ->capture_default_str()
       ->check(CLI::Range(1, 100));
-  sub->add_option("--cutoff-m", options->cutoff_m,
-                  "The cut-off error's c, m: an estimate further off, or none, counts c")
-      ->capture_default_str();
   sub->add_option("--out", *out, "Output folder")->capture_default_str();
   sub->add_option("--readme", *readme,
                   "Also put OUT/readme_table.md into this file's generated section (the lines "

@@ -170,15 +170,7 @@ void RegisterRunCommand(CLI::App& app, CommandIo io, CommandAction* action) {
   sub->add_option("--nd", args->N_d, "Only this N_d (default: RA-SSL N_d = 0 and DA-SSL N_d = 5)")
       ->check(CLI::Range(0, 100));
   sub->add_option("--params", args->params, "Localizer parameters (YAML) over the preset");
-  sub->add_option("--seeds", args->seeds, "Seeds")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 100000));
-  sub->add_option("--jobs", args->jobs, "Threads")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 1024));
-  sub->add_option("--cutoff-m", args->cutoff_m,
-                  "The cut-off error's c, m: an estimate further off, or none, counts c")
-      ->capture_default_str();
+  AddSeedOptions(sub, "Seeds", &args->seeds, &args->jobs, &args->cutoff_m);
   sub->add_option("--out", args->out, "Write per-seed estimates and truth here");
   sub->callback([=] {
     InstallInterruptHandler();

@@ -70,21 +70,13 @@ void RegisterSweepCommand(CLI::App& app, CommandIo io, CommandAction* action) {
   sub->add_option("--param", args->params,
                   "key=v1,v2,… (repeatable): a localizer key, frontend=KIND,… (each scenario "
                   "heard through each front end) or a dotted scenario key");
-  sub->add_option("--seeds", args->seeds, "Seeds per cell")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 100000));
-  sub->add_option("--jobs", args->jobs, "Threads")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 1024));
+  AddSeedOptions(sub, "Seeds per cell", &args->seeds, &args->jobs, &args->cutoff_m);
   sub->add_option("--shard", args->shard, "Run slice i of N (0 <= i < N) of the grid");
   sub->add_option("--preset", args->preset, "The localizer's base preset (paper | diffloc)")
       ->capture_default_str();
   sub->add_option("--nd", args->N_d, "DA-SSL's N_d when N_d is not swept")
       ->capture_default_str()
       ->check(CLI::Range(1, 100));
-  sub->add_option("--cutoff-m", args->cutoff_m,
-                  "The cut-off error's c, m: an estimate further off, or none, counts c")
-      ->capture_default_str();
   sub->add_option("--merge", args->merge, "Join the slices in these folders")->expected(1, -1);
   sub->add_option("--out", args->out, "Output folder (for --merge: default the first folder)");
   sub->callback([=] {
