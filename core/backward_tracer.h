@@ -91,6 +91,7 @@ struct WorldDirection {
   std::optional<double> delay_ms;
   int burst = -1;
   std::optional<double> spread_deg;  // the front end's σ of the direction, degrees, if reported
+  int hop = -1;                      // which hop of the window it was heard in (from 0; -1 unknown)
 };
 
 // A ray's diffraction at one wedge: where (m_d) and how well (v_d = cos θ_D).

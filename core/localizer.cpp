@@ -167,8 +167,13 @@ std::vector<WindowEstimate> Localizer::StepSources(double t, const Vec3& array,
   std::vector<RayPathTree> trees = tracer_.Trace(array, directions, &out.counts, &tree_of);
   const std::vector<BurstDelays> bursts = BurstsOnTrees(directions, tree_of);
   const auto t1 = std::chrono::steady_clock::now();
+  // Each tree's hops, one bit per hop of the window (modulo 64).
+  std::vector<std::uint64_t> hops(trees.size(), 0);
+  for (std::size_t i = 0; i < directions.size(); ++i)
+    if (tree_of[i] >= 0 && directions[i].hop >= 0)
+      hops[tree_of[i]] |= std::uint64_t{1} << (directions[i].hop % 64);
   const std::vector<TrackEstimate> tracks =
-      trees.empty() ? std::vector<TrackEstimate>{} : tracks_->Update(t, trees, array, bursts);
+      trees.empty() ? std::vector<TrackEstimate>{} : tracks_->Update(t, trees, array, bursts, hops);
   const auto t2 = std::chrono::steady_clock::now();
   last_trees_ = std::move(trees);
   out.trace_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
@@ -224,9 +229,11 @@ void LocalizerStream::Add(const OdasHop& hop) {
     directions_.push_back(
         {pose.orientation * d.direction, d.energy, d.delay_ms, d.delay_ms ? burst_ : -1});
     directions_.back().spread_deg = d.spread_deg;
+    directions_.back().hop = hop_;
     delayed |= d.delay_ms.has_value();
   }
   burst_ += delayed;  // each object's delayed directions are one burst
+  ++hop_;
 }
 
 void LocalizerStream::Finish() {
@@ -247,6 +254,7 @@ void LocalizerStream::Close() {
       localizer_->StepSources(centre, poses_->At(clamped).position, directions_);
   directions_.clear();
   burst_ = 0;
+  hop_ = 0;
   ++k_;
   for (const WindowEstimate& row : rows) sink_(row);
 }

@@ -129,6 +129,7 @@ class LocalizerStream {
   long long k_ = 0;  // the open window
   std::vector<WorldDirection> directions_;
   int burst_ = 0;  // bursts (objects with delayed directions) in the open window
+  int hop_ = 0;    // hops added to the open window
   double last_t_ = -1e300;
   bool added_ = false;
 };

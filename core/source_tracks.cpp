@@ -1,6 +1,7 @@
 #include "core/source_tracks.h"
 
 #include <algorithm>
+#include <bit>
 
 #include "core/option_check.h"
 #include "core/seed.h"
@@ -15,7 +16,9 @@ bool TrackOptions::IsValid(std::string* error) const {
          c.InRange("track_clear_ratio", clear_ratio, 0, 1, true) &&
          c.InRange("track_birth_trees", birth_trees, 1, 1000) &&
          c.InRange("track_present_trees", present_trees, 1, 1000) &&
-         c.Positive("track_forget_s", forget_s) && c.NonNegative("track_merge_m", merge_m);
+         c.Positive("track_forget_s", forget_s) && c.NonNegative("track_merge_m", merge_m) &&
+         c.NonNegative("track_coactive_share", coactive_share) &&
+         c.InRange("track_coactive_support", coactive_support, 0, 1);
 }
 
 SourceTracks::SourceTracks(const Box3& bounds, std::shared_ptr<const RayCaster> caster,
@@ -87,7 +90,8 @@ void Subset(const std::vector<RayPathTree>& trees, const std::vector<BurstDelays
 
 std::vector<TrackEstimate> SourceTracks::Update(double t, const std::vector<RayPathTree>& trees,
                                                 const Vec3& array,
-                                                const std::vector<BurstDelays>& bursts) {
+                                                const std::vector<BurstDelays>& bursts,
+                                                const std::vector<std::uint64_t>& hops) {
   // Assignment: each tree to the track that explains it best, if well enough.
   const std::size_t J = tracks_.size();
   std::vector<std::vector<double>> support(J);
@@ -149,9 +153,22 @@ std::vector<TrackEstimate> SourceTracks::Update(double t, const std::vector<RayP
   };
   for (std::size_t j = 0; j < members.size(); ++j)
     if (!members[j].empty()) update(j, members[j]);
-  // Birth: the first window's trees, or enough unexplained ones while a place is free.
+  // Birth: the first window's trees, or enough unexplained ones while a place is free and they
+  // do not sound with a track (TrackOptions::coactive_share).
   const bool first = tracks_.empty();
-  if (!unexplained.empty() && size() < options_.max_sources &&
+  bool coactive = false;
+  if (!first && options_.coactive_share <= 1 && hops.size() == trees.size()) {
+    std::uint64_t heard = 0;
+    for (int n : unexplained) heard |= hops[n];
+    const int count = std::popcount(heard);
+    for (std::size_t j = 0; j < J && count > 0; ++j) {
+      std::uint64_t own = 0;  // the hops of the trees j explains well
+      for (int n : members[j])
+        if (support[j][n] >= options_.coactive_support) own |= hops[n];
+      coactive |= std::popcount(heard & own) >= options_.coactive_share * count;
+    }
+  }
+  if (!unexplained.empty() && size() < options_.max_sources && !coactive &&
       (first || static_cast<int>(unexplained.size()) >= options_.birth_trees)) {
     Birth(t);
     update(tracks_.size() - 1, unexplained);

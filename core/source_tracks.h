@@ -38,6 +38,15 @@ struct TrackOptions {
   double clear_ratio = 0.5;
   double forget_s = 5.0;  // a track that got no tree this long is forgotten, s
   double merge_m = 0.5;   // two converged tracks whose means are closer are one, m
+  // Birth waits while the unexplained trees sound with a track: when at least coactive_share of
+  // the hops they were heard in also hold a tree that a present track explains with support at
+  // least coactive_support, they are taken to be that track's source heard another way (one
+  // talker's paths round two edges sound in the same hops; two talkers each in their own spurts).
+  // Off above 1, the default: measured in docs/decisions/2026-12-20-several-sources.md, it keeps
+  // one source from splitting into two tracks where max_sources exceeds the sources, at a cost to
+  // two sources that sound at the same time.
+  double coactive_share = 2.0;
+  double coactive_support = 0.3;
 
   bool IsValid(std::string* error) const;
 };
@@ -60,8 +69,10 @@ class SourceTracks {
   // One window at time t with trees (not empty): assignment, the tracks' updates, birth from
   // the unexplained trees, merging, forgetting. Returns the tracks that got trees this window,
   // by id. `bursts` index `trees`; each track gets the arrivals on its own trees.
+  // `hops` (empty, or one per tree): the hops of the window each tree was heard in, a bit each.
   std::vector<TrackEstimate> Update(double t, const std::vector<RayPathTree>& trees,
-                                    const Vec3& array, const std::vector<BurstDelays>& bursts);
+                                    const Vec3& array, const std::vector<BurstDelays>& bursts,
+                                    const std::vector<std::uint64_t>& hops = {});
 
   // S_jn of every tree for the particles of `filter`: g_n at their mean (0 before the first
   // draw). Measured on the two-source shoebox (issue 28), the mean of g_n over the particles

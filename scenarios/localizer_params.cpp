@@ -200,6 +200,11 @@ const std::vector<LocalizerKey>& KeyTable() {
        "max_sources > 1: clearly own trees that make a track take part in a window"},
       {"track_birth_trees", DIFFLOC_FIELD(int, o->tracks.birth_trees),
        "max_sources > 1: trees no track explains that start a new track"},
+      {"track_coactive_share", DIFFLOC_FIELD(double, o->tracks.coactive_share),
+       "max_sources > 1: no birth while this share of the unexplained trees' hops also hold a "
+       "present track's tree (above 1: off)"},
+      {"track_coactive_support", DIFFLOC_FIELD(double, o->tracks.coactive_support),
+       "max_sources > 1: a track's tree counts towards that share when its support is this"},
       {"track_forget_s", DIFFLOC_FIELD(double, o->tracks.forget_s),
        "max_sources > 1: a track without trees this long is forgotten, s"},
       {"track_merge_m", DIFFLOC_FIELD(double, o->tracks.merge_m),

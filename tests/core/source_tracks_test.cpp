@@ -9,8 +9,8 @@
 #include <map>
 
 #include "core/localizer.h"
-#include "scenarios/localizer_preset.h"
 #include "core/propagation_paths.h"
+#include "scenarios/localizer_preset.h"
 #include "scenarios/room_builder.h"
 
 namespace diffloc {
@@ -118,6 +118,34 @@ TEST(SourceTracks, AStoppingSourceLosesItsTrackAndAStartingOneGetsOneWithinASeco
     EXPECT_LE(b_born, 7.0) << "seed " << seed;  // born within 1 s of B's start
     EXPECT_GE(a_last, 11.0);
     EXPECT_LE(a_last, 13.0) << "seed " << seed;  // no longer reported 1 s after A stops
+  }
+}
+
+// The co-activity test (TrackOptions::coactive_share): A sounds alone for a second, then B joins.
+// When every hop holds both, B's trees sound with A's track and start nothing; when each sounds in
+// its own hops, B gets a track as it does without the test.
+TEST(SourceTracks, TreesHeardInATracksHopsStartNoTrack) {
+  const TwoSourceShoebox s = MakeShoebox();
+  const auto in_hops = [](std::vector<WorldDirection> d, int first, int count) {
+    for (std::size_t i = 0; i < d.size(); ++i) d[i].hop = first + static_cast<int>(i) % count;
+    return d;
+  };
+  for (const bool apart : {false, true}) {
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      LocalizerOptions options = TwoTracks(seed);
+      options.tracks.coactive_share = 0.7;
+      Localizer localizer(s.mesh, options);
+      std::map<int, int> windows_of;  // id → windows in which it was reported
+      for (int w = 1; w <= 20; ++w) {
+        std::vector<WorldDirection> d = in_hops(s.a, 0, apart ? 12 : 25);
+        if (w > 5)
+          for (const WorldDirection& b : in_hops(s.b, apart ? 12 : 0, apart ? 13 : 25))
+            d.push_back(b);
+        for (const WindowEstimate& e : localizer.StepSources(0.2 * w, s.R, d))
+          if (e.converged) ++windows_of[e.source_id];
+      }
+      EXPECT_EQ(windows_of.size(), apart ? 2u : 1u) << "apart " << apart << " seed " << seed;
+    }
   }
 }
 
