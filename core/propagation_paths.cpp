@@ -375,15 +375,18 @@ double PathFinder::Acoustics(const Unfolded& u, const PathNodes& nodes,
   for (std::size_t j = 0; j < nd; ++j) D[j].emplace(utd[j]);
   for (int b = options_.first_gain_band; b <= options_.last_gain_band; ++b) {
     const double k = Wavenumber(b, options_.speed_of_sound);
+    // With fast_gains only the level is wanted: the legs' propagation phases e^{−jks}, whose
+    // modulus is 1, are left out (a sincos of a large argument each).
+    const bool phases = !options_.fast_gains;
     std::complex<double> p;
     if (nd == 0) {
-      p = std::polar(1.0 / length_m, -k * length_m);
+      p = phases ? std::polar(1.0 / length_m, -k * length_m) : 1.0 / length_m;
     } else {
-      p = std::polar(1.0 / s[0], -k * s[0]);
+      p = phases ? std::polar(1.0 / s[0], -k * s[0]) : 1.0 / s[0];
       for (std::size_t j = 0; j < nd; ++j) {
         const double acc = spread_source[j], next = utd[j].s_receiver;
-        p *= (*D[j])(k, options_.fast_gains) * std::sqrt(acc / (next * (acc + next))) *
-             std::polar(1.0, -k * next);
+        p *= (*D[j])(k, options_.fast_gains) * std::sqrt(acc / (next * (acc + next)));
+        if (phases) p *= std::polar(1.0, -k * next);
       }
     }
     out.gain[b] = reflection[b] * p;

@@ -41,8 +41,9 @@ struct PathOptions {
   double surface_tolerance_m = 0;
   double fit_angle_deg = 10;  // a noisy mesh's triangles join a region within this angle
   // Gains are computed in the bands first_gain_band..last_gain_band only (others stay 0), with
-  // the tabulated UTD transition function when `fast_gains`: the forward scoring's levels. The
-  // simulator computes every band exactly.
+  // the tabulated UTD transition function and without the legs' propagation phases when
+  // `fast_gains`: the forward scoring's levels (|gain| is all it reads). The simulator computes
+  // every band exactly, with its phase.
   int first_gain_band = 0, last_gain_band = kNumBands - 1;
   bool fast_gains = false;
 
