@@ -385,8 +385,9 @@ double PathFinder::Acoustics(const Unfolded& u, const PathNodes& nodes,
       p = phases ? std::polar(1.0 / s[0], -k * s[0]) : 1.0 / s[0];
       for (std::size_t j = 0; j < nd; ++j) {
         const double acc = spread_source[j], next = utd[j].s_receiver;
-        p *= (*D[j])(k, options_.fast_gains) * std::sqrt(acc / (next * (acc + next)));
-        if (phases) p *= std::polar(1.0, -k * next);
+        const std::complex<double> edge =
+            (*D[j])(k, options_.fast_gains) * std::sqrt(acc / (next * (acc + next)));
+        p *= phases ? edge * std::polar(1.0, -k * next) : edge;
       }
     }
     out.gain[b] = reflection[b] * p;
