@@ -29,7 +29,7 @@ bool OnsetOptions::IsValid(std::string* error) const {
          c.InRange("after_ms", after_ms, 0, 1000, true) &&
          c.InRange("tukey_alpha", tukey_alpha, 0, 1, true) &&
          c.Band(min_frequency_hz, max_frequency_hz) && c.InRange("phat_beta", phat_beta, 0, 1) &&
-         c.InRange("grid_level", grid_level, 1, 6) &&
+         c.InRange("grid_level", grid_level, 0, 6) &&
          c.InRange("threshold_factor", threshold_factor, 1, 100) &&
          c.InRange("noise_frames", noise_frames, 1, 1000) &&
          c.InRange("rise_fraction", rise_fraction, 0, 1) &&
@@ -52,7 +52,7 @@ SrpPhatOptions ShortFrameOptions(const OnsetOptions& o, SrpPhatOptions base) {
   base.min_frequency_hz = o.min_frequency_hz;
   base.max_frequency_hz = o.max_frequency_hz;
   base.phat_beta = o.phat_beta;
-  base.grid_level = o.grid_level;
+  if (o.grid_level > 0) base.grid_level = o.grid_level;
   return base;
 }
 

@@ -40,9 +40,10 @@ struct OnsetOptions {
   double max_frequency_hz = 7000.0;
   // The short frames' PHAT-β (SrpPhatOptions::phat_beta): 1 is PHAT, as in the ordinary hops.
   double phat_beta = 1.0;
-  // The short frames' scan grid (SrpPhatOptions::grid_level): each peak is then refined around
-  // its grid point as in the ordinary hops (refine_radius_deg, refine_step_deg).
-  int grid_level = 4;
+  // The short frames' scan grid (SrpPhatOptions::grid_level); 0, the default, is the ordinary
+  // frames' (frontend.srp.grid_level). Each peak is then refined around its grid point as in the
+  // ordinary hops (refine_radius_deg, refine_step_deg).
+  int grid_level = 0;
   // A peak counts when its E is at least threshold_factor times the frames' noise floor: the
   // 90th percentile of the strongest E of noise_frames short frames spread over the quiet
   // history before the onset (short frames of diffuse sound have peaks of their own, well above
@@ -87,8 +88,8 @@ struct Onset {
 class OnsetFrontEnd {
  public:
   // `base` gives the interpolation, suppression, refinement and speed of sound; the frame,
-  // window, band, grid and peak count come from `options`. Throws InputError for invalid options,
-  // or a frame shorter than twice the array's largest delay.
+  // window, band, peak count and (when set) grid come from `options`. Throws InputError for invalid
+  // options, or a frame shorter than twice the array's largest delay.
   OnsetFrontEnd(const MicArray& array, double sample_rate_hz, const OnsetOptions& options,
                 const SrpPhatOptions& base);
 

@@ -61,6 +61,28 @@ TEST(OnsetFrontEnd, WeakFirstArrivalLeadsAndTheDelayIsMeasured) {
     }
 }
 
+// frontend.onset.grid_level 0 (the default) scans the short frames on the ordinary frames' grid;
+// a level of its own overrides it. Level 2 (162 points, about 17° apart) on both sides.
+TEST(OnsetFrontEnd, TheShortFramesFollowTheOrdinaryGridUnlessGivenTheirOwn) {
+  const TwoArrivals t = MakeTwoArrivals(1);
+  SrpPhatOptions coarse;
+  coarse.grid_level = 2;
+  OnsetOptions own;
+  own.grid_level = 2;
+  const auto heard = [&](const OnsetOptions& o, const SrpPhatOptions& base) {
+    OnsetFrontEnd front_end(t.array, kFs, o, base);
+    std::vector<Vec3> out;
+    for (const Onset& onset : front_end.Process(t.channels))
+      for (const ObservedDirection& a : onset.arrivals) out.push_back(a.direction);
+    return out;
+  };
+  const std::vector<Vec3> inherited = heard(OnsetOptions{}, coarse);
+  ASSERT_FALSE(inherited.empty());
+  EXPECT_EQ(inherited, heard(own, SrpPhatOptions{}));
+  // The grid matters here (else the equality above would prove nothing): level 4 hears otherwise.
+  EXPECT_NE(inherited, heard(OnsetOptions{}, SrpPhatOptions{}));
+}
+
 // Issue 24's known answer: a voiced syllable (120 Hz, three formants, 15 ms attack) from A, then
 // 4 ms later the same 12 dB stronger from B (a talker round an edge, then off the ceiling): A first
 // within 5°, B second, 4 ± 1 ms later — with persist_frames 2 (a noise peak in the first frames of
