@@ -24,6 +24,7 @@ add_library(diffloc_core STATIC
   wedge.cpp
   wedge_chains.cpp
   wedge_geometry.cpp
+  edge_points.cpp
   wedge_json.cpp
   materials.cpp
   planar_polygons.cpp

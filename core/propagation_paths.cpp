@@ -6,6 +6,7 @@
 #include <numbers>
 #include <optional>
 
+#include "core/edge_points.h"
 #include "core/error.h"
 #include "core/utd.h"
 
@@ -45,15 +46,6 @@ BandArray PropagationPath::GainDb() const {
 }
 
 namespace {
-
-// The point on the line a + t e (e unit) where |P − Q| + |Q − R| is least: the equal-angle point
-// (unfold P and R into one plane around the line). Returns t.
-double EqualAngleParameter(const Vec3& a, const Vec3& e, const Vec3& P, const Vec3& R) {
-  const double zp = (P - a).dot(e), zr = (R - a).dot(e);
-  const double rp = (P - a - zp * e).norm(), rr = (R - a - zr * e).norm();
-  if (rp + rr <= 0) return 0.5 * (zp + zr);
-  return zp + (zr - zp) * rp / (rp + rr);
-}
 
 // Azimuth about the wedge clamped into [0, nπ] (a point grazing face 1 may come out as 2π − ε).
 double AirAzimuth(const Wedge& w, const Vec3& p) {
@@ -192,28 +184,15 @@ bool PathFinder::DiffractionPoints(const Unfolded& u, const Vec3& S,
   const std::size_t nd = u.edges.size();
   std::array<double, 2> len{};
   for (std::size_t j = 0; j < nd; ++j) len[j] = wedges_[sequence[u.edges[j]].index].Length();
-  auto point_on = [&](std::size_t j) -> Vec3 {
-    return u.point[u.edges[j]] + t[j] * u.direction[u.edges[j]];
-  };
   if (nd == 1) {
     t[0] = EqualAngleParameter(u.point[u.edges[0]], u.direction[u.edges[0]], S, R_u);
   } else if (nd == 2) {
-    t[0] = 0.5 * len[0];
-    t[1] = 0.5 * len[1];
-    bool converged = false;
-    for (int iter = 0; iter < 1000 && !converged; ++iter) {
-      const double t0 =
-          EqualAngleParameter(u.point[u.edges[0]], u.direction[u.edges[0]], S, point_on(1));
-      t[0] = t0;
-      const double t1 =
-          EqualAngleParameter(u.point[u.edges[1]], u.direction[u.edges[1]], point_on(0), R_u);
-      const double change = std::abs(t1 - t[1]);
-      t[1] = t1;
-      converged = change < 1e-13 && iter > 0;
-    }
-    if (!converged) {
-      // Without a fixed point there is no path on these edges. The iterate was kept before; count
-      // the cases where it lay on both edges, i.e. where a wrong path would have been kept.
+    t = {0.5 * len[0], 0.5 * len[1]};
+    const EdgeLine edge0{u.point[u.edges[0]], u.direction[u.edges[0]]};
+    const EdgeLine edge1{u.point[u.edges[1]], u.direction[u.edges[1]]};
+    if (!ShortestTwoEdgePath(edge0, edge1, S, R_u, &t)) {
+      // Without a fixed point there is no path on these edges. Count the cases where the last
+      // iterate lay on both edges, i.e. where a wrong path would have been kept.
       if (t[0] > 0 && t[0] < len[0] && t[1] > 0 && t[1] < len[1]) ++unconverged_;
       return false;
     }

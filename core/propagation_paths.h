@@ -176,8 +176,8 @@ class PathFinder {
   bool Locate(const Unfolded& sequence, const Vec3& source, const Vec3& receiver,
               PathNodes* nodes) const;
   // The diffraction points as parameters t along their unfolded edges: the shortest unfolded path
-  // (equal angles at every edge); one edge in closed form, two by alternating closed forms until
-  // they agree. False when they do not, or a point falls off its edge.
+  // (equal angles at every edge); one edge in closed form, two by ShortestTwoEdgePath
+  // (core/edge_points.h). False when that does not converge, or a point falls off its edge.
   bool DiffractionPoints(const Unfolded& sequence, const Vec3& source,
                          std::array<double, 2>* t) const;
   // Where the unfolded legs cross the mirrored planes, in order, mapped back into the world;

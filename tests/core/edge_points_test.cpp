@@ -1,0 +1,82 @@
+#include "core/edge_points.h"
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include <gtest/gtest.h>
+
+namespace diffloc {
+namespace {
+
+// Coordinate descent, the search ShortestTwoEdgePath replaced: each edge's point in turn at its
+// equal-angle point for its neighbours.
+bool Alternation(const EdgeLine& e0, const EdgeLine& e1, const Vec3& S, const Vec3& R,
+                 std::array<double, 2>* t) {
+  for (int iter = 0; iter < 100000; ++iter) {
+    (*t)[0] = EqualAngleParameter(e0.a, e0.e, S, e1.a + (*t)[1] * e1.e);
+    const double t1 = EqualAngleParameter(e1.a, e1.e, e0.a + (*t)[0] * e0.e, R);
+    const double change = std::abs(t1 - (*t)[1]);
+    (*t)[1] = t1;
+    if (change < 1e-14 && iter > 0) return true;
+  }
+  return false;
+}
+
+double Length(const EdgeLine& e0, const EdgeLine& e1, const Vec3& S, const Vec3& R,
+              const std::array<double, 2>& t) {
+  const Vec3 A = e0.a + t[0] * e0.e, B = e1.a + t[1] * e1.e;
+  return (A - S).norm() + (B - A).norm() + (R - B).norm();
+}
+
+TEST(ShortestTwoEdgePath, ParallelEdgesOfAThickWallUnfoldIntoOneStraightLine) {
+  // Two vertical edges 1 m apart (a wall's end face), S and R √2 m from them: unfolded about
+  // the edges, the path is a straight line whose heights grow with the unfolded distance.
+  const EdgeLine e0{Vec3(0, 0, -5), Vec3::UnitZ()}, e1{Vec3(1, 0, -5), Vec3::UnitZ()};
+  const Vec3 S(-1, -1, 0), R(2, -1, 2);
+  std::array<double, 2> t{5, 5};
+  ASSERT_TRUE(ShortestTwoEdgePath(e0, e1, S, R, &t));
+  const double r = std::sqrt(2.0), total = 2 * r + 1;
+  EXPECT_NEAR(t[0] - 5, 2 * r / total, 1e-12);
+  EXPECT_NEAR(t[1] - 5, 2 * (r + 1) / total, 1e-12);
+}
+
+TEST(ShortestTwoEdgePath, FindsTheAlternationsFixedPointOnSkewEdges) {
+  // Random skew edges and end points: where the alternation converges, Newton's iterate is its
+  // fixed point, and no point near it is shorter.
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-3, 3);
+  auto point = [&] { return Vec3(u(rng), u(rng), u(rng)); };
+  int compared = 0;
+  for (int k = 0; k < 300; ++k) {
+    const EdgeLine e0{point(), point().normalized()}, e1{point(), point().normalized()};
+    const Vec3 S = point(), R = point();
+    std::array<double, 2> newton{0, 0}, alternation{0, 0};
+    const bool ok = ShortestTwoEdgePath(e0, e1, S, R, &newton);
+    if (!Alternation(e0, e1, S, R, &alternation)) continue;
+    ASSERT_TRUE(ok) << "case " << k;
+    EXPECT_NEAR(newton[0], alternation[0], 1e-9) << "case " << k;
+    EXPECT_NEAR(newton[1], alternation[1], 1e-9) << "case " << k;
+    const double L = Length(e0, e1, S, R, newton);
+    for (double d0 : {-1e-4, 0.0, 1e-4})
+      for (double d1 : {-1e-4, 0.0, 1e-4})
+        EXPECT_GE(Length(e0, e1, S, R, {newton[0] + d0, newton[1] + d1}), L - 1e-12);
+    ++compared;
+  }
+  EXPECT_GT(compared, 250);
+}
+
+TEST(ShortestTwoEdgePath, EdgesMeetingWhereTheLengthIsLeastHaveNoTwoEdgePath) {
+  // A box corner: a top edge along x and a vertical edge meet at the origin; a source and a
+  // receiver beyond the corner make the corner itself the shortest way, which is one point on
+  // both edges, not a path over two.
+  const EdgeLine top{Vec3(-2, 0, 0), Vec3::UnitX()}, vertical{Vec3(0, 0, -2), Vec3::UnitZ()};
+  const Vec3 S(1, -1, 1), R(1, 1, 1);
+  std::array<double, 2> t{1, 1};
+  EXPECT_FALSE(ShortestTwoEdgePath(top, vertical, S, R, &t));
+  EXPECT_NEAR(t[0], 2, 1e-12);
+  EXPECT_NEAR(t[1], 2, 1e-12);
+}
+
+}  // namespace
+}  // namespace diffloc
