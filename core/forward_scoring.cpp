@@ -132,12 +132,23 @@ std::vector<PredictedArrival> ForwardModel::Predict(const Vec3& x,
   return out;
 }
 
+ForwardWindow::SharedSide ForwardWindow::Prepare(const ForwardModel& model, const Vec3& array) {
+  return std::make_shared<const PathFinder::ReceiverSide>(model.paths().Prepare(array));
+}
+
 ForwardWindow::ForwardWindow(const ForwardModel& model, const Vec3& array,
                              std::vector<ObservedArrival> observed,
                              const ForwardScoreConstants& constants)
+    : ForwardWindow(model, Prepare(model, array), std::move(observed), constants) {}
+
+ForwardWindow::ForwardWindow(const ForwardModel& model, SharedSide side,
+                             std::vector<ObservedArrival> observed,
+                             const ForwardScoreConstants& constants,
+                             std::optional<std::vector<ObservedArrival>> heard)
     : model_(&model),
-      side_(model.paths().Prepare(array)),
+      side_(std::move(side)),
       observed_(std::move(observed)),
+      heard_(std::move(heard)),
       constants_(constants) {
   bool delays = false;
   for (const ObservedArrival& o : observed_) {
@@ -150,7 +161,7 @@ ForwardWindow::ForwardWindow(const ForwardModel& model, const Vec3& array,
 }
 
 std::vector<PredictedArrival> ForwardWindow::Predict(const Vec3& x) const {
-  return model_->Predict(x, side_, frame_s_);
+  return model_->Predict(x, *side_, frame_s_);
 }
 
 double ForwardWindow::LogLikelihood(const Vec3& x) const { return LogLikelihood(Predict(x)); }
@@ -187,11 +198,12 @@ double ForwardWindow::LogLikelihood(const std::vector<PredictedArrival>& predict
     log_l += std::log(constants_.epsilon + best);
   }
   // Every strong predicted arrival should have been heard.
+  const std::vector<ObservedArrival>& heard_arrivals = heard_ ? *heard_ : observed_;
   int must_hear = o.heard_count;  // the predictions come strongest first
   for (const PredictedArrival& p : predicted) {
     if (p.merged || p.level_db < strongest - o.strong_db || must_hear-- <= 0) continue;
     double heard = 0;
-    for (const ObservedArrival& obs : observed_) {
+    for (const ObservedArrival& obs : heard_arrivals) {
       heard = std::max(heard, match(obs.direction, p.direction));
       if (p.group >= 0) heard = std::max(heard, match(obs.direction, predicted[p.group].direction));
     }

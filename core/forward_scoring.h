@@ -104,8 +104,19 @@ class ForwardModel {
 // observed arrivals.
 class ForwardWindow {
  public:
+  // The array's side of the search (PathFinder::Prepare), which every source's window at one
+  // array pose can share: several tracks score their own arrivals against one side.
+  using SharedSide = std::shared_ptr<const PathFinder::ReceiverSide>;
   ForwardWindow(const ForwardModel& model, const Vec3& array, std::vector<ObservedArrival> observed,
                 const ForwardScoreConstants& constants);
+  // `heard`: every arrival the array heard in the window, against which the strong predicted
+  // arrivals are checked (default: `observed`). With several sources, `observed` is one track's
+  // own arrivals, which it must explain, while a predicted arrival counts as heard when any
+  // source's arrival matches it: the front end reported it, whoever it was assigned to.
+  ForwardWindow(const ForwardModel& model, SharedSide side, std::vector<ObservedArrival> observed,
+                const ForwardScoreConstants& constants,
+                std::optional<std::vector<ObservedArrival>> heard = std::nullopt);
+  static SharedSide Prepare(const ForwardModel& model, const Vec3& array);
 
   // log of the forward likelihood of x (DESIGN §5.6):
   //   Σ_j log(ε + max_k exp(−∠(u_j, u_k)² / 2σ_θ²) · h_jk)
@@ -121,14 +132,17 @@ class ForwardWindow {
   double frame_s() const { return frame_s_; }
   const std::vector<ObservedArrival>& observed() const { return observed_; }
   // The sequences of reflectors and edges prepared on the array's side.
-  std::size_t sequences() const { return side_.sequences.size(); }
+  std::size_t sequences() const { return side_->sequences.size(); }
   // Every valid path from x (before the dynamic range and the merge).
-  std::vector<PropagationPath> Paths(const Vec3& x) const { return model_->paths().Find(x, side_); }
+  std::vector<PropagationPath> Paths(const Vec3& x) const {
+    return model_->paths().Find(x, *side_);
+  }
 
  private:
   const ForwardModel* model_;
-  PathFinder::ReceiverSide side_;
+  SharedSide side_;
   std::vector<ObservedArrival> observed_;
+  std::optional<std::vector<ObservedArrival>> heard_;  // when not observed_
   ForwardScoreConstants constants_;
   double frame_s_;
   std::optional<ObservedArrival> first_heard_;  // the strongest observed arrival at τ = 0

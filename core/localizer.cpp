@@ -19,11 +19,7 @@ bool LocalizerOptions::IsValid(std::string* error) const {
         filter.IsValid(error) && forward.IsValid(error) && tracks.IsValid(error)))
     return false;
   const OptionCheck c(error);
-  return c.That(tracks.max_sources == 1 || !UsesForward(filter.likelihood), "max_sources",
-                tracks.max_sources,
-                "several sources need likelihood product or sum (forward scoring predicts one "
-                "source)") &&
-         c.InRange("hold_s", hold_s, 0, 60);
+  return c.InRange("hold_s", hold_s, 0, 60);
 }
 
 namespace {
@@ -79,6 +75,26 @@ std::vector<BurstDelays> BurstsOnTrees(const std::vector<WorldDirection>& direct
   return bursts;
 }
 
+// The observed arrivals of the forward scoring (DESIGN §5.6): the trees' merged directions, with
+// the delay of their burst's arrival when they carry one.
+std::vector<ObservedArrival> ObservedArrivals(const std::vector<RayPathTree>& trees,
+                                              const std::vector<BurstDelays>& bursts) {
+  std::vector<ObservedArrival> observed;
+  for (std::size_t n = 0; n < trees.size(); ++n) {
+    ObservedArrival a{trees[n].direction, trees[n].energy, std::nullopt};
+    for (const BurstDelays& b : bursts)
+      for (const BurstDelays::Arrival& d : b.arrivals)
+        if (d.tree == static_cast<int>(n) && !a.tau_s) a.tau_s = d.tau_s;
+    observed.push_back(a);
+  }
+  return observed;
+}
+
+ForwardScoreConstants ForwardConstants(const ParticleFilterOptions& f) {
+  return {f.sigma_theta_deg * std::numbers::pi / 180.0, f.epsilon, f.sigma_tau_ms * 1e-3,
+          f.epsilon_tau};
+}
+
 // A held row: the reported position and cloud, nothing traced.
 void CopyReport(const WindowEstimate& report, WindowEstimate* out) {
   out->converged = true;
@@ -111,22 +127,9 @@ WindowEstimate Localizer::Step(double t, const Vec3& array,
   const std::vector<BurstDelays> bursts = BurstsOnTrees(directions, tree_of);
   const auto t1 = std::chrono::steady_clock::now();  // the forward window's set-up is filtering
   std::optional<ForwardWindow> forward;
-  if (forward_) {
-    // The observed arrivals are the trees' merged directions, with the delay of their burst's
-    // arrival when they carry one.
-    std::vector<ObservedArrival> observed;
-    for (std::size_t n = 0; n < trees.size(); ++n) {
-      ObservedArrival a{trees[n].direction, trees[n].energy, std::nullopt};
-      for (const BurstDelays& b : bursts)
-        for (const BurstDelays::Arrival& d : b.arrivals)
-          if (d.tree == static_cast<int>(n) && !a.tau_s) a.tau_s = d.tau_s;
-      observed.push_back(a);
-    }
-    const ParticleFilterOptions& f = options_.filter;
-    forward.emplace(*forward_, array, std::move(observed),
-                    ForwardScoreConstants{f.sigma_theta_deg * std::numbers::pi / 180.0, f.epsilon,
-                                          f.sigma_tau_ms * 1e-3, f.epsilon_tau});
-  }
+  if (forward_)
+    forward.emplace(*forward_, ForwardWindow::Prepare(*forward_, array),
+                    ObservedArrivals(trees, bursts), ForwardConstants(options_.filter));
   const FilterEstimate estimate =
       filter_.Update(trees, array, bursts, forward ? &*forward : nullptr);
   const auto t2 = std::chrono::steady_clock::now();
@@ -172,8 +175,19 @@ std::vector<WindowEstimate> Localizer::StepSources(double t, const Vec3& array,
   for (std::size_t i = 0; i < directions.size(); ++i)
     if (tree_of[i] >= 0 && directions[i].hop >= 0)
       hops[tree_of[i]] |= std::uint64_t{1} << (directions[i].hop % 64);
+  // Under the forward likelihoods every track scores its own trees against one prepared side.
+  SourceTracks::ForwardFor forward;
+  if (forward_ && !trees.empty()) {
+    forward = [this, side = ForwardWindow::Prepare(*forward_, array),
+               heard = ObservedArrivals(trees, bursts)](
+                  const std::vector<RayPathTree>& own, const std::vector<BurstDelays>& own_bursts) {
+      return ForwardWindow(*forward_, side, ObservedArrivals(own, own_bursts),
+                           ForwardConstants(options_.filter), heard);
+    };
+  }
   const std::vector<TrackEstimate> tracks =
-      trees.empty() ? std::vector<TrackEstimate>{} : tracks_->Update(t, trees, array, bursts, hops);
+      trees.empty() ? std::vector<TrackEstimate>{}
+                    : tracks_->Update(t, trees, array, bursts, hops, forward);
   const auto t2 = std::chrono::steady_clock::now();
   last_trees_ = std::move(trees);
   out.trace_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();

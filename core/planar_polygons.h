@@ -35,10 +35,10 @@ std::vector<PlanarPolygon> MergeCoplanarTriangles(const Mesh& mesh,
 // free triangle across manifold edges to triangles that lie on the region's running plane: all
 // three vertices within offset_tolerance_m of it, or the normal within angle_tolerance_rad of the
 // running area-weighted mean normal and the centroid within offset_tolerance_m (a small jittered
-// triangle's normal can be far off while its vertices are not). Each region's plane is the area-weighted
-// fit (mean normal, through the area-weighted centroid). Regions smaller than min_area_m2 are
-// dropped; their triangles join a neighbouring region whose plane they lie on (within the
-// offset tolerance). Deterministic order.
+// triangle's normal can be far off while its vertices are not). Each region's plane is the
+// area-weighted fit (mean normal, through the area-weighted centroid). Regions smaller than
+// min_area_m2 are dropped; their triangles join a neighbouring region whose plane they lie on
+// (within the offset tolerance). Deterministic order.
 std::vector<PlanarPolygon> FitPlanarRegions(const Mesh& mesh, const PlanarPolygonOptions& options);
 
 // True when p (on or near the plane) lies inside one of the polygon's triangles, within `tol`

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <optional>
 
 #include "core/option_check.h"
 #include "core/seed.h"
@@ -91,7 +92,8 @@ void Subset(const std::vector<RayPathTree>& trees, const std::vector<BurstDelays
 std::vector<TrackEstimate> SourceTracks::Update(double t, const std::vector<RayPathTree>& trees,
                                                 const Vec3& array,
                                                 const std::vector<BurstDelays>& bursts,
-                                                const std::vector<std::uint64_t>& hops) {
+                                                const std::vector<std::uint64_t>& hops,
+                                                const ForwardFor& forward) {
   // Assignment: each tree to the track that explains it best, if well enough.
   const std::size_t J = tracks_.size();
   std::vector<std::vector<double>> support(J);
@@ -147,7 +149,9 @@ std::vector<TrackEstimate> SourceTracks::Update(double t, const std::vector<RayP
   const auto update = [&](std::size_t j, const std::vector<int>& own) {
     Subset(trees, bursts, own, &sub_trees, &sub_bursts);
     Track& track = tracks_[j];
-    track.last = track.filter->Update(sub_trees, array, sub_bursts);
+    std::optional<ForwardWindow> window;
+    if (forward) window.emplace(forward(sub_trees, sub_bursts));
+    track.last = track.filter->Update(sub_trees, array, sub_bursts, window ? &*window : nullptr);
     track.last_t = t;
     updated.push_back({j, {track.id, static_cast<int>(own.size()), track.last}});
   };

@@ -13,10 +13,13 @@
 // edges. With several tracks, a track takes part in a window only when enough of its trees are
 // clearly its own (TrackOptions::clear_ratio); the others' trees then go to the tracks present.
 // The first window's trees all start the first track: with one source this is the one-filter
-// localizer.
+// localizer. Under the forward likelihoods (DESIGN §5.6) each track's particles must explain its
+// own trees' arrivals, while a strong arrival they predict counts as heard when any tree of the
+// window matches it (ForwardWindow's `heard`).
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -70,9 +73,15 @@ class SourceTracks {
   // the unexplained trees, merging, forgetting. Returns the tracks that got trees this window,
   // by id. `bursts` index `trees`; each track gets the arrivals on its own trees.
   // `hops` (empty, or one per tree): the hops of the window each tree was heard in, a bit each.
+  // Under the forward likelihoods `forward` gives each track its forward window from the trees
+  // and bursts it was assigned (re-indexed as the track sees them): each track's particles are
+  // asked to explain their own source's arrivals only.
+  using ForwardFor = std::function<ForwardWindow(const std::vector<RayPathTree>& trees,
+                                                 const std::vector<BurstDelays>& bursts)>;
   std::vector<TrackEstimate> Update(double t, const std::vector<RayPathTree>& trees,
                                     const Vec3& array, const std::vector<BurstDelays>& bursts,
-                                    const std::vector<std::uint64_t>& hops = {});
+                                    const std::vector<std::uint64_t>& hops = {},
+                                    const ForwardFor& forward = {});
 
   // S_jn of every tree for the particles of `filter`: g_n at their mean (0 before the first
   // draw). Measured on the two-source shoebox (issue 28), the mean of g_n over the particles

@@ -98,7 +98,7 @@ ExperimentResult RunSeed(const PreparedScenario& prepared, std::uint64_t seed,
     // A scene with several sources: the diffloc preset tracks up to that many (as a user sets
     // max_sources for their room); the paper's method stays the one filter it published.
     const int sources = static_cast<int>(scenario.sources.size());
-    if (method.preset == "diffloc" && !UsesForward(options.filter.likelihood))
+    if (method.preset == "diffloc")
       options.tracks.max_sources = std::max(options.tracks.max_sources, sources);
     MethodRun run =
         Localize(prepared.localizer_mesh, hops, poses, result.simulation.truth, options, cutoff_m);

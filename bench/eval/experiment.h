@@ -12,8 +12,8 @@
 
 #include "bench/eval/scoring.h"
 #include "core/localizer.h"
-#include "scenarios/localizer_preset.h"
 #include "core/odas_reader.h"
+#include "scenarios/localizer_preset.h"
 #include "scenarios/scenario.h"
 
 namespace diffloc {
@@ -74,8 +74,8 @@ struct ExperimentResult {
 // filter seeded from the seed's filter stream, with the scenario's speed of sound unless the
 // method names its own); each run is scored with the cut-off `cutoff_m`.
 // In a scenario with several sources the diffloc preset's methods track up to that many
-// (tracks.max_sources; not under the forward likelihoods, which predict one source); the paper
-// preset's stay one filter.
+// (tracks.max_sources; under the forward likelihoods each track scores its own arrivals); the
+// paper preset's stay one filter.
 ExperimentResult RunSeed(const PreparedScenario& prepared, std::uint64_t seed,
                          const std::vector<Method>& methods, bool keep_audio = false,
                          double cutoff_m = kDefaultCutoffM);

@@ -101,6 +101,42 @@ TEST(ForwardScoring, APointInViewThatPredictsAnUnheardDirectArrivalLosesToTheHid
   EXPECT_LT(window.LogLikelihood(in_view), window.LogLikelihood(S) - 3.0);
 }
 
+// Two sources in one window (several tracks, core/source_tracks.h): a track explains its own
+// arrivals, but a strong arrival it predicts counts as heard when the array heard it at all. A
+// track given only the source's reflections (its direct arrival went to another track) is not
+// charged for the direct arrival the window did hear, and is charged when nobody heard it.
+TEST(ForwardScoring, AStrongPredictedArrivalHeardByAnyTrackIsNotMissed) {
+  BoxRoom room;
+  room.size = Vec3(6, 5, 3);
+  const Mesh mesh = BuildRoomMesh(room);
+  const Vec3 S(1.2, 3.8, 1.4), R(3.0, 1.0, 0.8);
+  ForwardOptions options;
+  options.merge_db = 0;  // no merged directions: the direct arrival is heard by itself or not
+  const ForwardModel model(mesh, options, 343.0);
+  std::vector<ObservedArrival> all = ExactObservations(mesh, S, R, 30, false);
+  ASSERT_GT(all.size(), 3u);
+  ASSERT_GT(all.front().direction.dot((S - R).normalized()), 1 - 1e-12);  // the direct arrival
+  const std::vector<ObservedArrival> reflections(all.begin() + 1, all.end());
+  const ForwardWindow::SharedSide side = ForwardWindow::Prepare(model, R);
+  const ForwardWindow own_only(model, side, reflections, Constants());
+  const ForwardWindow heard_by_all(model, side, reflections, Constants(), all);
+  // The direct arrival is the strongest predicted one. Heard, its term is log 1; among the
+  // reflections alone, log((ε_miss + h) / (1 + ε_miss)) with h the best reflection's
+  // exp(−∠² / 2σ_θ²) (a third-order one lies 8° off).
+  double h = 0;
+  for (const ObservedArrival& r : reflections) {
+    const double angle = std::acos(std::min(1.0, r.direction.dot(all.front().direction)));
+    h = std::max(h, std::exp(-angle * angle / (2 * 25 * kDeg * kDeg)));
+  }
+  ASSERT_LT(h, 0.5);
+  EXPECT_NEAR(heard_by_all.LogLikelihood(S) - own_only.LogLikelihood(S),
+              std::log((0.2 + 1) / (0.2 + h)), 1e-6);
+  // The explain term reads the own arrivals only: the same window with every arrival as its
+  // own explains one more (the direct one), which adds log(ε + 1) at most.
+  const ForwardWindow all_own(model, side, all, Constants());
+  EXPECT_NEAR(all_own.LogLikelihood(S) - heard_by_all.LogLikelihood(S), std::log(1.2), 1e-6);
+}
+
 TEST(ForwardScoring, TwoEqualSimultaneousArrivalsFiftyDegreesApartMergeIntoTheirMidpoint) {
   // SrpPhat.PhatMergesTwoSimultaneousArrivals: the front end reports one direction between them.
   const double half = 25 * kDeg;

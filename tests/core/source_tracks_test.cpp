@@ -52,11 +52,14 @@ std::vector<WorldDirection> Both(const TwoSourceShoebox& s) {
 }
 
 // Each track on its source: the mean error over windows 20–30 under 0.1 m (the one-source
-// shoebox test's bound) and no window beyond 0.15 m.
-TEST(SourceTracks, TwoSourcesGiveTwoTracksEachOnItsSourceWithStableIds) {
+// shoebox test's bound) and no window beyond 0.15 m; under the product likelihood and under
+// hybrid, where each track scores its own trees forward.
+void ExpectTwoTracksOnTheirSources(Likelihood likelihood) {
   const TwoSourceShoebox s = MakeShoebox();
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
-    Localizer localizer(s.mesh, TwoTracks(seed));
+    LocalizerOptions options = TwoTracks(seed);
+    options.filter.likelihood = likelihood;
+    Localizer localizer(s.mesh, options);
     std::map<int, int> windows_of;  // id → windows 20–30 in which it was reported
     double sum_a = 0, sum_b = 0;
     for (int w = 1; w <= 30; ++w) {
@@ -80,6 +83,14 @@ TEST(SourceTracks, TwoSourcesGiveTwoTracksEachOnItsSourceWithStableIds) {
     ASSERT_EQ(windows_of.size(), 2u) << "seed " << seed;
     for (const auto& [id, n] : windows_of) EXPECT_EQ(n, 11) << "seed " << seed << " id " << id;
   }
+}
+
+TEST(SourceTracks, TwoSourcesGiveTwoTracksEachOnItsSourceWithStableIds) {
+  ExpectTwoTracksOnTheirSources(Likelihood::kProduct);
+}
+
+TEST(SourceTracks, TwoSourcesGiveTwoTracksUnderTheHybridLikelihoodToo) {
+  ExpectTwoTracksOnTheirSources(Likelihood::kHybrid);
 }
 
 TEST(SourceTracks, AStoppingSourceLosesItsTrackAndAStartingOneGetsOneWithinASecond) {
@@ -176,9 +187,8 @@ TEST(SourceTracks, OptionsAreCheckedByName) {
   EXPECT_FALSE(o.IsValid(&why));
   EXPECT_NE(why.find("track_forget_s"), std::string::npos) << why;
   o.tracks.forget_s = 5;
-  o.filter.likelihood = Likelihood::kHybrid;
-  EXPECT_FALSE(o.IsValid(&why));
-  EXPECT_NE(why.find("several sources need likelihood product or sum"), std::string::npos) << why;
+  o.filter.likelihood = Likelihood::kHybrid;  // each track scores its own arrivals forward
+  EXPECT_TRUE(o.IsValid(&why)) << why;
 }
 
 }  // namespace
