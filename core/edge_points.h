@@ -24,10 +24,13 @@ struct EdgeLine {
 // a sum of norms of affine maps, so convex, and its least point is the one fixed point of the
 // alternation of EqualAngleParameter on each edge. Found by Newton's method on ∇L = 0 with step
 // halving from `t` (on input: a start, e.g. the edges' midpoints), which converges in a few
-// steps where the alternation, on the close edges of a thick obstacle, needs hundreds; when
-// Newton's step is not defined (L's Hessian singular, a node on an edge's line) it falls back to
-// the alternation (at most `max_alternations`). Returns whether the parameters changed by less
-// than `tolerance` (same units as a, S, R) in the last step; `t` holds the last iterate.
+// steps where the alternation, on the close edges of a thick obstacle, needs hundreds.
+// Where the lines cross (edges sharing a vertex), L has a kink at the crossing X: when X is the
+// least point (a subgradient test) there is no two-edge path and the result is false with `t` at
+// X; when Newton's steps are drawn into X although L is lower elsewhere, Newton starts again just
+// off X, downhill. Where Newton's model still fails it falls back to the alternation (at most
+// `max_alternations`). Returns whether the parameters changed by less than `tolerance` (same
+// units as a, S, R) in the last step; `t` holds the last iterate.
 bool ShortestTwoEdgePath(const EdgeLine& edge0, const EdgeLine& edge1, const Vec3& S, const Vec3& R,
                          std::array<double, 2>* t, double tolerance = 1e-13,
                          int max_alternations = 1000);

@@ -78,5 +78,23 @@ TEST(ShortestTwoEdgePath, EdgesMeetingWhereTheLengthIsLeastHaveNoTwoEdgePath) {
   EXPECT_NEAR(t[1], 2, 1e-12);
 }
 
+TEST(ShortestTwoEdgePath, ALowerPointBeyondACrossingThatDrawsNewtonInIsFound) {
+  // A box's top edge (along y) and vertical edge (along z) meet at X = (2.7, −3.1, 2); from the
+  // edges' midpoints Newton's steps close in on X, but L is lower away from it (the least point
+  // lies beyond the top edge's end, so there is no path over these two edges, but the search must
+  // say so from the least point, not from X).
+  const EdgeLine top{Vec3(2.7, -3.9, 2), Vec3::UnitY()},
+      vertical{Vec3(2.7, -3.1, 0), Vec3::UnitZ()};
+  const Vec3 S(3.5, 5.4, 1.2), R(3.5, -1.4, 0.6);
+  std::array<double, 2> t{0.4, 1};
+  ASSERT_TRUE(ShortestTwoEdgePath(top, vertical, S, R, &t));
+  const double L = Length(top, vertical, S, R, t);
+  EXPECT_LT(L, Length(top, vertical, S, R, {0.8, 2}) - 1e-3);  // below the crossing's
+  for (double d0 : {-1e-4, 0.0, 1e-4})
+    for (double d1 : {-1e-4, 0.0, 1e-4})
+      EXPECT_GE(Length(top, vertical, S, R, {t[0] + d0, t[1] + d1}), L - 1e-12);
+  EXPECT_GT(t[0], 0.8);  // beyond the top edge's end at t = 0.8
+}
+
 }  // namespace
 }  // namespace diffloc
