@@ -226,7 +226,7 @@ void WriteTables(const SweepSpec& spec, const Grid& grid,
         "active windows with an estimate."
      << (several ? " With several sources the cut-off error is the windows' OSPA (order 1, c), "
                    "and 'per source' each source's cut-off error after the windows' optimal "
-                   "assignment (median over seeds, sources in scenario order)."
+                   "assignment (median [IQR] over seeds, sources in scenario order)."
                  : "")
      << "\n\n| scenario";
   for (const SweepParam& p : spec.params) md << " | " << p.key;
@@ -247,7 +247,7 @@ void WriteTables(const SweepSpec& spec, const Grid& grid,
     if (several) {
       std::string per;
       for (const std::vector<double>& e : a.per_source)
-        per += (per.empty() ? "" : " / ") + FormatNumber(SpreadOf(e).median);
+        per += (per.empty() ? "" : " / ") + FormatSpread(SpreadOf(e));
       md << " " << (per.empty() ? "–" : per) << " |";
     }
     md << "\n";

@@ -179,6 +179,14 @@ TEST(Sweep, SeveralSourcesAddEachSourcesErrorColumn) {
   RunSweep(spec, {}, dir / "out", quiet);
   const std::string md = testing::ReadText(dir / "out" / "sweep.md");
   EXPECT_NE(md.find("| estimated | per source |"), std::string::npos) << md;
+  // Each source's cell is a median with its IQR, as the others: "m [q1, q3] / m [q1, q3]".
+  const std::size_t rows = md.find("|---|");
+  ASSERT_NE(rows, std::string::npos) << md;
+  const std::string first_row = md.substr(md.find("\n| ", rows) + 1);
+  const std::string last_cell = first_row.substr(0, first_row.find('\n'))
+                                    .substr(first_row.rfind(" | ", first_row.find('\n')));
+  EXPECT_EQ(std::count(last_cell.begin(), last_cell.end(), '['), 2) << last_cell;
+  EXPECT_NE(last_cell.find("] / "), std::string::npos) << last_cell;
   const std::string csv = testing::ReadText(dir / "out" / "sweep.csv");
   EXPECT_NE(csv.find(",per_source\n"), std::string::npos) << csv;
   // Two entries (error/assigned/active) in every row.
