@@ -65,8 +65,9 @@ bool LeastAtCrossing(const EdgeLine& edge0, const EdgeLine& edge1, const Vec3& S
 
 }  // namespace
 
-bool ShortestTwoEdgePath(const EdgeLine& edge0, const EdgeLine& edge1, const Vec3& S, const Vec3& R,
-                         std::array<double, 2>* t_out, double tolerance, int max_alternations) {
+TwoEdgeResult ShortestTwoEdgePath(const EdgeLine& edge0, const EdgeLine& edge1, const Vec3& S,
+                                  const Vec3& R, std::array<double, 2>* t_out, double tolerance,
+                                  int max_alternations) {
   std::array<double, 2>& t = *t_out;
   const std::array<double, 2> start = t;
   auto length = [&](double t0, double t1) {
@@ -109,9 +110,9 @@ bool ShortestTwoEdgePath(const EdgeLine& edge0, const EdgeLine& edge1, const Vec
   const std::optional<std::array<double, 2>> crossing = Crossing(edge0, edge1);
   if (crossing && LeastAtCrossing(edge0, edge1, S, R, *crossing)) {
     t = *crossing;
-    return false;
+    return TwoEdgeResult::kAtCrossing;
   }
-  if (newton()) return true;
+  if (newton()) return TwoEdgeResult::kFound;
   if (crossing) {
     // Drawn into the kink: start again just off the crossing, downhill (the lowest of 16
     // directions 0.1 mm out), where the descent leads away from it.
@@ -128,10 +129,17 @@ bool ShortestTwoEdgePath(const EdgeLine& edge0, const EdgeLine& edge1, const Vec
         t = x;
       }
     }
-    if (newton()) return true;
+    if (newton()) return TwoEdgeResult::kFound;
+    constexpr double kNearM = 1e-3;
+    if (std::hypot(t[0] - (*crossing)[0], t[1] - (*crossing)[1]) < kNearM) {
+      t = *crossing;
+      return TwoEdgeResult::kAtCrossing;
+    }
   }
   t = start;
-  return Alternate(edge0, edge1, S, R, t_out, tolerance, max_alternations);
+  return Alternate(edge0, edge1, S, R, t_out, tolerance, max_alternations)
+             ? TwoEdgeResult::kFound
+             : TwoEdgeResult::kNotConverged;
 }
 
 }  // namespace diffloc

@@ -26,13 +26,19 @@ struct EdgeLine {
 // halving from `t` (on input: a start, e.g. the edges' midpoints), which converges in a few
 // steps where the alternation, on the close edges of a thick obstacle, needs hundreds.
 // Where the lines cross (edges sharing a vertex), L has a kink at the crossing X: when X is the
-// least point (a subgradient test) there is no two-edge path and the result is false with `t` at
-// X; when Newton's steps are drawn into X although L is lower elsewhere, Newton starts again just
-// off X, downhill. Where Newton's model still fails it falls back to the alternation (at most
-// `max_alternations`). Returns whether the parameters changed by less than `tolerance` (same
-// units as a, S, R) in the last step; `t` holds the last iterate.
-bool ShortestTwoEdgePath(const EdgeLine& edge0, const EdgeLine& edge1, const Vec3& S, const Vec3& R,
-                         std::array<double, 2>* t, double tolerance = 1e-13,
-                         int max_alternations = 1000);
+// least point (a subgradient test) there is no two-edge path (kAtCrossing, `t` at X). When
+// Newton's steps are drawn into X although L is lower elsewhere, Newton starts again just off X,
+// downhill. If its steps fail again within 1 mm of X, the least point is taken to be X too: on
+// the cluttered room's corners the subgradient test misses by 0.1 % there, and the least point
+// lies closer to X than Newton's steps resolve. Elsewhere, where Newton's model fails, the
+// alternation (at most `max_alternations`) decides. `t` holds the last iterate, or X.
+enum class TwoEdgeResult {
+  kFound,         // the parameters changed by less than `tolerance` (units of a, S, R) at the end
+  kAtCrossing,    // the least point is the lines' crossing: no path over two edges
+  kNotConverged,  // the alternation did not converge either
+};
+TwoEdgeResult ShortestTwoEdgePath(const EdgeLine& edge0, const EdgeLine& edge1, const Vec3& S,
+                                  const Vec3& R, std::array<double, 2>* t, double tolerance = 1e-13,
+                                  int max_alternations = 1000);
 
 }  // namespace diffloc

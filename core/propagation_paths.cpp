@@ -190,7 +190,9 @@ bool PathFinder::DiffractionPoints(const Unfolded& u, const Vec3& S,
     t = {0.5 * len[0], 0.5 * len[1]};
     const EdgeLine edge0{u.point[u.edges[0]], u.direction[u.edges[0]]};
     const EdgeLine edge1{u.point[u.edges[1]], u.direction[u.edges[1]]};
-    if (!ShortestTwoEdgePath(edge0, edge1, S, R_u, &t)) {
+    const TwoEdgeResult found = ShortestTwoEdgePath(edge0, edge1, S, R_u, &t);
+    if (found == TwoEdgeResult::kAtCrossing) return false;  // a path through a vertex
+    if (found == TwoEdgeResult::kNotConverged) {
       // Without a fixed point there is no path on these edges. Count the cases where the last
       // iterate lay on both edges, i.e. where a wrong path would have been kept.
       if (t[0] > 0 && t[0] < len[0] && t[1] > 0 && t[1] < len[1]) ++unconverged_;

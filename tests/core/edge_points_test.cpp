@@ -35,7 +35,7 @@ TEST(ShortestTwoEdgePath, ParallelEdgesOfAThickWallUnfoldIntoOneStraightLine) {
   const EdgeLine e0{Vec3(0, 0, -5), Vec3::UnitZ()}, e1{Vec3(1, 0, -5), Vec3::UnitZ()};
   const Vec3 S(-1, -1, 0), R(2, -1, 2);
   std::array<double, 2> t{5, 5};
-  ASSERT_TRUE(ShortestTwoEdgePath(e0, e1, S, R, &t));
+  ASSERT_EQ(ShortestTwoEdgePath(e0, e1, S, R, &t), TwoEdgeResult::kFound);
   const double r = std::sqrt(2.0), total = 2 * r + 1;
   EXPECT_NEAR(t[0] - 5, 2 * r / total, 1e-12);
   EXPECT_NEAR(t[1] - 5, 2 * (r + 1) / total, 1e-12);
@@ -52,7 +52,7 @@ TEST(ShortestTwoEdgePath, FindsTheAlternationsFixedPointOnSkewEdges) {
     const EdgeLine e0{point(), point().normalized()}, e1{point(), point().normalized()};
     const Vec3 S = point(), R = point();
     std::array<double, 2> newton{0, 0}, alternation{0, 0};
-    const bool ok = ShortestTwoEdgePath(e0, e1, S, R, &newton);
+    const bool ok = ShortestTwoEdgePath(e0, e1, S, R, &newton) == TwoEdgeResult::kFound;
     if (!Alternation(e0, e1, S, R, &alternation)) continue;
     ASSERT_TRUE(ok) << "case " << k;
     EXPECT_NEAR(newton[0], alternation[0], 1e-9) << "case " << k;
@@ -73,7 +73,7 @@ TEST(ShortestTwoEdgePath, EdgesMeetingWhereTheLengthIsLeastHaveNoTwoEdgePath) {
   const EdgeLine top{Vec3(-2, 0, 0), Vec3::UnitX()}, vertical{Vec3(0, 0, -2), Vec3::UnitZ()};
   const Vec3 S(1, -1, 1), R(1, 1, 1);
   std::array<double, 2> t{1, 1};
-  EXPECT_FALSE(ShortestTwoEdgePath(top, vertical, S, R, &t));
+  EXPECT_EQ(ShortestTwoEdgePath(top, vertical, S, R, &t), TwoEdgeResult::kAtCrossing);
   EXPECT_NEAR(t[0], 2, 1e-12);
   EXPECT_NEAR(t[1], 2, 1e-12);
 }
@@ -87,13 +87,31 @@ TEST(ShortestTwoEdgePath, ALowerPointBeyondACrossingThatDrawsNewtonInIsFound) {
       vertical{Vec3(2.7, -3.1, 0), Vec3::UnitZ()};
   const Vec3 S(3.5, 5.4, 1.2), R(3.5, -1.4, 0.6);
   std::array<double, 2> t{0.4, 1};
-  ASSERT_TRUE(ShortestTwoEdgePath(top, vertical, S, R, &t));
+  ASSERT_EQ(ShortestTwoEdgePath(top, vertical, S, R, &t), TwoEdgeResult::kFound);
   const double L = Length(top, vertical, S, R, t);
   EXPECT_LT(L, Length(top, vertical, S, R, {0.8, 2}) - 1e-3);  // below the crossing's
   for (double d0 : {-1e-4, 0.0, 1e-4})
     for (double d1 : {-1e-4, 0.0, 1e-4})
       EXPECT_GE(Length(top, vertical, S, R, {t[0] + d0, t[1] + d1}), L - 1e-12);
   EXPECT_GT(t[0], 0.8);  // beyond the top edge's end at t = 0.8
+}
+
+TEST(ShortestTwoEdgePath, ALeastPointWithinResolutionOfACornerIsTheCorner) {
+  // Two perpendicular ceiling edges of the cluttered room meeting at a corner X, as the search
+  // unfolds them: the subgradient test misses X by 0.1 %, and no point 0.1 mm to 1 mm around X
+  // is shorter than X by more than 1 µm; the search calls it the corner, not unconverged.
+  const EdgeLine e0{Vec3(3.2, 2.1, 5.25), Vec3::UnitX()}, e1{Vec3(3.2, 2.9, 5.25), -Vec3::UnitY()};
+  const Vec3 S(2, 5.5, 1.2), R(1.2, 11, 5.4);
+  std::array<double, 2> t{0.8, 0.4};
+  ASSERT_EQ(ShortestTwoEdgePath(e0, e1, S, R, &t), TwoEdgeResult::kAtCrossing);
+  EXPECT_NEAR(t[0], 0, 1e-12);
+  EXPECT_NEAR(t[1], 0.8, 1e-12);
+  const double at_x = Length(e0, e1, S, R, t);
+  for (double r : {1e-4, 1e-3})
+    for (int k = 0; k < 64; ++k) {
+      const double phi = 2 * std::numbers::pi * k / 64;
+      EXPECT_GT(Length(e0, e1, S, R, {r * std::cos(phi), 0.8 + r * std::sin(phi)}), at_x - 1e-6);
+    }
 }
 
 }  // namespace
