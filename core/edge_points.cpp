@@ -130,16 +130,17 @@ TwoEdgeResult ShortestTwoEdgePath(const EdgeLine& edge0, const EdgeLine& edge1, 
       }
     }
     if (newton()) return TwoEdgeResult::kFound;
-    constexpr double kNearM = 1e-3;
-    if (std::hypot(t[0] - (*crossing)[0], t[1] - (*crossing)[1]) < kNearM) {
-      t = *crossing;
-      return TwoEdgeResult::kAtCrossing;
-    }
   }
+  const std::array<double, 2> stalled = t;
   t = start;
-  return Alternate(edge0, edge1, S, R, t_out, tolerance, max_alternations)
-             ? TwoEdgeResult::kFound
-             : TwoEdgeResult::kNotConverged;
+  if (Alternate(edge0, edge1, S, R, t_out, tolerance, max_alternations))
+    return TwoEdgeResult::kFound;
+  constexpr double kNearM = 1e-3;
+  if (crossing && std::hypot(stalled[0] - (*crossing)[0], stalled[1] - (*crossing)[1]) < kNearM) {
+    t = *crossing;
+    return TwoEdgeResult::kAtCrossing;
+  }
+  return TwoEdgeResult::kNotConverged;
 }
 
 }  // namespace diffloc

@@ -28,14 +28,15 @@ struct EdgeLine {
 // Where the lines cross (edges sharing a vertex), L has a kink at the crossing X: when X is the
 // least point (a subgradient test) there is no two-edge path (kAtCrossing, `t` at X). When
 // Newton's steps are drawn into X although L is lower elsewhere, Newton starts again just off X,
-// downhill. If its steps fail again within 1 mm of X, the least point is taken to be X too: on
-// the cluttered room's corners the subgradient test misses by 0.1 % there, and the least point
-// lies closer to X than Newton's steps resolve. Elsewhere, where Newton's model fails, the
-// alternation (at most `max_alternations`) decides. `t` holds the last iterate, or X.
+// downhill. Where Newton's model still fails, the alternation (at most `max_alternations`)
+// decides; when that does not converge either and Newton's restart stalled within 1 mm of X, the
+// least point is taken to be X too: on the cluttered room's ceiling corners the subgradient test
+// misses by 0.1 % there, and the least point lies closer to X than the steps resolve. `t` holds
+// the last iterate, or X.
 enum class TwoEdgeResult {
   kFound,         // the parameters changed by less than `tolerance` (units of a, S, R) at the end
   kAtCrossing,    // the least point is the lines' crossing: no path over two edges
-  kNotConverged,  // the alternation did not converge either
+  kNotConverged,  // neither Newton's method nor the alternation converged
 };
 TwoEdgeResult ShortestTwoEdgePath(const EdgeLine& edge0, const EdgeLine& edge1, const Vec3& S,
                                   const Vec3& R, std::array<double, 2>* t, double tolerance = 1e-13,
