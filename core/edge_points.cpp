@@ -97,7 +97,7 @@ TwoEdgeResult ShortestTwoEdgePath(const EdgeLine& edge0, const EdgeLine& edge1, 
       const double s0 = -(h11 * g0 - h01 * g1) / det, s1 = -(h00 * g1 - h01 * g0) / det;
       // Step halving keeps L from growing (up to rounding) far from the least point, where the
       // quadratic model may overshoot.
-      const double L = length(t[0], t[1]);
+      const double L = n1 + n2 + n3;  // length(t[0], t[1]), from the legs already measured
       double scale = 1;
       while (!(length(t[0] + scale * s0, t[1] + scale * s1) <= L * (1 + 1e-14)))
         if ((scale *= 0.5) < 1e-3) return false;

@@ -128,8 +128,8 @@ WindowEstimate Localizer::Step(double t, const Vec3& array,
   const auto t1 = std::chrono::steady_clock::now();  // the forward window's set-up is filtering
   std::optional<ForwardWindow> forward;
   if (forward_)
-    forward.emplace(*forward_, ForwardWindow::Prepare(*forward_, array),
-                    ObservedArrivals(trees, bursts), ForwardConstants(options_.filter));
+    forward.emplace(*forward_, array, ObservedArrivals(trees, bursts),
+                    ForwardConstants(options_.filter));
   const FilterEstimate estimate =
       filter_.Update(trees, array, bursts, forward ? &*forward : nullptr);
   const auto t2 = std::chrono::steady_clock::now();
