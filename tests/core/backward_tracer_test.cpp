@@ -235,9 +235,7 @@ TEST(BackwardTracer, RayCapBoundsAnExtremeSetting) {
 }
 
 TEST(BackwardTracer, DirectionsWithDelaysFarApartStayTwoArrivals) {
-  BoxRoom room;
-  room.size = Vec3(6, 5, 3);
-  const Mesh mesh = BuildRoomMesh(room);
+  const Mesh mesh = BuildRoomMesh(BoxRoom{.size = Vec3(6, 5, 3)});
   BackwardTracer tracer(mesh, TracerOptions{});
   const Vec3 u = Vec3(1, 0.2, 0).normalized(), v = Vec3(1, 0.25, 0).normalized();  // 2.7° apart
   std::vector<int> of;

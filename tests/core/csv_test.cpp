@@ -19,12 +19,8 @@ using testing::WriteText;
 // `read` must throw InputError whose message contains `what`.
 template <class F>
 void ExpectInputError(F read, const std::string& what) {
-  try {
-    read();
-    ADD_FAILURE() << "no error; expected " << what;
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
-  }
+  const std::string message = testing::InputErrorMessage(read);
+  EXPECT_NE(message.find(what), std::string::npos) << "expected " << what << ", got: " << message;
 }
 
 TEST(Csv, ReadsRowsSkippingBlankLinesAndCarriageReturns) {

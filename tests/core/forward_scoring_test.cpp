@@ -106,9 +106,7 @@ TEST(ForwardScoring, APointInViewThatPredictsAnUnheardDirectArrivalLosesToTheHid
 // track given only the source's reflections (its direct arrival went to another track) is not
 // charged for the direct arrival the window did hear, and is charged when nobody heard it.
 TEST(ForwardScoring, AStrongPredictedArrivalHeardByAnyTrackIsNotMissed) {
-  BoxRoom room;
-  room.size = Vec3(6, 5, 3);
-  const Mesh mesh = BuildRoomMesh(room);
+  const Mesh mesh = BuildRoomMesh(BoxRoom{.size = Vec3(6, 5, 3)});
   const Vec3 S(1.2, 3.8, 1.4), R(3.0, 1.0, 0.8);
   ForwardOptions options;
   options.merge_db = 0;  // no merged directions: the direct arrival is heard by itself or not
@@ -167,9 +165,7 @@ TEST(ForwardScoring, TwoEqualSimultaneousArrivalsFiftyDegreesApartMergeIntoTheir
 // With `reference_heard_first` the predicted arrival matching that direction is the reference and
 // both delays fit; counted from the first predicted arrival both miss by 4 ms (8 σ_τ).
 TEST(ForwardScoring, DelaysCountFromTheArrivalHeardFirstWhenAsked) {
-  BoxRoom room;
-  room.size = Vec3(6, 5, 3);
-  const Mesh mesh = BuildRoomMesh(room);
+  const Mesh mesh = BuildRoomMesh(BoxRoom{.size = Vec3(6, 5, 3)});
   const Vec3 A = Vec3::UnitX(), B = Vec3::UnitY(), C = Vec3(0, 0, 1);
   const std::vector<PredictedArrival> predicted = {
       {A, 10e-3, -40}, {B, 14e-3, -10}, {C, 17e-3, -12}};

@@ -7,8 +7,8 @@
 #include <cmath>
 
 #include "core/error.h"
-#include "scenarios/localizer_preset.h"
 #include "core/propagation_paths.h"
+#include "scenarios/localizer_preset.h"
 #include "scenarios/room_builder.h"
 
 namespace diffloc {
@@ -31,10 +31,8 @@ struct ShoeboxScene {
 };
 
 ShoeboxScene ShoeboxLos() {
-  BoxRoom room;
-  room.size = Vec3(6, 5, 3);
   ShoeboxScene scene;
-  scene.mesh = BuildRoomMesh(room);
+  scene.mesh = BuildRoomMesh(BoxRoom{.size = Vec3(6, 5, 3)});
   PathOptions paths_options;
   paths_options.max_order = 1;
   const auto paths = PathFinder(scene.mesh, paths_options).Find(scene.S, scene.R);

@@ -205,9 +205,7 @@ struct Shoebox {
 
 Shoebox MakeShoebox() {
   Shoebox b;
-  BoxRoom room;
-  room.size = Vec3(6, 5, 3);
-  b.mesh = BuildRoomMesh(room);
+  b.mesh = BuildRoomMesh(BoxRoom{.size = Vec3(6, 5, 3)});
   TracedPaths traced = TraceTruePaths(b.mesh, b.S, b.R, 1, 0);
   b.trees = std::move(traced.trees);
   b.burst = std::move(traced.burst);

@@ -12,9 +12,7 @@ namespace diffloc {
 namespace {
 
 TEST(PlanarPolygons, AShoeboxIsSixInwardFacingWalls) {
-  BoxRoom room;
-  room.size = Vec3(6, 5, 3);
-  const Mesh mesh = BuildRoomMesh(room);
+  const Mesh mesh = BuildRoomMesh(BoxRoom{.size = Vec3(6, 5, 3)});
   const std::vector<PlanarPolygon> walls = MergeCoplanarTriangles(mesh);
   ASSERT_EQ(walls.size(), 6u);
   double area = 0;
@@ -31,9 +29,7 @@ TEST(PlanarPolygons, AShoeboxIsSixInwardFacingWalls) {
 }
 
 TEST(PlanarPolygons, ContainmentAndTheMinimumArea) {
-  BoxRoom room;
-  room.size = Vec3(6, 5, 3);
-  const Mesh mesh = BuildRoomMesh(room);
+  const Mesh mesh = BuildRoomMesh(BoxRoom{.size = Vec3(6, 5, 3)});
   const std::vector<PlanarPolygon> walls = MergeCoplanarTriangles(mesh);
   const PlanarPolygon* floor = nullptr;
   for (const PlanarPolygon& w : walls)

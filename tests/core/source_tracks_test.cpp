@@ -24,10 +24,8 @@ struct TwoSourceShoebox {
 };
 
 TwoSourceShoebox MakeShoebox() {
-  BoxRoom room;
-  room.size = Vec3(6, 5, 3);
   TwoSourceShoebox s;
-  s.mesh = BuildRoomMesh(room);
+  s.mesh = BuildRoomMesh(BoxRoom{.size = Vec3(6, 5, 3)});
   PathOptions options;
   options.max_order = 2;
   const PathFinder finder(s.mesh, options);

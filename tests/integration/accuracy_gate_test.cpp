@@ -60,6 +60,11 @@ Medians RunGate(const std::string& name, Preset preset, int seeds = 5, double du
   m.da_fraction = SpreadOf(daf).median;
   m.da_direct = SpreadOf(direct).median;
   m.da_diffraction = SpreadOf(diffraction).median;
+  std::printf(
+      "%s (%s, %.0f s, %d seeds): median cut-off RA %.3f m, DA %.3f m; mean RA %.3f m, "
+      "DA %.3f m; windows with an estimate RA %.0f %%, DA %.0f %%\n",
+      name.c_str(), PresetName(preset).c_str(), s.duration_s, seeds, m.ra_cutoff, m.da_cutoff, m.ra,
+      m.da, 100 * m.ra_fraction, 100 * m.da_fraction);
   return m;
 }
 
@@ -99,7 +104,7 @@ std::array<Medians, 2> RunBothPresets(const std::string& name, int seeds, double
 
 struct Gate {
   const char* scenario;
-  double max_ra, max_da;  // bounds on the medians of the mean error (m)
+  double max_ra, max_da;                            // bounds on the medians of the mean error (m)
   double max_ra_cutoff = 2.0, max_da_cutoff = 2.0;  // bounds on the medians of the cut-off error
 };
 
@@ -112,16 +117,14 @@ struct Gate {
 // [0.31, 0.45], static-clap-nlos-tiled 0.34 [0.30, 0.40] / 0.30 [0.27, 0.34], partition-clap 0.81
 // [0.77, 0.85] / 0.36 [0.35, 0.40].
 TEST(AccuracyGate, GeometricFrontEndMedians) {
-  for (const Gate& g : {Gate{"static-clap-nlos", 0.40, 0.40, 0.45, 0.45},
-                        Gate{"moving-clap", 1.05, 1.10, 1.05, 0.90},
-                        Gate{"cluttered-clap", 0.75, 0.70, 0.75, 0.60},
-                        Gate{"static-clap-los", 0.50, 0.75, 0.40, 0.85},
-                        Gate{"static-clap-nlos-tiled", 0.55, 0.60, 0.65, 0.55},
-                        Gate{"partition-clap", 1.00, 0.55, 1.05, 0.55}}) {
+  for (const Gate& g :
+       {Gate{"static-clap-nlos", 0.40, 0.40, 0.45, 0.45},
+        Gate{"moving-clap", 1.05, 1.10, 1.05, 0.90}, Gate{"cluttered-clap", 0.75, 0.70, 0.75, 0.60},
+        Gate{"static-clap-los", 0.50, 0.75, 0.40, 0.85},
+        Gate{"static-clap-nlos-tiled", 0.55, 0.60, 0.65, 0.55},
+        Gate{"partition-clap", 1.00, 0.55, 1.05, 0.55}}) {
     SCOPED_TRACE(g.scenario);
     const Medians m = RunGate(g.scenario, Preset::kDiffloc);
-    std::printf("%s: median cut-off RA %.3f m, DA %.3f m; mean RA %.3f m, DA %.3f m\n", g.scenario,
-                m.ra_cutoff, m.da_cutoff, m.ra, m.da);
     EXPECT_LT(m.ra_cutoff, g.max_ra_cutoff);
     EXPECT_LT(m.da_cutoff, g.max_da_cutoff);
     EXPECT_LT(m.ra, g.max_ra);
@@ -153,7 +156,6 @@ TEST(AccuracyGate, PartitionDiffractionBeatsReflectionByThirtyPercent) {
 // wrong mode costs c in most windows.
 TEST(AccuracyGate, SpeechBehindTheBoxNeedsDiffraction) {
   const Medians m = RunGate("static-speech-nlos", Preset::kDiffloc);
-  std::printf("static-speech-nlos: median cut-off RA %.3f m, DA %.3f m\n", m.ra_cutoff, m.da_cutoff);
   EXPECT_LT(m.da, 0.90);
   EXPECT_LT(m.da, m.ra);
   EXPECT_LT(m.da_cutoff, 0.80);
@@ -187,8 +189,6 @@ TEST(AccuracyGate, LCorridorConvergesOnTheCorner) {
 // error 0.63 [0.58, 0.70] m).
 TEST(AccuracyGate, SignalLevelFrontEnd) {
   const Medians ours = RunGate("static-clap-nlos-srp", Preset::kDiffloc, 3, 15);
-  std::printf("static-clap-nlos-srp (15 s), diffloc: median cut-off RA %.3f m, DA %.3f m\n",
-              ours.ra_cutoff, ours.da_cutoff);
   EXPECT_LT(ours.ra_cutoff, 1.0);
   EXPECT_LT(ours.da_cutoff, 1.95);
   EXPECT_GT(ours.ra_fraction, 0.6);
@@ -197,7 +197,6 @@ TEST(AccuracyGate, SignalLevelFrontEnd) {
   EXPECT_LT(ours.da_direct, 2.0);
   EXPECT_GT(ours.da_diffraction, 1.0);  // the ceiling ray passes the box's top edges
   const Medians paper = RunGate("static-clap-nlos-srp", Preset::kPaper, 3, 15);
-  std::printf("static-clap-nlos-srp (15 s), paper: median cut-off RA %.3f m\n", paper.ra_cutoff);
   EXPECT_GT(paper.ra_fraction, 0.6);
   EXPECT_LT(paper.ra, 1.15);
   EXPECT_LT(paper.ra_cutoff, 1.00);
@@ -213,8 +212,6 @@ TEST(AccuracyGate, DoorwayAndApproachingRobot) {
        {Gate{"two-rooms-speech", 4.75, 4.75}, Gate{"l-corridor-approach", 4.70, 5.00}}) {
     SCOPED_TRACE(g.scenario);
     const Medians m = RunGate(g.scenario, Preset::kDiffloc);
-    std::printf("%s: median RA %.3f m, DA %.3f m; cut-off RA %.3f m, DA %.3f m\n", g.scenario,
-                m.ra, m.da, m.ra_cutoff, m.da_cutoff);
     EXPECT_LT(m.ra, g.max_ra);
     EXPECT_LT(m.da, g.max_da);
     EXPECT_GT(m.ra_fraction, 0.3);
@@ -224,7 +221,6 @@ TEST(AccuracyGate, DoorwayAndApproachingRobot) {
     }
   }
   const Medians paper = RunGate("l-corridor-approach", Preset::kPaper);
-  std::printf("l-corridor-approach, paper: median RA %.3f m, DA %.3f m\n", paper.ra, paper.da);
   EXPECT_GT(paper.ra / paper.da - 1.0, 0.30);
 }
 
@@ -255,10 +251,10 @@ TEST(AccuracyGate, OtherSignalLevelScenarios) {
     EXPECT_DOUBLE_EQ(m.ra_cutoff, 2.0);  // no estimate at all: exactly c
   }
   const auto moving = RunBothPresets("moving-clap-srp", 2, 20);
-  std::printf("moving-clap-srp (20 s): paper RA %.3f m (%.0f %% of windows), diffloc cut-off RA "
-              "%.3f m (%.0f %%)\n",
-              moving[0].ra, 100 * moving[0].ra_fraction, moving[1].ra_cutoff,
-              100 * moving[1].ra_fraction);
+  std::printf(
+      "moving-clap-srp (20 s): paper RA %.3f m (%.0f %% of windows), diffloc cut-off RA "
+      "%.3f m (%.0f %%)\n",
+      moving[0].ra, 100 * moving[0].ra_fraction, moving[1].ra_cutoff, 100 * moving[1].ra_fraction);
   EXPECT_GT(moving[0].ra_fraction, 0.2);
   EXPECT_GT(moving[1].ra_fraction, 0.2);
   EXPECT_LT(moving[1].ra_cutoff, 2.0);

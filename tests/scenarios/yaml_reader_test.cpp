@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "tests/test_util.h"
 
 namespace diffloc {
 namespace {
@@ -14,12 +15,7 @@ namespace {
 // `read` must throw InputError with exactly `message`.
 template <class F>
 void ExpectMessage(F read, const std::string& message) {
-  try {
-    read();
-    ADD_FAILURE() << "no error; expected " << message;
-  } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), message);
-  }
+  EXPECT_EQ(testing::InputErrorMessage(read), message);
 }
 
 TEST(YamlReader, ValuesFallbacksAndNestedMaps) {

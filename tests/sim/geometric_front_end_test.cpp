@@ -8,6 +8,7 @@
 
 #include "sim/source_signal.h"
 #include "tests/sim/signal_test_util.h"
+#include "tests/test_util.h"
 
 namespace diffloc {
 namespace {
@@ -93,12 +94,8 @@ TEST(GeometricFrontEnd, SpuriousDirectionsAppearAtTheirRate) {
 }
 
 TEST(GeometricFrontEnd, DefaultOptionsAreValidAndMessagesNameTheKeyAndValue) {
-  std::string why;
-  EXPECT_TRUE(GeometricFrontEndOptions{}.IsValid(&why)) << why;
-  GeometricFrontEndOptions geometric;
-  geometric.spurious_rate = 2;
-  EXPECT_FALSE(geometric.IsValid(&why));
-  EXPECT_EQ(why, "spurious_rate = 2: must be in [0, 1]");
+  testing::ExpectValidDefaultsAndMessage<GeometricFrontEndOptions>(
+      [](auto& o) { o.spurious_rate = 2; }, "spurious_rate = 2: must be in [0, 1]");
 }
 
 }  // namespace

@@ -9,10 +9,10 @@
 #include <numbers>
 #include <numeric>
 
+#include "core/propagation_paths.h"
 #include "scenarios/room_builder.h"
 #include "sim/fft.h"
 #include "sim/mic_array.h"
-#include "core/propagation_paths.h"
 #include "sim/room_acoustics.h"
 #include "tests/sim/signal_test_util.h"
 

@@ -14,6 +14,7 @@
 #include "sim/onset_front_end.h"
 #include "sim/srp_phat.h"
 #include "tests/sim/signal_test_util.h"
+#include "tests/test_util.h"
 
 namespace diffloc {
 namespace {
@@ -33,6 +34,15 @@ void PrintOnset(std::uint64_t seed, const Onset& o, const TwoArrivals& t) {
   std::printf("\n");
 }
 
+// The onsets the front end finds in t's channels under `options`, each printed for the log.
+std::vector<Onset> HeardOnsets(const TwoArrivals& t, const OnsetOptions& options,
+                               std::uint64_t seed) {
+  OnsetFrontEnd front_end(t.array, kFs, options, SrpPhatOptions{});
+  const std::vector<Onset> onsets = front_end.Process(t.channels);
+  for (const Onset& o : onsets) PrintOnset(seed, o, t);
+  return onsets;
+}
+
 // Both arrival timings: on the samples (the default) and DESIGN's frame times.
 TEST(OnsetFrontEnd, WeakFirstArrivalLeadsAndTheDelayIsMeasured) {
   for (const bool beam_timing : {true, false})
@@ -41,11 +51,9 @@ TEST(OnsetFrontEnd, WeakFirstArrivalLeadsAndTheDelayIsMeasured) {
       const TwoArrivals t = MakeTwoArrivals(seed);
       OnsetOptions options;
       options.beam_timing = beam_timing;
-      OnsetFrontEnd front_end(t.array, kFs, options, SrpPhatOptions{});
-      const std::vector<Onset> onsets = front_end.Process(t.channels);
+      const std::vector<Onset> onsets = HeardOnsets(t, options, seed);
       ASSERT_EQ(onsets.size(), 1u) << "seed " << seed;
       const Onset& o = onsets.front();
-      PrintOnset(seed, o, t);
       EXPECT_NEAR(o.sample, t.onset, 0.002 * kFs) << "seed " << seed;
       ASSERT_GE(o.arrivals.size(), 2u) << "seed " << seed;
       EXPECT_LT(AngleDeg(o.arrivals[0].direction, t.a), 3.0) << "seed " << seed;
@@ -104,11 +112,9 @@ TEST(OnsetFrontEnd, AVoicedSyllableRoundAnEdgeThenOffTheCeiling) {
     OnsetOptions options;
     options.persist_frames = 2;
     options.beam_lag = true;
-    OnsetFrontEnd front_end(t.array, kFs, options, SrpPhatOptions{});
-    const std::vector<Onset> onsets = front_end.Process(t.channels);
+    const std::vector<Onset> onsets = HeardOnsets(t, options, seed);
     ASSERT_EQ(onsets.size(), 1u) << "seed " << seed;
     const Onset& o = onsets.front();
-    PrintOnset(seed, o, t);
     ASSERT_GE(o.arrivals.size(), 2u) << "seed " << seed;
     EXPECT_LT(AngleDeg(o.arrivals[0].direction, t.a), 5.0) << "seed " << seed;
     EXPECT_LT(AngleDeg(o.arrivals[1].direction, t.b), 5.0) << "seed " << seed;
@@ -166,12 +172,8 @@ TEST(OnsetFrontEnd, BadOptionsNameTheKey) {
 }
 
 TEST(OnsetFrontEnd, DefaultOptionsAreValidAndMessagesNameTheKeyAndValue) {
-  std::string why;
-  EXPECT_TRUE(OnsetOptions{}.IsValid(&why)) << why;
-  OnsetOptions onset;
-  onset.backtrack_db = 20;
-  EXPECT_FALSE(onset.IsValid(&why));
-  EXPECT_EQ(why, "backtrack_db = 20: must be in [0, 10]");
+  testing::ExpectValidDefaultsAndMessage<OnsetOptions>([](auto& o) { o.backtrack_db = 20; },
+                                                       "backtrack_db = 20: must be in [0, 10]");
 }
 
 }  // namespace

@@ -6,19 +6,17 @@
 
 #include <cmath>
 
-#include "scenarios/room_builder.h"
 #include "core/propagation_paths.h"
+#include "scenarios/room_builder.h"
 
 namespace diffloc {
 namespace {
 
 TEST(PathsJson, AShoeboxsPathsAsWritten) {
-  BoxRoom room;
-  room.size = Vec3(6, 5, 3);
   const Vec3 S(4.5, 3.5, 1.2), R(1.5, 1.5, 0.8);
   PathOptions options;
   options.max_order = 1;
-  const auto paths = PathFinder(BuildRoomMesh(room), options).Find(S, R);
+  const auto paths = PathFinder(BuildRoomMesh(BoxRoom{.size = Vec3(6, 5, 3)}), options).Find(S, R);
   const nlohmann::json json = PathsToJson(paths, S, R);
   ASSERT_EQ(json["paths"].size(), 7u);
   EXPECT_EQ(json["bands_hz"].size(), static_cast<std::size_t>(kNumBands));

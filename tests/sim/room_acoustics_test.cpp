@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "scenarios/room_builder.h"
 #include "core/materials.h"
+#include "scenarios/room_builder.h"
 
 namespace diffloc {
 namespace {

@@ -16,6 +16,7 @@
 #include "sim/source_signal.h"
 #include "sim/source_waveform.h"
 #include "tests/sim/signal_test_util.h"
+#include "tests/test_util.h"
 
 namespace diffloc {
 namespace {
@@ -164,13 +165,10 @@ TEST(SrpPhat, APeakAtTwoKilohertzIsNarrowerThanAtFourHundredHertz) {
 }
 
 TEST(SrpPhat, DefaultOptionsAreValidAndMessagesNameTheKeyAndValue) {
+  testing::ExpectValidDefaultsAndMessage<SrpPhatOptions>(
+      [](auto& o) { o.frame = 500; }, "frame = 500: must be a power of two in [64, 8192]");
   std::string why;
-  EXPECT_TRUE(SrpPhatOptions{}.IsValid(&why)) << why;
   SrpPhatOptions srp;
-  srp.frame = 500;
-  EXPECT_FALSE(srp.IsValid(&why));
-  EXPECT_EQ(why, "frame = 500: must be a power of two in [64, 8192]");
-  srp = SrpPhatOptions{};
   srp.phat_beta = 1.5;
   EXPECT_FALSE(srp.IsValid(&why));
   EXPECT_NE(why.find("phat_beta = 1.5"), std::string::npos) << why;

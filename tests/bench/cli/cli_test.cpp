@@ -57,7 +57,7 @@ TEST(Cli, BadInputExitsTwoNamingTheProblem) {
   testing::WriteText(dir / "empty.obj", "");
   testing::WriteText(dir / "garbage.stl", std::string(200, '\x7f'));
   const std::string empty = (dir / "empty.obj").string(), garbage = (dir / "garbage.stl").string();
-  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+  const testing::BadInputCases cases = {
       {{"mesh-info", "/nonexistent/room.obj"}, "/nonexistent/room.obj: no such file"},
       {{"wedges", "--mesh", empty}, empty + ": empty file"},
       {{"wedges", "--mesh", garbage}, garbage},
@@ -70,18 +70,12 @@ TEST(Cli, BadInputExitsTwoNamingTheProblem) {
       {{"frobnicate"}, "frobnicate"},
       {{}, "subcommand"},
   };
-  for (const auto& [args, expected] : cases) {
-    const CliResult r = RunDiffloc(args);
-    EXPECT_EQ(r.code, 2) << expected << "\n" << r.err;
-    EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
-  }
+  testing::ExpectExitTwoNaming(cases);
 }
 
 TEST(Cli, SimulateWritesTheRobotsInputs) {
   testing::TempDir dir;
-  testing::WriteText(dir / "short.yaml",
-                     "name: short\nduration_s: 2\nroom:\n  builtin: paper\nsource:\n"
-                     "  position: [3.5, 5.4, 1.2]\nrobot:\n  position: [3.5, 1.4, 0.6]\n");
+  testing::WriteText(dir / "short.yaml", testing::PaperRoomScene("short", 2, "3.5, 5.4, 1.2"));
   const std::string out = (dir / "out").string();
   const CliResult r = RunDiffloc({"simulate", (dir / "short.yaml").string(), "--out", out});
   ASSERT_EQ(r.code, 0) << r.err;
@@ -117,7 +111,7 @@ TEST(Cli, PathsJsonForAPairInThePaperRoom) {
 TEST(Cli, BadScenariosExitTwo) {
   testing::TempDir dir;
   testing::WriteText(dir / "bad.yaml", "room:\n  builtin: paper\n  colour: red\n");
-  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+  const testing::BadInputCases cases = {
       {{"simulate", (dir / "bad.yaml").string(), "--out", (dir / "o").string()},
        "bad.yaml:3: room.colour: unknown key"},
       {{"simulate", "no-such-scenario", "--out", (dir / "o").string()}, "no-such-scenario"},
@@ -129,18 +123,12 @@ TEST(Cli, BadScenariosExitTwo) {
         "-1"},
        "max_order"},
   };
-  for (const auto& [args, expected] : cases) {
-    const CliResult r = RunDiffloc(args);
-    EXPECT_EQ(r.code, 2) << expected << "\n" << r.err;
-    EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
-  }
+  testing::ExpectExitTwoNaming(cases);
 }
 
 TEST(Cli, SimulateLocalizeScoreEndToEnd) {
   testing::TempDir dir;
-  testing::WriteText(dir / "s.yaml",
-                     "name: s\nduration_s: 4\nroom:\n  builtin: paper\nsource:\n"
-                     "  position: [1.0, 5.4, 1.2]\nrobot:\n  position: [3.5, 1.4, 0.6]\n");
+  testing::WriteText(dir / "s.yaml", testing::PaperRoomScene("s", 4, "1.0, 5.4, 1.2"));
   const std::string out = (dir / "sim").string();
   ASSERT_EQ(RunDiffloc({"simulate", (dir / "s.yaml").string(), "--out", out}).code, 0);
   const std::string est = (dir / "est.csv").string();
@@ -204,7 +192,7 @@ TEST(Cli, SimulateLocalizeScoreEndToEnd) {
   testing::WriteText(dir / "params2.yaml", "sigma_q: 1\n");
   testing::WriteText(dir / "params3.yaml", "preset: fast\n");
   testing::WriteText(dir / "params4.yaml", "likelihood: max\n");
-  const std::vector<std::pair<std::vector<std::string>, std::string>> bad = {
+  const testing::BadInputCases bad = {
       {{"localize", "--mesh", out + "/localizer_mesh.ply", "--observations",
         (dir / "trunc.json").string(), "--pose", "1,1,1"},
        "truncated"},
@@ -235,18 +223,12 @@ TEST(Cli, SimulateLocalizeScoreEndToEnd) {
       {{"score", "--estimates", out + "/truth.csv", "--truth", out + "/truth.csv"},
        "expected the header"},
   };
-  for (const auto& [args, expected] : bad) {
-    const CliResult r = RunDiffloc(args);
-    EXPECT_EQ(r.code, 2) << expected << "\n" << r.err;
-    EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
-  }
+  testing::ExpectExitTwoNaming(bad);
 }
 
 TEST(Cli, BenchWritesTheSuiteResults) {
   testing::TempDir dir;
-  testing::WriteText(dir / "tiny.yaml",
-                     "name: tiny\nduration_s: 3\nroom:\n  builtin: paper\nsource:\n"
-                     "  position: [3.5, 5.4, 1.2]\nrobot:\n  position: [3.5, 1.4, 0.6]\n");
+  testing::WriteText(dir / "tiny.yaml", testing::PaperRoomScene("tiny", 3, "3.5, 5.4, 1.2"));
   const std::string out = (dir / "results").string();
   const std::vector<std::string> args{"bench",
                                       "--scenarios",
@@ -348,20 +330,15 @@ TEST(Cli, DoaOnARecordingFindsTheClapsDirection) {
   // Bad input: channel count, silence, the array options.
   WriteMultichannelWav(dir / "two.wav", Channels(2, std::vector<double>(16000, 0.1)), 16000);
   WriteMultichannelWav(dir / "quiet.wav", Channels(8, std::vector<double>(16000, 0.0)), 16000);
-  for (const auto& [args, message] : std::vector<std::pair<std::vector<std::string>, std::string>>{
-           {{"doa", "--audio", (dir / "two.wav").string(), "--array", "cube"},
-            "2 channels, but the array has 8 microphones"},
-           {{"doa", "--audio", (dir / "quiet.wav").string(), "--array", "cube"}, "silent"},
-           {{"doa", "--audio", (dir / "rec.wav").string()}, "exactly one of --array"},
-           {{"doa", "--audio", (dir / "rec.wav").string(), "--array", "cube:9"}, "[0.02, 5]"},
-           {{"doa", "--audio", (dir / "missing.wav").string(), "--array", "cube"}, "no such file"},
-           {{"doa", "--audio", (dir / "rec.wav").string(), "--array", "cube", "--temperature-c",
-             "80"},
-            "--temperature-c"}}) {
-    const CliResult bad = RunDiffloc(args);
-    EXPECT_EQ(bad.code, 2) << message;
-    EXPECT_NE(bad.err.find(message), std::string::npos) << bad.err;
-  }
+  testing::ExpectExitTwoNaming(testing::BadInputCases{
+      {{"doa", "--audio", (dir / "two.wav").string(), "--array", "cube"},
+       "2 channels, but the array has 8 microphones"},
+      {{"doa", "--audio", (dir / "quiet.wav").string(), "--array", "cube"}, "silent"},
+      {{"doa", "--audio", (dir / "rec.wav").string()}, "exactly one of --array"},
+      {{"doa", "--audio", (dir / "rec.wav").string(), "--array", "cube:9"}, "[0.02, 5]"},
+      {{"doa", "--audio", (dir / "missing.wav").string(), "--array", "cube"}, "no such file"},
+      {{"doa", "--audio", (dir / "rec.wav").string(), "--array", "cube", "--temperature-c", "80"},
+       "--temperature-c"}});
 }
 
 // Issue 11's known answer: `doa` on the audio.wav that `simulate` wrote (the signal-level front
@@ -369,10 +346,8 @@ TEST(Cli, DoaOnARecordingFindsTheClapsDirection) {
 // for byte; at another air temperature (another speed of sound) it does not.
 TEST(Cli, DoaOnSimulatesAudioReproducesItsObservationsExactly) {
   const testing::TempDir dir;
-  testing::WriteText(dir / "srp.yaml",
-                     "name: srp\nduration_s: 3\nroom:\n  builtin: paper\nsource:\n"
-                     "  position: [3.5, 5.4, 1.2]\nrobot:\n  position: [3.5, 1.4, 0.6]\n"
-                     "frontend:\n  kind: onset\n");
+  testing::WriteText(dir / "srp.yaml", testing::PaperRoomScene("srp", 3, "3.5, 5.4, 1.2",
+                                                               "frontend:\n  kind: onset\n"));
   const std::string out = (dir / "out").string();
   const CliResult sim = RunDiffloc({"simulate", (dir / "srp.yaml").string(), "--out", out});
   ASSERT_EQ(sim.code, 0) << sim.err;

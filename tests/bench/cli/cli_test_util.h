@@ -1,10 +1,13 @@
 // The `diffloc` command line run in-process, as the CLI tests call it.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <random>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bench/cli/cli.h"
@@ -25,6 +28,20 @@ inline CliResult RunDiffloc(std::vector<std::string> args) {
   std::ostringstream out, err;
   const int code = RunCli(static_cast<int>(argv.size()), argv.data(), out, err);
   return {code, out.str(), err.str()};
+}
+
+// `prefix` and then each case's arguments must exit with code 2 and a message on standard error
+// that contains the case's text (the file, line or key and what is wrong).
+using BadInputCases = std::vector<std::pair<std::vector<std::string>, std::string>>;
+inline void ExpectExitTwoNaming(const BadInputCases& cases,
+                                const std::vector<std::string>& prefix = {}) {
+  for (const auto& [args, expected] : cases) {
+    std::vector<std::string> full = prefix;
+    full.insert(full.end(), args.begin(), args.end());
+    const CliResult r = RunDiffloc(full);
+    EXPECT_EQ(r.code, 2) << expected << "\n" << r.err;
+    EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
+  }
 }
 
 // Two seconds of `array` hearing two claps (20 ms of smoothed white noise at 0.4 s and 1.2 s) as a

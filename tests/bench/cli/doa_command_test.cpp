@@ -65,9 +65,7 @@ TEST(DoaCommand, TheScenariosFrontEndSettingsReproduceItsObservations) {
       "frontend:\n  kind: srp-phat\n  srp:\n    min_frequency_hz: 300\n"
       "    max_frequency_hz: 4000\n    grid_level: 3\n    phat_beta: 0.8\n";
   testing::WriteText(dir / "scene.yaml",
-                     "name: band\nduration_s: 2\nroom:\n  builtin: paper\nsource:\n"
-                     "  position: [1.5, 5.0, 1.2]\nrobot:\n  position: [3.5, 1.4, 0.6]\n" +
-                         frontend);
+                     testing::PaperRoomScene("band", 2, "1.5, 5.0, 1.2", frontend));
   testing::WriteText(dir / "frontend.yaml", frontend);
   const std::string out = (dir / "sim").string();
   ASSERT_EQ(RunDiffloc({"simulate", (dir / "scene.yaml").string(), "--out", out}).code, 0);
@@ -99,23 +97,19 @@ TEST(DoaCommand, BadFrontEndSettingsNameTheFileLineAndKey) {
   testing::WriteText(dir / "array.yaml", "frontend:\n  array:\n    side_m: 0.3\n");
   const std::string rec = (dir / "rec.wav").string();
   const auto file = [&](const char* name) { return (dir / name).string(); };
-  for (const auto& [args, message] : std::vector<std::pair<std::vector<std::string>, std::string>>{
-           {{"--array", "cube", "--settings", file("typo.yaml")}, "typo.yaml:4: frontend.srp.bnad"},
-           {{"--array", "cube", "--settings", file("room.yaml")}, "room.yaml:1: room"},
-           {{"--array", "cube", "--settings", file("geo.yaml")}, "does not hear audio"},
-           {{"--array", "cube", "--settings", file("onset.yaml"), "--frontend", "gcc-phat"},
-            "frontend.kind: onset, but the command line asks for gcc-phat"},
-           {{"--array", "cube", "--settings", file("array.yaml")}, "not with --array"},
-           {{"--array", "cube", "--set", "srp.grid_level"}, "expected KEY=VALUE"},
-           {{"--array", "cube", "--set", "srp.grid_level=99"}, "--set"},
-           {{"--array", "cube", "--set", "srp=3", "--set", "srp.grid_level=3"}, "not a section"},
-           {{"--array", "cube", "--settings", file("none.yaml")}, "none.yaml"}}) {
-    std::vector<std::string> full = {"doa", "--audio", rec};
-    full.insert(full.end(), args.begin(), args.end());
-    const CliResult bad = RunDiffloc(full);
-    EXPECT_EQ(bad.code, 2) << message << "\n" << bad.err;
-    EXPECT_NE(bad.err.find(message), std::string::npos) << bad.err;
-  }
+  testing::ExpectExitTwoNaming(
+      testing::BadInputCases{
+          {{"--array", "cube", "--settings", file("typo.yaml")}, "typo.yaml:4: frontend.srp.bnad"},
+          {{"--array", "cube", "--settings", file("room.yaml")}, "room.yaml:1: room"},
+          {{"--array", "cube", "--settings", file("geo.yaml")}, "does not hear audio"},
+          {{"--array", "cube", "--settings", file("onset.yaml"), "--frontend", "gcc-phat"},
+           "frontend.kind: onset, but the command line asks for gcc-phat"},
+          {{"--array", "cube", "--settings", file("array.yaml")}, "not with --array"},
+          {{"--array", "cube", "--set", "srp.grid_level"}, "expected KEY=VALUE"},
+          {{"--array", "cube", "--set", "srp.grid_level=99"}, "--set"},
+          {{"--array", "cube", "--set", "srp=3", "--set", "srp.grid_level=3"}, "not a section"},
+          {{"--array", "cube", "--settings", file("none.yaml")}, "none.yaml"}},
+      {"doa", "--audio", rec});
   // The settings' own array is the array when the command line names none.
   const CliResult own = RunDiffloc({"doa", "--audio", rec, "--settings", file("array.yaml")});
   EXPECT_EQ(own.code, 0) << own.err;
@@ -127,9 +121,7 @@ TEST(DoaCommand, BadFrontEndSettingsNameTheFileLineAndKey) {
 TEST(DoaCommand, AFileInBlocksAndARawStreamHearWhatTheSimulationHeard) {
   const testing::TempDir dir;
   testing::WriteText(dir / "scene.yaml",
-                     "name: stream\nduration_s: 3\nroom:\n  builtin: paper\nsource:\n"
-                     "  position: [1.5, 5.0, 1.2]\nrobot:\n  position: [3.5, 1.4, 0.6]\n"
-                     "frontend: srp-phat\n");
+                     testing::PaperRoomScene("stream", 3, "1.5, 5.0, 1.2", "frontend: srp-phat\n"));
   const std::string out = (dir / "sim").string();
   ASSERT_EQ(RunDiffloc({"simulate", (dir / "scene.yaml").string(), "--out", out}).code, 0);
   const std::string simulated = testing::ReadText(out + "/observations.json");
@@ -164,18 +156,12 @@ TEST(DoaCommand, AFileInBlocksAndARawStreamHearWhatTheSimulationHeard) {
   writer.join();
   ASSERT_EQ(stream.code, 0) << stream.err;
   EXPECT_TRUE(stream.out == simulated);
-  for (const auto& [args, message] : std::vector<std::pair<std::vector<std::string>, std::string>>{
-           {{"--channels", "6"}, "--channels: 6 channels, but the array has 8"},
-           {{"--rate", "48000"}, "--rate 48000"},
-           {{"--onset"}, "needs the whole recording"},
-           {{"--out", (dir / "x.json").string()}, "not with --out"}}) {
-    std::vector<std::string> full = {"doa",     "--stream", "--audio",  growing.string(),
-                                     "--array", "cube",     "--idle-s", "0.1"};
-    full.insert(full.end(), args.begin(), args.end());
-    const CliResult bad = RunDiffloc(full);
-    EXPECT_EQ(bad.code, 2) << message;
-    EXPECT_NE(bad.err.find(message), std::string::npos) << bad.err;
-  }
+  testing::ExpectExitTwoNaming(
+      testing::BadInputCases{{{"--channels", "6"}, "--channels: 6 channels, but the array has 8"},
+                             {{"--rate", "48000"}, "--rate 48000"},
+                             {{"--onset"}, "needs the whole recording"},
+                             {{"--out", (dir / "x.json").string()}, "not with --out"}},
+      {"doa", "--stream", "--audio", growing.string(), "--array", "cube", "--idle-s", "0.1"});
 }
 
 }  // namespace

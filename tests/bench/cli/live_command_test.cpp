@@ -27,9 +27,7 @@ using testing::RunDiffloc;
 
 // A short simulation of the paper's hidden clap: observations.json, poses.txt, the mesh.
 std::string Simulate(const testing::TempDir& dir) {
-  testing::WriteText(dir / "scene.yaml",
-                     "name: live\nduration_s: 6\nroom:\n  builtin: paper\nsource:\n"
-                     "  position: [1.5, 5.0, 1.2]\nrobot:\n  position: [3.5, 1.4, 0.6]\n");
+  testing::WriteText(dir / "scene.yaml", testing::PaperRoomScene("live", 6, "1.5, 5.0, 1.2"));
   const std::string out = (dir / "sim").string();
   EXPECT_EQ(RunDiffloc({"simulate", (dir / "scene.yaml").string(), "--out", out}).code, 0);
   return out;

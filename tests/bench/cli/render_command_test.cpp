@@ -29,28 +29,22 @@ TEST(RenderCommand, RefusesWhatItCannotDrawNamingTheInput) {
   const testing::TempDir dir;
   testing::WriteText(dir / "room.obj", testing::RoomObj(1));
   const std::string mesh = (dir / "room.obj").string();
-  for (const auto& [args, message] : std::vector<std::pair<std::vector<std::string>, std::string>>{
-           {{"render", "bogus", "--results", "x"}, "'bogus' is not a figure"},
-           {{"render", "suite"}, "needs --results"},
-           {{"render", "scene-top"}, "needs --scenario NAME, or your own data (--mesh FILE"},
-           {{"render", "error-time"}, "--estimates FILE --truth FILE"},
-           {{"render", "scene-top", "--pose", "3.5,1.4,0.6"}, "needs --scenario NAME, or --mesh"},
-           {{"render", "error-time", "--mesh", mesh}, "needs --estimates FILE and --truth FILE"},
-           {{"render", "suite", "--mesh", mesh}, "draws from --results DIR only"},
-           {{"render", "scene-top", "--scenario", "static-clap-nlos", "--mesh", mesh}, "not both"},
-           {{"render", "scene-top", "--mesh", mesh, "--poses", (dir / "none.txt").string()},
-            "none.txt"},
-           {{"render", "nd-sweep", "--results", (dir / "none").string()},
-            "nd_sweep.csv: no such file"},
-           {{"render", "onsets", "--scenario", "static-clap-nlos"}, "not kind onset"},
-           {{"render", "scene-top", "--scenario", "static-clap-nlos", "--size", "10x10"},
-            "--size 10x10"},
-           {{"render", "scene-top", "--scenario", "static-clap-nlos", "--size", "wide"},
-            "WIDTHxHEIGHT"}}) {
-    const CliResult r = RunDiffloc(args);
-    EXPECT_EQ(r.code, 2) << message;
-    EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
-  }
+  testing::ExpectExitTwoNaming(testing::BadInputCases{
+      {{"render", "bogus", "--results", "x"}, "'bogus' is not a figure"},
+      {{"render", "suite"}, "needs --results"},
+      {{"render", "scene-top"}, "needs --scenario NAME, or your own data (--mesh FILE"},
+      {{"render", "error-time"}, "--estimates FILE --truth FILE"},
+      {{"render", "scene-top", "--pose", "3.5,1.4,0.6"}, "needs --scenario NAME, or --mesh"},
+      {{"render", "error-time", "--mesh", mesh}, "needs --estimates FILE and --truth FILE"},
+      {{"render", "suite", "--mesh", mesh}, "draws from --results DIR only"},
+      {{"render", "scene-top", "--scenario", "static-clap-nlos", "--mesh", mesh}, "not both"},
+      {{"render", "scene-top", "--mesh", mesh, "--poses", (dir / "none.txt").string()}, "none.txt"},
+      {{"render", "nd-sweep", "--results", (dir / "none").string()}, "nd_sweep.csv: no such file"},
+      {{"render", "onsets", "--scenario", "static-clap-nlos"}, "not kind onset"},
+      {{"render", "scene-top", "--scenario", "static-clap-nlos", "--size", "10x10"},
+       "--size 10x10"},
+      {{"render", "scene-top", "--scenario", "static-clap-nlos", "--size", "wide"},
+       "WIDTHxHEIGHT"}});
   const CliResult ok = RunDiffloc({"render", "scene-top", "--scenario", "static-clap-nlos",
                                    "--size", "400x250", "--out", (dir / "s.png").string()});
   ASSERT_EQ(ok.code, 0) << ok.err;

@@ -139,9 +139,7 @@ TEST(Sweep, BadParametersNameWhatIsWrong) {
 // apply to the front end it names.
 TEST(Sweep, TheFrontEndAxisHearsEachScenarioThroughEachFrontEnd) {
   testing::TempDir dir;
-  testing::WriteText(dir / "a.yaml",
-                     "name: a\nduration_s: 2\nroom:\n  builtin: paper\nsource:\n"
-                     "  position: [3.5, 5.4, 1.2]\nrobot:\n  position: [3.5, 1.4, 0.6]\n");
+  testing::WriteText(dir / "a.yaml", testing::PaperRoomScene("a", 2, "3.5, 5.4, 1.2"));
   SweepSpec spec;
   spec.scenarios = {(dir / "a.yaml").string()};
   spec.params = {ParseSweepParam("frontend=geometric,srp-phat"),
@@ -200,9 +198,7 @@ TEST(Sweep, SeveralSourcesAddEachSourcesErrorColumn) {
 TEST(Sweep, SigtermLeavesWholeFilesAndTheRerunResumes) {
   testing::TempDir dir;
   testing::WriteText(dir / "a.yaml",
-                     "name: a\nduration_s: 4\nroom:\n  builtin: paper\nsource:\n"
-                     "  position: [3.5, 5.4, 1.2]\nrobot:\n  position: [3.5, 1.4, 0.6]\n"
-                     "frontend: srp-phat\n");
+                     testing::PaperRoomScene("a", 4, "3.5, 5.4, 1.2", "frontend: srp-phat\n"));
   const std::string out = (dir / "killed").string(), yaml = (dir / "a.yaml").string();
   std::vector<std::string> args{
       DIFFLOC_BINARY, "sweep", yaml,    "--param", "epsilon=0.1,0.2", "--seeds", "6",
