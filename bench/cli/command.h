@@ -32,18 +32,14 @@ inline bool WriteOutput(CommandIo io, const std::string& path, const std::string
   return true;
 }
 
-// Adds subcommand `name` to `app`: its options fill a fresh Args, and once it is parsed its
-// action, run(args, io), is stored in *action. Returns the subcommand, to add the options to, and
-// the arguments they fill.
+// Binds the subcommand `sub` to a fresh Args, which its options fill: once it is parsed, its
+// action, run(args, io), is stored in *action. Returns the arguments, to add the options to.
 template <class Args>
-std::pair<CLI::App*, std::shared_ptr<Args>> AddCommand(CLI::App& app, const std::string& name,
-                                                       const std::string& about, CommandIo io,
-                                                       CommandAction* action,
-                                                       int (*run)(const Args&, CommandIo)) {
+std::shared_ptr<Args> BindCommand(CLI::App* sub, CommandIo io, CommandAction* action,
+                                  int (*run)(const Args&, CommandIo)) {
   auto args = std::make_shared<Args>();
-  CLI::App* sub = app.add_subcommand(name, about);
   sub->callback([=] { *action = [=] { return run(*args, io); }; });
-  return {sub, args};
+  return args;
 }
 
 // The options of every command that runs a scenario over seeds: --seeds (described by
@@ -59,21 +55,21 @@ inline void AddSeedOptions(CLI::App* sub, const std::string& seeds_help, int* se
       ->capture_default_str();
 }
 
-// Each adds its subcommand to `app`; when the subcommand is parsed, it stores its action in
-// *action.
-void RegisterWedgesCommand(CLI::App& app, CommandIo io, CommandAction* action);
-void RegisterMeshInfoCommand(CLI::App& app, CommandIo io, CommandAction* action);
-void RegisterSimulateCommand(CLI::App& app, CommandIo io, CommandAction* action);
-void RegisterPathsCommand(CLI::App& app, CommandIo io, CommandAction* action);
-void RegisterLocalizeCommand(CLI::App& app, CommandIo io, CommandAction* action);
-void RegisterScoreCommand(CLI::App& app, CommandIo io, CommandAction* action);
-void RegisterBenchCommand(CLI::App& app, CommandIo io, CommandAction* action);
-void RegisterRunCommand(CLI::App& app, CommandIo io, CommandAction* action);
-void RegisterSweepCommand(CLI::App& app, CommandIo io, CommandAction* action);
-void RegisterDoaCommand(CLI::App& app, CommandIo io, CommandAction* action);
-void RegisterOdasConfigCommand(CLI::App& app, CommandIo io, CommandAction* action);
-void RegisterRenderCommand(CLI::App& app, CommandIo io, CommandAction* action);
-void RegisterKeysCommand(CLI::App& app, CommandIo io, CommandAction* action);
-void RegisterLiveCommand(CLI::App& app, CommandIo io, CommandAction* action);
+// Each adds its options to its subcommand `sub` (the name and summary are cli.cpp's table); when
+// the subcommand is parsed, it stores its action in *action.
+void AddWedgesCommand(CLI::App* sub, CommandIo io, CommandAction* action);
+void AddMeshInfoCommand(CLI::App* sub, CommandIo io, CommandAction* action);
+void AddSimulateCommand(CLI::App* sub, CommandIo io, CommandAction* action);
+void AddPathsCommand(CLI::App* sub, CommandIo io, CommandAction* action);
+void AddLocalizeCommand(CLI::App* sub, CommandIo io, CommandAction* action);
+void AddScoreCommand(CLI::App* sub, CommandIo io, CommandAction* action);
+void AddBenchCommand(CLI::App* sub, CommandIo io, CommandAction* action);
+void AddRunCommand(CLI::App* sub, CommandIo io, CommandAction* action);
+void AddSweepCommand(CLI::App* sub, CommandIo io, CommandAction* action);
+void AddDoaCommand(CLI::App* sub, CommandIo io, CommandAction* action);
+void AddOdasConfigCommand(CLI::App* sub, CommandIo io, CommandAction* action);
+void AddRenderCommand(CLI::App* sub, CommandIo io, CommandAction* action);
+void AddKeysCommand(CLI::App* sub, CommandIo io, CommandAction* action);
+void AddLiveCommand(CLI::App* sub, CommandIo io, CommandAction* action);
 
 }  // namespace diffloc

@@ -32,13 +32,11 @@ int RunBench(const SuiteOptions& options, const std::string& out, const std::str
 
 }  // namespace
 
-void RegisterBenchCommand(CLI::App& app, CommandIo io, CommandAction* action) {
+void AddBenchCommand(CLI::App* sub, CommandIo io, CommandAction* action) {
   auto options = std::make_shared<SuiteOptions>();
   auto out = std::make_shared<std::string>("results");
   auto readme = std::make_shared<std::string>();
   options->jobs = DefaultJobs();
-  CLI::App* sub = app.add_subcommand(
-      "bench", "Run the paper suite (every built-in scenario, both presets, over seeds)");
   sub->add_option("--scenarios", options->scenarios,
                   "Scenarios to run (built-in names or YAML files; default: every built-in)")
       ->delimiter(',');

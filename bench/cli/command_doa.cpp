@@ -135,10 +135,8 @@ int RunDoa(const DoaArgs& args, CommandIo io) {
 
 }  // namespace
 
-void RegisterDoaCommand(CLI::App& app, CommandIo io, CommandAction* action) {
-  auto [sub, args] = AddCommand<DoaArgs>(
-      app, "doa", "Directions of arrival (ODAS SSL JSON) from a multichannel recording", io, action,
-      RunDoa);
+void AddDoaCommand(CLI::App* sub, CommandIo io, CommandAction* action) {
+  const auto args = BindCommand<DoaArgs>(sub, io, action, RunDoa);
   sub->add_option(
          "--audio", args->audio,
          "The array's recording: a sound file (one channel per mic), or with --stream raw PCM "

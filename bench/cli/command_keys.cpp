@@ -77,10 +77,8 @@ int RunKeys(const KeysArgs& args, CommandIo io) {
 
 }  // namespace
 
-void RegisterKeysCommand(CLI::App& app, CommandIo io, CommandAction* action) {
-  auto [sub, args] = AddCommand<KeysArgs>(
-      app, "keys", "Every scenario and localizer key with its default and meaning", io, action,
-      RunKeys);
+void AddKeysCommand(CLI::App* sub, CommandIo io, CommandAction* action) {
+  const auto args = BindCommand<KeysArgs>(sub, io, action, RunKeys);
   sub->add_flag("--resolved", args->resolved,
                 "Print instead the parameter file (YAML, every key) of --preset and --params, "
                 "which --params reads back");

@@ -279,10 +279,8 @@ int RunLive(const LiveArgs& args, CommandIo io) {
 
 }  // namespace
 
-void RegisterLiveCommand(CLI::App& app, CommandIo io, CommandAction* action) {
-  auto [sub, args] = AddCommand<LiveArgs>(
-      app, "live", "Localize from a stream of ODAS SSL JSON, one JSON line per window as it closes",
-      io, action, RunLive);
+void AddLiveCommand(CLI::App* sub, CommandIo io, CommandAction* action) {
+  const auto args = BindCommand<LiveArgs>(sub, io, action, RunLive);
   AddLocalizerInputOptions(sub, &args->inputs);
   sub->add_option("--odas", args->odas,
                   "The stream: - (standard input), a file (followed as it grows) or "

@@ -89,10 +89,8 @@ int RunLocalize(const LocalizeArgs& args, CommandIo io) {
 
 }  // namespace
 
-void RegisterLocalizeCommand(CLI::App& app, CommandIo io, CommandAction* action) {
-  auto [sub, args] = AddCommand<LocalizeArgs>(
-      app, "localize", "Localize a source from a mesh, ODAS output and poses", io, action,
-      RunLocalize);
+void AddLocalizeCommand(CLI::App* sub, CommandIo io, CommandAction* action) {
+  const auto args = BindCommand<LocalizeArgs>(sub, io, action, RunLocalize);
   AddLocalizerInputOptions(sub, &args->inputs);
   sub->add_option("--observations", args->observations, "ODAS SSL JSON")->required();
   sub->add_option("--out", args->out, "Write estimates.csv here (default: standard output)");

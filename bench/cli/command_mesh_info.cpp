@@ -44,10 +44,8 @@ int RunMeshInfo(const MeshSourceArgs& args, CommandIo io) {
 
 }  // namespace
 
-void RegisterMeshInfoCommand(CLI::App& app, CommandIo io, CommandAction* action) {
-  auto [sub, args] = AddCommand<MeshSourceArgs>(
-      app, "mesh-info", "Describe a mesh: triangles, bounds, open edges, wedges", io, action,
-      RunMeshInfo);
+void AddMeshInfoCommand(CLI::App* sub, CommandIo io, CommandAction* action) {
+  const auto args = BindCommand<MeshSourceArgs>(sub, io, action, RunMeshInfo);
   AddMeshSourceOptions(sub, args.get(), /*positional=*/true);
 }
 

@@ -107,10 +107,8 @@ int RunOdasConfig(const OdasConfigArgs& args, CommandIo io) {
 
 }  // namespace
 
-void RegisterOdasConfigCommand(CLI::App& app, CommandIo io, CommandAction* action) {
-  auto [sub, args] = AddCommand<OdasConfigArgs>(app, "odas-config",
-                                                "An ODAS configuration for the array (SSL to JSON)",
-                                                io, action, RunOdasConfig);
+void AddOdasConfigCommand(CLI::App* sub, CommandIo io, CommandAction* action) {
+  const auto args = BindCommand<OdasConfigArgs>(sub, io, action, RunOdasConfig);
   sub->add_option("--array", args->array, "cube or cube:SIDE (metres)");
   sub->add_option("--mics", args->mics, "YAML: microphones: [[x, y, z], ...] in channel order");
   sub->add_option("--input", args->input, "The raw 16-bit interleaved input odaslive reads")

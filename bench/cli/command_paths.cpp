@@ -109,9 +109,8 @@ int RunPaths(const PathsArgs& args, CommandIo io) {
 
 }  // namespace
 
-void RegisterPathsCommand(CLI::App& app, CommandIo io, CommandAction* action) {
-  auto [sub, args] = AddCommand<PathsArgs>(
-      app, "paths", "Propagation paths between a source and a receiver", io, action, RunPaths);
+void AddPathsCommand(CLI::App* sub, CommandIo io, CommandAction* action) {
+  const auto args = BindCommand<PathsArgs>(sub, io, action, RunPaths);
   sub->add_option("--scenario", args->scenario, "Built-in scenario name or YAML file");
   sub->add_option("--time", args->time_s, "Time in the scenario, s")->capture_default_str();
   sub->add_option("--source-id", args->source_id, "With --scenario: which of its sources (from 0)")

@@ -71,15 +71,10 @@ int RunRender(const RenderArgs& args, CommandIo io) {
 
 }  // namespace
 
-void RegisterRenderCommand(CLI::App& app, CommandIo io, CommandAction* action) {
+void AddRenderCommand(CLI::App* sub, CommandIo io, CommandAction* action) {
   auto args = std::make_shared<RenderArgs>();
   std::string kinds;
   for (const std::string& k : FigureKinds()) kinds += (kinds.empty() ? "" : " | ") + k;
-  CLI::App* sub = app.add_subcommand(
-      "render",
-      "Draw a figure offscreen as PNG (DESIGN 13): of a scenario's run, a results folder, or your "
-      "own data (scene-top, scene-perspective: --mesh with any of --poses/--pose, --estimates, "
-      "--truth; error-time: --estimates and --truth)");
   sub->add_option("kind", args->kind, kinds)->required();
   sub->add_option("--scenario", args->scenario,
                   "Built-in name or YAML (scene-*, error-time, onsets)");

@@ -160,11 +160,9 @@ int RunScenario(const RunArgs& args, CommandIo io) {
 
 }  // namespace
 
-void RegisterRunCommand(CLI::App& app, CommandIo io, CommandAction* action) {
+void AddRunCommand(CLI::App* sub, CommandIo io, CommandAction* action) {
   auto args = std::make_shared<RunArgs>();
   args->jobs = DefaultJobs();
-  CLI::App* sub =
-      app.add_subcommand("run", "One scenario end to end over seeds: simulate, localize, score");
   sub->add_option("scenario", args->scenario, "A built-in name or a YAML file")->required();
   sub->add_option("--preset", args->preset, "paper | diffloc")->capture_default_str();
   sub->add_option("--nd", args->N_d, "Only this N_d (default: RA-SSL N_d = 0 and DA-SSL N_d = 5)")

@@ -56,9 +56,8 @@ int RunScore(const ScoreArgs& args, CommandIo io) {
 
 }  // namespace
 
-void RegisterScoreCommand(CLI::App& app, CommandIo io, CommandAction* action) {
-  auto [sub, args] = AddCommand<ScoreArgs>(app, "score", "Score estimates.csv against truth.csv",
-                                           io, action, RunScore);
+void AddScoreCommand(CLI::App* sub, CommandIo io, CommandAction* action) {
+  const auto args = BindCommand<ScoreArgs>(sub, io, action, RunScore);
   sub->add_option("--estimates", args->estimates, "estimates.csv")->required();
   sub->add_option("--truth", args->truth, "truth.csv")->required();
   sub->add_option("--window", args->window_s, "Window length, s")->capture_default_str();

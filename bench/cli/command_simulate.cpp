@@ -71,9 +71,8 @@ int RunSimulate(const SimulateArgs& args, CommandIo io) {
 
 }  // namespace
 
-void RegisterSimulateCommand(CLI::App& app, CommandIo io, CommandAction* action) {
-  auto [sub, args] = AddCommand<SimulateArgs>(
-      app, "simulate", "Simulate a scenario: observations, poses, truth", io, action, RunSimulate);
+void AddSimulateCommand(CLI::App* sub, CommandIo io, CommandAction* action) {
+  const auto args = BindCommand<SimulateArgs>(sub, io, action, RunSimulate);
   sub->add_option("scenario", args->scenario, "Built-in scenario name or YAML file")->required();
   sub->add_option("--out", args->out, "Output folder")->required();
 }

@@ -60,11 +60,9 @@ int RunSweepCommand(const SweepArgs& args, CommandIo io) {
 
 }  // namespace
 
-void RegisterSweepCommand(CLI::App& app, CommandIo io, CommandAction* action) {
+void AddSweepCommand(CLI::App* sub, CommandIo io, CommandAction* action) {
   auto args = std::make_shared<SweepArgs>();
   args->jobs = DefaultJobs();
-  CLI::App* sub = app.add_subcommand(
-      "sweep", "A grid over localizer, front-end and scenario keys, over seeds (resumable)");
   sub->add_option("scenarios", args->scenarios, "SCENARIO[,…]: built-in names or YAML files")
       ->delimiter(',');
   sub->add_option("--param", args->params,

@@ -55,10 +55,8 @@ int RunWedges(const WedgesArgs& args, CommandIo io) {
 
 }  // namespace
 
-void RegisterWedgesCommand(CLI::App& app, CommandIo io, CommandAction* action) {
-  auto [sub, args] = AddCommand<WedgesArgs>(
-      app, "wedges", "Extract the wedges (convex diffracting edges) of a mesh", io, action,
-      RunWedges);
+void AddWedgesCommand(CLI::App* sub, CommandIo io, CommandAction* action) {
+  const auto args = BindCommand<WedgesArgs>(sub, io, action, RunWedges);
   AddMeshSourceOptions(sub, &args->mesh, /*positional=*/false);
   sub->add_option("--theta-w", args->theta_W_deg,
                   "theta_W: minimum angle between the two face normals, degrees")

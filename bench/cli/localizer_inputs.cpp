@@ -2,9 +2,9 @@
 
 #include "bench/cli/mesh_source.h"
 #include "core/error.h"
-#include "scenarios/localizer_preset.h"
 #include "core/mesh_loader.h"
 #include "scenarios/localizer_params.h"
+#include "scenarios/localizer_preset.h"
 
 namespace diffloc {
 
