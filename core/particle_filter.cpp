@@ -25,7 +25,8 @@ bool ParticleFilterOptions::IsValid(std::string* error) const {
          c.Positive("sigma_w", sigma_w) && c.Positive("sigma_c", sigma_c) &&
          c.Positive("sigma_axis", sigma_axis) &&
          c.InRange("sigma_theta_deg", sigma_theta_deg, 0, 90, false, true) &&
-         c.InRange("epsilon", epsilon, 0, 10) && c.NonNegative("r_0", r_0) &&
+         c.InRange("epsilon", epsilon, 0, 10) &&
+         c.InRange("forward_weight", forward_weight, 0, 10, true) && c.NonNegative("r_0", r_0) &&
          c.InRange("recovery_fraction", recovery_fraction, 0, 1) &&
          c.NonNegative("box_margin", box_margin) &&
          c.InRange("motion_tries", motion_tries, 1, 1000) &&
@@ -218,7 +219,8 @@ std::vector<double> ParticleFilter::Weigh(const std::vector<RayPathTree>& trees,
     for (std::size_t i = 0; i < w.size(); ++i) w[i] += delay[i];
   }
   if (UsesForward(options_.likelihood))
-    for (std::size_t i = 0; i < w.size(); ++i) w[i] += forward->LogLikelihood(particles_[i]);
+    for (std::size_t i = 0; i < w.size(); ++i)
+      w[i] += options_.forward_weight * forward->LogLikelihood(particles_[i]);
   return w;
 }
 

@@ -73,6 +73,10 @@ struct ParticleFilterOptions {
   DirectionSpread direction_spread = DirectionSpread::kSigmaTheta;
   Likelihood likelihood = Likelihood::kProduct;
   double epsilon = 0.2;  // ε: the floor of each tree's factor under `product`
+  // β: under `forward` and `hybrid` the forward log-likelihood enters the log weight times β
+  // (a tempered likelihood: β < 1 trusts the forward model less than the trees, for rooms where
+  // it is wrong). 1 is DESIGN §5.6 as written.
+  double forward_weight = 1.0;
   Convergence convergence = Convergence::kAxis;
   // σ_axis, m: `axis` converges when √λ_max(Σ) is below it. The cut-off error's c (2 m): a
   // cloud is reported unless its largest standard deviation is as large as the error at which

@@ -159,6 +159,8 @@ const std::vector<LocalizerKey>& KeyTable() {
        "the weight: product or sum of the trees' factors, forward scoring, or both"},
       {"epsilon", DIFFLOC_FIELD(double, o->filter.epsilon),
        "ε: the floor of each tree's factor under product"},
+      {"forward_weight", DIFFLOC_FIELD(double, o->filter.forward_weight),
+       "β: forward and hybrid add β times the forward log-likelihood (1: as DESIGN §5.6)"},
       {"convergence",
        Choice(&LocalizerOptions::filter, &ParticleFilterOptions::convergence,
               {{"axis", Convergence::kAxis}, {"det", Convergence::kDet}}),

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/particle_filter.h"
+#include "core/ray_caster.h"
 #include "scenarios/room_builder.h"
 
 namespace diffloc {
@@ -194,6 +196,35 @@ TEST(ForwardScoring, OptionsNameTheKeyThatIsWrong) {
   o.max_order = 9;
   EXPECT_FALSE(o.IsValid(&why));
   EXPECT_NE(why.find("forward_max_order"), std::string::npos) << why;
+}
+
+// β (forward_weight) tempers the forward term: on the same particles (one seed), a smaller β
+// flattens the weights — the effective sample size grows towards N_p and the weighted mean moves
+// from the source towards the cloud's plain mean — and β → 0 leaves them uniform.
+TEST(ForwardScoring, TheForwardWeightTempersTheFilterWeights) {
+  const Mesh mesh = BuildRoomMesh(BoxRoom{.size = Vec3(6, 5, 3)});
+  const Vec3 S(1.2, 3.8, 1.4), R(3.0, 1.0, 0.8);
+  const ForwardModel model(mesh, {}, 343.0);
+  const ForwardWindow window(model, R, ExactObservations(mesh, S, R, 30, false), Constants());
+  const auto caster = std::make_shared<const RayCaster>(mesh);
+  std::vector<FilterEstimate> estimates;
+  for (const double beta : {1.0, 0.5, 1e-6}) {
+    ParticleFilterOptions options;
+    options.likelihood = Likelihood::kForward;
+    options.forward_weight = beta;
+    options.N_p = 300;
+    ParticleFilter filter(mesh.Bounds(), caster, options, 7);
+    estimates.push_back(filter.Update({}, R, {}, &window));
+  }
+  EXPECT_LT(estimates[0].ess, estimates[1].ess);
+  EXPECT_LT(estimates[1].ess, estimates[2].ess);
+  EXPECT_GT(estimates[2].ess, 0.999 * 300);
+  EXPECT_LT((estimates[0].mean - S).norm(), (estimates[2].mean - S).norm());
+  std::string why;
+  ParticleFilterOptions bad;
+  bad.forward_weight = 0;
+  EXPECT_FALSE(bad.IsValid(&why));
+  EXPECT_NE(why.find("forward_weight = 0"), std::string::npos) << why;
 }
 
 }  // namespace
