@@ -75,4 +75,19 @@ double CsvNumber(const std::string& text, const std::string& where, const std::s
   }
 }
 
+int CsvSourceId(const std::string& text, const std::string& where, int limit) {
+  const double id = CsvNumber(text, where, "source");
+  if (!(id >= 0 && id < limit && id == std::floor(id)))
+    throw InputError(where + "source: must be a whole number from 0 to " +
+                     std::to_string(limit - 1));
+  return static_cast<int>(id);
+}
+
+void CheckTimeThenSource(double t, int source, double last_t, int last_source,
+                         const std::string& where) {
+  if (t < last_t) throw InputError(where + "t must not decrease");
+  if (t == last_t && source <= last_source)
+    throw InputError(where + "source must increase within one time");
+}
+
 }  // namespace diffloc

@@ -41,4 +41,14 @@ std::vector<std::string> SplitFields(const std::string& text, char separator = '
 double CsvNumber(const std::string& text, const std::string& where, const std::string& name,
                  bool allow_missing = false);
 
+// A source id field: a whole number in [0, limit). Throws InputError
+// "WHERE source: must be a whole number from 0 to LIMIT−1".
+int CsvSourceId(const std::string& text, const std::string& where, int limit);
+
+// Rows come by time, then by source id within one time: throws InputError "WHERE t must not
+// decrease" or "WHERE source must increase within one time" unless (t, source) follows the previous
+// row's (last_t, last_source).
+void CheckTimeThenSource(double t, int source, double last_t, int last_source,
+                         const std::string& where);
+
 }  // namespace diffloc

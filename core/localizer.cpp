@@ -291,6 +291,8 @@ namespace {
 const char* const kEstimatesHeaderV2 =
     "t,x,y,z,converged,gv,axis_m,ess,n_direct,n_reflection,n_diffraction,trace_ms,filter_ms,"
     "rays_cut";
+// Track ids count births, not tracks alive at once: any whole number below this is read.
+constexpr int kTrackIdLimit = 1000001;
 const char* const kEstimatesHeaderV1 =
     "t,x,y,z,converged,gv,n_direct,n_reflection,n_diffraction,trace_ms,filter_ms";
 }  // namespace
@@ -311,18 +313,9 @@ std::vector<WindowEstimate> ReadEstimatesCsv(const std::filesystem::path& path) 
       e.position = Vec3(CsvNumber(f[1], where, "x"), CsvNumber(f[2], where, "y"),
                         CsvNumber(f[3], where, "z"));
     e.has_observations = true;
-    if (with_source) {
-      const double id = CsvNumber(f[14], where, "source");
-      if (!(id >= 0 && id <= 1e6 && id == std::floor(id)))
-        throw InputError(where + "source: must be a whole number from 0");
-      e.source_id = static_cast<int>(id);
-    }
-    if (!out.empty()) {
-      const WindowEstimate& last = out.back();
-      if (e.t < last.t || (e.t == last.t && e.source_id <= last.source_id))
-        throw InputError(
-            where + (e.t == last.t ? "source must increase within one window" : "t must increase"));
-    }
+    if (with_source) e.source_id = CsvSourceId(f[14], where, kTrackIdLimit);
+    if (!out.empty())
+      CheckTimeThenSource(e.t, e.source_id, out.back().t, out.back().source_id, where);
     out.push_back(e);
   }
   return out;

@@ -318,19 +318,9 @@ std::vector<TruthSample> ReadTruthCsv(const std::filesystem::path& path) {
         Vec3(CsvNumber(f[1], where, "x"), CsvNumber(f[2], where, "y"), CsvNumber(f[3], where, "z"));
     s.active = CsvNumber(f[4], where, "active") != 0;
     s.los = CsvNumber(f[5], where, "los") != 0;
-    if (f.size() > 6) {
-      const double id = CsvNumber(f[6], where, "source");
-      if (!(id >= 0 && id < kMaxSources && id == std::floor(id)))
-        throw InputError(where + "source: must be a whole number from 0 to " +
-                         std::to_string(kMaxSources - 1));
-      s.source_id = static_cast<int>(id);
-    }
-    if (!out.empty()) {
-      const TruthSample& last = out.back();
-      if (s.t < last.t || (s.t == last.t && s.source_id <= last.source_id))
-        throw InputError(where + (s.t == last.t ? "source must increase within one time"
-                                                : "t must not decrease"));
-    }
+    if (f.size() > 6) s.source_id = CsvSourceId(f[6], where, kMaxSources);
+    if (!out.empty())
+      CheckTimeThenSource(s.t, s.source_id, out.back().t, out.back().source_id, where);
     out.push_back(s);
   }
   return out;

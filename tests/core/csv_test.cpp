@@ -62,5 +62,19 @@ TEST(Csv, ErrorsNameTheFileTheLineAndTheProblem) {
   ExpectInputError([&] { CsvNumber("inf", "b.csv:2: ", "x"); }, "b.csv:2: x: 'inf' is not finite");
 }
 
+TEST(Csv, SourceIdsAreWholeNumbersAndRowsComeByTimeThenSource) {
+  EXPECT_EQ(CsvSourceId("3", "a.csv:2: ", 4), 3);
+  ExpectInputError([] { CsvSourceId("4", "a.csv:2: ", 4); },
+                   "a.csv:2: source: must be a whole number from 0 to 3");
+  ExpectInputError([] { CsvSourceId("1.5", "a.csv:2: ", 4); }, "whole number");
+  ExpectInputError([] { CsvSourceId("-1", "a.csv:2: ", 4); }, "whole number");
+  CheckTimeThenSource(0.1, 1, 0.1, 0, "a.csv:3: ");  // the next source at one time
+  CheckTimeThenSource(0.2, 0, 0.1, 3, "a.csv:3: ");  // a later time starts again at any source
+  ExpectInputError([] { CheckTimeThenSource(0.1, 0, 0.1, 0, "a.csv:3: "); },
+                   "a.csv:3: source must increase within one time");
+  ExpectInputError([] { CheckTimeThenSource(0.05, 2, 0.1, 0, "a.csv:3: "); },
+                   "a.csv:3: t must not decrease");
+}
+
 }  // namespace
 }  // namespace diffloc

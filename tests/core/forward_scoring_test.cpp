@@ -8,6 +8,7 @@
 #include "core/particle_filter.h"
 #include "core/ray_caster.h"
 #include "scenarios/room_builder.h"
+#include "tests/test_util.h"
 
 namespace diffloc {
 namespace {
@@ -220,11 +221,8 @@ TEST(ForwardScoring, TheForwardWeightTempersTheFilterWeights) {
   EXPECT_LT(estimates[1].ess, estimates[2].ess);
   EXPECT_GT(estimates[2].ess, 0.999 * 300);
   EXPECT_LT((estimates[0].mean - S).norm(), (estimates[2].mean - S).norm());
-  std::string why;
-  ParticleFilterOptions bad;
-  bad.forward_weight = 0;
-  EXPECT_FALSE(bad.IsValid(&why));
-  EXPECT_NE(why.find("forward_weight = 0"), std::string::npos) << why;
+  testing::ExpectValidDefaultsAndMessage<ParticleFilterOptions>(
+      [](auto& o) { o.forward_weight = 0; }, "forward_weight = 0: must be in (0, 10]");
 }
 
 }  // namespace

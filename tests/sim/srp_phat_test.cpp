@@ -167,11 +167,8 @@ TEST(SrpPhat, APeakAtTwoKilohertzIsNarrowerThanAtFourHundredHertz) {
 TEST(SrpPhat, DefaultOptionsAreValidAndMessagesNameTheKeyAndValue) {
   testing::ExpectValidDefaultsAndMessage<SrpPhatOptions>(
       [](auto& o) { o.frame = 500; }, "frame = 500: must be a power of two in [64, 8192]");
-  std::string why;
-  SrpPhatOptions srp;
-  srp.phat_beta = 1.5;
-  EXPECT_FALSE(srp.IsValid(&why));
-  EXPECT_NE(why.find("phat_beta = 1.5"), std::string::npos) << why;
+  testing::ExpectValidDefaultsAndMessage<SrpPhatOptions>([](auto& o) { o.phat_beta = 1.5; },
+                                                         "phat_beta = 1.5: must be in [0, 1]");
 }
 
 }  // namespace
