@@ -8,6 +8,7 @@
 #include <set>
 
 #include "core/error.h"
+#include "tests/test_util.h"
 
 namespace diffloc {
 namespace {
@@ -58,12 +59,7 @@ TEST(ScenarioGrid, ACellIsItsSceneHeardThroughItsFrontEnd) {
 TEST(ScenarioGrid, ABadGridNamesItsLine) {
   const std::vector<std::string> scenes{"a", "b"};
   auto message = [&](const std::string& text) {
-    try {
-      ParseScenarioGrid(text, "g.yaml", scenes);
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
+    return testing::InputErrorMessage([&] { ParseScenarioGrid(text, "g.yaml", scenes); });
   };
   const std::vector<GridCell> ok =
       ParseScenarioGrid("- b: [onset, geometric]\n- a: [srp-phat]\n", "g.yaml", scenes);

@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "scenarios/scenario.h"
 #include "scenarios/scenario_keys.h"
+#include "tests/test_util.h"
 
 namespace diffloc {
 namespace {
@@ -247,12 +248,7 @@ TEST(ScenarioYaml, SourcesAreAListNamedByIndexInErrors) {
   EXPECT_EQ(ScenarioToYaml(one).find("sources:"), std::string::npos);
 
   const auto error = [](const std::string& text) {
-    try {
-      ParseScenario(WithSources(text), "bad.yaml", ".");
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
+    return testing::InputErrorMessage([&] { ParseScenario(WithSources(text), "bad.yaml", "."); });
   };
   EXPECT_NE(error("sources:\n  - signal: clap\n    position: [3.5, 5.4, 1.2]\n"
                   "  - signal: whistle\n    position: [1, 2, 1]\n")

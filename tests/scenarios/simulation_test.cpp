@@ -217,12 +217,7 @@ TEST(Simulation, TruthCsvReadsOldFilesAndRefusesBadSourceRows) {
   ASSERT_EQ(old.size(), 2u);
   EXPECT_EQ(old[1].source_id, 0);
   const auto error = [&](const std::string& text) {
-    try {
-      ReadTruthCsv(write(text));
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
+    return testing::InputErrorMessage([&] { ReadTruthCsv(write(text)); });
   };
   const std::string header = "t,x,y,z,active,los,source\n";
   EXPECT_NE(error(header + "0.1,1,2,3,1,0,4\n").find(":2: source: must be a whole number"),

@@ -71,13 +71,9 @@ TEST(ArrayRecording, InMemoryRecordingIsCheckedAndResampledAsAFileIs) {
   EXPECT_EQ(in_memory.channels, from_file.channels);
   EXPECT_EQ(in_memory.original_rate_hz, 48000);
 
-  const auto message = [](Channels channels, double rate, int expected) -> std::string {
-    try {
-      PrepareArrayRecording(std::move(channels), rate, expected, "audio");
-    } catch (const InputError& e) {
-      return e.what();
-    }
-    return "accepted";
+  const auto message = [](Channels channels, double rate, int expected) {
+    return testing::InputErrorMessage(
+        [&] { PrepareArrayRecording(std::move(channels), rate, expected, "audio"); });
   };
   EXPECT_EQ(message(Tone(2, 16000, 500, 0.1), 16000, 8),
             "audio: 2 channels, but the array has 8 microphones");

@@ -109,12 +109,7 @@ TEST(Sweep, BadParametersNameWhatIsWrong) {
   SweepSpec spec = SmallSpec(dir);
   std::ostringstream quiet;
   auto message = [&](const SweepSpec& s) {
-    try {
-      RunSweep(s, {}, dir / "out", quiet);
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
+    return testing::InputErrorMessage([&] { RunSweep(s, {}, dir / "out", quiet); });
   };
   spec.params = {ParseSweepParam("N_d=0,-3")};
   EXPECT_NE(message(spec).find("N_d"), std::string::npos);
