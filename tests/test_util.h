@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
+#include "scenarios/scenario.h"
 
 namespace diffloc::testing {
 
@@ -73,6 +74,13 @@ void ExpectValidDefaultsAndMessage(Spoil spoil, const std::string& message) {
   spoil(spoiled);
   EXPECT_FALSE(spoiled.IsValid(&why));
   EXPECT_EQ(why, message);
+}
+
+// The built-in scenario `name`, cut to its first `duration_s` seconds (a test's short run).
+inline Scenario ShortBuiltin(const std::string& name, double duration_s) {
+  Scenario s = LoadScenario(name);
+  s.duration_s = duration_s;
+  return s;
 }
 
 // The shared real meshes (../shared/data), or an empty path when that folder is absent.

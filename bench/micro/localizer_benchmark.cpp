@@ -10,9 +10,9 @@
 #include "core/forward_scoring.h"
 #include "core/free_space.h"
 #include "core/localizer.h"
-#include "scenarios/localizer_preset.h"
 #include "core/mesh_loader.h"
 #include "core/random_vec3.h"
+#include "scenarios/localizer_preset.h"
 #include "sim/odas_writer.h"
 
 namespace diffloc {
@@ -50,17 +50,23 @@ const Windows& ClapWindows() {
   return w;
 }
 
-// The copyroom scan from ../shared/data, normals into the air from `array`; nothing (and the
-// benchmark marked skipped) when the file is not there.
-std::optional<Mesh> CopyroomScan(benchmark::State& state, const Vec3& array) {
+// The copyroom scan from ../shared/data with the array at (0.5, 0.2, 0.3) in it, normals into the
+// air from there; nothing (and the benchmark marked skipped) when the file is not there.
+struct CopyroomScene {
+  Mesh mesh;
+  Vec3 array{0.5, 0.2, 0.3};
+};
+std::optional<CopyroomScene> CopyroomScan(benchmark::State& state) {
   const auto path = std::filesystem::path(DIFFLOC_SHARED_DATA) / "copyroom_c2000_opt.ply";
   if (!std::filesystem::exists(path)) {
     state.SkipWithError(("missing " + path.string()).c_str());
     return std::nullopt;
   }
+  CopyroomScene scene;
   MeshLoadOptions load;
-  load.orientation.interior_point = array;
-  return LoadMesh(path, load);
+  load.orientation.interior_point = scene.array;
+  scene.mesh = LoadMesh(path, load);
+  return scene;
 }
 
 // n points drawn uniformly in `box` (seed 1) that lie in the air and at least `min_distance` from
@@ -97,10 +103,10 @@ BENCHMARK(BM_TracePerWindow)->Arg(0)->Arg(5)->Unit(benchmark::kMicrosecond);
 // The same windows traced (N_d = 5) in the real copyroom scan from (0.5, 0.2, 0.3) — the cost of
 // a noisy scan's wedges (issue 13, item 8) beside BM_TracePerWindow/5 in the paper room.
 void BM_TracePerWindow_CopyroomScan(benchmark::State& state) {
-  const Vec3 array(0.5, 0.2, 0.3);
-  const std::optional<Mesh> scan = CopyroomScan(state, array);
+  const std::optional<CopyroomScene> scan = CopyroomScan(state);
   if (!scan) return;
-  const Mesh& mesh = *scan;
+  const Mesh& mesh = scan->mesh;
+  const Vec3& array = scan->array;
   const Windows& w = ClapWindows();
   TracerOptions options;  // Arg 1: the defaults; 0: without the face-depth check
   if (state.range(0) == 0) options.wedges.min_face_depth_m = 0;
@@ -202,10 +208,10 @@ BENCHMARK(BM_ForwardWindow)
 // The same on the copyroom scan from (0.5, 0.2, 0.3), 100 particles, order 3: one iteration per
 // repetition (seconds; the cost is linear in the particles, as BM_ForwardWindow shows).
 void BM_ForwardWindow_CopyroomScan(benchmark::State& state) {
-  const Vec3 array(0.5, 0.2, 0.3);
-  const std::optional<Mesh> scan = CopyroomScan(state, array);
+  const std::optional<CopyroomScene> scan = CopyroomScan(state);
   if (!scan) return;
-  const Mesh& mesh = *scan;
+  const Mesh& mesh = scan->mesh;
+  const Vec3& array = scan->array;
   const Windows& w = ClapWindows();
   const ForwardModel model(mesh, {}, 343.0);
   const std::vector<Vec3> particles = ParticlesInAir(

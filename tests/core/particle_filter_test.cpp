@@ -16,13 +16,26 @@
 namespace diffloc {
 namespace {
 
+// The paper's room, its ray caster and the robot's array position, as most tests here need them.
+struct PaperRoomWorld {
+  Mesh mesh = BuildRoomMesh(PaperRoom());
+  std::shared_ptr<const RayCaster> caster = std::make_shared<const RayCaster>(mesh);
+  Vec3 array{3.5, 1.4, 0.6};
+};
+
+// A tree of one primary segment from `from` to `to`.
+RayPathTree OneRay(const Vec3& from, const Vec3& to) {
+  RayPathTree tree;
+  tree.segments.push_back({from, to, 0.0, RayKind::kPrimary, -1, -1});
+  return tree;
+}
+
 TEST(ParticleFilter, ParticlesStayInFreeSpaceAwayFromTheArray) {
-  const Mesh mesh = BuildRoomMesh(PaperRoom());
-  const auto caster = std::make_shared<const RayCaster>(mesh);
+  const PaperRoomWorld world;
   ParticleFilterOptions options;
   options.N_p = 500;
-  ParticleFilter filter(mesh.Bounds(), caster, options, 3);
-  const Vec3 array(3.5, 1.4, 0.6);
+  ParticleFilter filter(world.mesh.Bounds(), world.caster, options, 3);
+  const Vec3& array = world.array;
   filter.Update({}, array);  // no trees: uniform weights; particles drawn, moved, resampled
   for (const Vec3& x : filter.particles()) {
     EXPECT_GE((x - array).norm(), options.r_0 - 1e-9);
@@ -31,14 +44,12 @@ TEST(ParticleFilter, ParticlesStayInFreeSpaceAwayFromTheArray) {
 }
 
 TEST(ParticleFilter, WeightsOfSumAndProduct) {
-  const Mesh mesh = BuildRoomMesh(PaperRoom());
-  const auto caster = std::make_shared<const RayCaster>(mesh);
-  const Vec3 array(3.5, 1.4, 0.6);
-  RayPathTree tree;
-  tree.segments.push_back({array, array + Vec3(0, 4, 0), 0.0, RayKind::kPrimary, -1, -1});
+  const PaperRoomWorld world;
+  const Vec3& array = world.array;
+  RayPathTree tree = OneRay(array, array + Vec3(0, 4, 0));
   ParticleFilterOptions sum;
   sum.likelihood = Likelihood::kSum;
-  const ParticleFilter paper(mesh.Bounds(), caster, sum, 3);
+  const ParticleFilter paper(world.mesh.Bounds(), world.caster, sum, 3);
   // Sum: a particle on a tree's ray at its foot scores 1 per tree; far away, about 0.
   EXPECT_NEAR(paper.Weight(array + Vec3(0, 2, 0), {tree, tree}), 2.0, 1e-12);
   EXPECT_LT(paper.Weight(array + Vec3(3, 2, 0), {tree}), 1e-6);
@@ -52,13 +63,12 @@ TEST(ParticleFilter, WeightsOfSumAndProduct) {
   // Product: Π (ε + g_n); a point no tree explains keeps ε per tree instead of 0.
   ParticleFilterOptions product;
   product.epsilon = 0.2;
-  const ParticleFilter ours(mesh.Bounds(), caster, product, 3);
+  const ParticleFilter ours(world.mesh.Bounds(), world.caster, product, 3);
   EXPECT_NEAR(ours.Weight(array + Vec3(0, 2, 0), {tree, tree}), 1.2 * 1.2, 1e-12);
   EXPECT_NEAR(ours.Weight(array + Vec3(3, 2, 0), {tree, tree}), 0.2 * 0.2, 1e-6);
   // The product ranks the point both trees explain above a point only one explains; the sum of
   // a tree counted twice cannot tell "explained twice" from "explained by two".
-  RayPathTree other;
-  other.segments.push_back({array, array + Vec3(2, 2, 0), 0.0, RayKind::kPrimary, -1, -1});
+  const RayPathTree other = OneRay(array, array + Vec3(2, 2, 0));
   const Vec3 meet = array + Vec3(2, 2, 0), one_only = array + Vec3(0, 3, 0);
   tree.segments.front().end = array + Vec3(2, 4, 0);  // passes the meeting point too
   EXPECT_GT(ours.Weight(meet, {tree, other}) / ours.Weight(one_only, {tree, other}), 4.0);
@@ -67,16 +77,14 @@ TEST(ParticleFilter, WeightsOfSumAndProduct) {
 // σ_θ per tree (issue 24, DESIGN §6.6): under `observed` a tree's reported spread replaces σ_θ,
 // under `widened` only a wider one does, under `sigma_theta` (the paper's way) it is ignored.
 TEST(ParticleFilter, ATreesReportedSpreadSetsItsWidth) {
-  const Mesh mesh = BuildRoomMesh(PaperRoom());
-  const auto caster = std::make_shared<const RayCaster>(mesh);
-  const Vec3 array(3.5, 1.4, 0.6), x = array + Vec3(0.3, 2, 0);
-  RayPathTree tree;
-  tree.segments.push_back({array, array + Vec3(0, 4, 0), 0.0, RayKind::kPrimary, -1, -1});
+  const PaperRoomWorld world;
+  const Vec3 &array = world.array, x = array + Vec3(0.3, 2, 0);
+  RayPathTree tree = OneRay(array, array + Vec3(0, 4, 0));
   auto score = [&](DirectionSpread use, std::optional<double> spread_deg) {
     ParticleFilterOptions o;
     o.direction_spread = use;
     tree.spread_deg = spread_deg;
-    return ParticleFilter(mesh.Bounds(), caster, o, 3).TreeScores(x, {tree}).front();
+    return ParticleFilter(world.mesh.Bounds(), world.caster, o, 3).TreeScores(x, {tree}).front();
   };
   auto expected = [](double deg) {
     const double sigma = 0.3 + 2 * std::tan(deg * std::numbers::pi / 180);
@@ -94,20 +102,18 @@ TEST(ParticleFilter, ATreesReportedSpreadSetsItsWidth) {
 // room (the box 1.6 × 0.8 × 2 m at its centre) no particle is inside the box or within r_0 of the
 // array, by the free-space test and by the box's own extent.
 TEST(ParticleFilter, HundredWindowsLeaveNoParticleInsideTheObstacle) {
-  const Mesh mesh = BuildRoomMesh(PaperRoom());
-  const auto caster = std::make_shared<const RayCaster>(mesh);
+  const PaperRoomWorld world;
   ParticleFilterOptions options;
   options.N_p = 300;
   options.sigma_m = 0.4;  // large moves, so that many try to cross the box
-  ParticleFilter filter(mesh.Bounds(), caster, options, 11);
-  const Vec3 array(3.5, 1.4, 0.6);
+  ParticleFilter filter(world.mesh.Bounds(), world.caster, options, 11);
+  const Vec3& array = world.array;
   // One tree along the box's front face pulls particles towards it.
-  RayPathTree tree;
-  tree.segments.push_back({array, Vec3(3.5, 3.1, 0.6), 0.0, RayKind::kPrimary, -1, -1});
+  const RayPathTree tree = OneRay(array, Vec3(3.5, 3.1, 0.6));
   const Box3 obstacle(Vec3(2.7, 3.1, 0.0), Vec3(4.3, 3.9, 2.0));
   for (int window = 0; window < 100; ++window) filter.Update({tree}, array);
   for (const Vec3& x : filter.particles()) {
-    EXPECT_TRUE(InFreeSpace(*caster, x)) << x.transpose();
+    EXPECT_TRUE(InFreeSpace(*world.caster, x)) << x.transpose();
     EXPECT_FALSE(obstacle.contains(x)) << x.transpose();
     EXPECT_GE((x - array).norm(), options.r_0) << x.transpose();
   }
@@ -116,14 +122,12 @@ TEST(ParticleFilter, HundredWindowsLeaveNoParticleInsideTheObstacle) {
 // The default draw puts new particles near the window's rays: on the first window every particle
 // lies within a few σ(ℓ) of a segment of the one tree, none elsewhere in the room.
 TEST(ParticleFilter, FirstDrawNearTheRays) {
-  const Mesh mesh = BuildRoomMesh(PaperRoom());
-  const auto caster = std::make_shared<const RayCaster>(mesh);
+  const PaperRoomWorld world;
   ParticleFilterOptions options;
   options.N_p = 400;
-  ParticleFilter filter(mesh.Bounds(), caster, options, 5);
-  const Vec3 array(3.5, 1.4, 0.6), end(1.0, 1.4, 0.6);
-  RayPathTree tree;
-  tree.segments.push_back({array, end, 0.0, RayKind::kPrimary, -1, -1});
+  ParticleFilter filter(world.mesh.Bounds(), world.caster, options, 5);
+  const Vec3 &array = world.array, end(1.0, 1.4, 0.6);
+  const RayPathTree tree = OneRay(array, end);
   filter.Update({tree}, array);
   double farthest = 0;
   for (const Vec3& x : filter.particles()) {
@@ -135,7 +139,7 @@ TEST(ParticleFilter, FirstDrawNearTheRays) {
   // uniform draw in the 7 × 7 × 3 m room would put particles up to 6 m off the ray.
   EXPECT_LT(farthest, 2.5);
   options.draw = ParticleDraw::kUniform;
-  ParticleFilter uniform(mesh.Bounds(), caster, options, 5);
+  ParticleFilter uniform(world.mesh.Bounds(), world.caster, options, 5);
   uniform.Update({tree}, array);
   double far_uniform = 0;
   for (const Vec3& x : uniform.particles())

@@ -283,15 +283,5 @@ TEST(AccuracyGate, OnsetFrontEndOffThePlaneOfSymmetry) {
   EXPECT_LT(m.da_cutoff, m.ra_cutoff);
 }
 
-TEST(AccuracyGate, SameSeedSameEstimates) {
-  Scenario s = LoadScenario("static-clap-nlos");
-  s.duration_s = 6;
-  const ExperimentResult a = RunExperiment(s, {5}, {});
-  const ExperimentResult b = RunExperiment(s, {5}, {});
-  ASSERT_EQ(a.runs[0].estimates.size(), b.runs[0].estimates.size());
-  for (std::size_t i = 0; i < a.runs[0].estimates.size(); ++i)
-    EXPECT_EQ(a.runs[0].estimates[i].position, b.runs[0].estimates[i].position);
-}
-
 }  // namespace
 }  // namespace diffloc

@@ -18,8 +18,7 @@ namespace diffloc {
 namespace {
 
 TEST(Simulation, SameSeedSameBytesOtherSeedOtherBytes) {
-  Scenario s = LoadScenario("static-clap-nlos");
-  s.duration_s = 5;
+  Scenario s = testing::ShortBuiltin("static-clap-nlos", 5);
   const Mesh mesh = TrueMesh(s);
   const std::string a = WriteOdasSsl(Simulate(s, mesh).observed.hops, 4);
   const std::string b = WriteOdasSsl(Simulate(s, mesh).observed.hops, 4);
@@ -49,8 +48,7 @@ TEST(Simulation, AMovingRobotFacesItsDirectionOfTravel) {
 
 TEST(Simulation, WritesAllOutputsThatParseBack) {
   testing::TempDir dir;
-  Scenario s = LoadScenario("static-clap-nlos");
-  s.duration_s = 3;
+  Scenario s = testing::ShortBuiltin("static-clap-nlos", 3);
   const SimulationResult r = Simulate(s, TrueMesh(s));
   WriteSimulation(r, s, LocalizerMesh(s), dir.path());
   for (const char* f :
@@ -65,8 +63,7 @@ TEST(Simulation, WritesAllOutputsThatParseBack) {
 
 TEST(Simulation, SignalLevelWritesEightChannelAudioAndSrpFindsThePaths) {
   testing::TempDir dir;
-  Scenario s = LoadScenario("static-clap-nlos-srp");
-  s.duration_s = 3;
+  Scenario s = testing::ShortBuiltin("static-clap-nlos-srp", 3);
   const Mesh mesh = TrueMesh(s);
   const SimulationResult r = Simulate(s, mesh);
   ASSERT_EQ(r.recording.audio.size(), 8u);

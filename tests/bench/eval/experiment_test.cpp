@@ -3,12 +3,13 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/test_util.h"
+
 namespace diffloc {
 namespace {
 
 TEST(Experiment, SameSeedSameRunOtherSeedOtherDraw) {
-  Scenario s = LoadScenario("static-clap-nlos");
-  s.duration_s = 5;
+  Scenario s = testing::ShortBuiltin("static-clap-nlos", 5);
   const PreparedScenario p = PrepareScenario(s);
   const std::vector<Method> methods{MakeMethod("diffloc", {}, 5)};
   const ExperimentResult a = RunSeed(p, 11, methods), b = RunSeed(p, 11, methods);
