@@ -1,6 +1,7 @@
 """The Python module against the command line: the same inputs and seeds give the same files."""
 import csv
 import io
+import re
 import wave
 
 import numpy as np
@@ -8,22 +9,11 @@ import pytest
 
 import diffloc
 
-# A short scene of the paper's room heard through audio, so that the audio paths run in seconds.
-SHORT_ONSET_SCENE = """\
-name: short-onset
-description: Three seconds of the paper's hidden clap, through audio and the onset front end
-duration_s: 3
-seed: 5
-room:
-  builtin: paper
-source:
-  signal: clap
-  position: [1.5, 5.0, 1.2]
-robot:
-  position: [3.5, 1.4, 0.6]
-frontend:
-  kind: onset
-"""
+# The paper's hidden clap through the onset front end, cut to 3 s so that the audio paths run in
+# seconds: the built-in's resolved YAML, as `diffloc simulate` writes it, with its duration changed.
+SHORT_ONSET_SCENE = re.sub(r"(?m)^duration_s: .*$", "duration_s: 3",
+                           diffloc.Scenario.builtin("static-clap-nlos-onset").to_yaml())
+assert "duration_s: 3\n" in SHORT_ONSET_SCENE
 
 
 @pytest.fixture(scope="module")
