@@ -33,6 +33,7 @@ add_library(diffloc_core STATIC
   utd.cpp
   forward_scoring.cpp
   statistics.cpp
+  float_median.cpp
 )
 add_library(diffloc::core ALIAS diffloc_core)
 target_include_directories(diffloc_core PUBLIC ${PROJECT_SOURCE_DIR})

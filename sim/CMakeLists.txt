@@ -8,6 +8,7 @@ add_library(diffloc_sim STATIC
   source_waveform.cpp
   sphere_grid.cpp
   srp_phat.cpp
+  srp_correlations.cpp
   front_end.cpp
   gcc_phat.cpp
   hop_stream.cpp

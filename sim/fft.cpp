@@ -70,10 +70,21 @@ void RealFft::Inverse(const std::vector<std::complex<double>>& in, std::vector<d
   for (int i = 0; i < n_; ++i) (*out)[i] = plans_->time[i] * scale;
 }
 
-void RealFft::Inverse(const std::vector<std::complex<double>>& in, double scale, float* out) {
-  ExecuteInverse(in);
+void RealFft::InverseBand(const std::complex<double>* band, int kmin, int kmax, double scale,
+                          int head, int tail, float* out) {
+  if (kmin < 0 || kmax < kmin || kmax >= bins() || head < 0 || tail < 0 || head + tail > n_)
+    throw std::invalid_argument("RealFft::InverseBand: band or samples out of range");
+  fftw_complex* freq = plans_->freq;
+  for (int k = 0; k < bins(); ++k) {  // c2r destroys its input: every bin is written each time
+    const bool in_band = k >= kmin && k <= kmax;
+    freq[k][0] = in_band ? band[k - kmin].real() : 0.0;
+    freq[k][1] = in_band ? band[k - kmin].imag() : 0.0;
+  }
+  fftw_execute(plans_->inverse);
   const double unit = 1.0 / n_;
-  for (int i = 0; i < n_; ++i) out[i] = static_cast<float>(plans_->time[i] * unit * scale);
+  const double* x = plans_->time;
+  for (int i = 0; i < head; ++i) out[i] = static_cast<float>(x[i] * unit * scale);
+  for (int i = n_ - tail; i < n_; ++i) out[i] = static_cast<float>(x[i] * unit * scale);
 }
 
 void ApplyLinearPhase(const std::complex<double>* in, double theta,

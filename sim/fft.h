@@ -31,9 +31,12 @@ class RealFft {
   }
   // `in` must hold bins() values; `out` is resized to n.
   void Inverse(const std::vector<std::complex<double>>& in, std::vector<double>* out);
-  // out[i] = float(x_i · scale) for the n samples x of Inverse (the same doubles), into `out`'s n
-  // floats: for a caller that keeps a scaled float copy anyway.
-  void Inverse(const std::vector<std::complex<double>>& in, double scale, float* out);
+  // A band-limited inverse for a caller that keeps a scaled float copy of a few samples: the
+  // bins kmin..kmax are band[0 .. kmax − kmin] (0 ≤ kmin ≤ kmax < bins()), every other bin is 0;
+  // then out[i] = float(x_i · scale) for the samples x of Inverse (the same doubles), for i < head
+  // and i ≥ n − tail only (head + tail ≤ n); the rest of `out`'s n floats is not written.
+  void InverseBand(const std::complex<double>* band, int kmin, int kmax, double scale, int head,
+                   int tail, float* out);
 
   // The smallest power of two ≥ n.
   static int NextPowerOfTwo(int n);

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "core/error.h"
+#include "core/float_median.h"
 #include "core/option_check.h"
 
 namespace diffloc {
@@ -13,9 +14,10 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-// How far a scan value kept up to date by differences may be from Scan's float sum: 28 float terms
-// of magnitude below 2 round by at most about 28 · 2 · 2⁻²⁴ ≈ 3.3e-6 each way, three orders of
-// magnitude inside this.
+// How far a scan value kept up to date by differences may be from Scan's float sum: that sums at
+// most 28 pairs' correlations of magnitude below 2, in at most 28 float additions of partial sums
+// below 56, so it rounds by less than 28 · 56 · 2⁻²⁴ ≈ 1e-4 each way, an order of magnitude inside
+// this.
 constexpr double kScanSlack = 1e-3;
 
 }  // namespace
@@ -49,7 +51,18 @@ SrpPhat::SrpPhat(const MicArray& array, double sample_rate_hz, const SrpPhatOpti
       pairs_.push_back({i, j});
       baselines_.push_back((array.positions[j] - array.positions[i]) * scale);
     }
-  const std::size_t P = pairs_.size();
+  // Pairs with the same baseline (a cube's parallel edges) read the same lags in every direction:
+  // their correlations are summed once per frame, and the scan reads each group's sum.
+  for (std::size_t p = 0; p < pairs_.size(); ++p) {
+    const auto same = std::find(group_baselines_.begin(), group_baselines_.end(), baselines_[p]);
+    if (same == group_baselines_.end()) {
+      group_baselines_.push_back(baselines_[p]);
+      group_pairs_.push_back({static_cast<int>(p)});
+    } else {
+      group_pairs_[same - group_baselines_.begin()].push_back(static_cast<int>(p));
+    }
+  }
+  const std::size_t P = group_baselines_.size();
   const int M = options.frame * options.interpolation;
   lags_ = M;
   mask_ = (M & (M - 1)) == 0 ? M - 1 : -1;
@@ -58,7 +71,7 @@ SrpPhat::SrpPhat(const MicArray& array, double sample_rate_hz, const SrpPhatOpti
   lag_fraction_.resize(P * G);
   for (std::size_t p = 0; p < P; ++p)
     for (std::size_t g = 0; g < G; ++g) {
-      const double lag = baselines_[p].dot(grid_.directions[g]);
+      const double lag = group_baselines_[p].dot(grid_.directions[g]);
       const double floor = std::floor(lag);
       lag_index_[p * G + g] = Wrap(static_cast<int>(floor));
       lag_fraction_[p * G + g] = static_cast<float>(lag - floor);
@@ -95,39 +108,46 @@ SrpPhat::SrpPhat(const MicArray& array, double sample_rate_hz, const SrpPhatOpti
   }
   spectra_.resize(array.size());
   correlations_.assign(P, std::vector<float>(M + 1, 0.0f));
+  pair_correlations_.assign(pairs_.size(), std::vector<float>(M + 1, 0.0f));
+  band_.resize(kmax_ - kmin_ + 1);
+  group_band_.resize(kmax_ - kmin_ + 1);
+  // A unit direction reads lags within ±|b_p| and the next one up; GccPhat steps one lag beyond
+  // each side and interpolates: ⌈|b_p|⌉ + 2 covers both.
+  for (const Vec3& b : baselines_) reach_lags_.push_back(static_cast<int>(std::ceil(b.norm())) + 2);
 }
 
 SrpPhat::~SrpPhat() = default;
 
-double SrpPhat::CorrelationAt(std::size_t p, double lag) const {
-  const double floor = std::floor(lag);
-  return Correlation(p, Wrap(static_cast<int>(floor)), static_cast<float>(lag - floor));
-}
-
 double SrpPhat::Response(const Vec3& u) const {
-  double sum = 0;
-  for (std::size_t p = 0; p < pairs_.size(); ++p) sum += CorrelationAt(p, baselines_[p].dot(u));
+  double sum;
+  Responses(&u, 1, &sum);
   return sum;
 }
 
-double SrpPhat::EnergyAt(const Vec3& u) const {
-  return std::clamp(Response(u) / static_cast<double>(pairs_.size()), 0.0, 1.0);
+void SrpPhat::Responses(const Vec3* u, std::size_t n, double* out) const {
+  // Group by group over the directions: each sum takes its terms in group order, as one
+  // direction's would, but no sum waits on the one before it.
+  std::fill(out, out + n, 0.0);
+  for (std::size_t q = 0; q < group_baselines_.size(); ++q) {
+    const Vec3& b = group_baselines_[q];
+    for (std::size_t i = 0; i < n; ++i) out[i] += GroupCorrelationAt(q, b.dot(u[i]));
+  }
 }
 
 float SrpPhat::ScanAt(std::size_t g) const {
   const std::size_t G = grid_.directions.size();
   float sum = 0;
-  for (std::size_t p = 0; p < pairs_.size(); ++p)
-    sum += Correlation(p, lag_index_[p * G + g], lag_fraction_[p * G + g]);
+  for (std::size_t q = 0; q < group_baselines_.size(); ++q)
+    sum += Lerp(correlations_[q], lag_index_[q * G + g], lag_fraction_[q * G + g]);
   return sum;
 }
 
 void SrpPhat::Scan(std::vector<double>* out) const {
-  // Pair by pair over every grid point: one correlation at a time stays in the cache. Each
+  // Group by group over every grid point: one correlation at a time stays in the cache. Each
   // point's float sum takes its terms in ScanAt's order, so the values are ScanAt's, bit for bit.
   const std::size_t G = grid_.directions.size();
   std::vector<float> sums(G, 0.0f);
-  for (std::size_t p = 0; p < pairs_.size(); ++p) {
+  for (std::size_t p = 0; p < group_baselines_.size(); ++p) {
     const float* r = correlations_[p].data();
     const int* index = &lag_index_[p * G];
     const float* fraction = &lag_fraction_[p * G];
@@ -155,13 +175,13 @@ std::size_t SrpPhat::ExactArgmax(const std::vector<double>& approximate) const {
 }
 
 void SrpPhat::SuppressPeak(const Vec3& u, std::vector<double>* approximate) {
-  const std::size_t P = pairs_.size();
+  const std::size_t P = group_baselines_.size();
   const int M = lags_;
   const int width =
       static_cast<int>(std::ceil(options_.suppression_samples * options_.interpolation));
   for (std::size_t p = 0; p < P; ++p) {
     std::vector<float>& r = correlations_[p];
-    const int centre_lag = static_cast<int>(std::lround(baselines_[p].dot(u)));
+    const int centre_lag = static_cast<int>(std::lround(group_baselines_[p].dot(u)));
     // The grid points reading a zeroed lag i read it as index i or index i − 1: those of the
     // indices from centre − width − 1 to centre + width, each taken once.
     const int first = std::max(centre_lag - width - 1, centre_lag + width - M + 1);
@@ -194,53 +214,12 @@ std::vector<ObservedDirection> SrpPhat::Hop(const Channels& channels, long long 
   return FrameEndingAt(channels, (h + 1) * options_.hop);
 }
 
-void SrpPhat::Correlate(const Channels& channels, long long end) {
-  const int N = options_.frame;
-  if (static_cast<int>(channels.size()) != array_.size())
-    throw InputError("srp-phat: " + std::to_string(channels.size()) + " channels for " +
-                     std::to_string(array_.size()) + " microphones");
-  std::vector<double> frame(N);
-  for (int m = 0; m < array_.size(); ++m) {
-    const std::vector<double>& x = channels[m];
-    for (int n = 0; n < N; ++n) {
-      const long long i = end - N + n;
-      frame[n] = (i >= 0 && i < static_cast<long long>(x.size())) ? x[i] * window_[n] : 0.0;
-    }
-    frame_fft_->Forward(frame, &spectra_[m]);
-  }
-  const int M = lag_fft_->size();
-  std::vector<std::complex<double>> cross(lag_fft_->bins());
-  for (std::size_t p = 0; p < pairs_.size(); ++p) {
-    std::fill(cross.begin(), cross.end(), std::complex<double>(0, 0));
-    const auto& Xi = spectra_[pairs_[p].first];
-    const auto& Xj = spectra_[pairs_[p].second];
-    // Σ_k |C_k|^(1−β): the peak, times M / 2, of one coherent plane wave's correlation.
-    double weight = 0;
-    for (int k = kmin_; k <= kmax_; ++k) {
-      const std::complex<double> c = Xi[k] * std::conj(Xj[k]);
-      const double a2 = std::norm(c);
-      if (!(a2 > 1e-60)) continue;
-      if (options_.phat_beta == 1.0) {
-        cross[k] = c / std::sqrt(a2);
-      } else {
-        const double kept = std::pow(a2, 0.5 * (1 - options_.phat_beta));  // |C_k|^(1−β)
-        cross[k] = c * (kept / std::sqrt(a2));
-        weight += kept;
-      }
-    }
-    const double scale = options_.phat_beta == 1.0 ? normalisation_
-                         : weight > 0              ? M / (2.0 * weight)
-                                                   : 0.0;
-    lag_fft_->Inverse(cross, scale, correlations_[p].data());
-    correlations_[p][M] = correlations_[p][0];
-  }
-}
-
 std::vector<double> SrpPhat::ResponsesAt(const Channels& channels, long long end,
                                          const std::vector<Vec3>& directions) {
-  Correlate(channels, end);
-  std::vector<double> out;
-  for (const Vec3& u : directions) out.push_back(EnergyAt(u));
+  CorrelateGroups(channels, end);
+  std::vector<double> out(directions.size());
+  Responses(directions.data(), directions.size(), out.data());
+  for (double& e : out) e = std::clamp(e / static_cast<double>(pairs_.size()), 0.0, 1.0);
   return out;
 }
 
@@ -251,8 +230,12 @@ double SrpPhat::RingMean(const Vec3& u, const Vec3& e1, const Vec3& e2, double a
   static constexpr double kSin[8] = {0, r, 1, r, 0, -r, -1, -r};
   const Vec3 axis = std::cos(alpha) * u;
   const double s = std::sin(alpha);
+  Vec3 ring[8];
+  for (int k = 0; k < 8; ++k) ring[k] = axis + s * (kCos[k] * e1 + kSin[k] * e2);
+  double responses[8];
+  Responses(ring, 8, responses);
   double sum = 0;
-  for (int k = 0; k < 8; ++k) sum += Response(axis + s * (kCos[k] * e1 + kSin[k] * e2));
+  for (int k = 0; k < 8; ++k) sum += responses[k];
   return sum / 8;
 }
 
@@ -289,10 +272,11 @@ double SrpPhat::PeakSpreadDeg(const Vec3& u, double power, double baseline) cons
 
 std::vector<ObservedDirection> SrpPhat::FrameEndingAt(const Channels& channels, long long end,
                                                       double stop_below) {
-  Correlate(channels, end);
+  CorrelateGroups(channels, end);
 
   std::vector<ObservedDirection> found;
-  std::vector<double> scan, tangents;
+  std::vector<double> scan, tangents, responses;
+  std::vector<Vec3> local;
   const double radius = options_.refine_radius_deg * kPi / 180.0;
   const double step = options_.refine_step_deg * kPi / 180.0;
   const double pairs = static_cast<double>(pairs_.size());
@@ -312,24 +296,24 @@ std::vector<ObservedDirection> SrpPhat::FrameEndingAt(const Channels& channels, 
       const int n = static_cast<int>(std::floor(half / spacing + 1e-9));
       tangents.resize(2 * n + 1);
       for (int a = -n; a <= n; ++a) tangents[a + n] = std::tan(a * spacing);
+      local.clear();
       for (int a = -n; a <= n; ++a)
-        for (int b = -n; b <= n; ++b) {
-          if (a == 0 && b == 0) continue;
-          const Vec3 v = (centre + tangents[a + n] * e1 + tangents[b + n] * e2).normalized();
-          const double pv = Response(v);
-          if (pv > power) {
-            power = pv;
-            u = v;
-          }
+        for (int b = -n; b <= n; ++b)
+          if (a != 0 || b != 0)
+            local.push_back((centre + tangents[a + n] * e1 + tangents[b + n] * e2).normalized());
+      responses.resize(local.size());
+      Responses(local.data(), local.size(), responses.data());
+      for (std::size_t i = 0; i < local.size(); ++i)
+        if (responses[i] > power) {
+          power = responses[i];
+          u = local[i];
         }
     }
     found.emplace_back(u, std::clamp(power / pairs, 0.0, 1.0));
     // The last peak, below stop_below, is reported without its spread: it is not looked at.
     if (found.back().energy < stop_below) break;
     if (d == 0) {  // the frame's baseline: the median of its first scan
-      std::vector<double> sorted = scan;
-      std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-      median = sorted[sorted.size() / 2];
+      median = MedianOfFloats(scan);
     }
     found.back().spread_deg = std::min(90.0, PeakSpreadDeg(u, power, median));
     // Suppress this peak's main lobe in every pair (the scan kept up to date while another

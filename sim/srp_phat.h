@@ -2,6 +2,7 @@
 // array's localizer reports, from the microphones' signals.
 #pragma once
 
+#include <cmath>
 #include <limits>
 #include <memory>
 #include <string>
@@ -84,7 +85,10 @@ class SrpPhat {
   // The PHAT cross-correlations themselves, for estimators built on them (sim/gcc_phat.h).
   // Correlate computes them for the frame ending at `end` (as FrameEndingAt does); then pair p
   // of pairs(), microphones (i, j), has R_p(ℓ) at lag ℓ in 1/interpolation samples, τ_ij(u) of
-  // the class comment at ℓ = baseline(p)·u, and E(u) as FrameEndingAt reports it.
+  // the class comment at ℓ = baseline(p)·u, and EnergyAt(u) the E of the pairs' sum (what
+  // FrameEndingAt reports, which sums the pairs of each baseline first, to rounding). Only the lags
+  // |ℓ| ≤ ⌈|baseline(p)|⌉ + 2 are computed (a unit direction reads |ℓ| ≤ |baseline(p)| + 1); the
+  // others read 0.
   void Correlate(const Channels& channels, long long end);
   const std::vector<std::pair<int, int>>& pairs() const { return pairs_; }
   const Vec3& baseline(std::size_t p) const { return baselines_[p]; }
@@ -94,6 +98,8 @@ class SrpPhat {
 
  private:
   double Response(const Vec3& u) const;
+  // out[i] = Response(u[i]) for i < n, bit for bit.
+  void Responses(const Vec3* u, std::size_t n, double* out) const;
   // The spread of the peak at u of response `power` over the frame's `baseline` (the median of
   // the frame's first scan): the angle α at which the mean response on a ring of directions α
   // from u first falls to halfway between them (the half width at half maximum, bracketed by
@@ -103,12 +109,26 @@ class SrpPhat {
   // The mean response on eight directions α (radians) from u, every 45° in the plane of the
   // unit vectors e1, e2 ⟂ u.
   double RingMean(const Vec3& u, const Vec3& e1, const Vec3& e2, double alpha) const;
-  // R_p linearly interpolated between lags `index` and `index + 1` (0 ≤ index < M).
-  float Correlation(std::size_t p, int index, float fraction) const {
-    const float* r = correlations_[p].data() + index;
-    return r[0] + fraction * (r[1] - r[0]);
+  // A correlation linearly interpolated between lags `index` and `index + 1` (0 ≤ index < M).
+  static float Lerp(const std::vector<float>& r, int index, float fraction) {
+    return r[index] + fraction * (r[index + 1] - r[index]);
   }
-  // P at every grid point, summed in float pair by pair as ScanAt does.
+  // Group q's correlation (the sum of its pairs') at any real lag: circular, linear between lags.
+  double GroupCorrelationAt(std::size_t q, double lag) const {
+    const double floor = std::floor(lag);
+    return Lerp(correlations_[q], Wrap(static_cast<int>(floor)), static_cast<float>(lag - floor));
+  }
+  // The frame of `frame` samples ending at `end`, windowed, transformed: spectra_.
+  void Spectra(const Channels& channels, long long end);
+  // Pair p's cross-spectrum X_i X_j* / |X_i X_j*|^β over the bins kmin..kmax into `cross`, from
+  // spectra_; returns the scale that makes one coherent plane wave's correlation peak at 1.
+  double WeightedCrossSpectrum(std::size_t p, std::complex<double>* cross) const;
+  // The correlation of the bins kmin..kmax of `cross`, times `scale`, at the lags |ℓ| ≤ reach.
+  void InverseInto(const std::complex<double>* cross, double scale, int reach,
+                   std::vector<float>* r);
+  // Every group's correlation for the frame ending at `end`: what the scan reads.
+  void CorrelateGroups(const Channels& channels, long long end);
+  // P at every grid point, summed in float group by group as ScanAt does.
   void Scan(std::vector<double>* out) const;
   float ScanAt(std::size_t g) const;
   // The grid point Scan would put first (the lowest index among equals) after a suppression,
@@ -127,12 +147,17 @@ class SrpPhat {
   SphereGrid grid_;
   std::vector<std::pair<int, int>> pairs_;
   std::vector<Vec3> baselines_;  // (p_j − p_i) fs·interpolation / c per pair: lag = b·u
-  // Per [pair][grid point] (Scan passes over one pair's correlation at a time): the
+  // The pairs grouped by baseline (identical vectors; in order of their first pair): P(u) sums
+  // R_q(b_q·u) over groups q, R_q the sum of the group's pairs' correlations — the same sum as
+  // over pairs, taken once per distinct baseline.
+  std::vector<Vec3> group_baselines_;
+  std::vector<std::vector<int>> group_pairs_;
+  // Per [group][grid point] (Scan passes over one group's correlation at a time): the
   // interpolated-sample index below the pair's delay (wrapped into the circular correlation) and
   // the fraction towards the next one.
   std::vector<int> lag_index_;
   std::vector<float> lag_fraction_;
-  // Per pair, the grid points by the index they read (CSR over the M lags): the points reading
+  // Per group, the grid points by the index they read (CSR over the M lags): the points reading
   // lags i and i + 1 are those of readers_[p][offsets_[p][i] .. offsets_[p][i + 1]).
   std::vector<std::vector<int>> reader_offsets_, readers_;
   std::vector<std::vector<float>> reader_fractions_;  // lag_fraction_ in readers_' order
@@ -143,8 +168,12 @@ class SrpPhat {
   std::unique_ptr<RealFft> frame_fft_, lag_fft_;
   std::vector<double> window_;
   std::vector<std::vector<std::complex<double>>> spectra_;
-  // [pair][interpolated lag, circular], with r[0] repeated at the end so that r[i + 1] exists.
-  std::vector<std::vector<float>> correlations_;
+  std::vector<std::complex<double>> band_;  // one pair's weighted cross-spectrum, bins kmin..kmax
+  std::vector<std::complex<double>> group_band_;  // a group's sum of them
+  std::vector<int> reach_lags_;  // per pair: the lags kept, |ℓ| ≤ ⌈|b_p|⌉ + 2
+  // [group][interpolated lag, circular], with r[0] repeated at the end so that r[i + 1] exists;
+  // pair_correlations_ the same per pair (Correlate's, for CorrelationAt and EnergyAt).
+  std::vector<std::vector<float>> correlations_, pair_correlations_;
 };
 
 }  // namespace diffloc

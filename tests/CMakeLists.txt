@@ -20,6 +20,7 @@ add_executable(diffloc_tests
   bench/eval/run_metrics_test.cpp
   bench/eval/scoring_test.cpp
   core/statistics_test.cpp
+  core/float_median_test.cpp
   core/edge_points_test.cpp
   bench/eval/sweep_test.cpp
   core/atomic_file_test.cpp
