@@ -1,5 +1,6 @@
 #include "core/float_median.h"
 
+#include <algorithm>
 #include <bit>
 #include <cstdint>
 #include <stdexcept>
@@ -14,14 +15,20 @@ double MedianOfFloats(const std::vector<double>& values) {
     keys[i] = (bits & 0x80000000u) ? ~bits : (bits | 0x80000000u);
   }
   std::size_t rank = values.size() / 2, n = keys.size();
-  for (int shift = 24; shift >= 0; shift -= 8) {  // one byte of the key per pass, highest first
-    std::size_t count[256] = {};
-    for (std::size_t i = 0; i < n; ++i) ++count[(keys[i] >> shift) & 0xFF];
+  // Three passes over the surviving keys, on bits 31–21 (sign, exponent, two bits of mantissa),
+  // 20–10 and 9–0: the first already separates values that differ by a few per cent.
+  constexpr int kShift[3] = {21, 10, 0}, kBits[3] = {11, 11, 10};
+  std::vector<std::size_t> count(std::size_t{1} << 11);
+  for (int pass = 0; pass < 3; ++pass) {
+    const int shift = kShift[pass];
+    const std::uint32_t mask = (std::uint32_t{1} << kBits[pass]) - 1;
+    std::fill(count.begin(), count.begin() + mask + 1, 0);
+    for (std::size_t i = 0; i < n; ++i) ++count[(keys[i] >> shift) & mask];
     std::uint32_t digit = 0;
     while (rank >= count[digit]) rank -= count[digit++];
     std::size_t kept = 0;
     for (std::size_t i = 0; i < n; ++i)
-      if (((keys[i] >> shift) & 0xFF) == digit) keys[kept++] = keys[i];
+      if (((keys[i] >> shift) & mask) == digit) keys[kept++] = keys[i];
     n = kept;
   }
   const std::uint32_t key = keys[0];

@@ -26,3 +26,6 @@ add_library(diffloc_sim STATIC
 )
 add_library(diffloc::sim ALIAS diffloc_sim)
 target_link_libraries(diffloc_sim PUBLIC diffloc::core PRIVATE PkgConfig::SNDFILE PkgConfig::FFTW3 diffloc::warnings)
+# Nothing here reads errno after a math call; without it sqrt is one instruction, and loops that
+# take square roots (SRP-PHAT's phase transform) can handle several values at once.
+target_compile_options(diffloc_sim PRIVATE -fno-math-errno)

@@ -74,12 +74,13 @@ void RealFft::InverseBand(const std::complex<double>* band, int kmin, int kmax, 
                           int head, int tail, float* out) {
   if (kmin < 0 || kmax < kmin || kmax >= bins() || head < 0 || tail < 0 || head + tail > n_)
     throw std::invalid_argument("RealFft::InverseBand: band or samples out of range");
-  fftw_complex* freq = plans_->freq;
-  for (int k = 0; k < bins(); ++k) {  // c2r destroys its input: every bin is written each time
-    const bool in_band = k >= kmin && k <= kmax;
-    freq[k][0] = in_band ? band[k - kmin].real() : 0.0;
-    freq[k][1] = in_band ? band[k - kmin].imag() : 0.0;
-  }
+  // c2r destroys its input: every bin is written each time. fftw_complex is double[2], laid out
+  // as std::complex<double> is.
+  double* freq = plans_->freq[0];
+  std::fill(freq, freq + 2 * kmin, 0.0);
+  std::copy(reinterpret_cast<const double*>(band),
+            reinterpret_cast<const double*>(band + (kmax - kmin + 1)), freq + 2 * kmin);
+  std::fill(freq + 2 * (kmax + 1), freq + 2 * bins(), 0.0);
   fftw_execute(plans_->inverse);
   const double unit = 1.0 / n_;
   const double* x = plans_->time;

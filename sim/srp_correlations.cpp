@@ -12,7 +12,7 @@ namespace diffloc {
 
 double SrpPhat::CorrelationAt(std::size_t p, double lag) const {
   const double floor = std::floor(lag);
-  return Lerp(pair_correlations_[p], Wrap(static_cast<int>(floor)),
+  return Lerp(pair_correlations_[p].data(), Wrap(static_cast<int>(floor)),
               static_cast<float>(lag - floor));
 }
 
@@ -41,44 +41,56 @@ void SrpPhat::Spectra(const Channels& channels, long long end) {
 double SrpPhat::WeightedCrossSpectrum(std::size_t p, std::complex<double>* cross) const {
   const std::complex<double>* Xi = spectra_[pairs_[p].first].data() + kmin_;
   const std::complex<double>* Xj = spectra_[pairs_[p].second].data() + kmin_;
+  const int K = kmax_ - kmin_ + 1;
+  if (options_.phat_beta == 1.0) {
+    // PHAT: C_k / |C_k|, 0 where |C_k|² ≤ 1e-60. Written without branches, on the bins' doubles,
+    // so that the compiler takes two bins at once.
+    const double* x = reinterpret_cast<const double*>(Xi);
+    const double* y = reinterpret_cast<const double*>(Xj);
+    double* out = reinterpret_cast<double*>(cross);
+    for (int k = 0; k < K; ++k) {
+      // C_k = X_i X_j*, written out as std::complex's product computes it for finite values.
+      const double a = x[2 * k], b = x[2 * k + 1], c = y[2 * k], d = y[2 * k + 1];
+      const double re = a * c + b * d, im = b * c - a * d;
+      const double a2 = re * re + im * im;  // |C_k|²
+      const double kept = a2 > 1e-60 ? 1.0 : 0.0;
+      const double divisor = std::sqrt(std::max(a2, 1e-60));
+      out[2 * k] = kept * (re / divisor);
+      out[2 * k + 1] = kept * (im / divisor);
+    }
+    return normalisation_;
+  }
   // Σ_k |C_k|^(1−β): the peak, times M / 2, of one coherent plane wave's correlation.
   double weight = 0;
-  for (int k = 0; k <= kmax_ - kmin_; ++k) {
-    // C_k = X_i X_j*, written out as std::complex's product computes it for finite values.
+  for (int k = 0; k < K; ++k) {
     const double a = Xi[k].real(), b = Xi[k].imag(), c = Xj[k].real(), d = Xj[k].imag();
     const double re = a * c + b * d, im = b * c - a * d;
-    const double a2 = re * re + im * im;  // |C_k|²
+    const double a2 = re * re + im * im;
     if (!(a2 > 1e-60)) {
       cross[k] = 0.0;
-    } else if (options_.phat_beta == 1.0) {
-      const double magnitude = std::sqrt(a2);
-      cross[k] = {re / magnitude, im / magnitude};
-    } else {
-      const double kept = std::pow(a2, 0.5 * (1 - options_.phat_beta));  // |C_k|^(1−β)
-      const double gain = kept / std::sqrt(a2);
-      cross[k] = {re * gain, im * gain};
-      weight += kept;
+      continue;
     }
+    const double kept = std::pow(a2, 0.5 * (1 - options_.phat_beta));  // |C_k|^(1−β)
+    const double gain = kept / std::sqrt(a2);
+    cross[k] = {re * gain, im * gain};
+    weight += kept;
   }
-  const int M = lags_;
-  return options_.phat_beta == 1.0 ? normalisation_ : weight > 0 ? M / (2.0 * weight) : 0.0;
+  return weight > 0 ? lags_ / (2.0 * weight) : 0.0;
 }
 
-void SrpPhat::InverseInto(const std::complex<double>* cross, double scale, int reach,
-                          std::vector<float>* r) {
+void SrpPhat::InverseInto(const std::complex<double>* cross, double scale, int reach, float* r) {
   // Only the lags a direction can read (|ℓ| ≤ reach) are converted; the others stay 0.
   const int M = lags_;
   const bool all = 2 * reach + 1 >= M;
-  lag_fft_->InverseBand(cross, kmin_, kmax_, scale, all ? M : reach + 1, all ? 0 : reach,
-                        r->data());
-  (*r)[M] = (*r)[0];
+  lag_fft_->InverseBand(cross, kmin_, kmax_, scale, all ? M : reach + 1, all ? 0 : reach, r);
+  r[M] = r[0];
 }
 
 void SrpPhat::Correlate(const Channels& channels, long long end) {
   Spectra(channels, end);
   for (std::size_t p = 0; p < pairs_.size(); ++p) {
     const double scale = WeightedCrossSpectrum(p, band_.data());
-    InverseInto(band_.data(), scale, reach_lags_[p], &pair_correlations_[p]);
+    InverseInto(band_.data(), scale, reach_lags_[p], pair_correlations_[p].data());
   }
 }
 
@@ -90,7 +102,7 @@ void SrpPhat::CorrelateGroups(const Channels& channels, long long end) {
     const int reach = reach_lags_[members.front()];
     if (members.size() == 1) {  // one pair: its own correlation
       const double scale = WeightedCrossSpectrum(members.front(), band_.data());
-      InverseInto(band_.data(), scale, reach, &correlations_[q]);
+      InverseInto(band_.data(), scale, reach, &correlations_[q * (lags_ + 1)]);
       continue;
     }
     // The inverse transform is linear: the group's correlation is that of its pairs' scaled
@@ -100,7 +112,7 @@ void SrpPhat::CorrelateGroups(const Channels& channels, long long end) {
       const double scale = WeightedCrossSpectrum(p, band_.data());
       for (std::size_t k = 0; k < K; ++k) group_band_[k] += scale * band_[k];
     }
-    InverseInto(group_band_.data(), 1.0, reach, &correlations_[q]);
+    InverseInto(group_band_.data(), 1.0, reach, &correlations_[q * (lags_ + 1)]);
   }
 }
 

@@ -67,28 +67,33 @@ SrpPhat::SrpPhat(const MicArray& array, double sample_rate_hz, const SrpPhatOpti
   lags_ = M;
   mask_ = (M & (M - 1)) == 0 ? M - 1 : -1;
   const std::size_t G = grid_.directions.size();
-  lag_index_.resize(P * G);
-  lag_fraction_.resize(P * G);
+  // Per [group][grid point]: the interpolated-sample index below the group's delay (wrapped into
+  // the circular correlation) and the fraction towards the next one.
+  std::vector<int> lag_index(P * G);
+  std::vector<float> lag_fraction(P * G);
+  reads_.resize(G * P);
   for (std::size_t p = 0; p < P; ++p)
     for (std::size_t g = 0; g < G; ++g) {
       const double lag = group_baselines_[p].dot(grid_.directions[g]);
       const double floor = std::floor(lag);
-      lag_index_[p * G + g] = Wrap(static_cast<int>(floor));
-      lag_fraction_[p * G + g] = static_cast<float>(lag - floor);
+      lag_index[p * G + g] = Wrap(static_cast<int>(floor));
+      lag_fraction[p * G + g] = static_cast<float>(lag - floor);
+      reads_[g * P + p] = {static_cast<int>(p) * (M + 1) + lag_index[p * G + g],
+                           lag_fraction[p * G + g]};
     }
   reader_offsets_.assign(P, std::vector<int>(M + 1, 0));
   readers_.assign(P, std::vector<int>(G));
   reader_fractions_.resize(P);
   for (std::size_t p = 0; p < P; ++p) {
     std::vector<int>& offsets = reader_offsets_[p];
-    for (std::size_t g = 0; g < G; ++g) ++offsets[lag_index_[p * G + g] + 1];
+    for (std::size_t g = 0; g < G; ++g) ++offsets[lag_index[p * G + g] + 1];
     for (int i = 0; i < M; ++i) offsets[i + 1] += offsets[i];
     std::vector<int> next(offsets.begin(), offsets.end() - 1);
     reader_fractions_[p].resize(G);
     for (std::size_t g = 0; g < G; ++g) {
-      const int k = next[lag_index_[p * G + g]]++;
+      const int k = next[lag_index[p * G + g]]++;
       readers_[p][k] = static_cast<int>(g);
-      reader_fractions_[p][k] = lag_fraction_[p * G + g];
+      reader_fractions_[p][k] = lag_fraction[p * G + g];
     }
   }
   const int N = options.frame;
@@ -107,7 +112,7 @@ SrpPhat::SrpPhat(const MicArray& array, double sample_rate_hz, const SrpPhatOpti
     window_[n] = edge >= taper ? 1.0 : 0.5 - 0.5 * std::cos(kPi * edge / taper);
   }
   spectra_.resize(array.size());
-  correlations_.assign(P, std::vector<float>(M + 1, 0.0f));
+  correlations_.assign(P * (M + 1), 0.0f);
   pair_correlations_.assign(pairs_.size(), std::vector<float>(M + 1, 0.0f));
   band_.resize(kmax_ - kmin_ + 1);
   group_band_.resize(kmax_ - kmin_ + 1);
@@ -118,45 +123,35 @@ SrpPhat::SrpPhat(const MicArray& array, double sample_rate_hz, const SrpPhatOpti
 
 SrpPhat::~SrpPhat() = default;
 
-double SrpPhat::Response(const Vec3& u) const {
-  double sum;
-  Responses(&u, 1, &sum);
-  return sum;
-}
-
 void SrpPhat::Responses(const Vec3* u, std::size_t n, double* out) const {
   // Group by group over the directions: each sum takes its terms in group order, as one
   // direction's would, but no sum waits on the one before it.
   std::fill(out, out + n, 0.0);
   for (std::size_t q = 0; q < group_baselines_.size(); ++q) {
-    const Vec3& b = group_baselines_[q];
-    for (std::size_t i = 0; i < n; ++i) out[i] += GroupCorrelationAt(q, b.dot(u[i]));
+    const Vec3 b = group_baselines_[q];
+    const float* r = &correlations_[q * (lags_ + 1)];
+    for (std::size_t i = 0; i < n; ++i) {
+      const double lag = b.dot(u[i]), floor = std::floor(lag);
+      out[i] += Lerp(r, Wrap(static_cast<int>(floor)), static_cast<float>(lag - floor));
+    }
   }
 }
 
 float SrpPhat::ScanAt(std::size_t g) const {
-  const std::size_t G = grid_.directions.size();
+  const std::size_t Q = group_baselines_.size();
+  const LagRead* read = &reads_[g * Q];
   float sum = 0;
-  for (std::size_t q = 0; q < group_baselines_.size(); ++q)
-    sum += Lerp(correlations_[q], lag_index_[q * G + g], lag_fraction_[q * G + g]);
+  for (std::size_t q = 0; q < Q; ++q)
+    sum += Lerp(correlations_.data(), read[q].offset, read[q].fraction);
   return sum;
 }
 
 void SrpPhat::Scan(std::vector<double>* out) const {
-  // Group by group over every grid point: one correlation at a time stays in the cache. Each
-  // point's float sum takes its terms in ScanAt's order, so the values are ScanAt's, bit for bit.
+  // Point by point, as ScanAt (so bit for bit ScanAt's): the reads of one point lie together,
+  // and the groups' correlations (the lags near 0 that directions read) stay in the cache.
   const std::size_t G = grid_.directions.size();
-  std::vector<float> sums(G, 0.0f);
-  for (std::size_t p = 0; p < group_baselines_.size(); ++p) {
-    const float* r = correlations_[p].data();
-    const int* index = &lag_index_[p * G];
-    const float* fraction = &lag_fraction_[p * G];
-    for (std::size_t g = 0; g < G; ++g) {
-      const float r0 = r[index[g]], r1 = r[index[g] + 1];
-      sums[g] += r0 + fraction[g] * (r1 - r0);
-    }
-  }
-  out->assign(sums.begin(), sums.end());
+  out->resize(G);
+  for (std::size_t g = 0; g < G; ++g) (*out)[g] = ScanAt(g);
 }
 
 std::size_t SrpPhat::ExactArgmax(const std::vector<double>& approximate) const {
@@ -180,7 +175,7 @@ void SrpPhat::SuppressPeak(const Vec3& u, std::vector<double>* approximate) {
   const int width =
       static_cast<int>(std::ceil(options_.suppression_samples * options_.interpolation));
   for (std::size_t p = 0; p < P; ++p) {
-    std::vector<float>& r = correlations_[p];
+    float* r = &correlations_[p * (M + 1)];
     const int centre_lag = static_cast<int>(std::lround(group_baselines_[p].dot(u)));
     // The grid points reading a zeroed lag i read it as index i or index i − 1: those of the
     // indices from centre − width − 1 to centre + width, each taken once.

@@ -97,8 +97,7 @@ class SrpPhat {
   double EnergyAt(const Vec3& u) const;
 
  private:
-  double Response(const Vec3& u) const;
-  // out[i] = Response(u[i]) for i < n, bit for bit.
+  // out[i] = P(u[i]) for i < n (each a double sum over the groups, in group order).
   void Responses(const Vec3* u, std::size_t n, double* out) const;
   // The spread of the peak at u of response `power` over the frame's `baseline` (the median of
   // the frame's first scan): the angle α at which the mean response on a ring of directions α
@@ -110,13 +109,8 @@ class SrpPhat {
   // unit vectors e1, e2 ⟂ u.
   double RingMean(const Vec3& u, const Vec3& e1, const Vec3& e2, double alpha) const;
   // A correlation linearly interpolated between lags `index` and `index + 1` (0 ≤ index < M).
-  static float Lerp(const std::vector<float>& r, int index, float fraction) {
+  static float Lerp(const float* r, int index, float fraction) {
     return r[index] + fraction * (r[index + 1] - r[index]);
-  }
-  // Group q's correlation (the sum of its pairs') at any real lag: circular, linear between lags.
-  double GroupCorrelationAt(std::size_t q, double lag) const {
-    const double floor = std::floor(lag);
-    return Lerp(correlations_[q], Wrap(static_cast<int>(floor)), static_cast<float>(lag - floor));
   }
   // The frame of `frame` samples ending at `end`, windowed, transformed: spectra_.
   void Spectra(const Channels& channels, long long end);
@@ -124,8 +118,7 @@ class SrpPhat {
   // spectra_; returns the scale that makes one coherent plane wave's correlation peak at 1.
   double WeightedCrossSpectrum(std::size_t p, std::complex<double>* cross) const;
   // The correlation of the bins kmin..kmax of `cross`, times `scale`, at the lags |ℓ| ≤ reach.
-  void InverseInto(const std::complex<double>* cross, double scale, int reach,
-                   std::vector<float>* r);
+  void InverseInto(const std::complex<double>* cross, double scale, int reach, float* r);
   // Every group's correlation for the frame ending at `end`: what the scan reads.
   void CorrelateGroups(const Channels& channels, long long end);
   // P at every grid point, summed in float group by group as ScanAt does.
@@ -152,15 +145,18 @@ class SrpPhat {
   // over pairs, taken once per distinct baseline.
   std::vector<Vec3> group_baselines_;
   std::vector<std::vector<int>> group_pairs_;
-  // Per [group][grid point] (Scan passes over one group's correlation at a time): the
-  // interpolated-sample index below the pair's delay (wrapped into the circular correlation) and
-  // the fraction towards the next one.
-  std::vector<int> lag_index_;
-  std::vector<float> lag_fraction_;
+  // Per [grid point][group] (Scan and ScanAt read one point's together): where in correlations_
+  // the point reads the group's correlation (q·(M + 1) + the interpolated-sample index below its
+  // delay, wrapped into the circular correlation) and the fraction towards the next lag.
+  struct LagRead {
+    int offset;
+    float fraction;
+  };
+  std::vector<LagRead> reads_;
   // Per group, the grid points by the index they read (CSR over the M lags): the points reading
   // lags i and i + 1 are those of readers_[p][offsets_[p][i] .. offsets_[p][i + 1]).
   std::vector<std::vector<int>> reader_offsets_, readers_;
-  std::vector<std::vector<float>> reader_fractions_;  // lag_fraction_ in readers_' order
+  std::vector<std::vector<float>> reader_fractions_;  // the fractions in readers_' order
   int lags_ = 0;                                      // M
   int mask_ = -1;  // M − 1 when M is a power of two (Wrap is then a mask), else −1
   int kmin_ = 0, kmax_ = 0;
@@ -171,9 +167,11 @@ class SrpPhat {
   std::vector<std::complex<double>> band_;  // one pair's weighted cross-spectrum, bins kmin..kmax
   std::vector<std::complex<double>> group_band_;  // a group's sum of them
   std::vector<int> reach_lags_;  // per pair: the lags kept, |ℓ| ≤ ⌈|b_p|⌉ + 2
-  // [group][interpolated lag, circular], with r[0] repeated at the end so that r[i + 1] exists;
-  // pair_correlations_ the same per pair (Correlate's, for CorrelationAt and EnergyAt).
-  std::vector<std::vector<float>> correlations_, pair_correlations_;
+  // Group q's correlation at q·(M + 1) + interpolated lag (circular), with r[0] repeated at M so
+  // that r[i + 1] exists; pair_correlations_ the same, one vector per pair (Correlate's, for
+  // CorrelationAt and EnergyAt).
+  std::vector<float> correlations_;
+  std::vector<std::vector<float>> pair_correlations_;
 };
 
 }  // namespace diffloc
