@@ -27,14 +27,29 @@ void SrpPhat::Spectra(const Channels& channels, long long end) {
   if (static_cast<int>(channels.size()) != array_.size())
     throw InputError("srp-phat: " + std::to_string(channels.size()) + " channels for " +
                      std::to_string(array_.size()) + " microphones");
-  std::vector<double> frame(N);
+  frame_.assign(N, 0.0);
   for (int m = 0; m < array_.size(); ++m) {
     const std::vector<double>& x = channels[m];
-    for (int n = 0; n < N; ++n) {
-      const long long i = end - N + n;
-      frame[n] = (i >= 0 && i < static_cast<long long>(x.size())) ? x[i] * window_[n] : 0.0;
+    // Samples outside the signal are 0: the frame's n from `first` to `last` (exclusive) hold it.
+    const long long start = end - N, size = static_cast<long long>(x.size());
+    const int first = static_cast<int>(std::clamp(-start, 0LL, static_cast<long long>(N)));
+    const int last = static_cast<int>(
+        std::clamp(size - start, static_cast<long long>(first), static_cast<long long>(N)));
+    for (int n = first; n < last; ++n) frame_[n] = x[start + n] * window_[n];
+    frame_fft_->Forward(frame_, &spectra_[m]);
+    if (options_.phat_beta != 1.0) continue;
+    // PHAT divides X_i X_j* by |X_i| |X_j|: each microphone's bins are divided by their own
+    // magnitude once here (|X|² kept for the pairs' test), not each pair's product.
+    const double* X = reinterpret_cast<const double*>(spectra_[m].data() + kmin_);
+    double* unit = reinterpret_cast<double*>(units_[m].data());
+    double* power = powers_[m].data();
+    for (int k = 0; k <= kmax_ - kmin_; ++k) {
+      const double re = X[2 * k], im = X[2 * k + 1];
+      power[k] = re * re + im * im;
+      const double magnitude = std::sqrt(std::max(power[k], 1e-300));
+      unit[2 * k] = re / magnitude;
+      unit[2 * k + 1] = im / magnitude;
     }
-    frame_fft_->Forward(frame, &spectra_[m]);
   }
 }
 
@@ -43,20 +58,18 @@ double SrpPhat::WeightedCrossSpectrum(std::size_t p, std::complex<double>* cross
   const std::complex<double>* Xj = spectra_[pairs_[p].second].data() + kmin_;
   const int K = kmax_ - kmin_ + 1;
   if (options_.phat_beta == 1.0) {
-    // PHAT: C_k / |C_k|, 0 where |C_k|² ≤ 1e-60. Written without branches, on the bins' doubles,
-    // so that the compiler takes two bins at once.
-    const double* x = reinterpret_cast<const double*>(Xi);
-    const double* y = reinterpret_cast<const double*>(Xj);
+    // PHAT: C_k / |C_k| = (X_i / |X_i|)(X_j / |X_j|)*, 0 where |C_k|² = |X_i|² |X_j|² ≤ 1e-60.
+    // Written without branches, on the bins' doubles, so that the compiler takes two at once.
+    const double* x = reinterpret_cast<const double*>(units_[pairs_[p].first].data());
+    const double* y = reinterpret_cast<const double*>(units_[pairs_[p].second].data());
+    const double* power_i = powers_[pairs_[p].first].data();
+    const double* power_j = powers_[pairs_[p].second].data();
     double* out = reinterpret_cast<double*>(cross);
     for (int k = 0; k < K; ++k) {
-      // C_k = X_i X_j*, written out as std::complex's product computes it for finite values.
       const double a = x[2 * k], b = x[2 * k + 1], c = y[2 * k], d = y[2 * k + 1];
-      const double re = a * c + b * d, im = b * c - a * d;
-      const double a2 = re * re + im * im;  // |C_k|²
-      const double kept = a2 > 1e-60 ? 1.0 : 0.0;
-      const double divisor = std::sqrt(std::max(a2, 1e-60));
-      out[2 * k] = kept * (re / divisor);
-      out[2 * k + 1] = kept * (im / divisor);
+      const double kept = power_i[k] * power_j[k] > 1e-60 ? 1.0 : 0.0;
+      out[2 * k] = kept * (a * c + b * d);
+      out[2 * k + 1] = kept * (b * c - a * d);
     }
     return normalisation_;
   }

@@ -115,6 +115,8 @@ SrpPhat::SrpPhat(const MicArray& array, double sample_rate_hz, const SrpPhatOpti
   correlations_.assign(P * (M + 1), 0.0f);
   pair_correlations_.assign(pairs_.size(), std::vector<float>(M + 1, 0.0f));
   band_.resize(kmax_ - kmin_ + 1);
+  units_.assign(array.size(), std::vector<std::complex<double>>(band_.size()));
+  powers_.assign(array.size(), std::vector<double>(band_.size()));
   group_band_.resize(kmax_ - kmin_ + 1);
   // A unit direction reads lags within ±|b_p| and the next one up; GccPhat steps one lag beyond
   // each side and interpolates: ⌈|b_p|⌉ + 2 covers both.
@@ -155,11 +157,26 @@ void SrpPhat::Scan(std::vector<double>* out) const {
 }
 
 std::size_t SrpPhat::ExactArgmax(const std::vector<double>& approximate) const {
-  const double top = *std::max_element(approximate.begin(), approximate.end());
+  // One pass: the points within 2·kScanSlack of the largest value so far are kept (a point
+  // dropped then is below the final maximum by more), and summed again exactly at the end.
+  double top = -std::numeric_limits<double>::infinity();
+  std::vector<std::size_t>& near = near_top_;
+  near.clear();
+  for (std::size_t g = 0; g < approximate.size(); ++g) {
+    const double a = approximate[g];
+    if (a < top - 2 * kScanSlack) continue;
+    if (a > top) {
+      top = a;
+      std::size_t kept = 0;
+      for (const std::size_t h : near)
+        if (approximate[h] >= top - 2 * kScanSlack) near[kept++] = h;
+      near.resize(kept);
+    }
+    near.push_back(g);
+  }
   std::size_t best = 0;
   float best_value = -std::numeric_limits<float>::infinity();
-  for (std::size_t g = 0; g < approximate.size(); ++g) {
-    if (approximate[g] < top - 2 * kScanSlack) continue;
+  for (const std::size_t g : near) {  // in index order
     const float value = ScanAt(g);
     if (value > best_value) {  // strictly: the first of equals, as std::max_element
       best_value = value;

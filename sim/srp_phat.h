@@ -153,6 +153,7 @@ class SrpPhat {
     float fraction;
   };
   std::vector<LagRead> reads_;
+  mutable std::vector<std::size_t> near_top_;  // ExactArgmax's candidates (scratch)
   // Per group, the grid points by the index they read (CSR over the M lags): the points reading
   // lags i and i + 1 are those of readers_[p][offsets_[p][i] .. offsets_[p][i + 1]).
   std::vector<std::vector<int>> reader_offsets_, readers_;
@@ -162,8 +163,11 @@ class SrpPhat {
   int kmin_ = 0, kmax_ = 0;
   double normalisation_ = 1;
   std::unique_ptr<RealFft> frame_fft_, lag_fft_;
-  std::vector<double> window_;
+  std::vector<double> window_, frame_;  // frame_: one microphone's windowed frame
   std::vector<std::vector<std::complex<double>>> spectra_;
+  // With PHAT (β = 1), per microphone over the bins kmin..kmax: X / |X| and |X|².
+  std::vector<std::vector<std::complex<double>>> units_;
+  std::vector<std::vector<double>> powers_;
   std::vector<std::complex<double>> band_;  // one pair's weighted cross-spectrum, bins kmin..kmax
   std::vector<std::complex<double>> group_band_;  // a group's sum of them
   std::vector<int> reach_lags_;  // per pair: the lags kept, |ℓ| ≤ ⌈|b_p|⌉ + 2
