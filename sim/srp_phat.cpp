@@ -14,12 +14,6 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-// How far a scan value kept up to date by differences may be from Scan's float sum: that sums at
-// most 28 pairs' correlations of magnitude below 2, in at most 28 float additions of partial sums
-// below 56, so it rounds by less than 28 · 56 · 2⁻²⁴ ≈ 1e-4 each way, an order of magnitude inside
-// this.
-constexpr double kScanSlack = 1e-3;
-
 }  // namespace
 
 bool SrpPhatOptions::IsValid(std::string* error) const {
@@ -63,6 +57,16 @@ SrpPhat::SrpPhat(const MicArray& array, double sample_rate_hz, const SrpPhatOpti
     }
   }
   const std::size_t P = group_baselines_.size();
+  // How far a scan value kept up to date by differences may be from Scan's float sum. Every pair's
+  // |R| ≤ 1 (the normalisation), so Scan's P group terms sum in float partial sums below the
+  // number of pairs n: it rounds by less than P · n · 2⁻²⁴ each way. Each suppression changes each
+  // point's P terms, each change taken in float on values below its group's size: less than
+  // 4 · n · 2⁻²⁴ per suppression. Four times that bound, and at least 1e-3 (the cube: 4e-5).
+  const double n_pairs = static_cast<double>(pairs_.size());
+  const double bound =
+      (static_cast<double>(P) * n_pairs + 4 * n_pairs * (options.max_directions - 1)) *
+      std::ldexp(1.0, -24);
+  scan_slack_ = std::max(1e-3, 4 * bound);
   const int M = options.frame * options.interpolation;
   lags_ = M;
   mask_ = (M & (M - 1)) == 0 ? M - 1 : -1;
@@ -164,12 +168,12 @@ std::size_t SrpPhat::ExactArgmax(const std::vector<double>& approximate) const {
   near.clear();
   for (std::size_t g = 0; g < approximate.size(); ++g) {
     const double a = approximate[g];
-    if (a < top - 2 * kScanSlack) continue;
+    if (a < top - 2 * scan_slack_) continue;
     if (a > top) {
       top = a;
       std::size_t kept = 0;
       for (const std::size_t h : near)
-        if (approximate[h] >= top - 2 * kScanSlack) near[kept++] = h;
+        if (approximate[h] >= top - 2 * scan_slack_) near[kept++] = h;
       near.resize(kept);
     }
     near.push_back(g);
@@ -207,8 +211,7 @@ void SrpPhat::SuppressPeak(const Vec3& u, std::vector<double>* approximate) {
         const float n0 = zeroed(i) ? 0.0f : r0, n1 = zeroed(i + 1) ? 0.0f : r1;
         for (int k = reader_offsets_[p][index]; k < reader_offsets_[p][index + 1]; ++k) {
           const float f = reader_fractions_[p][k];
-          (*approximate)[readers_[p][k]] +=
-              static_cast<double>(n0 + f * (n1 - n0)) - static_cast<double>(r0 + f * (r1 - r0));
+          (*approximate)[readers_[p][k]] += (n0 - r0) + f * ((n1 - n0) - (r1 - r0));
         }
       }
     }
@@ -328,9 +331,9 @@ std::vector<ObservedDirection> SrpPhat::FrameEndingAt(const Channels& channels, 
       median = MedianOfFloats(scan);
     }
     found.back().spread_deg = std::min(90.0, PeakSpreadDeg(u, power, median));
-    // Suppress this peak's main lobe in every pair (the scan kept up to date while another
-    // peak is to come).
-    SuppressPeak(u, d + 1 < options_.max_directions ? &scan : nullptr);
+    // Suppress this peak's main lobe in every pair, the scan kept up to date, if another peak is
+    // to come.
+    if (d + 1 < options_.max_directions) SuppressPeak(u, &scan);
   }
   return found;
 }

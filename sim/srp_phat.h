@@ -125,8 +125,8 @@ class SrpPhat {
   void Scan(std::vector<double>* out) const;
   float ScanAt(std::size_t g) const;
   // The grid point Scan would put first (the lowest index among equals) after a suppression,
-  // from `approximate`: P per grid point kept up to date by SuppressPeak within kScanSlack of what
-  // Scan gives; the points within 2·kScanSlack of its maximum are summed again exactly.
+  // from `approximate`: P per grid point kept up to date by SuppressPeak within scan_slack_ of what
+  // Scan gives; the points within 2·scan_slack_ of its maximum are summed again exactly.
   std::size_t ExactArgmax(const std::vector<double>& approximate) const;
   // Zeroes each pair's main lobe around u's delay; when `approximate` is given, its grid points
   // that read a zeroed lag are updated by the change of their terms (not summed again).
@@ -158,8 +158,9 @@ class SrpPhat {
   // lags i and i + 1 are those of readers_[p][offsets_[p][i] .. offsets_[p][i + 1]).
   std::vector<std::vector<int>> reader_offsets_, readers_;
   std::vector<std::vector<float>> reader_fractions_;  // the fractions in readers_' order
-  int lags_ = 0;                                      // M
-  int mask_ = -1;  // M − 1 when M is a power of two (Wrap is then a mask), else −1
+  double scan_slack_ = 1e-3;  // how far an updated scan value may be from Scan's (constructor)
+  int lags_ = 0;              // M
+  int mask_ = -1;             // M − 1 when M is a power of two (Wrap is then a mask), else −1
   int kmin_ = 0, kmax_ = 0;
   double normalisation_ = 1;
   std::unique_ptr<RealFft> frame_fft_, lag_fft_;
