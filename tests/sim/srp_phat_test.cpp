@@ -164,40 +164,50 @@ TEST(SrpPhat, APeakAtTwoKilohertzIsNarrowerThanAtFourHundredHertz) {
   EXPECT_GT(spread[0], 1.0);  // not a point: the 2 kHz lobe is some degrees wide
 }
 
-// The steered response sums the correlations of the pairs that share a baseline (the cube's
-// parallel edges: 28 pairs, 13 baselines) before it reads them; the sum over pairs, read pair by
-// pair (EnergyAt after Correlate), is the same to rounding — for PHAT and for β = 0.5, whose pairs
-// are each normalised by their own weight.
+// The steered response sums the correlations of the pairs that share a baseline before it reads
+// them: the cube's 28 pairs have 13 baselines; 16 microphones on a 4 × 4 planar grid (12.5 cm,
+// exact in binary) have 120 pairs on 24 baselines, up to 12 pairs each. The sum over pairs, read
+// pair by pair (EnergyAt after Correlate), is the same to rounding — for PHAT and for β = 0.5,
+// whose pairs are each normalised by their own weight — and so is the strongest peak's E.
 TEST(SrpPhat, ThePairsOfOneBaselineSummedGiveThePairsSteeredResponse) {
-  const MicArray array = MicArray::Cube(0.3);
-  std::mt19937_64 rng(11);
-  std::normal_distribution<double> g(0.0, 1.0);
-  std::vector<double> wave(1200);
-  for (double& v : wave) v = g(rng);
-  Channels channels(array.size(), std::vector<double>(2000, 0.0));
-  testing::AddPlaneWave(wave, Vec3(0.2, -0.9, 0.4).normalized(), 400, 1.0, array, &channels);
-  for (auto& channel : channels)
-    for (double& v : channel) v += 0.7 * g(rng);  // each microphone's own noise
-  std::vector<Vec3> directions;
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  while (directions.size() < 200) {
-    const Vec3 u(unit(rng), unit(rng), unit(rng));
-    if (u.norm() > 0.1 && u.norm() < 1) directions.push_back(u.normalized());
-  }
-  directions.push_back(Vec3(0.2, -0.9, 0.4).normalized());
-  for (const double beta : {1.0, 0.5}) {
-    SrpPhatOptions options;
-    options.phat_beta = beta;
-    SrpPhat srp(array, kFs, options);
-    const std::vector<double> grouped = srp.ResponsesAt(channels, 1500, directions);
-    srp.Correlate(channels, 1500);
-    int inside = 0;
-    for (std::size_t i = 0; i < directions.size(); ++i) {
-      EXPECT_NEAR(grouped[i], srp.EnergyAt(directions[i]), 1e-6) << "beta " << beta << " " << i;
-      inside += grouped[i] > 0.01 && grouped[i] < 0.99;
+  MicArray grid;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      grid.positions.push_back(Vec3(0.125 * i - 0.1875, 0.125 * j - 0.1875, 0));
+  const Vec3 from = Vec3(0.2, -0.9, 0.4).normalized();
+  for (const MicArray& array : {MicArray::Cube(0.3), grid}) {
+    std::mt19937_64 rng(11);
+    std::normal_distribution<double> g(0.0, 1.0);
+    std::vector<double> wave(1200);
+    for (double& v : wave) v = g(rng);
+    Channels channels(array.size(), std::vector<double>(2000, 0.0));
+    testing::AddPlaneWave(wave, from, 400, 1.0, array, &channels);
+    for (auto& channel : channels)
+      for (double& v : channel) v += 0.7 * g(rng);  // each microphone's own noise
+    std::vector<Vec3> directions;
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    while (directions.size() < 200) {
+      const Vec3 u(unit(rng), unit(rng), unit(rng));
+      if (u.norm() > 0.1 && u.norm() < 1) directions.push_back(u.normalized());
     }
-    EXPECT_GT(grouped.back(), 0.3) << beta;  // the wave's own direction stands out
-    EXPECT_GT(inside, 20) << beta;           // the values compared are not clamped to 0 or 1
+    directions.push_back(from);
+    for (const double beta : {1.0, 0.5}) {
+      SCOPED_TRACE(::testing::Message() << array.size() << " microphones, beta " << beta);
+      SrpPhatOptions options;
+      options.phat_beta = beta;
+      SrpPhat srp(array, kFs, options);
+      const std::vector<ObservedDirection> peaks = srp.FrameEndingAt(channels, 1500);
+      const std::vector<double> grouped = srp.ResponsesAt(channels, 1500, directions);
+      srp.Correlate(channels, 1500);
+      int inside = 0;
+      for (std::size_t i = 0; i < directions.size(); ++i) {
+        EXPECT_NEAR(grouped[i], srp.EnergyAt(directions[i]), 1e-6) << i;
+        inside += grouped[i] > 0.01 && grouped[i] < 0.99;
+      }
+      EXPECT_NEAR(peaks.front().energy, srp.EnergyAt(peaks.front().direction), 1e-6);
+      EXPECT_GT(grouped.back(), 0.3);  // the wave's own direction stands out
+      EXPECT_GT(inside, 20);           // the values compared are not clamped to 0 or 1
+    }
   }
 }
 
