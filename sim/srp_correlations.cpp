@@ -53,24 +53,29 @@ void SrpPhat::Spectra(const Channels& channels, long long end) {
   }
 }
 
+void SrpPhat::AddPhatCrossSpectrum(std::size_t p, std::complex<double>* sum) const {
+  // C_k / |C_k| = (X_i / |X_i|)(X_j / |X_j|)*, 0 where |C_k|² = |X_i|² |X_j|² ≤ 1e-60. Written
+  // without branches, on the bins' doubles, so that the compiler takes two at once.
+  const double* x = reinterpret_cast<const double*>(units_[pairs_[p].first].data());
+  const double* y = reinterpret_cast<const double*>(units_[pairs_[p].second].data());
+  const double* power_i = powers_[pairs_[p].first].data();
+  const double* power_j = powers_[pairs_[p].second].data();
+  double* out = reinterpret_cast<double*>(sum);
+  for (int k = 0; k <= kmax_ - kmin_; ++k) {
+    const double a = x[2 * k], b = x[2 * k + 1], c = y[2 * k], d = y[2 * k + 1];
+    const double kept = power_i[k] * power_j[k] > 1e-60 ? 1.0 : 0.0;
+    out[2 * k] += kept * (a * c + b * d);
+    out[2 * k + 1] += kept * (b * c - a * d);
+  }
+}
+
 double SrpPhat::WeightedCrossSpectrum(std::size_t p, std::complex<double>* cross) const {
   const std::complex<double>* Xi = spectra_[pairs_[p].first].data() + kmin_;
   const std::complex<double>* Xj = spectra_[pairs_[p].second].data() + kmin_;
   const int K = kmax_ - kmin_ + 1;
   if (options_.phat_beta == 1.0) {
-    // PHAT: C_k / |C_k| = (X_i / |X_i|)(X_j / |X_j|)*, 0 where |C_k|² = |X_i|² |X_j|² ≤ 1e-60.
-    // Written without branches, on the bins' doubles, so that the compiler takes two at once.
-    const double* x = reinterpret_cast<const double*>(units_[pairs_[p].first].data());
-    const double* y = reinterpret_cast<const double*>(units_[pairs_[p].second].data());
-    const double* power_i = powers_[pairs_[p].first].data();
-    const double* power_j = powers_[pairs_[p].second].data();
-    double* out = reinterpret_cast<double*>(cross);
-    for (int k = 0; k < K; ++k) {
-      const double a = x[2 * k], b = x[2 * k + 1], c = y[2 * k], d = y[2 * k + 1];
-      const double kept = power_i[k] * power_j[k] > 1e-60 ? 1.0 : 0.0;
-      out[2 * k] = kept * (a * c + b * d);
-      out[2 * k + 1] = kept * (b * c - a * d);
-    }
+    std::fill(cross, cross + K, std::complex<double>(0, 0));
+    AddPhatCrossSpectrum(p, cross);
     return normalisation_;
   }
   // Σ_k |C_k|^(1−β): the peak, times M / 2, of one coherent plane wave's correlation.
@@ -119,8 +124,13 @@ void SrpPhat::CorrelateGroups(const Channels& channels, long long end) {
       continue;
     }
     // The inverse transform is linear: the group's correlation is that of its pairs' scaled
-    // cross-spectra summed.
+    // cross-spectra summed (with PHAT every pair's scale is the same: applied once).
     std::fill(group_band_.begin(), group_band_.end(), std::complex<double>(0, 0));
+    if (options_.phat_beta == 1.0) {
+      for (int p : members) AddPhatCrossSpectrum(p, group_band_.data());
+      InverseInto(group_band_.data(), normalisation_, reach, &correlations_[q * (lags_ + 1)]);
+      continue;
+    }
     for (int p : members) {
       const double scale = WeightedCrossSpectrum(p, band_.data());
       for (std::size_t k = 0; k < K; ++k) group_band_[k] += scale * band_[k];

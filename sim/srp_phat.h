@@ -117,6 +117,8 @@ class SrpPhat {
   // Pair p's cross-spectrum X_i X_j* / |X_i X_j*|^β over the bins kmin..kmax into `cross`, from
   // spectra_; returns the scale that makes one coherent plane wave's correlation peak at 1.
   double WeightedCrossSpectrum(std::size_t p, std::complex<double>* cross) const;
+  // With PHAT (β = 1): adds pair p's C_k / |C_k| over the bins kmin..kmax to `sum`.
+  void AddPhatCrossSpectrum(std::size_t p, std::complex<double>* sum) const;
   // The correlation of the bins kmin..kmax of `cross`, times `scale`, at the lags |ℓ| ≤ reach.
   void InverseInto(const std::complex<double>* cross, double scale, int reach, float* r);
   // Every group's correlation for the frame ending at `end`: what the scan reads.
