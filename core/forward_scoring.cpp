@@ -70,8 +70,6 @@ double ForwardWindow::ReferenceDelay(const std::vector<PredictedArrival>& predic
   return delay;
 }
 
-namespace {}  // namespace
-
 void MergeSimultaneousArrivals(std::vector<PredictedArrival>* arrivals, double frame_s,
                                double merge_db) {
   std::vector<PredictedArrival>& out = *arrivals;
