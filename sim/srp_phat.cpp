@@ -160,8 +160,8 @@ void SrpPhat::Scan(std::vector<double>* out) const {
   for (std::size_t g = 0; g < G; ++g) (*out)[g] = ScanAt(g);
 }
 
-std::size_t SrpPhat::ExactArgmax(const std::vector<double>& approximate) const {
-  // One pass: the points within 2·kScanSlack of the largest value so far are kept (a point
+std::size_t SrpPhat::ExactArgmax(const std::vector<double>& approximate) {
+  // One pass: the points within 2·scan_slack_ of the largest value so far are kept (a point
   // dropped then is below the final maximum by more), and summed again exactly at the end.
   double top = -std::numeric_limits<double>::infinity();
   std::vector<std::size_t>& near = near_top_;
@@ -331,7 +331,7 @@ std::vector<ObservedDirection> SrpPhat::FrameEndingAt(const Channels& channels, 
       median = MedianOfFloats(scan);
     }
     found.back().spread_deg = std::min(90.0, PeakSpreadDeg(u, power, median));
-    // Suppress this peak's main lobe in every pair, the scan kept up to date, if another peak is
+    // Suppress this peak's main lobe in every group, the scan kept up to date, if another peak is
     // to come.
     if (d + 1 < options_.max_directions) SuppressPeak(u, &scan);
   }

@@ -129,8 +129,8 @@ class SrpPhat {
   // The grid point Scan would put first (the lowest index among equals) after a suppression,
   // from `approximate`: P per grid point kept up to date by SuppressPeak within scan_slack_ of what
   // Scan gives; the points within 2·scan_slack_ of its maximum are summed again exactly.
-  std::size_t ExactArgmax(const std::vector<double>& approximate) const;
-  // Zeroes each pair's main lobe around u's delay; when `approximate` is given, its grid points
+  std::size_t ExactArgmax(const std::vector<double>& approximate);
+  // Zeroes each group's main lobe around u's delay; when `approximate` is given, its grid points
   // that read a zeroed lag are updated by the change of their terms (not summed again).
   void SuppressPeak(const Vec3& u, std::vector<double>* approximate);
   // An index into a circular correlation of M lags.
@@ -155,7 +155,7 @@ class SrpPhat {
     float fraction;
   };
   std::vector<LagRead> reads_;
-  mutable std::vector<std::size_t> near_top_;  // ExactArgmax's candidates (scratch)
+  std::vector<std::size_t> near_top_;  // ExactArgmax's candidates (scratch)
   // Per group, the grid points by the index they read (CSR over the M lags): the points reading
   // lags i and i + 1 are those of readers_[p][offsets_[p][i] .. offsets_[p][i + 1]).
   std::vector<std::vector<int>> reader_offsets_, readers_;
