@@ -118,11 +118,6 @@ void SrpPhat::CorrelateGroups(const Channels& channels, long long end) {
   for (std::size_t q = 0; q < group_pairs_.size(); ++q) {
     const std::vector<int>& members = group_pairs_[q];
     const int reach = reach_lags_[members.front()];
-    if (members.size() == 1) {  // one pair: its own correlation
-      const double scale = WeightedCrossSpectrum(members.front(), band_.data());
-      InverseInto(band_.data(), scale, reach, &correlations_[q * (lags_ + 1)]);
-      continue;
-    }
     // The inverse transform is linear: the group's correlation is that of its pairs' scaled
     // cross-spectra summed (with PHAT every pair's scale is the same: applied once).
     std::fill(group_band_.begin(), group_band_.end(), std::complex<double>(0, 0));
