@@ -49,8 +49,6 @@ PathOptions EngineOptions(const ForwardOptions& options, double speed_of_sound) 
   return p;
 }
 
-double Angle(const Vec3& a, const Vec3& b) { return std::acos(std::clamp(a.dot(b), -1.0, 1.0)); }
-
 }  // namespace
 
 template <typename Match>
@@ -112,20 +110,11 @@ std::vector<PredictedArrival> ForwardModel::Predict(const Vec3& x,
                                                     double frame_s) const {
   // The engine computes the gains in the octaves a DOA front end listens to (500 Hz–4 kHz), and
   // its levels are theirs.
-  const std::vector<PathArrival> paths = finder_->FindArrivals(x, side);
+  const std::vector<PathArrival> paths =
+      finder_->StrongestArrivals(x, side, options_.dynamic_range_db);
   std::vector<PredictedArrival> out;
   out.reserve(paths.size());
-  double strongest = -std::numeric_limits<double>::infinity();
-  for (const PathArrival& p : paths) {
-    out.push_back({p.arrival_dir, p.delay_s, p.level_db});
-    strongest = std::max(strongest, out.back().level_db);
-  }
-  std::erase_if(out, [&](const PredictedArrival& a) {
-    return a.level_db < strongest - options_.dynamic_range_db;
-  });
-  std::stable_sort(
-      out.begin(), out.end(),
-      [](const PredictedArrival& a, const PredictedArrival& b) { return a.level_db > b.level_db; });
+  for (const PathArrival& p : paths) out.push_back({p.arrival_dir, p.delay_s, p.level_db});
   MergeSimultaneousArrivals(&out, frame_s, options_.merge_db);
   return out;
 }
@@ -167,10 +156,14 @@ double ForwardWindow::LogLikelihood(const Vec3& x) const { return LogLikelihood(
 double ForwardWindow::LogLikelihood(const std::vector<PredictedArrival>& predicted) const {
   const ForwardOptions& o = model_->options();
   const double two_sigma2 = 2 * constants_.sigma_theta_rad * constants_.sigma_theta_rad;
-  auto match = [&](const Vec3& a, const Vec3& b) {
-    const double angle = Angle(a, b);
+  // The direction match exp(−∠² / 2σ_θ²) increases with the directions' dot product: where it
+  // alone is maximised, the largest dot product gives the largest match (one acos and one exp per
+  // observation, not per pair).
+  auto match_of_dot = [&](double dot) {
+    const double angle = std::acos(std::clamp(dot, -1.0, 1.0));
     return std::exp(-angle * angle / two_sigma2);
   };
+  auto match = [&](const Vec3& a, const Vec3& b) { return match_of_dot(a.dot(b)); };
   double strongest = -std::numeric_limits<double>::infinity();
   for (const PredictedArrival& p : predicted)
     if (!p.merged) strongest = std::max(strongest, p.level_db);
@@ -183,15 +176,20 @@ double ForwardWindow::LogLikelihood(const std::vector<PredictedArrival>& predict
   // Every observed arrival should be explained.
   for (const ObservedArrival& obs : observed_) {
     double best = 0;
-    for (const PredictedArrival& p : predicted) {
-      double h = 1;
-      if (obs.tau_s) {
+    if (obs.tau_s) {
+      for (const PredictedArrival& p : predicted) {
         const double r = *obs.tau_s - (p.delay_s - first_s);
-        h = (constants_.epsilon_tau +
+        const double h =
+            (constants_.epsilon_tau +
              std::exp(-r * r / (2 * constants_.sigma_tau_s * constants_.sigma_tau_s))) /
             (1 + constants_.epsilon_tau);
+        best = std::max(best, match(obs.direction, p.direction) * h);
       }
-      best = std::max(best, match(obs.direction, p.direction) * h);
+    } else if (!predicted.empty()) {
+      double dot = -1;
+      for (const PredictedArrival& p : predicted)
+        dot = std::max(dot, obs.direction.dot(p.direction));
+      best = match_of_dot(dot);
     }
     log_l += std::log(constants_.epsilon + best);
   }
@@ -200,11 +198,12 @@ double ForwardWindow::LogLikelihood(const std::vector<PredictedArrival>& predict
   int must_hear = o.heard_count;  // the predictions come strongest first
   for (const PredictedArrival& p : predicted) {
     if (p.merged || p.level_db < strongest - o.strong_db || must_hear-- <= 0) continue;
-    double heard = 0;
+    double dot = -1;
     for (const ObservedArrival& obs : heard_arrivals) {
-      heard = std::max(heard, match(obs.direction, p.direction));
-      if (p.group >= 0) heard = std::max(heard, match(obs.direction, predicted[p.group].direction));
+      dot = std::max(dot, obs.direction.dot(p.direction));
+      if (p.group >= 0) dot = std::max(dot, obs.direction.dot(predicted[p.group].direction));
     }
+    const double heard = heard_arrivals.empty() ? 0.0 : match_of_dot(dot);
     log_l += std::log((o.epsilon_miss + heard) / (1 + o.epsilon_miss));
   }
   return log_l;

@@ -99,6 +99,8 @@ PathFinder::PathFinder(const Mesh& mesh, const PathOptions& options)
   }
   if (options.max_diffractions > 0) wedges_ = ExtractWedges(mesh_, options.wedges);
 
+  for (int b = 0; b < kNumBands; ++b)
+    wavenumbers_.emplace_back(Wavenumber(b, options_.speed_of_sound));
   BuildSearch();
   caster_ = std::make_unique<RayCaster>(mesh_);
 }
@@ -155,6 +157,37 @@ std::vector<PathArrival> PathFinder::FindArrivals(const Vec3& source,
     if (Unoccluded(sequence, nodes)) Acoustics(sequence, nodes, &arrivals.emplace_back());
   });
   return ByDelay(std::move(arrivals));
+}
+
+std::vector<PathArrival> PathFinder::StrongestArrivals(const Vec3& source, const ReceiverSide& side,
+                                                       double dynamic_range_db) const {
+  struct Candidate {
+    const Unfolded* sequence;
+    PathNodes nodes;
+    PathArrival arrival;
+  };
+  std::vector<Candidate> candidates;
+  ForEachCandidate(source, side, [&](const Unfolded& sequence, const PathNodes& nodes) {
+    Candidate c{&sequence, nodes, {}};
+    Acoustics(sequence, nodes, &c.arrival);
+    if (std::isfinite(c.arrival.level_db)) candidates.push_back(c);
+  });
+  std::vector<std::size_t> rank(candidates.size());
+  for (std::size_t i = 0; i < rank.size(); ++i) rank[i] = i;
+  std::sort(rank.begin(), rank.end(), [&](std::size_t i, std::size_t j) {
+    const PathArrival &a = candidates[i].arrival, &b = candidates[j].arrival;
+    if (a.level_db != b.level_db) return a.level_db > b.level_db;
+    if (a.delay_s != b.delay_s) return a.delay_s < b.delay_s;
+    return i < j;
+  });
+  std::vector<PathArrival> out;
+  for (std::size_t i : rank) {
+    const Candidate& c = candidates[i];
+    // The first valid candidate is the strongest; those after one out of its range are too weak.
+    if (!out.empty() && c.arrival.level_db < out.front().level_db - dynamic_range_db) break;
+    if (Unoccluded(*c.sequence, c.nodes)) out.push_back(c.arrival);
+  }
+  return out;
 }
 
 bool PathFinder::Reaches(const Vec3& from, const Vec3& to, int polygon) const {
@@ -353,22 +386,28 @@ double PathFinder::Acoustics(const Unfolded& u, const PathNodes& nodes,
     }
   }
   std::array<std::optional<UtdCoefficientAt>, 2> D;
-  for (std::size_t j = 0; j < nd; ++j) D[j].emplace(utd[j]);
+  std::array<double, 2> spread{};
+  for (std::size_t j = 0; j < nd; ++j) {
+    D[j].emplace(utd[j]);
+    const double acc = spread_source[j], next = utd[j].s_receiver;
+    spread[j] = std::sqrt(acc / (next * (acc + next)));
+  }
+  // With fast_gains only the level is wanted: the legs' propagation phases e^{−jks}, whose
+  // modulus is 1, are left out (a sincos of a large argument each), and D is tabulated.
+  const bool fast = options_.fast_gains;
   for (int b = options_.first_gain_band; b <= options_.last_gain_band; ++b) {
     const double k = Wavenumber(b, options_.speed_of_sound);
-    // With fast_gains only the level is wanted: the legs' propagation phases e^{−jks}, whose
-    // modulus is 1, are left out (a sincos of a large argument each).
-    const bool phases = !options_.fast_gains;
     std::complex<double> p;
     if (nd == 0) {
-      p = phases ? std::polar(1.0 / length_m, -k * length_m) : 1.0 / length_m;
+      p = fast ? 1.0 / length_m : std::polar(1.0 / length_m, -k * length_m);
     } else {
-      p = phases ? std::polar(1.0 / s[0], -k * s[0]) : 1.0 / s[0];
+      p = fast ? 1.0 / s[0] : std::polar(1.0 / s[0], -k * s[0]);
       for (std::size_t j = 0; j < nd; ++j) {
-        const double acc = spread_source[j], next = utd[j].s_receiver;
-        const std::complex<double> edge =
-            (*D[j])(k, options_.fast_gains) * std::sqrt(acc / (next * (acc + next)));
-        p *= phases ? edge * std::polar(1.0, -k * next) : edge;
+        if (fast) {
+          p *= D[j]->Tabulated(wavenumbers_[b]) * spread[j];
+        } else {
+          p *= (*D[j])(k)*spread[j] * std::polar(1.0, -k * utd[j].s_receiver);
+        }
       }
     }
     out.gain[b] = reflection[b] * p;

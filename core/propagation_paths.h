@@ -15,6 +15,7 @@
 #include "core/mesh.h"
 #include "core/planar_polygons.h"
 #include "core/ray_caster.h"
+#include "core/utd.h"
 #include "core/wedge.h"
 
 namespace diffloc {
@@ -143,6 +144,12 @@ class PathFinder {
   std::vector<PropagationPath> Find(const Vec3& source, const ReceiverSide& side) const;
   // The same paths' arrivals, in the same order (by delay), each as Find gives it.
   std::vector<PathArrival> FindArrivals(const Vec3& source, const ReceiverSide& side) const;
+  // FindArrivals' arrivals within `dynamic_range_db` of the strongest of them, strongest first
+  // (equal levels by delay, then in the search's order); an arrival whose level is not finite is
+  // left out. The same arrivals for fewer ray tests: every candidate's level is computed before
+  // its legs are tested, strongest first, until the candidates fall out of the range.
+  std::vector<PathArrival> StrongestArrivals(const Vec3& source, const ReceiverSide& side,
+                                             double dynamic_range_db) const;
   // Sequences the search may visit after the facing pruning (what the constructor's limit
   // counts).
   double SearchSize() const { return search_size_; }
@@ -215,6 +222,7 @@ class PathFinder {
   std::vector<PlanarPolygon> polygons_;
   std::vector<BandArray> polygon_reflection_;  // √(1 − α_b) per polygon
   std::vector<Wedge> wedges_;
+  std::vector<UtdWavenumber> wavenumbers_;           // per band
   std::vector<int> triangle_polygon_;                // per mesh triangle: its polygon, or −1
   std::vector<Eigen::AlignedBox3d> polygon_bounds_;  // per polygon: its triangles' bounds
   // facing_[a * NumElements() + b]: element b may follow element a on a path (some point of b

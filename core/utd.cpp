@@ -61,6 +61,10 @@ cd TransitionFunction(double X) {
 }
 
 std::complex<double> TabulatedTransitionFunction(double X) {
+  return X > 0 ? TabulatedTransitionFunction(X, std::log10(X)) : 0.0;
+}
+
+std::complex<double> TabulatedTransitionFunction(double X, double log10_X) {
   constexpr double kLogMin = -6, kLogMax = 6;
   constexpr int kPerDecade = 64;
   constexpr int kPoints = static_cast<int>((kLogMax - kLogMin) * kPerDecade) + 1;
@@ -71,7 +75,7 @@ std::complex<double> TabulatedTransitionFunction(double X) {
     return t;
   }();
   if (!(X > 0)) return 0.0;
-  const double position = (std::log10(X) - kLogMin) * kPerDecade;
+  const double position = (log10_X - kLogMin) * kPerDecade;
   if (position <= 0) return TransitionFunction(X);            // below 1e-6: the series is quick
   if (position >= kPoints - 1) return TransitionFunction(X);  // above 1e6: a dozen terms
   const int i = static_cast<int>(position);
@@ -113,6 +117,9 @@ UtdCoefficientAt::UtdCoefficientAt(const UtdGeometry& g) : n_(g.n) {
   const double beta_plus = g.phi_receiver + g.phi_source;
   terms_ = {MakeTerm(g.n, beta_minus, +1), MakeTerm(g.n, beta_minus, -1),
             MakeTerm(g.n, beta_plus, +1), MakeTerm(g.n, beta_plus, -1)};
+  for (Term& t : terms_)
+    if (!t.at_pole && t.a > 0) t.log10_La = std::log10(L_ * t.a);
+  prefactor_ = -std::polar(1.0, -kPi / 4.0) / (2.0 * n_ * std::sqrt(2.0 * kPi) * sin_beta0_);
 }
 
 cd UtdCoefficientAt::operator()(double k, bool tabulated) const {
@@ -122,6 +129,22 @@ cd UtdCoefficientAt::operator()(double k, bool tabulated) const {
   const cd prefactor =
       -std::polar(1.0, -kPi / 4.0) / (2.0 * n_ * std::sqrt(2.0 * kPi * k) * sin_beta0_);
   return prefactor * sum;
+}
+
+UtdWavenumber::UtdWavenumber(double k_in)
+    : k(k_in), sqrt_k(std::sqrt(k_in)), log10_k(std::log10(k_in)) {}
+
+cd UtdCoefficientAt::Tabulated(const UtdWavenumber& k) const {
+  const double kL = k.k * L_;
+  cd sum = 0.0;
+  for (const Term& t : terms_) {
+    if (t.at_pole) {
+      sum += Value(t, kL, true);
+    } else if (t.a > 0) {  // a = 0: F(0) = 0
+      sum += TabulatedTransitionFunction(kL * t.a, k.log10_k + t.log10_La) / t.tan;
+    }
+  }
+  return prefactor_ / k.sqrt_k * sum;
 }
 
 cd UtdCoefficient(const UtdGeometry& g, double k, bool tabulated) {

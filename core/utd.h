@@ -22,6 +22,8 @@ std::complex<double> TransitionFunction(double X);
 // (tested). For the localizer's forward scoring, which calls it for every particle; the
 // simulator uses the exact function.
 std::complex<double> TabulatedTransitionFunction(double X);
+// The same, given log10 X as well (a caller that has it spares the logarithm).
+std::complex<double> TabulatedTransitionFunction(double X, double log10_X);
 
 // Geometry of one diffraction in the wedge's frame (core/wedge.h): azimuths from face 1.
 struct UtdGeometry {
@@ -40,21 +42,32 @@ struct UtdGeometry {
 // `tabulated`: F from TabulatedTransitionFunction.
 std::complex<double> UtdCoefficient(const UtdGeometry& g, double k, bool tabulated = false);
 
+// A wavenumber k with what the tabulated coefficient reads of it, computed once per band.
+struct UtdWavenumber {
+  explicit UtdWavenumber(double k);
+  double k, sqrt_k, log10_k;
+};
+
 // D of one geometry at many wavenumbers: the parts that do not depend on k (the four terms'
 // cotangents, arguments a^±(β) and poles, L) computed once. Gives exactly UtdCoefficient's values.
 class UtdCoefficientAt {
  public:
   explicit UtdCoefficientAt(const UtdGeometry& g);
   std::complex<double> operator()(double k, bool tabulated = false) const;
+  // operator()(k.k, true) to rounding, with neither a logarithm nor a square root per call: the
+  // forward scoring's levels, for every particle (log10 X = log10 k + log10(L a^±)).
+  std::complex<double> Tabulated(const UtdWavenumber& k) const;
 
  private:
   struct Term {
     bool at_pole = false;
     double eps = 0, a = 0, tan = 1;
+    double log10_La = 0;  // log10(L a^±), for Tabulated
   };
   static Term MakeTerm(double n, double beta, int s);
   std::complex<double> Value(const Term& t, double kL, bool tabulated) const;
   double n_, sin_beta0_, L_;
+  std::complex<double> prefactor_;  // −e^{−jπ/4} / (2n √(2π) sin β₀): D's prefactor but for 1/√k
   std::array<Term, 4> terms_;
 };
 

@@ -30,9 +30,22 @@ Vec3 Wedge::Bisector() const {
 bool Wedge::InAir(const Vec3& p, double slack_m) const {
   const double r = (p - ClosestPoint(p)).norm();
   if (r <= slack_m) return true;
-  const double slack = 1e-9 + (slack_m > 0 ? std::asin(std::min(1.0, slack_m / r)) : 0.0);
-  const double phi = Azimuth(p);
-  return phi <= n * std::numbers::pi + slack || phi >= 2 * std::numbers::pi - slack;
+  // p is in the air unless its azimuth φ lies in the solid's span (nπ + δ, 2π − δ), δ = 1e-9 +
+  // asin(slack / r). Without trigonometry: the solid side is where p lies behind both faces'
+  // planes (r·n₁ < 0 and r·n₂ < 0, which for a convex wedge, n ∈ (1, 2], is φ ∈ (nπ, 2π)); there
+  // the angles α = 2π − φ from face 1 and β = φ − nπ from face 2 lie in (0, π), and α > δ exactly
+  // when sin(α − δ) = sin α cos δ − cos α sin δ > 0 (likewise β), with ρ sin α = −r·n₁,
+  // ρ cos α = r·t₁, ρ sin β = −r·n₂, ρ cos β = r·t₂.
+  const Vec3 d = p - a;
+  const double below1 = -d.dot(n1), below2 = -d.dot(n2);
+  if (!(below1 > 0 && below2 > 0)) return true;
+  constexpr double kAngle = 1e-9;  // sin and cos of 1e-9 rad, to double precision
+  const double q = slack_m > 0 ? std::min(1.0, slack_m / r) : 0.0;  // sin(asin(q))
+  const double c = std::sqrt(1.0 - q * q);                          // cos(asin(q))
+  const double sin_delta = q + kAngle * c, cos_delta = c - kAngle * q;
+  const bool beyond1 = below1 * cos_delta - d.dot(t1) * sin_delta > 0;
+  const bool beyond2 = below2 * cos_delta - d.dot(t2) * sin_delta > 0;
+  return !(beyond1 && beyond2);
 }
 
 }  // namespace diffloc
