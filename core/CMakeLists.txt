@@ -28,6 +28,7 @@ add_library(diffloc_core STATIC
   wedge_json.cpp
   materials.cpp
   planar_polygons.cpp
+  path_candidates.cpp
   path_search.cpp
   propagation_paths.cpp
   utd.cpp

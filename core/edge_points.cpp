@@ -8,11 +8,19 @@
 
 namespace diffloc {
 
+LineCoordinates AboutLine(const Vec3& a, const Vec3& e, const Vec3& R) {
+  const double z = (R - a).dot(e);
+  return {z, (R - a - z * e).norm()};
+}
+
+double EqualAngleParameter(const Vec3& a, const Vec3& e, const Vec3& P, const LineCoordinates& R) {
+  const LineCoordinates p = AboutLine(a, e, P);
+  if (p.r + R.r <= 0) return 0.5 * (p.z + R.z);
+  return p.z + (R.z - p.z) * p.r / (p.r + R.r);
+}
+
 double EqualAngleParameter(const Vec3& a, const Vec3& e, const Vec3& P, const Vec3& R) {
-  const double zp = (P - a).dot(e), zr = (R - a).dot(e);
-  const double rp = (P - a - zp * e).norm(), rr = (R - a - zr * e).norm();
-  if (rp + rr <= 0) return 0.5 * (zp + zr);
-  return zp + (zr - zp) * rp / (rp + rr);
+  return EqualAngleParameter(a, e, P, AboutLine(a, e, R));
 }
 
 namespace {

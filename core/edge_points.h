@@ -11,6 +11,13 @@ namespace diffloc {
 // The point on the line a + t e (e unit) where |P − Q| + |Q − R| is least: the equal-angle point
 // (unfold P and R into one plane around the line). Returns t.
 double EqualAngleParameter(const Vec3& a, const Vec3& e, const Vec3& P, const Vec3& R);
+// R's coordinates about the line: along it from a, z = (R − a)·e, and its distance from it, r.
+struct LineCoordinates {
+  double z = 0, r = 0;
+};
+LineCoordinates AboutLine(const Vec3& a, const Vec3& e, const Vec3& R);
+// The same with R given by its coordinates about the line (a receiver fixed for many P).
+double EqualAngleParameter(const Vec3& a, const Vec3& e, const Vec3& P, const LineCoordinates& R);
 
 // An edge's line a + t e (e unit), as the path search unfolds it.
 struct EdgeLine {

@@ -72,9 +72,10 @@ void MergeSimultaneousArrivals(std::vector<PredictedArrival>* arrivals, double f
                                double merge_db) {
   std::vector<PredictedArrival>& out = *arrivals;
   const std::size_t n = out.size();
+  std::vector<std::size_t> members;
   for (std::size_t k = 0; k < n; ++k) {
     if (out[k].group >= 0) continue;
-    std::vector<std::size_t> members{k};
+    members.assign(1, k);
     for (std::size_t j = k + 1; j < n; ++j)
       if (out[j].group < 0 && std::abs(out[j].delay_s - out[k].delay_s) < frame_s &&
           out[j].level_db >= out[k].level_db - merge_db)

@@ -137,6 +137,7 @@ PathFinder::Unfolded PathFinder::Unfold(std::vector<Element> elements, const Vec
     u.before[i] = T;
     if (elements[i].diffraction) {
       const Wedge& w = wedges_[elements[i].index];
+      if (u.edges.size() < u.edge_length.size()) u.edge_length[u.edges.size()] = w.Length();
       u.edges.push_back(static_cast<int>(i));
       u.direction[i] = T.Direction(w.e_z);
       u.point[i] = T(w.a);
@@ -148,6 +149,8 @@ PathFinder::Unfolded PathFinder::Unfold(std::vector<Element> elements, const Vec
     }
   }
   u.receiver = T(receiver);
+  if (u.edges.size() == 1)
+    u.receiver_about_edge = AboutLine(u.point[u.edges[0]], u.direction[u.edges[0]], u.receiver);
   u.elements = std::move(elements);
   return u;
 }

@@ -111,85 +111,6 @@ bool PathFinder::Faces(const Element& e, const Vec3& p) const {
   return wedges_[e.index].InAir(p, tol);
 }
 
-std::vector<PropagationPath> PathFinder::Find(const Vec3& source, const Vec3& receiver) const {
-  return Find(source, Prepare(receiver));
-}
-
-template <typename Emit>
-void PathFinder::ForEachCandidate(const Vec3& source, const ReceiverSide& side, Emit&& emit) const {
-  PathNodes nodes;
-  if (Locate(side.direct, source, side.receiver, &nodes)) emit(side.direct, nodes);
-  // Whether the source faces each element, tested once: the first check of every sequence.
-  const int np = static_cast<int>(polygons_.size());
-  std::vector<char> faces_source(NumElements());
-  for (int k = 0; k < NumElements(); ++k) faces_source[k] = Faces(ElementAt(k), source);
-  for (const Unfolded& sequence : side.sequences) {
-    const Element& front = sequence.elements.front();
-    if (!faces_source[front.diffraction ? np + front.index : front.index]) continue;
-    if (Locate(sequence, source, side.receiver, &nodes)) emit(sequence, nodes);
-  }
-}
-
-namespace {
-
-// Paths or arrivals by delay, those of equal delay in the search's order.
-template <typename T>
-std::vector<T> ByDelay(std::vector<T> v) {
-  std::stable_sort(v.begin(), v.end(),
-                   [](const T& a, const T& b) { return a.delay_s < b.delay_s; });
-  return v;
-}
-
-}  // namespace
-
-std::vector<PropagationPath> PathFinder::Find(const Vec3& source, const ReceiverSide& side) const {
-  std::vector<PropagationPath> paths;
-  ForEachCandidate(source, side, [&](const Unfolded& sequence, const PathNodes& nodes) {
-    if (Unoccluded(sequence, nodes)) Gains(sequence, nodes, &paths.emplace_back());
-  });
-  return ByDelay(std::move(paths));
-}
-
-std::vector<PathArrival> PathFinder::FindArrivals(const Vec3& source,
-                                                  const ReceiverSide& side) const {
-  std::vector<PathArrival> arrivals;
-  ForEachCandidate(source, side, [&](const Unfolded& sequence, const PathNodes& nodes) {
-    if (Unoccluded(sequence, nodes)) Acoustics(sequence, nodes, &arrivals.emplace_back());
-  });
-  return ByDelay(std::move(arrivals));
-}
-
-std::vector<PathArrival> PathFinder::StrongestArrivals(const Vec3& source, const ReceiverSide& side,
-                                                       double dynamic_range_db) const {
-  struct Candidate {
-    const Unfolded* sequence;
-    PathNodes nodes;
-    PathArrival arrival;
-  };
-  std::vector<Candidate> candidates;
-  ForEachCandidate(source, side, [&](const Unfolded& sequence, const PathNodes& nodes) {
-    Candidate c{&sequence, nodes, {}};
-    Acoustics(sequence, nodes, &c.arrival);
-    if (std::isfinite(c.arrival.level_db)) candidates.push_back(c);
-  });
-  std::vector<std::size_t> rank(candidates.size());
-  for (std::size_t i = 0; i < rank.size(); ++i) rank[i] = i;
-  std::sort(rank.begin(), rank.end(), [&](std::size_t i, std::size_t j) {
-    const PathArrival &a = candidates[i].arrival, &b = candidates[j].arrival;
-    if (a.level_db != b.level_db) return a.level_db > b.level_db;
-    if (a.delay_s != b.delay_s) return a.delay_s < b.delay_s;
-    return i < j;
-  });
-  std::vector<PathArrival> out;
-  for (std::size_t i : rank) {
-    const Candidate& c = candidates[i];
-    // The first valid candidate is the strongest; those after one out of its range are too weak.
-    if (!out.empty() && c.arrival.level_db < out.front().level_db - dynamic_range_db) break;
-    if (Unoccluded(*c.sequence, c.nodes)) out.push_back(c.arrival);
-  }
-  return out;
-}
-
 bool PathFinder::Reaches(const Vec3& from, const Vec3& to, int polygon) const {
   const Vec3 d = to - from;
   const double length = d.norm();
@@ -212,13 +133,12 @@ bool PathFinder::Locate(const Unfolded& u, const Vec3& S, const Vec3& R, PathNod
 bool PathFinder::DiffractionPoints(const Unfolded& u, const Vec3& S,
                                    std::array<double, 2>* t_out) const {
   std::array<double, 2>& t = *t_out;
-  const std::vector<Element>& sequence = u.elements;
   const Vec3& R_u = u.receiver;
   const std::size_t nd = u.edges.size();
-  std::array<double, 2> len{};
-  for (std::size_t j = 0; j < nd; ++j) len[j] = wedges_[sequence[u.edges[j]].index].Length();
+  const std::array<double, 2>& len = u.edge_length;
   if (nd == 1) {
-    t[0] = EqualAngleParameter(u.point[u.edges[0]], u.direction[u.edges[0]], S, R_u);
+    t[0] =
+        EqualAngleParameter(u.point[u.edges[0]], u.direction[u.edges[0]], S, u.receiver_about_edge);
   } else if (nd == 2) {
     t = {0.5 * len[0], 0.5 * len[1]};
     const EdgeLine edge0{u.point[u.edges[0]], u.direction[u.edges[0]]};
@@ -284,8 +204,9 @@ bool PathFinder::Faced(const Unfolded& u, const PathNodes& nodes) const {
   for (std::size_t i = 0; i < sequence.size(); ++i) {
     const Vec3& prev = points[i];
     const Vec3& next = points[i + 2];
-    // Edges: in the air or grazing along a face (a leg across a face shared by two wedges).
-    if (!Faces(sequence[i], prev) || !Faces(sequence[i], next)) return false;
+    // Edges: in the air or grazing along a face (a leg across a face shared by two wedges). The
+    // source (i = 0's prev) faces the first element: ForEachCandidate tested it.
+    if ((i > 0 && !Faces(sequence[i], prev)) || !Faces(sequence[i], next)) return false;
   }
   return true;
 }

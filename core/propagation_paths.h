@@ -11,6 +11,7 @@
 #include <Eigen/Geometry>
 
 #include "core/bands.h"
+#include "core/edge_points.h"
 #include "core/materials.h"
 #include "core/mesh.h"
 #include "core/planar_polygons.h"
@@ -129,7 +130,10 @@ class PathFinder {
     // Per element, unfolded: a reflector's plane (normal, a point on it) or an edge's line
     // (direction e_z, start a).
     std::vector<Vec3> direction, point;
-    std::vector<int> edges;  // the positions of the diffractions in `elements`
+    std::vector<int> edges;               // the positions of the diffractions in `elements`
+    std::array<double, 2> edge_length{};  // per diffraction, its wedge's length
+    // With one diffraction: the unfolded receiver's coordinates about the unfolded edge's line.
+    LineCoordinates receiver_about_edge;
   };
   // The receiver's side of the search, built once for many sources (reciprocity: the array is
   // fixed within a window, DESIGN §5.6): every sequence of reflectors and edges whose last
@@ -173,7 +177,8 @@ class PathFinder {
     std::array<Vec3, kMax> world;
     std::size_t num_world = 0;
   };
-  // Calls emit(sequence, nodes) for every candidate path through the prepared sequences (the
+  // Calls emit(sequence, nodes) for every candidate path through the prepared sequences
+  // (core/path_candidates.cpp; the
   // direct path first), in the search's order: one that Locate places, whose legs emit must
   // still test (Unoccluded). Find and FindArrivals sort what they keep by delay.
   template <typename Emit>
@@ -192,7 +197,8 @@ class PathFinder {
   bool ReflectionPoints(const Unfolded& sequence, const Vec3& source, const Vec3& receiver,
                         const std::array<double, 2>& t, PathNodes* nodes) const;
   // Reflections see both neighbours in front of their plane, diffractions see both in the air
-  // around the edge.
+  // around the edge; but for the source and the first element, which ForEachCandidate tests
+  // before it calls Locate.
   bool Faced(const Unfolded& sequence, const PathNodes& nodes) const;
   // No leg is occluded (on a noisy mesh: a leg that ends on a reflector reaches it).
   bool Unoccluded(const Unfolded& sequence, const PathNodes& nodes) const;

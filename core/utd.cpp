@@ -119,7 +119,9 @@ UtdCoefficientAt::UtdCoefficientAt(const UtdGeometry& g) : n_(g.n) {
             MakeTerm(g.n, beta_plus, +1), MakeTerm(g.n, beta_plus, -1)};
   for (Term& t : terms_)
     if (!t.at_pole && t.a > 0) t.log10_La = std::log10(L_ * t.a);
-  prefactor_ = -std::polar(1.0, -kPi / 4.0) / (2.0 * n_ * std::sqrt(2.0 * kPi) * sin_beta0_);
+  // −e^{−jπ/4} / √(2π) = (−1 + j) / (2√π).
+  static const cd kPrefactor = cd(-1.0, 1.0) / (2.0 * std::sqrt(kPi));
+  prefactor_ = kPrefactor / (2.0 * n_ * sin_beta0_);
 }
 
 cd UtdCoefficientAt::operator()(double k, bool tabulated) const {

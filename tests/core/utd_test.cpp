@@ -121,6 +121,24 @@ TEST(TransitionFunction, DoubleContinuedFractionAgreesWithALongOne) {
   EXPECT_LT(worst, 1e-15);
 }
 
+// The forward scoring's tabulated coefficient (one logarithm per term, none per wavenumber) is
+// the tabulated UtdCoefficient to rounding, in the lit region, in the shadow and at a boundary.
+TEST(UtdCoefficientAt, TabulatedIsTheTabulatedCoefficient) {
+  const double kPi = 3.14159265358979323846;
+  for (const UtdGeometry& g :
+       {UtdGeometry{1.5, 0.4, 4.0, 1.3, 2.1, 1.2}, UtdGeometry{1.75, 0.3, 2.0, 0.7, 0.5, 3.0},
+        UtdGeometry{1.5, 0.5, 0.5 + kPi, 1.57, 1.0, 1.0},
+        UtdGeometry{2.0, 0.0, 1.0, 2.5, 4, 0.2}}) {
+    const UtdCoefficientAt D(g);
+    for (double k : {9.2, 18.3, 36.6, 73.3, 500.0}) {
+      const std::complex<double> want = D(k, true);
+      ASSERT_GT(std::abs(want), 0.0);
+      EXPECT_LT(std::abs(D.Tabulated(UtdWavenumber(k)) - want) / std::abs(want), 1e-12)
+          << g.n << " " << g.phi_source << " " << g.phi_receiver << " k " << k;
+    }
+  }
+}
+
 TEST(TransitionFunction, TabulatedAgreesWithTheExactFunction) {
   double worst = 0;
   for (double log_x = -7.0; log_x <= 7.0; log_x += 0.0137) {

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numbers>
+#include <random>
 
 #include "core/error.h"
 #include "scenarios/room_builder.h"
@@ -43,6 +45,42 @@ void ExpectWedgesMatch(const std::vector<Wedge>& wedges, double position_tol, do
     EXPECT_NEAR(w.theta_w, 90 * kDeg, theta_w_tol_deg * kDeg);
     EXPECT_NEAR(w.n, 1.5, theta_w_tol_deg / 180.0);
   }
+}
+
+// InAir without trigonometry is its definition by azimuth: p is in the air unless φ lies in
+// (nπ + δ, 2π − δ), δ = 1e-9 + asin(slack / r), for obtuse, right, acute and knife wedges; points
+// on a face or within the slack of the edge are in the air.
+TEST(Wedges, InAirIsTheAzimuthDefinition) {
+  constexpr double kPi = std::numbers::pi;
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int solid = 0, air = 0;
+  for (double n : {1.2, 1.5, 1.9, 2.0}) {
+    Wedge w;
+    w.a = Vec3(0.3, -0.2, 0.1);
+    w.b = w.a + 2.0 * w.e_z;
+    w.n = n;
+    w.t2 = std::cos(n * kPi) * w.t1 + std::sin(n * kPi) * w.n1;
+    w.n2 = std::cos(n * kPi - kPi / 2) * w.t1 + std::sin(n * kPi - kPi / 2) * w.n1;
+    for (int i = 0; i < 20000; ++i) {
+      const Vec3 p = w.a + Vec3(u(rng), u(rng), 1.0 + 1.5 * u(rng));
+      for (double slack : {0.0, 0.03}) {
+        const double r = (p - w.ClosestPoint(p)).norm();
+        const double delta = 1e-9 + (slack > 0 ? std::asin(std::min(1.0, slack / r)) : 0.0);
+        const double phi = w.Azimuth(p);
+        // Away from the boundaries by more than rounding.
+        if (std::abs(phi - n * kPi - delta) < 1e-9 || std::abs(2 * kPi - delta - phi) < 1e-9)
+          continue;
+        const bool want = r <= slack || phi <= n * kPi + delta || phi >= 2 * kPi - delta;
+        EXPECT_EQ(w.InAir(p, slack), want) << n << " " << phi << " " << slack;
+        ++(want ? air : solid);
+      }
+    }
+    for (double d : {0.1, 0.7})  // on face 1 and on face 2
+      for (const Vec3& face : {w.t1, w.t2}) EXPECT_TRUE(w.InAir(w.a + w.e_z + d * face, 0.0)) << n;
+  }
+  EXPECT_GT(solid, 1000);
+  EXPECT_GT(air, 1000);
 }
 
 TEST(Wedges, PaperRoomHasExactlyTheObstaclesEightEdges) {
