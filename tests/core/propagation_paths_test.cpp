@@ -234,9 +234,8 @@ TEST(NoisyMeshPaths, TheReconstructedPaperRoomHasTheTrueRoomsPathsUpToOrderTwo) 
   }
 }
 
-// The forward scoring's lean search (FindArrivals) gives Find's arrivals, in Find's order, with
-// their levels over the engine's bands.
-TEST(NoisyMeshPaths, FindArrivalsGivesFindsArrivals) {
+// The forward scoring's engine (ForwardOptions' defaults) on the paper room's reconstruction.
+PathOptions ForwardEngineOptions() {
   PathOptions options;
   options.max_order = 3;
   options.max_reflections = 2;
@@ -244,6 +243,13 @@ TEST(NoisyMeshPaths, FindArrivalsGivesFindsArrivals) {
   options.surface_tolerance_m = kNoisySurfaceToleranceM;
   options.first_gain_band = 3;
   options.last_gain_band = 6;
+  return options;
+}
+
+// The forward scoring's lean search (FindArrivals) gives Find's arrivals, in Find's order, with
+// their levels over the engine's bands.
+TEST(NoisyMeshPaths, FindArrivalsGivesFindsArrivals) {
+  const PathOptions options = ForwardEngineOptions();
   const PathFinder finder(BuildReconstructedRoomMesh(PaperRoom()), options);
   const PathFinder::ReceiverSide side = finder.Prepare(Vec3(3.5, 1.4, 0.6));
   for (const Vec3& S : {Vec3(3.1, 5.4, 1.2), Vec3(1.2, 5.8, 1.5), Vec3(5.0, 2.0, 1.0)}) {
@@ -264,13 +270,7 @@ TEST(NoisyMeshPaths, FindArrivalsGivesFindsArrivals) {
 // StrongestArrivals gives FindArrivals' arrivals within the dynamic range of the strongest, and
 // no other, strongest first, though it ray-tests only the candidates inside the range.
 TEST(NoisyMeshPaths, StrongestArrivalsAreFindArrivalsWithinTheRange) {
-  PathOptions options;
-  options.max_order = 3;
-  options.max_reflections = 2;
-  options.max_diffractions = 1;
-  options.surface_tolerance_m = kNoisySurfaceToleranceM;
-  options.first_gain_band = 3;
-  options.last_gain_band = 6;
+  PathOptions options = ForwardEngineOptions();
   options.fast_gains = true;
   const PathFinder finder(BuildReconstructedRoomMesh(PaperRoom()), options);
   const PathFinder::ReceiverSide side = finder.Prepare(Vec3(3.5, 1.4, 0.6));
