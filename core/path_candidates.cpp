@@ -72,18 +72,24 @@ std::vector<PathArrival> PathFinder::StrongestArrivals(const Vec3& source, const
     Acoustics(sequence, nodes, &c.arrival);
     if (!std::isfinite(c.arrival.level_db)) candidates.pop_back();
   });
-  thread_local std::vector<std::size_t> rank;
-  rank.resize(candidates.size());
-  for (std::size_t i = 0; i < rank.size(); ++i) rank[i] = i;
-  std::sort(rank.begin(), rank.end(), [&](std::size_t i, std::size_t j) {
-    const PathArrival &a = candidates[i].arrival, &b = candidates[j].arrival;
-    if (a.level_db != b.level_db) return a.level_db > b.level_db;
-    if (a.delay_s != b.delay_s) return a.delay_s < b.delay_s;
-    return i < j;
-  });
+  // Strongest first, equal levels by delay, then in the search's order.
+  struct Rank {
+    double level_db, delay_s;
+    std::size_t index;
+    bool operator<(const Rank& o) const {
+      if (level_db != o.level_db) return level_db > o.level_db;
+      if (delay_s != o.delay_s) return delay_s < o.delay_s;
+      return index < o.index;
+    }
+  };
+  thread_local std::vector<Rank> rank;
+  rank.clear();
+  for (std::size_t i = 0; i < candidates.size(); ++i)
+    rank.push_back({candidates[i].arrival.level_db, candidates[i].arrival.delay_s, i});
+  std::sort(rank.begin(), rank.end());
   std::vector<PathArrival> out;
-  for (std::size_t i : rank) {
-    const Candidate& c = candidates[i];
+  for (const Rank& r : rank) {
+    const Candidate& c = candidates[r.index];
     // The first valid candidate is the strongest; those after one out of its range are too weak.
     if (!out.empty() && c.arrival.level_db < out.front().level_db - dynamic_range_db) break;
     if (Unoccluded(*c.sequence, c.nodes)) out.push_back(c.arrival);
