@@ -98,6 +98,7 @@ PathFinder::PathFinder(const Mesh& mesh, const PathOptions& options)
     polygon_reflection_.push_back(m->ReflectionFactor());
   }
   if (options.max_diffractions > 0) wedges_ = ExtractWedges(mesh_, options.wedges);
+  for (const Wedge& w : wedges_) wedge_angles_.emplace_back(w.n);
 
   for (int b = 0; b < kNumBands; ++b)
     wavenumbers_.emplace_back(Wavenumber(b, options_.speed_of_sound));
@@ -283,6 +284,7 @@ double PathFinder::Acoustics(const Unfolded& u, const PathNodes& nodes,
   out.arrival_dir = (points[num_points - 2] - R).normalized();
 
   std::array<UtdGeometry, 2> utd;
+  std::array<int, 2> wedge{};  // per diffraction, its wedge's index
   std::array<double, 2> spread_source{};
   {
     double acc = s[0];
@@ -302,20 +304,25 @@ double PathFinder::Acoustics(const Unfolded& u, const PathNodes& nodes,
       g.s_source = s[j];
       g.s_receiver = s[j + 1];
       spread_source[j] = acc;
+      wedge[j] = sequence[i].index;
       acc += s[j + 1];
       ++j;
     }
   }
-  std::array<std::optional<UtdCoefficientAt>, 2> D;
-  std::array<double, 2> spread{};
-  for (std::size_t j = 0; j < nd; ++j) {
-    D[j].emplace(utd[j]);
-    const double acc = spread_source[j], next = utd[j].s_receiver;
-    spread[j] = std::sqrt(acc / (next * (acc + next)));
-  }
   // With fast_gains only the level is wanted: the legs' propagation phases e^{−jks}, whose
   // modulus is 1, are left out (a sincos of a large argument each), and D is tabulated.
   const bool fast = options_.fast_gains;
+  std::array<std::optional<UtdCoefficientAt>, 2> D;
+  std::array<double, 2> spread{};
+  for (std::size_t j = 0; j < nd; ++j) {
+    if (fast) {
+      D[j].emplace(utd[j], wedge_angles_[wedge[j]]);
+    } else {
+      D[j].emplace(utd[j]);
+    }
+    const double acc = spread_source[j], next = utd[j].s_receiver;
+    spread[j] = std::sqrt(acc / (next * (acc + next)));
+  }
   for (int b = options_.first_gain_band; b <= options_.last_gain_band; ++b) {
     const double k = Wavenumber(b, options_.speed_of_sound);
     std::complex<double> p;

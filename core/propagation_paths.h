@@ -229,6 +229,7 @@ class PathFinder {
   std::vector<BandArray> polygon_reflection_;  // √(1 − α_b) per polygon
   std::vector<Wedge> wedges_;
   std::vector<UtdWavenumber> wavenumbers_;           // per band
+  std::vector<UtdWedgeAngles> wedge_angles_;         // per wedge, for fast_gains
   std::vector<int> triangle_polygon_;                // per mesh triangle: its polygon, or −1
   std::vector<Eigen::AlignedBox3d> polygon_bounds_;  // per polygon: its triangles' bounds
   // facing_[a * NumElements() + b]: element b may follow element a on a path (some point of b

@@ -110,13 +110,55 @@ cd UtdCoefficientAt::Value(const Term& t, double kL, bool tabulated) const {
   return F / t.tan;
 }
 
+UtdWedgeAngles::UtdWedgeAngles(double n_in)
+    : n(n_in),
+      sin_a(std::sin(kPi / (2.0 * n_in))),
+      cos_a(std::cos(kPi / (2.0 * n_in))),
+      sin_npi(std::sin(n_in * kPi)),
+      cos_npi(std::cos(n_in * kPi)) {}
+
+// MakeTerm's values by angle sums: tan((π + sβ)/(2n)) = tan(A + sB) with A = π/(2n), B = β/(2n),
+// and cos((2nπN − β)/2) = cos(nπN) cos(β/2) + sin(nπN) sin(β/2) (|N| ≤ 1 for azimuths in the air).
+UtdCoefficientAt::Term UtdCoefficientAt::MakeTerm(const UtdWedgeAngles& w, double beta, int s,
+                                                  double sin_b, double cos_b, double sin_half,
+                                                  double cos_half) {
+  const double n = w.n;
+  const double N = std::round((beta + s * kPi) / (2.0 * n * kPi));
+  if (std::abs(N) > 1) return MakeTerm(n, beta, s);
+  Term t;
+  t.eps = kPi + s * (beta - 2.0 * n * kPi * N);
+  t.at_pole = std::abs(t.eps) < 1e-7;
+  if (t.at_pole) return t;
+  const double c = N == 0 ? cos_half : w.cos_npi * cos_half + N * w.sin_npi * sin_half;
+  t.a = 2.0 * c * c;
+  t.tan = (w.sin_a * cos_b + s * w.cos_a * sin_b) / (w.cos_a * cos_b - s * w.sin_a * sin_b);
+  return t;
+}
+
+UtdCoefficientAt::UtdCoefficientAt(const UtdGeometry& g, const UtdWedgeAngles& w) : n_(g.n) {
+  const double beta_minus = g.phi_receiver - g.phi_source;
+  const double beta_plus = g.phi_receiver + g.phi_source;
+  std::array<Term, 4>::iterator out = terms_.begin();
+  for (double beta : {beta_minus, beta_plus}) {
+    const double sin_b = std::sin(beta / (2.0 * g.n)), cos_b = std::cos(beta / (2.0 * g.n));
+    const double sin_half = std::sin(0.5 * beta), cos_half = std::cos(0.5 * beta);
+    *out++ = MakeTerm(w, beta, +1, sin_b, cos_b, sin_half, cos_half);
+    *out++ = MakeTerm(w, beta, -1, sin_b, cos_b, sin_half, cos_half);
+  }
+  Finish(g);
+}
+
 UtdCoefficientAt::UtdCoefficientAt(const UtdGeometry& g) : n_(g.n) {
-  sin_beta0_ = std::max(std::sin(g.beta0), 1e-9);
-  L_ = g.s_source * g.s_receiver * sin_beta0_ * sin_beta0_ / (g.s_source + g.s_receiver);
   const double beta_minus = g.phi_receiver - g.phi_source;
   const double beta_plus = g.phi_receiver + g.phi_source;
   terms_ = {MakeTerm(g.n, beta_minus, +1), MakeTerm(g.n, beta_minus, -1),
             MakeTerm(g.n, beta_plus, +1), MakeTerm(g.n, beta_plus, -1)};
+  Finish(g);
+}
+
+void UtdCoefficientAt::Finish(const UtdGeometry& g) {
+  sin_beta0_ = std::max(std::sin(g.beta0), 1e-9);
+  L_ = g.s_source * g.s_receiver * sin_beta0_ * sin_beta0_ / (g.s_source + g.s_receiver);
   for (Term& t : terms_)
     if (!t.at_pole && t.a > 0) t.log10_La = std::log10(L_ * t.a);
   // −e^{−jπ/4} / √(2π) = (−1 + j) / (2√π).

@@ -48,11 +48,23 @@ struct UtdWavenumber {
   double k, sqrt_k, log10_k;
 };
 
+// What the fast constructor below reads of a wedge, computed once per wedge: the sines and
+// cosines of π/(2n) and of nπ.
+struct UtdWedgeAngles {
+  explicit UtdWedgeAngles(double n);
+  double n, sin_a, cos_a, sin_npi, cos_npi;
+};
+
 // D of one geometry at many wavenumbers: the parts that do not depend on k (the four terms'
 // cotangents, arguments a^±(β) and poles, L) computed once. Gives exactly UtdCoefficient's values.
 class UtdCoefficientAt {
  public:
   explicit UtdCoefficientAt(const UtdGeometry& g);
+  // For Tabulated: the cotangents and arguments from angle sums with the wedge's angles (`w`, of
+  // g.n), four sincos instead of four tan and four cos. They agree with the constructor above's
+  // to rounding, but within about 1e-9 relative next to a shadow or reflection boundary (where a
+  // sum cancels), far inside the table's 1e-4.
+  UtdCoefficientAt(const UtdGeometry& g, const UtdWedgeAngles& w);
   std::complex<double> operator()(double k, bool tabulated = false) const;
   // operator()(k.k, true) to rounding, with neither a logarithm nor a square root per call: the
   // forward scoring's levels, for every particle (log10 X = log10 k + log10(L a^±)).
@@ -65,6 +77,10 @@ class UtdCoefficientAt {
     double log10_La = 0;  // log10(L a^±), for Tabulated
   };
   static Term MakeTerm(double n, double beta, int s);
+  // MakeTerm from the wedge's angles, sin and cos of β/(2n), and of β/2.
+  static Term MakeTerm(const UtdWedgeAngles& w, double beta, int s, double sin_b, double cos_b,
+                       double sin_half, double cos_half);
+  void Finish(const UtdGeometry& g);  // log10(L a^±) and the prefactor, once the terms are made
   std::complex<double> Value(const Term& t, double kL, bool tabulated) const;
   double n_, sin_beta0_, L_;
   std::complex<double> prefactor_;  // −e^{−jπ/4} / (2n √(2π) sin β₀): D's prefactor but for 1/√k

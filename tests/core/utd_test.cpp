@@ -121,8 +121,9 @@ TEST(TransitionFunction, DoubleContinuedFractionAgreesWithALongOne) {
   EXPECT_LT(worst, 1e-15);
 }
 
-// The forward scoring's tabulated coefficient (one logarithm per term, none per wavenumber) is
-// the tabulated UtdCoefficient to rounding, in the lit region, in the shadow and at a boundary.
+// The forward scoring's tabulated coefficient (one logarithm per term, none per wavenumber; its
+// cotangents and arguments by angle sums) is the tabulated UtdCoefficient to rounding, in the lit
+// region, in the shadow and at a boundary.
 TEST(UtdCoefficientAt, TabulatedIsTheTabulatedCoefficient) {
   const double kPi = 3.14159265358979323846;
   for (const UtdGeometry& g :
@@ -130,10 +131,13 @@ TEST(UtdCoefficientAt, TabulatedIsTheTabulatedCoefficient) {
         UtdGeometry{1.5, 0.5, 0.5 + kPi, 1.57, 1.0, 1.0},
         UtdGeometry{2.0, 0.0, 1.0, 2.5, 4, 0.2}}) {
     const UtdCoefficientAt D(g);
+    const UtdCoefficientAt fast(g, UtdWedgeAngles(g.n));  // by angle sums
     for (double k : {9.2, 18.3, 36.6, 73.3, 500.0}) {
       const std::complex<double> want = D(k, true);
       ASSERT_GT(std::abs(want), 0.0);
       EXPECT_LT(std::abs(D.Tabulated(UtdWavenumber(k)) - want) / std::abs(want), 1e-12)
+          << g.n << " " << g.phi_source << " " << g.phi_receiver << " k " << k;
+      EXPECT_LT(std::abs(fast.Tabulated(UtdWavenumber(k)) - want) / std::abs(want), 1e-12)
           << g.n << " " << g.phi_source << " " << g.phi_receiver << " k " << k;
     }
   }
