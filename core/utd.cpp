@@ -97,6 +97,7 @@ UtdCoefficientAt::Term UtdCoefficientAt::MakeTerm(double n, double beta, int s) 
   const double c = std::cos((2.0 * n * kPi * N - beta) / 2.0);
   t.a = 2.0 * c * c;
   t.tan = std::tan((kPi + s * beta) / (2.0 * n));
+  t.cot = 1.0 / t.tan;
   return t;
 }
 
@@ -131,7 +132,10 @@ UtdCoefficientAt::Term UtdCoefficientAt::MakeTerm(const UtdWedgeAngles& w, doubl
   if (t.at_pole) return t;
   const double c = N == 0 ? cos_half : w.cos_npi * cos_half + N * w.sin_npi * sin_half;
   t.a = 2.0 * c * c;
-  t.tan = (w.sin_a * cos_b + s * w.cos_a * sin_b) / (w.cos_a * cos_b - s * w.sin_a * sin_b);
+  const double sin_x = w.sin_a * cos_b + s * w.cos_a * sin_b;  // x = (π + sβ)/(2n)
+  const double cos_x = w.cos_a * cos_b - s * w.sin_a * sin_b;
+  t.tan = sin_x / cos_x;
+  t.cot = cos_x / sin_x;
   return t;
 }
 
@@ -185,7 +189,7 @@ cd UtdCoefficientAt::Tabulated(const UtdWavenumber& k) const {
     if (t.at_pole) {
       sum += Value(t, kL, true);
     } else if (t.a > 0) {  // a = 0: F(0) = 0
-      sum += TabulatedTransitionFunction(kL * t.a, k.log10_k + t.log10_La) / t.tan;
+      sum += TabulatedTransitionFunction(kL * t.a, k.log10_k + t.log10_La) * t.cot;
     }
   }
   return prefactor_ / k.sqrt_k * sum;

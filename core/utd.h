@@ -75,6 +75,7 @@ class UtdCoefficientAt {
     bool at_pole = false;
     double eps = 0, a = 0, tan = 1;
     double log10_La = 0;  // log10(L a^±), for Tabulated
+    double cot = 1;       // 1 / tan, for Tabulated
   };
   static Term MakeTerm(double n, double beta, int s);
   // MakeTerm from the wedge's angles, sin and cos of β/(2n), and of β/2.
