@@ -63,15 +63,43 @@ std::vector<PathArrival> PathFinder::StrongestArrivals(const Vec3& source, const
     const Unfolded* sequence;
     PathNodes nodes;
     PathArrival arrival;
+    bool tested = false;  // its legs are known to be unoccluded
   };
   // Reused by the calls on one thread: a window's particles ask for thousands of candidates.
   thread_local std::vector<Candidate> candidates;
   candidates.clear();
+  // Every level first (a room: most candidates are valid, and those out of the range need no ray
+  // test); once a source has more candidates than rank_before_rays_max_candidates (a scan: most
+  // are occluded), the diffracted ones' legs before their UTD gains. The same arrivals either way.
+  bool rays_first = false;
+  auto drop_occluded = [&](std::size_t from) {  // diffracted candidates from `from` on
+    std::size_t kept = from;
+    for (std::size_t i = from; i < candidates.size(); ++i) {
+      Candidate& c = candidates[i];
+      if (!c.sequence->edges.empty() && !c.tested) {
+        if (!Unoccluded(*c.sequence, c.nodes)) continue;
+        c.tested = true;
+      }
+      if (kept != i) candidates[kept] = c;
+      ++kept;
+    }
+    candidates.resize(kept, Candidate(nullptr, {}));
+  };
   ForEachCandidate(source, side, [&](const Unfolded& sequence, const PathNodes& nodes) {
-    Candidate& c = candidates.emplace_back(&sequence, nodes);
-    Acoustics(sequence, nodes, &c.arrival);
-    if (!std::isfinite(c.arrival.level_db)) candidates.pop_back();
+    if (!rays_first &&
+        candidates.size() >= static_cast<std::size_t>(options_.rank_before_rays_max_candidates)) {
+      rays_first = true;
+      drop_occluded(0);
+    }
+    candidates.emplace_back(&sequence, nodes);
+    if (rays_first) drop_occluded(candidates.size() - 1);
   });
+  std::size_t kept = 0;
+  for (Candidate& c : candidates) {
+    Acoustics(*c.sequence, c.nodes, &c.arrival);
+    if (std::isfinite(c.arrival.level_db)) candidates[kept++] = c;
+  }
+  candidates.resize(kept, Candidate(nullptr, {}));
   // Strongest first, equal levels by delay, then in the search's order.
   struct Rank {
     double level_db, delay_s;
@@ -92,8 +120,11 @@ std::vector<PathArrival> PathFinder::StrongestArrivals(const Vec3& source, const
     const Candidate& c = candidates[r.index];
     // The first valid candidate is the strongest; those after one out of its range are too weak.
     if (!out.empty() && c.arrival.level_db < out.front().level_db - dynamic_range_db) break;
-    if (Unoccluded(*c.sequence, c.nodes)) out.push_back(c.arrival);
+    if (c.tested || Unoccluded(*c.sequence, c.nodes)) out.push_back(c.arrival);
   }
+  // A scan's buffer (tens of MB) is not kept for the thread's life.
+  constexpr std::size_t kKeptCandidates = 1 << 14;
+  if (candidates.capacity() > kKeptCandidates) candidates = {};
   return out;
 }
 

@@ -23,6 +23,7 @@ bool PathOptions::IsValid(std::string* error) const {
     return fail("gain bands must be within 0 .. 7, first before last");
   if (!std::isfinite(speed_of_sound) || !(speed_of_sound > 0))
     return fail("speed of sound must be positive");
+  if (rank_before_rays_max_candidates < 0) return fail("rank_before_rays_max_candidates < 0");
   if (!std::isfinite(edge_offset_m) || !(edge_offset_m > 0))
     return fail("edge offset must be positive");
   if (!std::isfinite(surface_tolerance_m) || surface_tolerance_m < 0 || surface_tolerance_m > 0.5)

@@ -48,6 +48,11 @@ struct PathOptions {
   // every band exactly, with its phase.
   int first_gain_band = 0, last_gain_band = kNumBands - 1;
   bool fast_gains = false;
+  // StrongestArrivals computes every candidate's level before its ray tests while a source has
+  // at most this many candidates (a room: most are valid, and those out of the range are never
+  // ray-tested); beyond (a scan, where most are occluded) it ray-tests the diffracted ones before
+  // their UTD gains. The same arrivals either way: only the time differs.
+  int rank_before_rays_max_candidates = 4096;
 
   bool IsValid(std::string* error) const;
 };

@@ -268,29 +268,36 @@ TEST(NoisyMeshPaths, FindArrivalsGivesFindsArrivals) {
 }
 
 // StrongestArrivals gives FindArrivals' arrivals within the dynamic range of the strongest, and
-// no other, strongest first, though it ray-tests only the candidates inside the range.
+// no other, strongest first, though it ray-tests only the candidates inside the range, whether it
+// ranks every candidate before the ray tests or ray-tests the diffracted ones first.
 TEST(NoisyMeshPaths, StrongestArrivalsAreFindArrivalsWithinTheRange) {
   PathOptions options = ForwardEngineOptions();
   options.fast_gains = true;
-  const PathFinder finder(BuildReconstructedRoomMesh(PaperRoom()), options);
-  const PathFinder::ReceiverSide side = finder.Prepare(Vec3(3.5, 1.4, 0.6));
-  for (double range_db : {10.0, 30.0}) {
-    for (const Vec3& S : {Vec3(3.1, 5.4, 1.2), Vec3(1.2, 5.8, 1.5), Vec3(5.0, 2.0, 1.0)}) {
-      std::vector<PathArrival> want = finder.FindArrivals(S, side);
-      ASSERT_GE(want.size(), 20u);
-      double strongest = -1e300;
-      for (const PathArrival& a : want) strongest = std::max(strongest, a.level_db);
-      std::erase_if(want, [&](const PathArrival& a) { return a.level_db < strongest - range_db; });
-      std::stable_sort(want.begin(), want.end(), [](const PathArrival& a, const PathArrival& b) {
-        return a.level_db > b.level_db;
-      });
-      const std::vector<PathArrival> got = finder.StrongestArrivals(S, side, range_db);
-      ASSERT_EQ(got.size(), want.size()) << range_db;
-      EXPECT_LT(want.size(), finder.FindArrivals(S, side).size()) << "the range must cut";
-      for (std::size_t i = 0; i < got.size(); ++i) {
-        EXPECT_EQ(got[i].delay_s, want[i].delay_s) << i;
-        EXPECT_EQ(got[i].arrival_dir, want[i].arrival_dir) << i;
-        EXPECT_EQ(got[i].level_db, want[i].level_db) << i;
+  PathOptions rays_first = options;  // every diffracted candidate ray-tested before its gains
+  rays_first.rank_before_rays_max_candidates = 0;
+  const Mesh mesh = BuildReconstructedRoomMesh(PaperRoom());
+  for (const PathOptions& o : {options, rays_first}) {
+    const PathFinder finder(mesh, o);
+    const PathFinder::ReceiverSide side = finder.Prepare(Vec3(3.5, 1.4, 0.6));
+    for (double range_db : {10.0, 30.0}) {
+      for (const Vec3& S : {Vec3(3.1, 5.4, 1.2), Vec3(1.2, 5.8, 1.5), Vec3(5.0, 2.0, 1.0)}) {
+        std::vector<PathArrival> want = finder.FindArrivals(S, side);
+        ASSERT_GE(want.size(), 20u);
+        double strongest = -1e300;
+        for (const PathArrival& a : want) strongest = std::max(strongest, a.level_db);
+        std::erase_if(want,
+                      [&](const PathArrival& a) { return a.level_db < strongest - range_db; });
+        std::stable_sort(want.begin(), want.end(), [](const PathArrival& a, const PathArrival& b) {
+          return a.level_db > b.level_db;
+        });
+        const std::vector<PathArrival> got = finder.StrongestArrivals(S, side, range_db);
+        ASSERT_EQ(got.size(), want.size()) << range_db;
+        EXPECT_LT(want.size(), finder.FindArrivals(S, side).size()) << "the range must cut";
+        for (std::size_t i = 0; i < got.size(); ++i) {
+          EXPECT_EQ(got[i].delay_s, want[i].delay_s) << i;
+          EXPECT_EQ(got[i].arrival_dir, want[i].arrival_dir) << i;
+          EXPECT_EQ(got[i].level_db, want[i].level_db) << i;
+        }
       }
     }
   }
