@@ -29,11 +29,11 @@ void PathFinder::ForEachCandidate(const Vec3& source, const ReceiverSide& side, 
 
 namespace {
 
-// Paths or arrivals by delay, those of equal delay in the search's order.
-template <typename T>
-std::vector<T> ByDelay(std::vector<T> v) {
-  std::stable_sort(v.begin(), v.end(),
-                   [](const T& a, const T& b) { return a.delay_s < b.delay_s; });
+// Paths by delay, those of equal delay in the search's order.
+std::vector<PropagationPath> ByDelay(std::vector<PropagationPath> v) {
+  std::stable_sort(v.begin(), v.end(), [](const PropagationPath& a, const PropagationPath& b) {
+    return a.delay_s < b.delay_s;
+  });
   return v;
 }
 
@@ -45,15 +45,6 @@ std::vector<PropagationPath> PathFinder::Find(const Vec3& source, const Receiver
     if (Unoccluded(sequence, nodes)) Gains(sequence, nodes, &paths.emplace_back());
   });
   return ByDelay(std::move(paths));
-}
-
-std::vector<PathArrival> PathFinder::FindArrivals(const Vec3& source,
-                                                  const ReceiverSide& side) const {
-  std::vector<PathArrival> arrivals;
-  ForEachCandidate(source, side, [&](const Unfolded& sequence, const PathNodes& nodes) {
-    if (Unoccluded(sequence, nodes)) Acoustics(sequence, nodes, &arrivals.emplace_back());
-  });
-  return ByDelay(std::move(arrivals));
 }
 
 std::vector<PathArrival> PathFinder::StrongestArrivals(const Vec3& source, const ReceiverSide& side,

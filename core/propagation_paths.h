@@ -151,12 +151,11 @@ class PathFinder {
   ReceiverSide Prepare(const Vec3& receiver) const;
   // Find(source, side.receiver) restricted to the prepared sequences: the same paths.
   std::vector<PropagationPath> Find(const Vec3& source, const ReceiverSide& side) const;
-  // The same paths' arrivals, in the same order (by delay), each as Find gives it.
-  std::vector<PathArrival> FindArrivals(const Vec3& source, const ReceiverSide& side) const;
-  // FindArrivals' arrivals within `dynamic_range_db` of the strongest of them, strongest first
-  // (equal levels by delay, then in the search's order); an arrival whose level is not finite is
-  // left out. The same arrivals for fewer ray tests: every candidate's level is computed before
-  // its legs are tested, strongest first, until the candidates fall out of the range.
+  // The arrivals of Find's paths (direction, delay, gains, level over the engine's bands) within
+  // `dynamic_range_db` of the strongest of them, strongest first (equal levels by delay, then in
+  // the search's order); an arrival whose level is not finite is left out. Without the paths'
+  // points, elements and kinds, and for fewer ray tests: every candidate's level is computed
+  // before its legs are tested, strongest first, until the candidates fall out of the range.
   std::vector<PathArrival> StrongestArrivals(const Vec3& source, const ReceiverSide& side,
                                              double dynamic_range_db) const;
   // Sequences the search may visit after the facing pruning (what the constructor's limit
@@ -182,10 +181,9 @@ class PathFinder {
     std::array<Vec3, kMax> world;
     std::size_t num_world = 0;
   };
-  // Calls emit(sequence, nodes) for every candidate path through the prepared sequences
-  // (core/path_candidates.cpp; the
+  // Calls emit(sequence, nodes) for every candidate path through the prepared sequences (the
   // direct path first), in the search's order: one that Locate places, whose legs emit must
-  // still test (Unoccluded). Find and FindArrivals sort what they keep by delay.
+  // still test (Unoccluded). Find sorts what it keeps by delay (core/path_candidates.cpp).
   template <typename Emit>
   void ForEachCandidate(const Vec3& source, const ReceiverSide& side, Emit&& emit) const;
   // The nodes of the path through `sequence` from source to receiver, when there is one (DESIGN

@@ -31,11 +31,12 @@ bool Wedge::InAir(const Vec3& p, double slack_m) const {
   const double r = (p - ClosestPoint(p)).norm();
   if (r <= slack_m) return true;
   // p is in the air unless its azimuth φ lies in the solid's span (nπ + δ, 2π − δ), δ = 1e-9 +
-  // asin(slack / r). Without trigonometry: the solid side is where p lies behind both faces'
-  // planes (r·n₁ < 0 and r·n₂ < 0, which for a convex wedge, n ∈ (1, 2], is φ ∈ (nπ, 2π)); there
-  // the angles α = 2π − φ from face 1 and β = φ − nπ from face 2 lie in (0, π), and α > δ exactly
-  // when sin(α − δ) = sin α cos δ − cos α sin δ > 0 (likewise β), with ρ sin α = −r·n₁,
-  // ρ cos α = r·t₁, ρ sin β = −r·n₂, ρ cos β = r·t₂.
+  // asin(slack / r). Without trigonometry, with d = p − a and ρ its distance from the edge's
+  // line: the solid side is where p lies behind both faces' planes (d·n₁ < 0 and d·n₂ < 0, which
+  // for a convex wedge, n ∈ (1, 2], is φ ∈ (nπ, 2π)); there the angles α = 2π − φ from face 1 and
+  // β = φ − nπ from face 2 lie in (0, π), and α > δ exactly when sin(α − δ) = sin α cos δ −
+  // cos α sin δ > 0 (likewise β), with ρ sin α = −d·n₁, ρ cos α = d·t₁, ρ sin β = −d·n₂,
+  // ρ cos β = d·t₂.
   const Vec3 d = p - a;
   const double below1 = -d.dot(n1), below2 = -d.dot(n2);
   if (!(below1 > 0 && below2 > 0)) return true;

@@ -246,31 +246,11 @@ PathOptions ForwardEngineOptions() {
   return options;
 }
 
-// The forward scoring's lean search (FindArrivals) gives Find's arrivals, in Find's order, with
-// their levels over the engine's bands.
-TEST(NoisyMeshPaths, FindArrivalsGivesFindsArrivals) {
-  const PathOptions options = ForwardEngineOptions();
-  const PathFinder finder(BuildReconstructedRoomMesh(PaperRoom()), options);
-  const PathFinder::ReceiverSide side = finder.Prepare(Vec3(3.5, 1.4, 0.6));
-  for (const Vec3& S : {Vec3(3.1, 5.4, 1.2), Vec3(1.2, 5.8, 1.5), Vec3(5.0, 2.0, 1.0)}) {
-    const std::vector<PropagationPath> paths = finder.Find(S, side);
-    const std::vector<PathArrival> arrivals = finder.FindArrivals(S, side);
-    ASSERT_GE(paths.size(), 20u);
-    ASSERT_EQ(arrivals.size(), paths.size());
-    for (std::size_t i = 0; i < paths.size(); ++i) {
-      EXPECT_EQ(arrivals[i].delay_s, paths[i].delay_s);
-      EXPECT_EQ(arrivals[i].arrival_dir, paths[i].arrival_dir);
-      EXPECT_EQ(arrivals[i].gain, paths[i].gain);
-      EXPECT_EQ(arrivals[i].level_db, GainLevelDb(paths[i].gain, 3, 6));
-      EXPECT_EQ(paths[i].gain[0], std::complex<double>(0));  // outside the engine's bands
-    }
-  }
-}
-
-// StrongestArrivals gives FindArrivals' arrivals within the dynamic range of the strongest, and
-// no other, strongest first, though it ray-tests only the candidates inside the range, whether it
-// ranks every candidate before the ray tests or ray-tests the diffracted ones first.
-TEST(NoisyMeshPaths, StrongestArrivalsAreFindArrivalsWithinTheRange) {
+// StrongestArrivals gives the arrivals of Find's paths within the dynamic range of the strongest,
+// and no other, strongest first, with their gains and levels over the engine's bands, though it
+// ray-tests only the candidates inside the range, whether it ranks every candidate before the ray
+// tests or ray-tests the diffracted ones first.
+TEST(NoisyMeshPaths, StrongestArrivalsAreFindsArrivalsWithinTheRange) {
   PathOptions options = ForwardEngineOptions();
   options.fast_gains = true;
   PathOptions rays_first = options;  // every diffracted candidate ray-tested before its gains
@@ -281,8 +261,13 @@ TEST(NoisyMeshPaths, StrongestArrivalsAreFindArrivalsWithinTheRange) {
     const PathFinder::ReceiverSide side = finder.Prepare(Vec3(3.5, 1.4, 0.6));
     for (double range_db : {10.0, 30.0}) {
       for (const Vec3& S : {Vec3(3.1, 5.4, 1.2), Vec3(1.2, 5.8, 1.5), Vec3(5.0, 2.0, 1.0)}) {
-        std::vector<PathArrival> want = finder.FindArrivals(S, side);
+        std::vector<PathArrival> want;
+        for (const PropagationPath& p : finder.Find(S, side)) {
+          EXPECT_EQ(p.gain[0], std::complex<double>(0));  // outside the engine's bands
+          want.push_back({p.arrival_dir, p.delay_s, p.gain, GainLevelDb(p.gain, 3, 6)});
+        }
         ASSERT_GE(want.size(), 20u);
+        const std::size_t all = want.size();
         double strongest = -1e300;
         for (const PathArrival& a : want) strongest = std::max(strongest, a.level_db);
         std::erase_if(want,
@@ -292,10 +277,11 @@ TEST(NoisyMeshPaths, StrongestArrivalsAreFindArrivalsWithinTheRange) {
         });
         const std::vector<PathArrival> got = finder.StrongestArrivals(S, side, range_db);
         ASSERT_EQ(got.size(), want.size()) << range_db;
-        EXPECT_LT(want.size(), finder.FindArrivals(S, side).size()) << "the range must cut";
+        EXPECT_LT(want.size(), all) << "the range must cut";
         for (std::size_t i = 0; i < got.size(); ++i) {
           EXPECT_EQ(got[i].delay_s, want[i].delay_s) << i;
           EXPECT_EQ(got[i].arrival_dir, want[i].arrival_dir) << i;
+          EXPECT_EQ(got[i].gain, want[i].gain) << i;
           EXPECT_EQ(got[i].level_db, want[i].level_db) << i;
         }
       }
