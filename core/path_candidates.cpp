@@ -17,13 +17,22 @@ void PathFinder::ForEachCandidate(const Vec3& source, const ReceiverSide& side, 
   PathNodes nodes;
   if (Locate(side.direct, source, side.receiver, &nodes)) emit(side.direct, nodes);
   // Whether the source faces each element, tested once: the first check of every sequence.
-  const int np = static_cast<int>(polygons_.size());
-  std::vector<char> faces_source(NumElements());
+  thread_local std::vector<char> faces_source;  // reused: called for every particle
+  faces_source.resize(NumElements());
   for (int k = 0; k < NumElements(); ++k) faces_source[k] = Faces(ElementAt(k), source);
-  for (const Unfolded& sequence : side.sequences) {
-    const Element& front = sequence.elements.front();
-    if (!faces_source[front.diffraction ? np + front.index : front.index]) continue;
-    if (Locate(sequence, source, side.receiver, &nodes)) emit(sequence, nodes);
+  for (std::size_t i = 0; i < side.sequences.size(); ++i) {
+    const ReceiverSide::Screen& screen = side.screens[i];
+    if (!faces_source[screen.first_element]) continue;
+    const Unfolded& sequence = side.sequences[i];
+    if (screen.one_edge) {
+      // DiffractionPoints' closed form and its tests, on the packed copy of the edge.
+      const double t =
+          EqualAngleParameter(screen.edge.a, screen.edge.e, source, screen.receiver_about_edge);
+      if (!(t >= screen.t_min && t <= screen.t_max)) continue;
+      if (LocateWithEdgeAt(sequence, t, source, side.receiver, &nodes)) emit(sequence, nodes);
+    } else if (Locate(sequence, source, side.receiver, &nodes)) {
+      emit(sequence, nodes);
+    }
   }
 }
 
@@ -85,12 +94,6 @@ std::vector<PathArrival> PathFinder::StrongestArrivals(const Vec3& source, const
     candidates.emplace_back(&sequence, nodes);
     if (rays_first) drop_occluded(candidates.size() - 1);
   });
-  std::size_t kept = 0;
-  for (Candidate& c : candidates) {
-    Acoustics(*c.sequence, c.nodes, &c.arrival);
-    if (std::isfinite(c.arrival.level_db)) candidates[kept++] = c;
-  }
-  candidates.resize(kept, Candidate(nullptr, {}));
   // Strongest first, equal levels by delay, then in the search's order.
   struct Rank {
     double level_db, delay_s;
@@ -103,8 +106,11 @@ std::vector<PathArrival> PathFinder::StrongestArrivals(const Vec3& source, const
   };
   thread_local std::vector<Rank> rank;
   rank.clear();
-  for (std::size_t i = 0; i < candidates.size(); ++i)
-    rank.push_back({candidates[i].arrival.level_db, candidates[i].arrival.delay_s, i});
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    PathArrival& a = candidates[i].arrival;
+    Acoustics(*candidates[i].sequence, candidates[i].nodes, &a);
+    if (std::isfinite(a.level_db)) rank.push_back({a.level_db, a.delay_s, i});
+  }
   std::sort(rank.begin(), rank.end());
   std::vector<PathArrival> out;
   for (const Rank& r : rank) {

@@ -1,6 +1,8 @@
 // The path search's sequences (DESIGN §6.1): which reflector or edge may follow which, the
 // search's size, and the receiver's side of the search with each sequence unfolded.
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -121,8 +123,24 @@ PathFinder::ReceiverSide PathFinder::Prepare(const Vec3& receiver) const {
   std::sort(sequences.begin(), sequences.end());
   side.direct = Unfold({}, receiver);
   side.sequences.reserve(sequences.size());
-  for (std::vector<Element>& sequence : sequences)
-    side.sequences.push_back(Unfold(std::move(sequence), receiver));
+  const int np = static_cast<int>(polygons_.size());
+  for (std::vector<Element>& sequence : sequences) {
+    Unfolded u = Unfold(std::move(sequence), receiver);
+    ReceiverSide::Screen screen;
+    const Element& front = u.elements.front();
+    screen.first_element = front.diffraction ? np + front.index : front.index;
+    if (u.edges.size() == 1) {
+      const int i = u.edges[0];
+      screen.one_edge = true;
+      screen.edge = {u.point[i], u.direction[i]};
+      screen.receiver_about_edge = u.receiver_about_edge;
+      screen.t_min = std::max(kEndTolerance, u.last_edge_t_min);
+      screen.t_max = std::min(u.edge_length[0] - kEndTolerance, u.last_edge_t_max);
+    }
+    if (u.last_edge_t_min > u.last_edge_t_max || screen.t_min > screen.t_max) continue;
+    side.sequences.push_back(std::move(u));
+    side.screens.push_back(screen);
+  }
   return side;
 }
 
@@ -152,7 +170,70 @@ PathFinder::Unfolded PathFinder::Unfold(std::vector<Element> elements, const Vec
   if (u.edges.size() == 1)
     u.receiver_about_edge = AboutLine(u.point[u.edges[0]], u.direction[u.edges[0]], u.receiver);
   u.elements = std::move(elements);
+  ReceiverSideRange(&u);
   return u;
+}
+
+namespace {
+
+// An interval of t, tightened by linear inequalities α t ≤ β.
+struct Interval {
+  double lo, hi;
+  void AtMost(double alpha, double beta) {
+    constexpr double kFlat = 1e-12, kSlackM = 1e-9;  // against rounding: never too tight
+    if (std::abs(alpha) < kFlat) {
+      if (beta < -kSlackM) hi = -std::numeric_limits<double>::infinity();
+    } else if (alpha > 0) {
+      hi = std::min(hi, beta / alpha);
+    } else {
+      lo = std::max(lo, beta / alpha);
+    }
+  }
+};
+
+}  // namespace
+
+void PathFinder::ReceiverSideRange(Unfolded* u_out) const {
+  Unfolded& u = *u_out;
+  if (u.edges.empty()) return;
+  if (!options_.prune_by_receiver_side) {
+    u.last_edge_t_min = -std::numeric_limits<double>::infinity();
+    u.last_edge_t_max = std::numeric_limits<double>::infinity();
+    return;
+  }
+  const int last = u.edges.back();
+  const Vec3& a = u.point[last];
+  const Vec3& e = u.direction[last];
+  const Vec3& R = u.receiver;
+  Interval t{0, wedges_[u.elements[last].index].Length()};
+  const double margin = ReflectorMarginM();
+  for (std::size_t j = last + 1; j < u.elements.size(); ++j) {
+    // The leg from Q(t) = a + t e to R crosses the plane n · x = n · p at X = R + λ (Q − R) with
+    // λ = h / D(t), h = n · (p − R), D(t) = n · (Q(t) − R) = d0 + t d1.
+    const Vec3& n = u.direction[j];
+    const double h = n.dot(u.point[j] - R);
+    constexpr double kOnPlaneM = 1e-9;  // the receiver on the plane: left to ReflectionPoints
+    if (std::abs(h) < kOnPlaneM) continue;
+    const Vec3 v0 = a - R;
+    const double d0 = n.dot(v0), d1 = n.dot(e);
+    // 0 < λ < 1: σ D(t) > |h| with σ the sign of h.
+    const double sigma = h > 0 ? 1.0 : -1.0;
+    t.AtMost(-sigma * d1, sigma * d0 - std::abs(h));
+    // X inside the reflector's bounds: in the world, x_k = g · (X − b) with g the k-th column of
+    // the unfolding's A, so lo_k ≤ w0 + λ g · V(t) ≤ hi_k, V(t) = v0 + t e; times D/h = 1/λ > 0.
+    const Isometry& T = u.before[j];
+    const Eigen::AlignedBox3d& box = polygon_bounds_[u.elements[j].index];
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 g = T.A.col(k);
+      const double w0 = g.dot(R - T.b), gv0 = g.dot(v0), ge = g.dot(e);
+      const double lo = box.min()[k] - margin - w0, hi = box.max()[k] + margin - w0;
+      t.AtMost(lo * d1 / h - ge, gv0 - lo * d0 / h);  // (lo / h) D(t) ≤ g · V(t)
+      t.AtMost(ge - hi * d1 / h, hi * d0 / h - gv0);  // g · V(t) ≤ (hi / h) D(t)
+    }
+  }
+  constexpr double kWidenM = 1e-7;  // rounding in the bounds above
+  u.last_edge_t_min = t.lo - kWidenM;
+  u.last_edge_t_max = t.hi + kWidenM;
 }
 
 }  // namespace diffloc

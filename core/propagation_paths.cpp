@@ -99,7 +99,13 @@ PathFinder::PathFinder(const Mesh& mesh, const PathOptions& options)
     polygon_reflection_.push_back(m->ReflectionFactor());
   }
   if (options.max_diffractions > 0) wedges_ = ExtractWedges(mesh_, options.wedges);
-  for (const Wedge& w : wedges_) wedge_angles_.emplace_back(w.n);
+  for (const Wedge& w : wedges_) {
+    wedge_angles_.emplace_back(w.n);
+    // Twice the tolerance: the bisector leaves a face at 45° or less, and a leg across a face
+    // shared by two edges must clear that face's noise.
+    wedge_lift_.push_back(std::max(options_.edge_offset_m, 2 * options_.surface_tolerance_m) *
+                          w.Bisector());
+  }
 
   for (int b = 0; b < kNumBands; ++b)
     wavenumbers_.emplace_back(Wavenumber(b, options_.speed_of_sound));
@@ -117,7 +123,7 @@ bool PathFinder::Reaches(const Vec3& from, const Vec3& to, int polygon) const {
   const Vec3 d = to - from;
   const double length = d.norm();
   if (!(length > 0)) return false;
-  const double grazing = std::max(std::abs(d.dot(polygons_[polygon].normal)) / length, 0.1);
+  const double grazing = std::max(std::abs(d.dot(polygons_[polygon].normal)) / length, kMinGrazing);
   const double slack = options_.surface_tolerance_m / grazing;
   // The hit lies on one of the polygon's triangles within `slack` of `to`: a far point cannot.
   if (polygon_bounds_[polygon].exteriorDistance(to) > slack + 1e-6) return false;
@@ -125,11 +131,23 @@ bool PathFinder::Reaches(const Vec3& from, const Vec3& to, int polygon) const {
   return hit && hit->distance >= length - slack && triangle_polygon_[hit->triangle] == polygon;
 }
 
+double PathFinder::ReflectorMarginM() const {
+  // Exact planes: PolygonContains' 1e-7 m, grown for the coplanar merge's angle tolerance.
+  constexpr double kRoundingM = 1e-4;
+  return options_.surface_tolerance_m / kMinGrazing + kRoundingM;
+}
+
 bool PathFinder::Locate(const Unfolded& u, const Vec3& S, const Vec3& R, PathNodes* nodes) const {
   // The unfolding (DESIGN §6.1) comes prepared with the sequence.
   std::array<double, 2> t{};
   *nodes = PathNodes{};
   return DiffractionPoints(u, S, &t) && ReflectionPoints(u, S, R, t, nodes) && Faced(u, *nodes);
+}
+
+bool PathFinder::LocateWithEdgeAt(const Unfolded& u, double t, const Vec3& S, const Vec3& R,
+                                  PathNodes* nodes) const {
+  *nodes = PathNodes{};
+  return ReflectionPoints(u, S, R, {t, 0.0}, nodes) && Faced(u, *nodes);
 }
 
 bool PathFinder::DiffractionPoints(const Unfolded& u, const Vec3& S,
@@ -154,10 +172,9 @@ bool PathFinder::DiffractionPoints(const Unfolded& u, const Vec3& S,
       return false;
     }
   }
-  constexpr double kEndTolerance = 1e-9;
   for (std::size_t j = 0; j < nd; ++j)
     if (!(t[j] > kEndTolerance && t[j] < len[j] - kEndTolerance)) return false;
-  return true;
+  return nd == 0 || (t[nd - 1] >= u.last_edge_t_min && t[nd - 1] <= u.last_edge_t_max);
 }
 
 bool PathFinder::ReflectionPoints(const Unfolded& u, const Vec3& S, const Vec3& R,
@@ -190,9 +207,12 @@ bool PathFinder::ReflectionPoints(const Unfolded& u, const Vec3& S, const Vec3& 
     if (!(lambda > lambda_prev + 1e-9 && lambda < 1.0 - 1e-9)) return false;
     lambda_prev = lambda;
     const Vec3 hit = u.before[i].Inverse(x0 + lambda * (x1 - x0));
-    // On a noisy mesh the leg's ray test (Unoccluded) checks containment.
-    if (options_.surface_tolerance_m == 0 &&
-        !PolygonContains(mesh_, polygons_[sequence[i].index], hit, 1e-7))
+    // On a noisy mesh the leg's ray test (Unoccluded) checks containment; a point farther from
+    // the reflector's bounds than any slack Reaches allows fails it for certain.
+    const int polygon = sequence[i].index;
+    if (options_.surface_tolerance_m == 0
+            ? !PolygonContains(mesh_, polygons_[polygon], hit, 1e-7)
+            : polygon_bounds_[polygon].exteriorDistance(hit) > ReflectorMarginM())
       return false;
     points[nodes.num_world++] = hit;
   }
@@ -221,10 +241,7 @@ bool PathFinder::Unoccluded(const Unfolded& u, const PathNodes& nodes) const {
   auto lifted = [&](std::size_t k) -> Vec3 {  // point k, off its edge (or noisy reflector)
     if (k == 0 || k == num_points - 1) return points[k];
     const Element& e = sequence[k - 1];
-    if (e.diffraction)
-      // Twice the tolerance: the bisector leaves a face at 45° or less, and a leg across a face
-      // shared by two edges must clear that face's noise.
-      return points[k] + std::max(options_.edge_offset_m, 2 * tol) * wedges_[e.index].Bisector();
+    if (e.diffraction) return points[k] + wedge_lift_[e.index];
     return tol > 0 ? Vec3(points[k] + tol * polygons_[e.index].normal) : points[k];
   };
   for (std::size_t k = 0; k + 1 < num_points; ++k) {

@@ -53,6 +53,10 @@ struct PathOptions {
   // ray-tested); beyond (a scan, where most are occluded) it ray-tests the diffracted ones before
   // their UTD gains. The same arrivals either way: only the time differs.
   int rank_before_rays_max_candidates = 4096;
+  // Prepare drops the sequences that no source can complete, and bounds the last diffraction's
+  // point, by the receiver's side alone (ReceiverSideRange): the same paths, fewer tests. False
+  // tests every sequence (what the pruning is checked against).
+  bool prune_by_receiver_side = true;
 
   bool IsValid(std::string* error) const;
 };
@@ -139,6 +143,10 @@ class PathFinder {
     std::array<double, 2> edge_length{};  // per diffraction, its wedge's length
     // With one diffraction: the unfolded receiver's coordinates about the unfolded edge's line.
     LineCoordinates receiver_about_edge;
+    // The last diffraction's parameter t along its unfolded edge lies in [last_edge_t_min,
+    // last_edge_t_max] for every source: where the legs after it can cross the reflectors after
+    // it (ReceiverSideRange). Empty (min > max) when they cannot: the sequence has no path.
+    double last_edge_t_min = 0, last_edge_t_max = 0;
   };
   // The receiver's side of the search, built once for many sources (reciprocity: the array is
   // fixed within a window, DESIGN §5.6): every sequence of reflectors and edges whose last
@@ -147,6 +155,16 @@ class PathFinder {
     Vec3 receiver = Vec3::Zero();
     Unfolded direct;  // the empty sequence: the direct path
     std::vector<Unfolded> sequences;
+    // Per sequence, what the search tests first, packed so that a source's pass over thousands
+    // of sequences reads one small array and touches a sequence only when these tests pass.
+    struct Screen {
+      int first_element = 0;  // the sequence's first element, as an index of ElementAt
+      bool one_edge = false;  // exactly one diffraction: the tests below apply
+      EdgeLine edge;          // its unfolded line
+      LineCoordinates receiver_about_edge;
+      double t_min = 0, t_max = 0;  // on the edge, off its ends, and in ReceiverSideRange's range
+    };
+    std::vector<Screen> screens;
   };
   ReceiverSide Prepare(const Vec3& receiver) const;
   // Find(source, side.receiver) restricted to the prepared sequences: the same paths.
@@ -190,6 +208,9 @@ class PathFinder {
   // §6.1), but for its legs' occlusion: DiffractionPoints, ReflectionPoints, Faced.
   bool Locate(const Unfolded& sequence, const Vec3& source, const Vec3& receiver,
               PathNodes* nodes) const;
+  // Locate for a sequence of one diffraction whose point t its Screen found.
+  bool LocateWithEdgeAt(const Unfolded& sequence, double t, const Vec3& source,
+                        const Vec3& receiver, PathNodes* nodes) const;
   // The diffraction points as parameters t along their unfolded edges: the shortest unfolded path
   // (equal angles at every edge); one edge in closed form, two by ShortestTwoEdgePath
   // (core/edge_points.h). False when that does not converge, or a point falls off its edge.
@@ -211,6 +232,14 @@ class PathFinder {
   // the spreading, or the UTD chain (DESIGN §6.2). Returns the unfolded length.
   double Acoustics(const Unfolded& sequence, const PathNodes& nodes, PathArrival* out) const;
   Unfolded Unfold(std::vector<Element> elements, const Vec3& receiver) const;
+  // Sets u's last_edge_t_min and _max (core/path_search.cpp): the legs after the last diffraction
+  // run straight in the unfolded space, from a + t e to the unfolded receiver, and must cross each
+  // reflector after it within its bounds (grown by ReflectorMarginM); each reflector bounds t by
+  // linear inequalities. A necessary condition of ReflectionPoints' tests, so no path is lost.
+  void ReceiverSideRange(Unfolded* u) const;
+  // How far outside a reflector's bounds a reflection point may lie and still pass the tests: on
+  // a noisy mesh the largest slack Reaches allows, surface_tolerance_m / kMinGrazing.
+  double ReflectorMarginM() const;
   // Fills facing_ and search_size_ (core/path_search.cpp); throws InputError for a search over
   // kMaxPathSequences.
   void BuildSearch();
@@ -226,14 +255,21 @@ class PathFinder {
     return k < np ? Element{false, k} : Element{true, k - np};
   }
 
+  // Reaches' slack along a leg is the surface tolerance over the leg's grazing sine, which it
+  // bounds below by kMinGrazing.
+  static constexpr double kMinGrazing = 0.1;
+  // A diffraction point this close to its edge's end is a path through a vertex: none.
+  static constexpr double kEndTolerance = 1e-9;
+
   Mesh mesh_;
   PathOptions options_;
   std::vector<PlanarPolygon> polygons_;
   std::vector<BandArray> polygon_reflection_;  // √(1 − α_b) per polygon
   std::vector<Wedge> wedges_;
-  std::vector<UtdWavenumber> wavenumbers_;           // per band
-  std::vector<UtdWedgeAngles> wedge_angles_;         // per wedge, for fast_gains
-  std::vector<int> triangle_polygon_;                // per mesh triangle: its polygon, or −1
+  std::vector<UtdWavenumber> wavenumbers_;    // per band
+  std::vector<UtdWedgeAngles> wedge_angles_;  // per wedge, for fast_gains
+  std::vector<Vec3> wedge_lift_;       // per wedge: Unoccluded's offset of a point on its edge
+  std::vector<int> triangle_polygon_;  // per mesh triangle: its polygon, or −1
   std::vector<Eigen::AlignedBox3d> polygon_bounds_;  // per polygon: its triangles' bounds
   // facing_[a * NumElements() + b]: element b may follow element a on a path (some point of b
   // lies in front of a and some point of a in front of b).

@@ -289,5 +289,40 @@ TEST(NoisyMeshPaths, StrongestArrivalsAreFindsArrivalsWithinTheRange) {
   }
 }
 
+// Prepare's pruning by the receiver's side (sequences no source completes dropped, the last
+// diffraction's point bounded) changes no path: the same paths, points, delays and gains as
+// testing every sequence, on exact and noisy meshes, with one and two diffractions; and it does
+// drop sequences.
+TEST(Paths, PruningByTheReceiversSideKeepsEveryPath) {
+  PathOptions exact;
+  exact.max_order = 3;
+  PathOptions noisy = ForwardEngineOptions();
+  noisy.max_diffractions = 2;
+  const std::vector<std::pair<Mesh, PathOptions>> cases = {
+      {BuildRoomMesh(PaperRoom()), exact},
+      {BuildReconstructedRoomMesh(PaperRoom()), noisy},
+  };
+  for (const auto& [mesh, options] : cases) {
+    PathOptions every = options;
+    every.prune_by_receiver_side = false;
+    const PathFinder pruned(mesh, options), full(mesh, every);
+    for (const Vec3& R : {Vec3(3.5, 1.4, 0.6), Vec3(1.0, 1.0, 1.6)}) {
+      const PathFinder::ReceiverSide side = pruned.Prepare(R), all = full.Prepare(R);
+      EXPECT_LT(side.sequences.size(), all.sequences.size());
+      for (const Vec3& S : {Vec3(3.1, 5.4, 1.2), Vec3(1.2, 5.8, 1.5), Vec3(5.0, 2.0, 1.0)}) {
+        const std::vector<PropagationPath> got = pruned.Find(S, side), want = full.Find(S, all);
+        ASSERT_EQ(got.size(), want.size()) << S.transpose() << " to " << R.transpose();
+        ASSERT_GE(want.size(), 20u);
+        for (std::size_t i = 0; i < got.size(); ++i) {
+          EXPECT_EQ(got[i].kind, want[i].kind) << i;
+          EXPECT_EQ(got[i].points, want[i].points) << i;
+          EXPECT_EQ(got[i].delay_s, want[i].delay_s) << i;
+          EXPECT_EQ(got[i].gain, want[i].gain) << i;
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace diffloc
