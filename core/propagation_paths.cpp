@@ -140,13 +140,13 @@ double PathFinder::ReflectorMarginM() const {
 bool PathFinder::Locate(const Unfolded& u, const Vec3& S, const Vec3& R, PathNodes* nodes) const {
   // The unfolding (DESIGN §6.1) comes prepared with the sequence.
   std::array<double, 2> t{};
-  *nodes = PathNodes{};
+  nodes->num_unfolded = nodes->num_world = 0;  // what the stages fill, in order
   return DiffractionPoints(u, S, &t) && ReflectionPoints(u, S, R, t, nodes) && Faced(u, *nodes);
 }
 
 bool PathFinder::LocateWithEdgeAt(const Unfolded& u, double t, const Vec3& S, const Vec3& R,
                                   PathNodes* nodes) const {
-  *nodes = PathNodes{};
+  nodes->num_unfolded = nodes->num_world = 0;  // what the stages fill, in order
   return ReflectionPoints(u, S, R, {t, 0.0}, nodes) && Faced(u, *nodes);
 }
 
@@ -190,6 +190,7 @@ bool PathFinder::ReflectionPoints(const Unfolded& u, const Vec3& S, const Vec3& 
   points[nodes.num_world++] = S;
   std::size_t leg = 0;
   double lambda_prev = 0;
+  const double margin = ReflectorMarginM();
   for (std::size_t i = 0; i < sequence.size(); ++i) {
     if (sequence[i].diffraction) {
       points[nodes.num_world++] = u.before[i].Inverse(nodes_u[leg + 1]);
@@ -212,7 +213,7 @@ bool PathFinder::ReflectionPoints(const Unfolded& u, const Vec3& S, const Vec3& 
     const int polygon = sequence[i].index;
     if (options_.surface_tolerance_m == 0
             ? !PolygonContains(mesh_, polygons_[polygon], hit, 1e-7)
-            : polygon_bounds_[polygon].exteriorDistance(hit) > ReflectorMarginM())
+            : polygon_bounds_[polygon].squaredExteriorDistance(hit) > margin * margin)
       return false;
     points[nodes.num_world++] = hit;
   }
