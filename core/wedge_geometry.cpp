@@ -28,18 +28,19 @@ Vec3 Wedge::Bisector() const {
 }
 
 bool Wedge::InAir(const Vec3& p, double slack_m) const {
-  const double r = (p - ClosestPoint(p)).norm();
-  if (r <= slack_m) return true;
-  // p is in the air unless its azimuth φ lies in the solid's span (nπ + δ, 2π − δ), δ = 1e-9 +
-  // asin(slack / r). Without trigonometry, with d = p − a and ρ its distance from the edge's
-  // line: the solid side is where p lies behind both faces' planes (d·n₁ < 0 and d·n₂ < 0, which
-  // for a convex wedge, n ∈ (1, 2], is φ ∈ (nπ, 2π)); there the angles α = 2π − φ from face 1 and
-  // β = φ − nπ from face 2 lie in (0, π), and α > δ exactly when sin(α − δ) = sin α cos δ −
-  // cos α sin δ > 0 (likewise β), with ρ sin α = −d·n₁, ρ cos α = d·t₁, ρ sin β = −d·n₂,
-  // ρ cos β = d·t₂.
+  // p is in the air when it lies within slack_m of the edge (r ≤ slack_m, tested after the
+  // cheaper first half of the span's test), or unless its azimuth φ lies in the solid's span
+  // (nπ + δ, 2π − δ), δ = 1e-9 + asin(slack / r). Without trigonometry, with d = p − a and ρ
+  // its distance from the edge's line: the solid side is where p lies behind both faces' planes
+  // (d·n₁ < 0 and d·n₂ < 0, which for a convex wedge, n ∈ (1, 2], is φ ∈ (nπ, 2π)); there the
+  // angles α = 2π − φ from face 1 and β = φ − nπ from face 2 lie in (0, π), and α > δ exactly
+  // when sin(α − δ) = sin α cos δ − cos α sin δ > 0 (likewise β), with ρ sin α = −d·n₁,
+  // ρ cos α = d·t₁, ρ sin β = −d·n₂, ρ cos β = d·t₂.
   const Vec3 d = p - a;
   const double below1 = -d.dot(n1), below2 = -d.dot(n2);
   if (!(below1 > 0 && below2 > 0)) return true;
+  const double r = (p - ClosestPoint(p)).norm();
+  if (r <= slack_m) return true;
   constexpr double kAngle = 1e-9;  // sin and cos of 1e-9 rad, to double precision
   const double q = slack_m > 0 ? std::min(1.0, slack_m / r) : 0.0;  // sin(asin(q))
   const double c = std::sqrt(1.0 - q * q);                          // cos(asin(q))
