@@ -196,7 +196,7 @@ struct Interval {
 void PathFinder::ReceiverSideRange(Unfolded* u_out) const {
   Unfolded& u = *u_out;
   if (u.edges.empty()) return;
-  if (!options_.prune_by_receiver_side) {
+  if (!options_.prune_early) {
     u.last_edge_t_min = -std::numeric_limits<double>::infinity();
     u.last_edge_t_max = std::numeric_limits<double>::infinity();
     return;

@@ -213,7 +213,8 @@ bool PathFinder::ReflectionPoints(const Unfolded& u, const Vec3& S, const Vec3& 
     const int polygon = sequence[i].index;
     if (options_.surface_tolerance_m == 0
             ? !PolygonContains(mesh_, polygons_[polygon], hit, 1e-7)
-            : polygon_bounds_[polygon].squaredExteriorDistance(hit) > margin * margin)
+            : options_.prune_early &&
+                  polygon_bounds_[polygon].squaredExteriorDistance(hit) > margin * margin)
       return false;
     points[nodes.num_world++] = hit;
   }

@@ -54,9 +54,10 @@ struct PathOptions {
   // their UTD gains. The same arrivals either way: only the time differs.
   int rank_before_rays_max_candidates = 4096;
   // Prepare drops the sequences that no source can complete, and bounds the last diffraction's
-  // point, by the receiver's side alone (ReceiverSideRange): the same paths, fewer tests. False
-  // tests every sequence (what the pruning is checked against).
-  bool prune_by_receiver_side = true;
+  // point, by the receiver's side alone (ReceiverSideRange); on a noisy mesh a reflection point
+  // outside its reflector's bounds is rejected before its gains, not by the leg's ray test. The
+  // same paths, fewer tests. False tests every sequence to the end (what pruning is checked by).
+  bool prune_early = true;
 
   bool IsValid(std::string* error) const;
 };

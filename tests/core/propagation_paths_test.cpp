@@ -289,11 +289,11 @@ TEST(NoisyMeshPaths, StrongestArrivalsAreFindsArrivalsWithinTheRange) {
   }
 }
 
-// Prepare's pruning by the receiver's side (sequences no source completes dropped, the last
-// diffraction's point bounded) changes no path: the same paths, points, delays and gains as
-// testing every sequence, on exact and noisy meshes, with one and two diffractions; and it does
-// drop sequences.
-TEST(Paths, PruningByTheReceiversSideKeepsEveryPath) {
+// Early pruning (by the receiver's side: sequences no source completes dropped, the last
+// diffraction's point bounded; reflection points outside a noisy reflector's bounds) changes no
+// path: the same paths, points, delays and gains as testing every sequence to the end, on exact
+// and noisy meshes, with one and two diffractions; and it does drop sequences.
+TEST(Paths, EarlyPruningKeepsEveryPath) {
   PathOptions exact;
   exact.max_order = 3;
   PathOptions noisy = ForwardEngineOptions();
@@ -304,7 +304,7 @@ TEST(Paths, PruningByTheReceiversSideKeepsEveryPath) {
   };
   for (const auto& [mesh, options] : cases) {
     PathOptions every = options;
-    every.prune_by_receiver_side = false;
+    every.prune_early = false;
     const PathFinder pruned(mesh, options), full(mesh, every);
     for (const Vec3& R : {Vec3(3.5, 1.4, 0.6), Vec3(1.0, 1.0, 1.6)}) {
       const PathFinder::ReceiverSide side = pruned.Prepare(R), all = full.Prepare(R);
