@@ -133,7 +133,7 @@ PathFinder::ReceiverSide PathFinder::Prepare(const Vec3& receiver) const {
       const int i = u.edges[0];
       screen.one_edge = true;
       screen.edge = {u.point[i], u.direction[i]};
-      screen.receiver_about_edge = u.receiver_about_edge;
+      screen.receiver_about_edge = AboutLine(u.point[i], u.direction[i], u.receiver);
       screen.t_min = std::max(kEndTolerance, u.last_edge_t_min);
       screen.t_max = std::min(u.edge_length[0] - kEndTolerance, u.last_edge_t_max);
     }
@@ -167,8 +167,6 @@ PathFinder::Unfolded PathFinder::Unfold(std::vector<Element> elements, const Vec
     }
   }
   u.receiver = T(receiver);
-  if (u.edges.size() == 1)
-    u.receiver_about_edge = AboutLine(u.point[u.edges[0]], u.direction[u.edges[0]], u.receiver);
   u.elements = std::move(elements);
   ReceiverSideRange(&u);
   return u;

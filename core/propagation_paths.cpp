@@ -156,10 +156,7 @@ bool PathFinder::DiffractionPoints(const Unfolded& u, const Vec3& S,
   const Vec3& R_u = u.receiver;
   const std::size_t nd = u.edges.size();
   const std::array<double, 2>& len = u.edge_length;
-  if (nd == 1) {
-    t[0] =
-        EqualAngleParameter(u.point[u.edges[0]], u.direction[u.edges[0]], S, u.receiver_about_edge);
-  } else if (nd == 2) {
+  if (nd == 2) {
     t = {0.5 * len[0], 0.5 * len[1]};
     const EdgeLine edge0{u.point[u.edges[0]], u.direction[u.edges[0]]};
     const EdgeLine edge1{u.point[u.edges[1]], u.direction[u.edges[1]]};

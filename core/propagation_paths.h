@@ -142,8 +142,6 @@ class PathFinder {
     std::vector<Vec3> direction, point;
     std::vector<int> edges;               // the positions of the diffractions in `elements`
     std::array<double, 2> edge_length{};  // per diffraction, its wedge's length
-    // With one diffraction: the unfolded receiver's coordinates about the unfolded edge's line.
-    LineCoordinates receiver_about_edge;
     // The last diffraction's parameter t along its unfolded edge lies in [last_edge_t_min,
     // last_edge_t_max] for every source: where the legs after it can cross the reflectors after
     // it (ReceiverSideRange). Empty (min > max) when they cannot: the sequence has no path.
@@ -162,7 +160,7 @@ class PathFinder {
       int first_element = 0;  // the sequence's first element, as an index of ElementAt
       bool one_edge = false;  // exactly one diffraction: the tests below apply
       EdgeLine edge;          // its unfolded line
-      LineCoordinates receiver_about_edge;
+      LineCoordinates receiver_about_edge;  // the unfolded receiver's coordinates about it
       double t_min = 0, t_max = 0;  // on the edge, off its ends, and in ReceiverSideRange's range
     };
     std::vector<Screen> screens;
@@ -206,15 +204,16 @@ class PathFinder {
   template <typename Emit>
   void ForEachCandidate(const Vec3& source, const ReceiverSide& side, Emit&& emit) const;
   // The nodes of the path through `sequence` from source to receiver, when there is one (DESIGN
-  // §6.1), but for its legs' occlusion: DiffractionPoints, ReflectionPoints, Faced.
+  // §6.1), but for its legs' occlusion: DiffractionPoints, ReflectionPoints, Faced. For a
+  // sequence of no or two diffractions; one diffraction's point comes in closed form from the
+  // sequence's Screen (ForEachCandidate), and LocateWithEdgeAt does the rest.
   bool Locate(const Unfolded& sequence, const Vec3& source, const Vec3& receiver,
               PathNodes* nodes) const;
-  // Locate for a sequence of one diffraction whose point t its Screen found.
   bool LocateWithEdgeAt(const Unfolded& sequence, double t, const Vec3& source,
                         const Vec3& receiver, PathNodes* nodes) const;
-  // The diffraction points as parameters t along their unfolded edges: the shortest unfolded path
-  // (equal angles at every edge); one edge in closed form, two by ShortestTwoEdgePath
-  // (core/edge_points.h). False when that does not converge, or a point falls off its edge.
+  // The two diffraction points as parameters t along their unfolded edges: the shortest unfolded
+  // path (equal angles at both edges), by ShortestTwoEdgePath (core/edge_points.h). False when
+  // that does not converge, or a point falls off its edge or out of the last edge's range.
   bool DiffractionPoints(const Unfolded& sequence, const Vec3& source,
                          std::array<double, 2>* t) const;
   // Where the unfolded legs cross the mirrored planes, in order, mapped back into the world;
