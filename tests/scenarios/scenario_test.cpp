@@ -49,8 +49,8 @@ TEST(Scenarios, PaperScenariosArePlacedAsTheDesignSays) {
 
 // The off-plane onset scenes keep the paper scene's occlusion (no direct and no single-edge path:
 // the box's depth blocks a leg of each) but break its symmetry: the first sound is one path,
-// around the box's x = 2.7 side, 0.9 ms (31 cm) ahead of the next (on the
-// plane the two arrive together and one short frame merges them; README, Known gaps).
+// around the box's x = 2.7 side, 0.9 ms (31 cm) ahead of the next (on the plane the two arrive
+// together and one short frame merges them: docs/decisions/2026-12-25-on-plane-clap.md).
 TEST(Scenarios, OffPlaneOnsetScenesHaveOneFirstArrivalAroundAnEdge) {
   for (const char* name :
        {"static-clap-nlos-offplane-onset", "static-clap-nlos-offplane-furnished-onset"}) {

@@ -69,8 +69,9 @@ TEST(SrpPhat, FreeFieldStrongestDirectionWithinThreeDegrees) {
 // Two equal claps at the same instant from A and B, 50° apart (the paper room's two vertical-edge
 // paths on its plane of symmetry), in one short frame: PHAT gives every pair the phase of the
 // mean of the two delays, so its one peak lies midway between A and B or on that point's mirror
-// through the cube's x-z plane (the README's phantom, Known gaps); with β = 0 the two arrivals'
-// terms peak at A and at B. And one plane wave gives E near 1 whatever β (the normalisation).
+// through the cube's x-z plane (docs/decisions/2026-12-25-on-plane-clap.md); with β = 0 the two
+// arrivals' terms peak at A and at B. And one plane wave gives E near 1 whatever β (the
+// normalisation).
 TEST(SrpPhat, PhatMergesTwoSimultaneousArrivalsWhereBetaZeroSeparatesThem) {
   const MicArray array = MicArray::Cube(0.3);
   const Vec3 a = Vec3(0.42, 0.90, 0.14).normalized(), b = Vec3(-0.42, 0.90, 0.14).normalized();
