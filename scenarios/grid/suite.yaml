@@ -7,7 +7,7 @@
 - static-speech-nlos: [geometric, srp-phat, onset]
 - moving-clap: [geometric, srp-phat, onset]
 - static-clap-los: [geometric, srp-phat]
-- static-clap-nlos-tiled: [geometric, srp-phat]
+- static-clap-nlos-tiled: [geometric, srp-phat, onset]
 - static-clap-nlos-furnished: [srp-phat, onset]
 - static-clap-nlos-offplane: [onset]
 - static-clap-nlos-offplane-furnished: [onset]
