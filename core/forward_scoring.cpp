@@ -15,6 +15,7 @@ bool ForwardOptions::IsValid(std::string* error) const {
   return c.InRange("forward_max_order", max_order, 0, 4) &&
          c.InRange("forward_max_reflections", max_reflections, 0, 4) &&
          c.InRange("forward_max_diffractions", max_diffractions, 0, 2) &&
+         c.InRange("forward_max_order_two_diffractions", max_order_two_diffractions, 2, 4) &&
          c.InRange("forward_surface_tolerance_m", surface_tolerance_m, 0, 0.5) &&
          c.InRange("forward_dynamic_range_db", dynamic_range_db, 0, 120, true) &&
          c.InRange("forward_hop_frame_ms", hop_frame_ms, 0, 1000, true) &&
@@ -41,6 +42,7 @@ PathOptions EngineOptions(const ForwardOptions& options, double speed_of_sound) 
   p.max_order = options.max_order;
   p.max_reflections = options.max_reflections;
   p.max_diffractions = options.max_diffractions;
+  p.max_order_two_diffractions = options.max_order_two_diffractions;
   p.speed_of_sound = speed_of_sound;
   p.surface_tolerance_m = options.surface_tolerance_m;
   p.first_gain_band = kFirstLevelBand;

@@ -23,6 +23,9 @@ struct ForwardOptions {
   int max_order = 3;
   int max_reflections = 2;
   int max_diffractions = 1;
+  // With max_diffractions 2: a predicted path with two diffractions has at most this order (2:
+  // the double diffraction round an obstacle's two edges, without its reflections).
+  int max_order_two_diffractions = 3;
   // The localizer's mesh is a reconstruction: reflectors are fitted within this (PathOptions).
   double surface_tolerance_m = kNoisySurfaceToleranceM;
   // Predicted arrivals more than this below the strongest are not predicted at all, dB.

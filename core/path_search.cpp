@@ -71,6 +71,7 @@ void PathFinder::BuildSearch() {
         for (int b = 0; b < E; ++b) {
           if (!facing_[a * E + b]) continue;
           const int d2 = d + ElementAt(b).diffraction;
+          if (d2 == 2 && length + 1 > options_.max_order_two_diffractions) continue;
           if (d2 <= D) next[b * (D + 1) + d2] += c;
         }
       }
@@ -103,6 +104,9 @@ PathFinder::ReceiverSide PathFinder::Prepare(const Vec3& receiver) const {
     for (int k = 0; k < E; ++k) {
       const Element e = ElementAt(k);
       if (diffractions + e.diffraction > options_.max_diffractions) continue;
+      if (diffractions + e.diffraction == 2 &&
+          static_cast<int>(reversed.size()) + 1 > options_.max_order_two_diffractions)
+        continue;
       if (reflections + (e.diffraction ? 0 : 1) > options_.max_reflections) continue;
       if (!facing_[k * E + reversed.back()]) continue;  // k comes before reversed.back()
       reversed.push_back(k);

@@ -19,6 +19,8 @@ bool PathOptions::IsValid(std::string* error) const {
   if (max_diffractions < 0 || max_diffractions > 2)
     return fail("max_diffractions must be in [0, 2]");
   if (max_reflections < 0 || max_reflections > 6) return fail("max_reflections must be in [0, 6]");
+  if (max_order_two_diffractions < 2 || max_order_two_diffractions > kMaxOrder)
+    return fail("max_order_two_diffractions must be in [2, " + std::to_string(kMaxOrder) + "]");
   if (first_gain_band < 0 || last_gain_band >= kNumBands || first_gain_band > last_gain_band)
     return fail("gain bands must be within 0 .. 7, first before last");
   if (!std::isfinite(speed_of_sound) || !(speed_of_sound > 0))

@@ -29,6 +29,9 @@ struct PathOptions {
   int max_order = 3;         // K: reflections + diffractions per path, at most kMaxOrder
   int max_diffractions = 2;  // diffractions per path (two are needed behind a deep obstacle)
   int max_reflections = 6;   // reflections per path (the order bounds them first)
+  // A path with two diffractions has at most this order (a double diffraction round an obstacle
+  // at 2, with one reflection at 3). Above max_order: max_order bounds it alone.
+  int max_order_two_diffractions = kMaxOrder;
   double speed_of_sound = kDefaultSpeedOfSound;
   PlanarPolygonOptions polygons;
   WedgeOptions wedges;

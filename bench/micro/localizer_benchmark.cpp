@@ -171,15 +171,12 @@ void ReportForwardCounts(const ForwardModel& model, const Vec3& array,
   state.counters["arrivals"] = arrivals / n;
 }
 
-// One window's forward scoring (DESIGN §5.6): the array's side built once, then every particle's
-// predicted arrivals and score, on the paper room's reconstruction of static-clap-nlos. Arg 0:
-// particles; arg 1: the predicted paths' order (1–3; ≤ 2 reflections); arg 2: diffractions.
-void BM_ForwardWindow(benchmark::State& state) {
+// One window's forward scoring (DESIGN §5.6) with `options`: the array's side built once, then
+// every particle's predicted arrivals and score, on the paper room's reconstruction of
+// static-clap-nlos; arg 0 of `state`: particles.
+void RunForwardWindow(const ForwardOptions& options, benchmark::State& state) {
   const Windows& w = ClapWindows();
   const BackwardTracer tracer(w.mesh, {});
-  ForwardOptions options;
-  options.max_order = static_cast<int>(state.range(1));
-  options.max_diffractions = static_cast<int>(state.range(2));
   const ForwardModel model(w.mesh, options, 343.0);
   const std::vector<Vec3> particles =
       ParticlesInAir(*tracer.shared_caster(), w.mesh.Bounds(),
@@ -196,6 +193,15 @@ void BM_ForwardWindow(benchmark::State& state) {
   }
   ReportForwardCounts(model, w.array, particles, {}, state);
 }
+
+// Arg 0: particles; arg 1: the predicted paths' order (1–3; ≤ 2 reflections); arg 2:
+// diffractions (two of them at any order).
+void BM_ForwardWindow(benchmark::State& state) {
+  ForwardOptions options;
+  options.max_order = static_cast<int>(state.range(1));
+  options.max_diffractions = static_cast<int>(state.range(2));
+  RunForwardWindow(options, state);
+}
 BENCHMARK(BM_ForwardWindow)
     ->Args({100, 3, 1})
     ->Args({300, 3, 1})
@@ -204,6 +210,16 @@ BENCHMARK(BM_ForwardWindow)
     ->Args({100, 3, 2})
     ->Args({300, 3, 2})
     ->Unit(benchmark::kMillisecond);
+
+// Order 3 with one diffraction, and the double diffraction round two edges alone (two
+// diffractions only up to order 2: `forward_max_order_two_diffractions: 2`). Arg: particles.
+void BM_ForwardWindow_DoubleDiffractionOrder2(benchmark::State& state) {
+  ForwardOptions options;
+  options.max_diffractions = 2;
+  options.max_order_two_diffractions = 2;
+  RunForwardWindow(options, state);
+}
+BENCHMARK(BM_ForwardWindow_DoubleDiffractionOrder2)->Arg(100)->Unit(benchmark::kMillisecond);
 
 // The same on the copyroom scan from (0.5, 0.2, 0.3), 100 particles, order 3: one iteration per
 // repetition (seconds; the cost is linear in the particles, as BM_ForwardWindow shows).

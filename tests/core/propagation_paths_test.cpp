@@ -324,5 +324,43 @@ TEST(Paths, EarlyPruningKeepsEveryPath) {
   }
 }
 
+// max_order_two_diffractions drops exactly the paths with two diffractions above that order: the
+// rest of the paths, and the double diffractions round the box's edges at order 2, stay as the
+// full search finds them.
+TEST(Paths, TwoDiffractionsLimitedToOrderTwo) {
+  PathOptions all;
+  all.max_order = 3;
+  all.max_diffractions = 2;
+  PathOptions limited = all;
+  limited.max_order_two_diffractions = 2;
+  const Mesh mesh = BuildRoomMesh(PaperRoom());
+  const PathFinder full(mesh, all), short_double(mesh, limited);
+  std::string why;
+  limited.max_order_two_diffractions = 1;
+  EXPECT_FALSE(limited.IsValid(&why));
+  EXPECT_NE(why.find("max_order_two_diffractions"), std::string::npos) << why;
+  const Vec3 R(3.5, 1.4, 0.6);
+  int double_order_2 = 0, dropped = 0;
+  for (const Vec3& S : {Vec3(3.1, 5.4, 1.2), Vec3(1.2, 5.8, 1.5)}) {
+    std::vector<PropagationPath> want;
+    for (PropagationPath& p : full.Find(S, R)) {
+      if (p.diffractions == 2 && p.order > 2) {
+        ++dropped;
+        continue;
+      }
+      double_order_2 += p.diffractions == 2;
+      want.push_back(std::move(p));
+    }
+    const std::vector<PropagationPath> got = short_double.Find(S, R);
+    ASSERT_EQ(got.size(), want.size()) << S.transpose();
+    for (std::size_t i = 0; i < got.size(); ++i) {
+      EXPECT_EQ(got[i].kind, want[i].kind) << i;
+      EXPECT_EQ(got[i].points, want[i].points) << i;
+    }
+  }
+  EXPECT_GT(double_order_2, 0);
+  EXPECT_GT(dropped, 0);
+}
+
 }  // namespace
 }  // namespace diffloc
