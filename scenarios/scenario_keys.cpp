@@ -115,6 +115,8 @@ const KeyTable<OnsetOptions>& OnsetKeys() {
       {"floor_margin_db", &O::floor_margin_db,
        "an onset lies this much above the recording's noise floor (its 10th percentile), dB"},
       {"min_gap_ms", &O::min_gap_ms, "onsets at least this far apart, ms"},
+      {"octave_bands", &O::octave_bands,
+       "detect in each octave of the band (an onset where one rises), not the whole band"},
       {"backtrack_db", &O::backtrack_db,
        "the onset moves back to where the energy first rose this much, dB"},
       {"backtrack_ms", &O::backtrack_ms, "at most this far back, ms"},

@@ -13,6 +13,7 @@ add_library(diffloc_sim STATIC
   gcc_phat.cpp
   hop_stream.cpp
   onset_front_end.cpp
+  short_time_energy.cpp
   beam_arrival_timer.cpp
   wav_writer.cpp
   front_end_common.cpp

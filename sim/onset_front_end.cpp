@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "core/option_check.h"
+#include "sim/short_time_energy.h"
 
 namespace diffloc {
 
@@ -85,24 +86,41 @@ OnsetFrontEnd::OnsetFrontEnd(const MicArray& array, double sample_rate_hz,
       timer_(array, sample_rate_hz, options.min_frequency_hz, options.max_frequency_hz,
              base.speed_of_sound, options.edge_smooth_ms) {}
 
-// E(k): the mean over microphones of Σ x² over the energy window ending at k·step.
-std::vector<double> OnsetFrontEnd::ShortTimeEnergy(const Channels& channels) const {
+std::vector<Onset> OnsetFrontEnd::DetectOnsets(const Channels& channels) const {
   const long long window = std::max(1L, std::lround(options_.energy_window_ms * 1e-3 * fs_));
   const long long step = std::max(1L, std::lround(options_.energy_step_ms * 1e-3 * fs_));
-  const long long n = channels.empty() ? 0 : static_cast<long long>(channels.front().size());
-  std::vector<double> prefix(n + 1, 0.0);
-  for (const std::vector<double>& x : channels)
-    for (long long i = 0; i < n; ++i) prefix[i + 1] += x[i] * x[i];
-  for (long long i = 0; i < n; ++i) prefix[i + 1] += prefix[i];
-  std::vector<double> energy;
-  for (long long end = window; end <= n; end += step)
-    energy.push_back((prefix[end] - prefix[end - window]) / channels.size());
-  return energy;
+  std::vector<Onset> onsets = DetectIn(ShortTimeEnergy(channels, window, step));
+  if (!options_.octave_bands) return onsets;
+  // Each octave's onsets join the whole band's where none lies within min_gap_ms: a syllable that
+  // rises in one octave while the others still hold the last one's tail. The whole band's keep
+  // their times (a clap rises in every octave at once).
+  std::vector<Onset> extra;
+  for (const auto& [lo, hi] : OctaveBands(options_.min_frequency_hz, options_.max_frequency_hz)) {
+    // The band's filters delay its envelope by their group delay at the centre: moved back.
+    const long long delay = std::lround(BandPassGroupDelayS(lo, hi) * fs_);
+    // Every other microphone: a rise in an octave shows at each of them, at half the cost.
+    for (Onset o : DetectIn(BandShortTimeEnergy(channels, 2, fs_, lo, hi, window, step))) {
+      o.sample = std::max(0LL, o.sample - delay);
+      o.detected = std::max(0LL, o.detected - delay);
+      extra.push_back(o);
+    }
+  }
+  std::stable_sort(extra.begin(), extra.end(),
+                   [](const Onset& a, const Onset& b) { return a.detected < b.detected; });
+  const double gap = options_.min_gap_ms * 1e-3 * fs_;
+  for (const Onset& o : extra) {
+    const bool near = std::any_of(onsets.begin(), onsets.end(), [&](const Onset& k) {
+      return std::abs(static_cast<double>(o.detected - k.detected)) < gap;
+    });
+    if (!near) onsets.push_back(o);
+  }
+  std::stable_sort(onsets.begin(), onsets.end(),
+                   [](const Onset& a, const Onset& b) { return a.detected < b.detected; });
+  return onsets;
 }
 
-std::vector<Onset> OnsetFrontEnd::DetectOnsets(const Channels& channels) const {
+std::vector<Onset> OnsetFrontEnd::DetectIn(const std::vector<double>& energy) const {
   std::vector<Onset> onsets;
-  const std::vector<double> energy = ShortTimeEnergy(channels);
   if (energy.empty()) return onsets;
   const long long window = std::max(1L, std::lround(options_.energy_window_ms * 1e-3 * fs_));
   const long long step = std::max(1L, std::lround(options_.energy_step_ms * 1e-3 * fs_));

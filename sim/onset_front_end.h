@@ -25,6 +25,11 @@ struct OnsetOptions {
   double history_ms = 50.0;
   double floor_margin_db = 10.0;
   double min_gap_ms = 100.0;
+  // true: the same detection in each octave of the short frames' band too (min_frequency_hz up,
+  // a band-pass on every other microphone); an octave's onset counts where the whole band has none
+  // within min_gap_ms: a syllable whose new harmonics rise while the others still hold the last
+  // one's reverberation. false: the whole band's energy alone.
+  bool octave_bands = true;
   // A detector set to rise_db fires on the strong sound, a few ms after a weak one that came
   // first; the onset is moved back to where the energy first rose backtrack_db over the
   // background, at most backtrack_ms before the detection.
@@ -102,7 +107,8 @@ class OnsetFrontEnd {
   static std::vector<OdasFrame> ToFrames(const std::vector<Onset>& onsets, int hop);
 
  private:
-  std::vector<double> ShortTimeEnergy(const Channels& channels) const;
+  // The onsets in one short-time energy series (sim/short_time_energy.h).
+  std::vector<Onset> DetectIn(const std::vector<double>& energy) const;
 
   OnsetOptions options_;
   double fs_;

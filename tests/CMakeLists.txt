@@ -78,6 +78,7 @@ add_executable(diffloc_tests
   sim/band_spectrum_test.cpp
   sim/fft_test.cpp
   sim/front_end_common_test.cpp
+  sim/short_time_energy_test.cpp
   sim/gcc_phat_test.cpp
   sim/hop_stream_test.cpp
   sim/geometric_front_end_test.cpp

@@ -2,6 +2,7 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <random>
 
 #include "core/propagation_paths.h"
 #include "scenarios/room_builder.h"
@@ -10,6 +11,7 @@
 #include "sim/impulse_response.h"
 #include "sim/onset_front_end.h"
 #include "sim/room_acoustics.h"
+#include "sim/short_time_energy.h"
 #include "sim/srp_phat.h"
 
 namespace diffloc {
@@ -102,6 +104,22 @@ void BM_RoomImpulseResponsePaperRoom(benchmark::State& state) {
   state.counters["paths"] = static_cast<double>(paths.size());
 }
 BENCHMARK(BM_RoomImpulseResponsePaperRoom)->Unit(benchmark::kMillisecond);
+
+// The onset detector's energy in one octave (1–2 kHz; `frontend.onset.octave_bands` runs one per
+// octave of the short frames' band, on every other microphone) over 30 s of 8-channel noise at
+// 16 kHz: the band-pass filters of 4 microphones and the windowed sums.
+void BM_BandShortTimeEnergy(benchmark::State& state) {
+  std::mt19937 rng(1);
+  std::normal_distribution<double> noise;
+  Channels channels(8, std::vector<double>(30 * 16000));
+  for (std::vector<double>& x : channels)
+    for (double& v : x) v = noise(rng);
+  for (auto _ : state) {
+    const std::vector<double> energy = BandShortTimeEnergy(channels, 2, 16000, 1000, 2000, 32, 8);
+    benchmark::DoNotOptimize(energy.data());
+  }
+}
+BENCHMARK(BM_BandShortTimeEnergy)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace diffloc
