@@ -289,6 +289,18 @@ TEST(NoisyMeshPaths, StrongestArrivalsAreFindsArrivalsWithinTheRange) {
   }
 }
 
+// The same paths in the same order: kinds, points, delays and gains to the bit.
+void ExpectSamePaths(const std::vector<PropagationPath>& got,
+                     const std::vector<PropagationPath>& want) {
+  ASSERT_EQ(got.size(), want.size());
+  for (std::size_t i = 0; i < got.size(); ++i) {
+    EXPECT_EQ(got[i].kind, want[i].kind) << i;
+    EXPECT_EQ(got[i].points, want[i].points) << i;
+    EXPECT_EQ(got[i].delay_s, want[i].delay_s) << i;
+    EXPECT_EQ(got[i].gain, want[i].gain) << i;
+  }
+}
+
 // Early pruning (by the receiver's side: sequences no source completes dropped, the last
 // diffraction's point bounded; reflection points outside a noisy reflector's bounds) changes no
 // path: the same paths, points, delays and gains as testing every sequence to the end, on exact
@@ -310,15 +322,10 @@ TEST(Paths, EarlyPruningKeepsEveryPath) {
       const PathFinder::ReceiverSide side = pruned.Prepare(R), all = full.Prepare(R);
       EXPECT_LT(side.sequences.size(), all.sequences.size());
       for (const Vec3& S : {Vec3(3.1, 5.4, 1.2), Vec3(1.2, 5.8, 1.5), Vec3(5.0, 2.0, 1.0)}) {
-        const std::vector<PropagationPath> got = pruned.Find(S, side), want = full.Find(S, all);
-        ASSERT_EQ(got.size(), want.size()) << S.transpose() << " to " << R.transpose();
+        SCOPED_TRACE(::testing::Message() << S.transpose() << " to " << R.transpose());
+        const std::vector<PropagationPath> want = full.Find(S, all);
         ASSERT_GE(want.size(), 20u);
-        for (std::size_t i = 0; i < got.size(); ++i) {
-          EXPECT_EQ(got[i].kind, want[i].kind) << i;
-          EXPECT_EQ(got[i].points, want[i].points) << i;
-          EXPECT_EQ(got[i].delay_s, want[i].delay_s) << i;
-          EXPECT_EQ(got[i].gain, want[i].gain) << i;
-        }
+        ExpectSamePaths(pruned.Find(S, side), want);
       }
     }
   }
@@ -351,12 +358,8 @@ TEST(Paths, TwoDiffractionsLimitedToOrderTwo) {
       double_order_2 += p.diffractions == 2;
       want.push_back(std::move(p));
     }
-    const std::vector<PropagationPath> got = short_double.Find(S, R);
-    ASSERT_EQ(got.size(), want.size()) << S.transpose();
-    for (std::size_t i = 0; i < got.size(); ++i) {
-      EXPECT_EQ(got[i].kind, want[i].kind) << i;
-      EXPECT_EQ(got[i].points, want[i].points) << i;
-    }
+    SCOPED_TRACE(::testing::Message() << S.transpose());
+    ExpectSamePaths(short_double.Find(S, R), want);
   }
   EXPECT_GT(double_order_2, 0);
   EXPECT_GT(dropped, 0);
