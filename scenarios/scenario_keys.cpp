@@ -116,7 +116,8 @@ const KeyTable<OnsetOptions>& OnsetKeys() {
        "an onset lies this much above the recording's noise floor (its 10th percentile), dB"},
       {"min_gap_ms", &O::min_gap_ms, "onsets at least this far apart, ms"},
       {"octave_bands", &O::octave_bands,
-       "detect in each octave of the band (an onset where one rises), not the whole band"},
+       "also detect in each octave of the band: an onset where one rises and the whole band has "
+       "none"},
       {"backtrack_db", &O::backtrack_db,
        "the onset moves back to where the energy first rose this much, dB"},
       {"backtrack_ms", &O::backtrack_ms, "at most this far back, ms"},

@@ -29,8 +29,10 @@ bool OnsetOptions::IsValid(std::string* error) const {
          c.InRange("before_ms", before_ms, 0, 100) &&
          c.InRange("after_ms", after_ms, 0, 1000, true) &&
          c.InRange("tukey_alpha", tukey_alpha, 0, 1, true) &&
-         c.Band(min_frequency_hz, max_frequency_hz) && c.InRange("phat_beta", phat_beta, 0, 1) &&
-         c.InRange("grid_level", grid_level, 0, 6) &&
+         c.Band(min_frequency_hz, max_frequency_hz) &&
+         c.That(!octave_bands || min_frequency_hz > 0, "min_frequency_hz", min_frequency_hz,
+                "must be positive with octave_bands (the octaves start there)") &&
+         c.InRange("phat_beta", phat_beta, 0, 1) && c.InRange("grid_level", grid_level, 0, 6) &&
          c.InRange("threshold_factor", threshold_factor, 1, 100) &&
          c.InRange("noise_frames", noise_frames, 1, 1000) &&
          c.InRange("rise_fraction", rise_fraction, 0, 1) &&
@@ -45,6 +47,9 @@ namespace {
 // The range a later arrival's beam lag is searched in, around its leading edge's delay, and the
 // least delay an arrival may have after the first.
 constexpr double kLagBeforeMs = 4.0, kLagAfterMs = 1.0, kMinLagMs = 0.25;
+// The octaves stop at this fraction of the Nyquist frequency, whatever max_frequency_hz says:
+// a band-pass centred near or above it is not one.
+constexpr double kOctaveTopOfNyquist = 0.9;
 
 SrpPhatOptions ShortFrameOptions(const OnsetOptions& o, SrpPhatOptions base) {
   base.frame = o.frame;
@@ -66,6 +71,11 @@ const OnsetOptions& Checked(const OnsetOptions& o, const MicArray& array, double
     throw InputError("frontend.onset.frame = " + std::to_string(o.frame) +
                      ": must be at least twice the array's largest delay (" +
                      std::to_string(delay_samples) + " samples)");
+  if (o.octave_bands && o.min_frequency_hz >= kOctaveTopOfNyquist * 0.5 * fs)
+    throw InputError("frontend.onset.min_frequency_hz = " + std::to_string(o.min_frequency_hz) +
+                     ": must be below " + std::to_string(kOctaveTopOfNyquist * 0.5 * fs) +
+                     " Hz with octave_bands (the octaves stop there at " + std::to_string(fs) +
+                     " Hz sampling)");
   return o;
 }
 
@@ -95,7 +105,8 @@ std::vector<Onset> OnsetFrontEnd::DetectOnsets(const Channels& channels) const {
   // rises in one octave while the others still hold the last one's tail. The whole band's keep
   // their times (a clap rises in every octave at once).
   std::vector<Onset> extra;
-  for (const auto& [lo, hi] : OctaveBands(options_.min_frequency_hz, options_.max_frequency_hz)) {
+  const double top = std::min(options_.max_frequency_hz, kOctaveTopOfNyquist * 0.5 * fs_);
+  for (const auto& [lo, hi] : OctaveBands(options_.min_frequency_hz, top)) {
     // The band's filters delay its envelope by their group delay at the centre: moved back.
     const long long delay = std::lround(BandPassGroupDelayS(lo, hi) * fs_);
     // Every other microphone: a rise in an octave shows at each of them, at half the cost.

@@ -20,13 +20,19 @@ std::vector<double> Windowed(const std::vector<double>& power, std::size_t micro
   return energy;
 }
 
+// The band's geometric centre and its Q there (centre over bandwidth).
+std::pair<double, double> CentreAndQ(double lo, double hi) {
+  const double centre = std::sqrt(lo * hi);
+  return {centre, centre / (hi - lo)};
+}
+
 // A second-order band-pass section (the audio-EQ cookbook's, 0 dB at its centre):
 // H(z) = α (1 − z⁻²) / ((1 + α) − 2 cos ω₀ z⁻¹ + (1 − α) z⁻²), α = sin ω₀ / (2Q).
 struct BandPassSection {
   double b0, a1, a2;  // normalised by a0; b1 = 0, b2 = −b0
   double x1 = 0, x2 = 0, y1 = 0, y2 = 0;
   BandPassSection(double fs, double lo, double hi) {
-    const double centre = std::sqrt(lo * hi), q = centre / (hi - lo);
+    const auto [centre, q] = CentreAndQ(lo, hi);
     const double w0 = 2 * std::numbers::pi * centre / fs;
     const double alpha = std::sin(w0) / (2 * q), a0 = 1 + alpha;
     b0 = alpha / a0;
@@ -86,12 +92,13 @@ std::vector<double> BandShortTimeEnergy(const Channels& channels, std::size_t st
 }
 
 double BandPassGroupDelayS(double lo_hz, double hi_hz) {
-  const double centre = std::sqrt(lo_hz * hi_hz), q = centre / (hi_hz - lo_hz);
+  const auto [centre, q] = CentreAndQ(lo_hz, hi_hz);
   return 2 * (2 * q / (2 * std::numbers::pi * centre));
 }
 
 std::vector<std::pair<double, double>> OctaveBands(double lo_hz, double hi_hz) {
   std::vector<std::pair<double, double>> bands;
+  if (!(lo_hz > 0)) return bands;  // no octave starts at 0 Hz
   for (double lo = lo_hz; lo < hi_hz; lo *= 2) bands.push_back({lo, std::min(2 * lo, hi_hz)});
   if (bands.size() > 1 && bands.back().second < std::sqrt(2.0) * bands.back().first) {
     const double hi = bands.back().second;

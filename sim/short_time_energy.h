@@ -26,7 +26,8 @@ std::vector<double> BandShortTimeEnergy(const Channels& channels, std::size_t st
 double BandPassGroupDelayS(double lo_hz, double hi_hz);
 
 // Octave bands from lo_hz up, each twice the one below, the last cut at hi_hz (at least one
-// band; a last band narrower than a half octave joins the one before).
+// band when 0 < lo_hz < hi_hz, none otherwise; a last band narrower than a half octave joins the
+// one before).
 std::vector<std::pair<double, double>> OctaveBands(double lo_hz, double hi_hz);
 
 }  // namespace diffloc

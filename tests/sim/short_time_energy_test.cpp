@@ -6,6 +6,7 @@
 #include <numbers>
 #include <random>
 
+#include "core/error.h"
 #include "signal_test_util.h"
 #include "sim/onset_front_end.h"
 
@@ -31,6 +32,24 @@ TEST(ShortTimeEnergy, OctavesTileTheBandAndAShortLastOneJoinsTheOneBelow) {
   const auto joined = OctaveBands(300, 700);  // 600–700 is under half an octave
   ASSERT_EQ(joined.size(), 1u);
   EXPECT_DOUBLE_EQ(joined[0].second, 700);
+  EXPECT_TRUE(OctaveBands(0, 7000).empty());  // no octave starts at 0 Hz (nor loops for ever)
+  EXPECT_TRUE(OctaveBands(7000, 300).empty());
+}
+
+// The octaves need a positive lower edge below the Nyquist frequency: a clear error, not a hang or
+// a band-pass centred above it (a band reaching past Nyquist is cut below it: the test above).
+TEST(ShortTimeEnergy, TheOctavesRefuseBandsTheyCannotFilter) {
+  OnsetOptions options;
+  options.min_frequency_hz = 0;
+  std::string why;
+  EXPECT_FALSE(options.IsValid(&why));
+  EXPECT_NE(why.find("octave_bands"), std::string::npos) << why;
+  options.octave_bands = false;
+  EXPECT_TRUE(options.IsValid(&why)) << why;
+  options.octave_bands = true;
+  options.min_frequency_hz = 7500;
+  options.max_frequency_hz = 9000;
+  EXPECT_THROW(OnsetFrontEnd(MicArray::Cube(0.3), kFs, options, SrpPhatOptions{}), InputError);
 }
 
 // A sine at an octave's centre passes at 0 dB (E = A²/2 per sample); one two octaves above it is
@@ -73,10 +92,14 @@ TEST(ShortTimeEnergy, AnOnsetInOneOctaveUnderAHeldSoundInAnother) {
   options.octave_bands = false;
   EXPECT_TRUE(OnsetFrontEnd(array, kFs, options, SrpPhatOptions{}).DetectOnsets(channels).empty());
   options.octave_bands = true;
-  const std::vector<Onset> found =
-      OnsetFrontEnd(array, kFs, options, SrpPhatOptions{}).DetectOnsets(channels);
-  ASSERT_EQ(found.size(), 1u);
-  EXPECT_NEAR(static_cast<double>(found[0].sample), static_cast<double>(onset), 0.002 * kFs);
+  for (double top : {7000.0, 16000.0}) {  // past Nyquist: the octaves stop below it
+    options.max_frequency_hz = top;
+    const std::vector<Onset> found =
+        OnsetFrontEnd(array, kFs, options, SrpPhatOptions{}).DetectOnsets(channels);
+    ASSERT_EQ(found.size(), 1u) << top;
+    EXPECT_NEAR(static_cast<double>(found[0].sample), static_cast<double>(onset), 0.002 * kFs)
+        << top;
+  }
 }
 
 }  // namespace
